@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(Facet VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(FACET_BUILD_TESTS "Build the unit and conformance tests" ON)
+option(FACET_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Debian's glslang package refers to Threads::Threads without finding it.
+find_package(Threads REQUIRED)
+find_package(glslang CONFIG REQUIRED)
+find_package(spirv_cross_core CONFIG REQUIRED)
+find_package(spirv_cross_glsl CONFIG REQUIRED)
+find_package(glfw3 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+include(cmake/FacetWarnings.cmake)
+include(cmake/FacetGlad.cmake)
+
+add_subdirectory(core)
+add_subdirectory(backends)
+add_subdirectory(tools)
+add_subdirectory(samples)
+
+if(FACET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

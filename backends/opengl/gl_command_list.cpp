@@ -1,0 +1,251 @@
+#include "gl_command_list.hpp"
+
+#include <bit>
+#include <cstring>
+
+#include "facet/error.hpp"
+#include "gl_device.hpp"
+#include "gl_formats.hpp"
+#include "gl_objects.hpp"
+
+namespace facet::gl {
+namespace {
+
+const GLBuffer& glBuffer(const detail::BufferObject& b) { return static_cast<const GLBuffer&>(b); }
+const GLTexture& glTexture(const detail::TextureObject& t) { return static_cast<const GLTexture&>(t); }
+
+}  // namespace
+
+GLCommandList::GLCommandList(GLDevice& device, const std::string& name)
+    : CommandListObject(device, name), device_(device) {}
+
+void GLCommandList::reset() {
+    pipeline_ = nullptr;
+    vertexBuffers_ = {};
+    uniformBuffers_ = {};
+    textures_ = {};
+    indexBuffer_ = {};
+    vertexBuffersDirty_ = 0;
+    indexBufferDirty_ = resourcesDirty_ = pushDirty_ = false;
+}
+
+void GLCommandList::beginRenderPass(const RenderPassDesc& pass) {
+    FramebufferKey key;
+    for (size_t i = 0; i < pass.colors.size(); ++i) {
+        const ColorAttachment& c = pass.colors[i];
+        key.attachments[i] = {glTexture(c.texture->object()).handle(), c.mip, c.layer};
+    }
+    GLenum depthPoint = GL_DEPTH_ATTACHMENT;
+    if (pass.depth.texture) {
+        key.attachments[kMaxColorAttachments] = {glTexture(pass.depth.texture->object()).handle(), 0, pass.depth.layer};
+        if (formatInfo(pass.depth.texture->format()).hasStencil) depthPoint = GL_DEPTH_STENCIL_ATTACHMENT;
+    }
+    framebuffer_ = device_.framebuffer(key, static_cast<GLsizei>(pass.colors.size()), depthPoint);
+
+    const Texture& first = pass.colors.empty() ? *pass.depth.texture : *pass.colors[0].texture;
+    const uint32_t mip = pass.colors.empty() ? 0 : pass.colors[0].mip;
+    width_ = first.width(mip);
+    height_ = first.height(mip);
+
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer_);
+    // Clears obey the write masks and the scissor: open them up first. The next pipeline bind resets them.
+    glScissor(0, 0, static_cast<GLsizei>(width_), static_cast<GLsizei>(height_));
+    glViewport(0, 0, static_cast<GLsizei>(width_), static_cast<GLsizei>(height_));
+    glDepthRangef(0.0f, 1.0f);
+    discardCount_ = 0;
+    resolveCount_ = 0;
+    for (size_t i = 0; i < pass.colors.size(); ++i) {
+        const ColorAttachment& c = pass.colors[i];
+        const auto index = static_cast<GLint>(i);
+        glColorMaski(static_cast<GLuint>(i), GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        if (c.load == LoadOp::Clear) glClearNamedFramebufferfv(framebuffer_, GL_COLOR, index, c.clearColor.data());
+        if (c.load == LoadOp::DontCare) {
+            const GLenum attachment = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
+            glInvalidateNamedFramebufferData(framebuffer_, 1, &attachment);
+        }
+        if (c.store == StoreOp::DontCare) discards_[static_cast<size_t>(discardCount_++)] = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
+        if (c.resolveTarget) {
+            FramebufferKey source, target;
+            source.attachments[0] = key.attachments[i];
+            target.attachments[0] = {glTexture(c.resolveTarget->object()).handle(), 0, 0};
+            resolves_[resolveCount_++] = {device_.framebuffer(source, 1, GL_DEPTH_ATTACHMENT),
+                                          device_.framebuffer(target, 1, GL_DEPTH_ATTACHMENT)};
+        }
+    }
+    if (pass.depth.texture) {
+        const bool stencil = depthPoint == GL_DEPTH_STENCIL_ATTACHMENT;
+        glDepthMask(GL_TRUE);
+        if (pass.depth.load == LoadOp::Clear) {
+            if (stencil) {
+                glStencilMask(0xff);
+                glClearNamedFramebufferfi(framebuffer_, GL_DEPTH_STENCIL, 0, pass.depth.clearDepth, pass.depth.clearStencil);
+            } else {
+                glClearNamedFramebufferfv(framebuffer_, GL_DEPTH, 0, &pass.depth.clearDepth);
+            }
+        }
+        if (pass.depth.store == StoreOp::DontCare) discards_[static_cast<size_t>(discardCount_++)] = depthPoint;
+    }
+    pipeline_ = nullptr;
+}
+
+void GLCommandList::endRenderPass() {
+    glDisable(GL_SCISSOR_TEST);
+    for (uint32_t i = 0; i < resolveCount_; ++i)
+        glBlitNamedFramebuffer(resolves_[i].source, resolves_[i].target, 0, 0, static_cast<GLint>(width_),
+                               static_cast<GLint>(height_), 0, 0, static_cast<GLint>(width_),
+                               static_cast<GLint>(height_), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glEnable(GL_SCISSOR_TEST);
+    if (discardCount_) glInvalidateNamedFramebufferData(framebuffer_, discardCount_, discards_.data());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    framebuffer_ = 0;
+}
+
+void GLCommandList::setViewport(const Viewport& v) {
+    // With the upper-left clip origin, GL's window y counts from row 0, the top: no flip needed.
+    glViewportIndexedf(0, v.x, v.y, v.width, v.height);
+    glDepthRangef(v.minDepth, v.maxDepth);
+}
+
+void GLCommandList::setScissor(const Rect& s) {
+    glScissor(s.x, s.y, static_cast<GLsizei>(s.width), static_cast<GLsizei>(s.height));
+}
+
+void GLCommandList::bindPipeline(const detail::PipelineObject& pipeline) {
+    const auto& p = static_cast<const GLPipeline&>(pipeline);
+    if (&p == pipeline_) return;
+    pipeline_ = &p;
+    p.applyState();
+    pipelineChanged_ = true;
+    vertexBuffersDirty_ = ~0u;
+    indexBufferDirty_ = true;
+    resourcesDirty_ = true;
+    pushDirty_ = true;
+}
+
+void GLCommandList::bindVertexBuffer(uint32_t slot, const detail::BufferObject& buffer, uint64_t offset) {
+    vertexBuffers_[slot] = {glBuffer(buffer).handle(), static_cast<GLintptr>(offset), 0};
+    vertexBuffersDirty_ |= 1u << slot;
+}
+
+void GLCommandList::bindIndexBuffer(const detail::BufferObject& buffer, IndexType type, uint64_t offset) {
+    indexBuffer_ = {glBuffer(buffer).handle(), static_cast<GLintptr>(offset), 0};
+    indexType_ = type == IndexType::UInt16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT;
+    indexBufferDirty_ = true;
+}
+
+void GLCommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const detail::BufferObject& buffer,
+                                      uint64_t offset, uint64_t size) {
+    uniformBuffers_[set][binding] = {glBuffer(buffer).handle(), static_cast<GLintptr>(offset),
+                                     static_cast<GLsizeiptr>(size)};
+    resourcesDirty_ = true;
+}
+
+void GLCommandList::bindTexture(uint32_t set, uint32_t binding, const detail::TextureObject& texture,
+                                const detail::SamplerObject& sampler) {
+    textures_[set][binding] = {glTexture(texture).handle(), static_cast<const GLSampler&>(sampler).handle()};
+    resourcesDirty_ = true;
+}
+
+void GLCommandList::pushConstants(const void* data, uint32_t size, uint32_t offset) {
+    std::memcpy(pushData_.data() + offset, data, size);
+    pushDirty_ = true;
+}
+
+void GLCommandList::flushBindings(uint32_t firstInstance) {
+    const GraphicsPipelineDesc& d = pipeline_->desc();
+    const GLuint vao = pipeline_->vertexArray();
+    for (uint32_t slots = vertexBuffersDirty_ & pipeline_->requiredVertexSlots(); slots; slots &= slots - 1) {
+        const auto slot = static_cast<uint32_t>(std::countr_zero(slots));
+        const BoundBuffer& b = vertexBuffers_[slot];
+        glVertexArrayVertexBuffer(vao, slot, b.buffer, b.offset, static_cast<GLsizei>(d.vertexLayout.buffers[slot].stride));
+    }
+    vertexBuffersDirty_ = 0;
+    if (indexBufferDirty_ && indexBuffer_.buffer) glVertexArrayElementBuffer(vao, indexBuffer_.buffer);
+    indexBufferDirty_ = false;
+
+    const ShaderReflection& reflection = pipeline_->reflection();
+    if (resourcesDirty_) {
+        for (const UniformBlock& block : reflection.uniformBlocks) {
+            const BoundBuffer& b = uniformBuffers_[block.set][block.binding];
+            glBindBufferRange(GL_UNIFORM_BUFFER, block.glBinding, b.buffer, b.offset, b.size);
+        }
+        for (const SampledImage& image : reflection.sampledImages) {
+            const BoundTexture& t = textures_[image.set][image.binding];
+            glBindTextureUnit(image.glBinding, t.texture);
+            glBindSampler(image.glBinding, t.sampler);
+        }
+        resourcesDirty_ = false;
+    }
+    if (pushDirty_ && reflection.pushConstants) {
+        device_.bindPushConstants(reflection.pushConstants->glBinding, pushData_.data(), reflection.pushConstants->size);
+        pushDirty_ = false;
+    }
+    if (const GLint location = pipeline_->glShader().baseInstanceLocation(); location >= 0)
+        glProgramUniform1i(pipeline_->glShader().program(), location, static_cast<GLint>(firstInstance));
+    pipelineChanged_ = false;
+}
+
+void GLCommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex, uint32_t firstInstance) {
+    flushBindings(firstInstance);
+    glDrawArraysInstancedBaseInstance(pipeline_->topology(), static_cast<GLint>(firstVertex),
+                                      static_cast<GLsizei>(vertexCount), static_cast<GLsizei>(instanceCount), firstInstance);
+}
+
+void GLCommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex, int32_t vertexOffset,
+                                uint32_t firstInstance) {
+    flushBindings(firstInstance);
+    const uintptr_t indexSize = indexType_ == GL_UNSIGNED_SHORT ? 2 : 4;
+    const auto* start = reinterpret_cast<const void*>(static_cast<uintptr_t>(indexBuffer_.offset) + firstIndex * indexSize);
+    glDrawElementsInstancedBaseVertexBaseInstance(pipeline_->topology(), static_cast<GLsizei>(indexCount), indexType_,
+                                                  start, static_cast<GLsizei>(instanceCount), vertexOffset, firstInstance);
+}
+
+void GLCommandList::copyBuffer(const detail::BufferObject& src, uint64_t srcOffset, detail::BufferObject& dst,
+                               uint64_t dstOffset, uint64_t size) {
+    glCopyNamedBufferSubData(glBuffer(src).handle(), glBuffer(dst).handle(), static_cast<GLintptr>(srcOffset),
+                             static_cast<GLintptr>(dstOffset), static_cast<GLsizeiptr>(size));
+}
+
+void GLCommandList::copyBufferToTexture(const detail::BufferObject& src, uint64_t srcOffset, detail::TextureObject& dst,
+                                        uint32_t mip, uint32_t layer) {
+    const GLTexture& t = glTexture(dst);
+    const GLFormat& f = glFormat(dst.desc().format);
+    const auto w = static_cast<GLsizei>(mipExtent(dst.desc().width, mip));
+    const auto h = static_cast<GLsizei>(mipExtent(dst.desc().height, mip));
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, glBuffer(src).handle());
+    const auto* offset = reinterpret_cast<const void*>(static_cast<uintptr_t>(srcOffset));
+    if (t.target() == GL_TEXTURE_2D_ARRAY)
+        glTextureSubImage3D(t.handle(), static_cast<GLint>(mip), 0, 0, static_cast<GLint>(layer), w, h, 1, f.format, f.type, offset);
+    else
+        glTextureSubImage2D(t.handle(), static_cast<GLint>(mip), 0, 0, w, h, f.format, f.type, offset);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+}
+
+void GLCommandList::copyTextureToBuffer(const detail::TextureObject& src, uint32_t mip, uint32_t layer,
+                                        detail::BufferObject& dst, uint64_t dstOffset) {
+    const GLFormat& f = glFormat(src.desc().format);
+    const uint32_t w = mipExtent(src.desc().width, mip), h = mipExtent(src.desc().height, mip);
+    const auto bytes = static_cast<GLsizei>(uint64_t(w) * h * formatInfo(src.desc().format).bytesPerTexel);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, glBuffer(dst).handle());
+    glGetTextureSubImage(glTexture(src).handle(), static_cast<GLint>(mip), 0, 0, static_cast<GLint>(layer),
+                         static_cast<GLsizei>(w), static_cast<GLsizei>(h), 1, f.format, f.type, bytes,
+                         reinterpret_cast<void*>(static_cast<uintptr_t>(dstOffset)));
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+}
+
+void GLCommandList::copyTexture(const detail::TextureObject& src, uint32_t srcMip, uint32_t srcLayer,
+                                detail::TextureObject& dst, uint32_t dstMip, uint32_t dstLayer) {
+    const GLTexture& s = glTexture(src);
+    const GLTexture& d = glTexture(dst);
+    glCopyImageSubData(s.handle(), s.target(), static_cast<GLint>(srcMip), 0, 0, static_cast<GLint>(srcLayer), d.handle(),
+                       d.target(), static_cast<GLint>(dstMip), 0, 0, static_cast<GLint>(dstLayer),
+                       static_cast<GLsizei>(mipExtent(src.desc().width, srcMip)),
+                       static_cast<GLsizei>(mipExtent(src.desc().height, srcMip)), 1);
+}
+
+void GLCommandList::generateMips(detail::TextureObject& texture) { glGenerateTextureMipmap(glTexture(texture).handle()); }
+
+void GLCommandList::beginTimer(detail::GpuTimerObject& timer) { static_cast<GLTimer&>(timer).begin(); }
+void GLCommandList::endTimer(detail::GpuTimerObject& timer) { static_cast<GLTimer&>(timer).end(); }
+
+}  // namespace facet::gl

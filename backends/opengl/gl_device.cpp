@@ -1,0 +1,298 @@
+#include "gl_device.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "facet/error.hpp"
+#include "facet/log.hpp"
+#include "gl_command_list.hpp"
+#include "gl_formats.hpp"
+#include "gl_objects.hpp"
+
+namespace facet::gl {
+namespace {
+
+void GLAD_API_PTR debugCallback(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei, const GLchar* message,
+                                const void* user) {
+    static_cast<GLDevice*>(const_cast<void*>(user))->onDebugMessage(source, type, id, severity, message);
+}
+
+std::string glString(GLenum name) {
+    const auto* s = reinterpret_cast<const char*>(glGetString(name));
+    return s ? s : "";
+}
+
+}  // namespace
+
+GLDevice::GLDevice(const DeviceDesc& desc) : validation_(desc.validation) {
+    context_ = desc.window ? createWindowContext(desc.window, desc.vsync) : createHeadlessContext(desc.validation);
+    if (!GLAD_GL_VERSION_4_5) fail(ErrorCode::BackendUnavailable, "OpenGL: the driver offers no 4.5 core context");
+    if (validation_) {
+        glEnable(GL_DEBUG_OUTPUT);
+        glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+        glDebugMessageCallback(debugCallback, this);
+        glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_TRUE);
+    }
+    // Facet's conventions (docs/architecture.md): clip-space depth 0..1, and row 0 of every image is its top,
+    // which with the upper-left origin is also where NDC y = +1 lands.
+    glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE);
+    glEnable(GL_FRAMEBUFFER_SRGB);
+    glEnable(GL_SCISSOR_TEST);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    queryCapabilities();
+
+    ring_.alignment = capabilities_.limits.uniformBufferOffsetAlignment;
+    glCreateBuffers(1, &ring_.buffer);
+    const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
+    glNamedBufferStorage(ring_.buffer, PushRing::kChunkSize * PushRing::kChunks, nullptr, flags);
+    ring_.mapped = static_cast<std::byte*>(glMapNamedBufferRange(ring_.buffer, 0, PushRing::kChunkSize * PushRing::kChunks, flags));
+    label(GL_BUFFER, ring_.buffer, "facet push-constant ring");
+    if (context_->windowed()) glCreateFramebuffers(1, &presentFramebuffer_);
+}
+
+GLDevice::~GLDevice() {
+    context_->makeCurrent();
+    glFinish();
+    swapchain_ = Texture();
+    releaseLiveObjects();
+    for (auto& [key, fbo] : framebuffers_) glDeleteFramebuffers(1, &fbo);
+    if (presentFramebuffer_) glDeleteFramebuffers(1, &presentFramebuffer_);
+    for (GLsync fence : ring_.fences)
+        if (fence) glDeleteSync(fence);
+    glUnmapNamedBuffer(ring_.buffer);
+    glDeleteBuffers(1, &ring_.buffer);
+    if (validation_) glDebugMessageCallback(nullptr, nullptr);
+}
+
+void GLDevice::queryCapabilities() {
+    Capabilities& c = capabilities_;
+    c.apiName = "OpenGL";
+    c.apiVersion = glString(GL_VERSION);
+    c.driver = glString(GL_VENDOR);
+    c.deviceName = glString(GL_RENDERER);
+    auto integer = [](GLenum name) {
+        GLint v = 0;
+        glGetIntegerv(name, &v);
+        return static_cast<uint32_t>(std::max(v, 0));
+    };
+    c.limits.maxTextureSize2D = integer(GL_MAX_TEXTURE_SIZE);
+    c.limits.maxTextureArrayLayers = integer(GL_MAX_ARRAY_TEXTURE_LAYERS);
+    c.limits.maxColorAttachments = std::min(integer(GL_MAX_COLOR_ATTACHMENTS), kMaxColorAttachments);
+    c.limits.maxVertexAttributes = integer(GL_MAX_VERTEX_ATTRIBS);
+    c.limits.maxUniformBufferRange = integer(GL_MAX_UNIFORM_BLOCK_SIZE);
+    c.limits.uniformBufferOffsetAlignment = std::max(integer(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT), 1u);
+    c.limits.maxPushConstantBytes = kMaxPushConstantBytes;
+    if (GLAD_GL_ARB_texture_filter_anisotropic || GLAD_GL_EXT_texture_filter_anisotropic) {
+        GLfloat a = 1.0f;
+        glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &a);
+        c.limits.maxSamplerAnisotropy = a;
+    }
+    GLint timestampBits = 0;
+    glGetQueryiv(GL_TIMESTAMP, GL_QUERY_COUNTER_BITS, &timestampBits);
+    c.timestamps = timestampBits > 0;
+
+    for (Format format : kAllFormats) {
+        uint32_t mask = 1;  // every format renders single-sampled
+        const GLenum internal = glFormat(format).internalFormat;
+        GLint count = 0;
+        glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal, GL_NUM_SAMPLE_COUNTS, 1, &count);
+        std::vector<GLint> samples(static_cast<size_t>(std::max(count, 0)));
+        if (count > 0) glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal, GL_SAMPLES, count, samples.data());
+        for (GLint s : samples)
+            if (s > 1 && (s & (s - 1)) == 0) mask |= static_cast<uint32_t>(s);
+        c.sampleCountMask[static_cast<size_t>(format)] = mask;
+    }
+}
+
+void GLDevice::label(GLenum identifier, GLuint name, const std::string& text) const {
+    if (validation_ && !text.empty()) glObjectLabel(identifier, name, static_cast<GLsizei>(text.size()), text.c_str());
+}
+
+void GLDevice::onDebugMessage(GLenum, GLenum type, GLuint id, GLenum severity, const char* message) {
+    const bool isError = type == GL_DEBUG_TYPE_ERROR || type == GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR;
+    const bool isWarning = !isError && (type == GL_DEBUG_TYPE_DEPRECATED_BEHAVIOR ||
+                                        type == GL_DEBUG_TYPE_PORTABILITY || severity == GL_DEBUG_SEVERITY_HIGH);
+    const std::string text = "OpenGL debug message " + std::to_string(id) + ": " + message;
+    if (isError || isWarning) {
+        log(isError ? LogLevel::Error : LogLevel::Warning, text);
+        countValidationMessage(isError);
+    } else {
+        log(LogLevel::Debug, text);
+    }
+}
+
+std::unique_ptr<detail::BufferObject> GLDevice::createBuffer(const BufferDesc& desc, const void* initialData) {
+    return std::make_unique<GLBuffer>(*this, desc, initialData);
+}
+
+std::unique_ptr<detail::BufferObject> GLDevice::cloneBuffer(const detail::BufferObject& source) {
+    BufferDesc desc = source.desc();
+    desc.name = source.name() + " (copy)";
+    auto copy = std::make_unique<GLBuffer>(*this, desc, nullptr);
+    glCopyNamedBufferSubData(static_cast<const GLBuffer&>(source).handle(), copy->handle(), 0, 0,
+                             static_cast<GLsizeiptr>(desc.size));
+    return copy;
+}
+
+std::unique_ptr<detail::TextureObject> GLDevice::createTexture(const TextureDesc& desc) {
+    return std::make_unique<GLTexture>(*this, desc);
+}
+
+std::unique_ptr<detail::TextureObject> GLDevice::cloneTexture(const detail::TextureObject& source) {
+    TextureDesc desc = source.desc();
+    desc.name = source.name() + " (copy)";
+    auto copy = std::make_unique<GLTexture>(*this, desc);
+    const auto& src = static_cast<const GLTexture&>(source);
+    for (uint32_t mip = 0; mip < desc.mipLevels; ++mip)
+        glCopyImageSubData(src.handle(), src.target(), static_cast<GLint>(mip), 0, 0, 0, copy->handle(), copy->target(),
+                           static_cast<GLint>(mip), 0, 0, 0, static_cast<GLsizei>(mipExtent(desc.width, mip)),
+                           static_cast<GLsizei>(mipExtent(desc.height, mip)), static_cast<GLsizei>(desc.layers));
+    return copy;
+}
+
+std::shared_ptr<const detail::SamplerObject> GLDevice::createSampler(const SamplerDesc& desc) {
+    return std::make_shared<GLSampler>(*this, desc);
+}
+
+std::shared_ptr<const detail::ShaderObject> GLDevice::createShader(const CompiledShader& compiled) {
+    return std::make_shared<GLShader>(*this, compiled);
+}
+
+std::shared_ptr<const detail::PipelineObject> GLDevice::createPipeline(const GraphicsPipelineDesc& desc) {
+    if (dynamic_cast<const GLShader*>(&desc.shader->object()) == nullptr)
+        fail(ErrorCode::InvalidArgument, "pipeline '" + desc.name + "': its shader belongs to another backend");
+    if (&desc.shader->object().device() != this)
+        fail(ErrorCode::InvalidArgument, "pipeline '" + desc.name + "': its shader belongs to another device");
+    return std::make_shared<GLPipeline>(*this, desc);
+}
+
+std::unique_ptr<detail::CommandListObject> GLDevice::createCommandList(const std::string& name) {
+    return std::make_unique<GLCommandList>(*this, name);
+}
+
+std::unique_ptr<detail::GpuTimerObject> GLDevice::createGpuTimer(const std::string& name) {
+    return std::make_unique<GLTimer>(*this, name);
+}
+
+void GLDevice::submit(detail::CommandListObject&) {
+    // OpenGL ran each command as it was recorded; submitting hands the batch to the driver.
+    glFlush();
+}
+
+void GLDevice::waitIdle() { glFinish(); }
+
+GLuint GLDevice::framebuffer(const FramebufferKey& key, GLsizei colorCount, GLenum depthAttachmentPoint) {
+    if (auto it = framebuffers_.find(key); it != framebuffers_.end()) return it->second;
+    GLuint fbo = 0;
+    glCreateFramebuffers(1, &fbo);
+    auto attach = [&](GLenum point, const std::array<GLuint, 3>& a, bool layered) {
+        if (layered)
+            glNamedFramebufferTextureLayer(fbo, point, a[0], static_cast<GLint>(a[1]), static_cast<GLint>(a[2]));
+        else
+            glNamedFramebufferTexture(fbo, point, a[0], static_cast<GLint>(a[1]));
+    };
+    std::array<GLenum, kMaxColorAttachments> drawBuffers{};
+    for (GLsizei i = 0; i < colorCount; ++i) {
+        const auto& a = key.attachments[static_cast<size_t>(i)];
+        GLint target = 0;
+        glGetTextureParameteriv(a[0], GL_TEXTURE_TARGET, &target);
+        attach(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i), a, target == GL_TEXTURE_2D_ARRAY);
+        drawBuffers[static_cast<size_t>(i)] = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
+    }
+    const auto& depth = key.attachments[kMaxColorAttachments];
+    if (depth[0]) {
+        GLint target = 0;
+        glGetTextureParameteriv(depth[0], GL_TEXTURE_TARGET, &target);
+        attach(depthAttachmentPoint, depth, target == GL_TEXTURE_2D_ARRAY);
+    }
+    glNamedFramebufferDrawBuffers(fbo, colorCount, drawBuffers.data());
+    if (colorCount == 0) glNamedFramebufferReadBuffer(fbo, GL_NONE);
+    const GLenum status = glCheckNamedFramebufferStatus(fbo, GL_DRAW_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        glDeleteFramebuffers(1, &fbo);
+        fail(ErrorCode::Unsupported, "OpenGL: this combination of attachments is not renderable (framebuffer status 0x" +
+                                         [status] {
+                                             char hex[16];
+                                             std::snprintf(hex, sizeof hex, "%x", status);
+                                             return std::string(hex);
+                                         }() +
+                                         ")");
+    }
+    framebuffers_.emplace(key, fbo);
+    return fbo;
+}
+
+void GLDevice::forgetTexture(GLuint texture) noexcept {
+    for (auto it = framebuffers_.begin(); it != framebuffers_.end();) {
+        const bool uses = std::any_of(it->first.attachments.begin(), it->first.attachments.end(),
+                                      [texture](const auto& a) { return a[0] == texture; });
+        if (uses) {
+            glDeleteFramebuffers(1, &it->second);
+            it = framebuffers_.erase(it);
+        } else {
+            ++it;
+        }
+    }
+}
+
+void GLDevice::bindPushConstants(GLuint binding, const void* data, uint32_t size) {
+    constexpr GLsizeiptr chunk = PushRing::kChunkSize;
+    const int previous = ring_.offset > 0 ? static_cast<int>((ring_.offset - 1) / chunk) : -1;
+    GLsizeiptr offset = (ring_.offset + ring_.alignment - 1) / ring_.alignment * ring_.alignment;
+    int current = static_cast<int>(offset / chunk);
+    if (current >= PushRing::kChunks || offset + size > GLsizeiptr(current + 1) * chunk) {
+        // Never straddle chunks: each one is fenced on its own.
+        current = (previous + 1) % PushRing::kChunks;
+        offset = current * chunk;
+    }
+    if (previous >= 0 && current != previous) {
+        // Leaving a chunk: fence it, and wait until the GPU is done with the one we enter.
+        if (ring_.fences[previous]) glDeleteSync(ring_.fences[previous]);
+        ring_.fences[previous] = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+        if (GLsync fence = ring_.fences[current]) {
+            glClientWaitSync(fence, GL_SYNC_FLUSH_COMMANDS_BIT, ~GLuint64(0));
+            glDeleteSync(fence);
+            ring_.fences[current] = nullptr;
+        }
+    }
+    std::memcpy(ring_.mapped + offset, data, size);
+    glBindBufferRange(GL_UNIFORM_BUFFER, binding, ring_.buffer, offset, size);
+    ring_.offset = offset + size;
+}
+
+Texture& GLDevice::acquireSwapchainTexture() {
+    int width = 0, height = 0;
+    context_->framebufferSize(width, height);
+    width = std::max(width, 1);
+    height = std::max(height, 1);
+    if (!swapchain_ || swapchain_.width() != uint32_t(width) || swapchain_.height() != uint32_t(height)) {
+        TextureDesc desc;
+        desc.format = Format::RGBA8_UNORM;
+        desc.width = uint32_t(width);
+        desc.height = uint32_t(height);
+        desc.usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc;
+        desc.name = "swapchain";
+        swapchain_ = Texture(createTexture(desc));
+    }
+    return swapchain_;
+}
+
+void GLDevice::present() {
+    if (!swapchain_) fail(ErrorCode::InvalidUsage, "present before acquireSwapchainTexture");
+    const auto& texture = static_cast<const GLTexture&>(swapchain_.object());
+    glNamedFramebufferTexture(presentFramebuffer_, GL_COLOR_ATTACHMENT0, texture.handle(), 0);
+    const auto w = static_cast<GLint>(swapchain_.width()), h = static_cast<GLint>(swapchain_.height());
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    // Row 0 of Facet's image is its top; row 0 of the window's framebuffer is its bottom.
+    glBlitNamedFramebuffer(presentFramebuffer_, 0, 0, 0, w, h, 0, h, w, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glEnable(GL_FRAMEBUFFER_SRGB);
+    glEnable(GL_SCISSOR_TEST);
+    context_->swapBuffers();
+}
+
+}  // namespace facet::gl

@@ -1,0 +1,80 @@
+// The OpenGL 4.5 core device: context, capabilities, framebuffer cache, push-constant ring and swapchain.
+#pragma once
+
+#include <glad/gl.h>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "facet/detail/backend_interface.hpp"
+#include "gl_context.hpp"
+
+namespace facet::gl {
+
+class GLTexture;
+
+// A framebuffer's attachments: (texture, mip, layer) per colour slot, then depth; texture 0 means unused.
+struct FramebufferKey {
+    std::array<std::array<GLuint, 3>, kMaxColorAttachments + 1> attachments{};
+    auto operator<=>(const FramebufferKey&) const = default;
+};
+
+class GLDevice final : public detail::DeviceBackend {
+public:
+    GLDevice(const DeviceDesc& desc);
+    ~GLDevice() override;
+
+    Backend backend() const override { return Backend::OpenGL; }
+    const Capabilities& capabilities() const override { return capabilities_; }
+
+    std::unique_ptr<detail::BufferObject> createBuffer(const BufferDesc& desc, const void* initialData) override;
+    std::unique_ptr<detail::BufferObject> cloneBuffer(const detail::BufferObject& source) override;
+    std::unique_ptr<detail::TextureObject> createTexture(const TextureDesc& desc) override;
+    std::unique_ptr<detail::TextureObject> cloneTexture(const detail::TextureObject& source) override;
+    std::shared_ptr<const detail::SamplerObject> createSampler(const SamplerDesc& desc) override;
+    std::shared_ptr<const detail::ShaderObject> createShader(const CompiledShader& compiled) override;
+    std::shared_ptr<const detail::PipelineObject> createPipeline(const GraphicsPipelineDesc& desc) override;
+    std::unique_ptr<detail::CommandListObject> createCommandList(const std::string& name) override;
+    std::unique_ptr<detail::GpuTimerObject> createGpuTimer(const std::string& name) override;
+
+    void submit(detail::CommandListObject& commands) override;
+    void waitIdle() override;
+
+    bool hasSwapchain() const override { return context_->windowed(); }
+    Texture& acquireSwapchainTexture() override;
+    void present() override;
+
+    // Framebuffer objects are cached by attachments; a texture's death evicts the ones that use it.
+    GLuint framebuffer(const FramebufferKey& key, GLsizei colorCount, GLenum depthAttachmentPoint);
+    void forgetTexture(GLuint texture) noexcept;
+
+    // Copies push-constant data into the ring and binds that range at `binding`.
+    void bindPushConstants(GLuint binding, const void* data, uint32_t size);
+
+    void label(GLenum identifier, GLuint name, const std::string& text) const;
+    void onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity, const char* message);
+
+private:
+    void queryCapabilities();
+
+    std::unique_ptr<GLContext> context_;
+    Capabilities capabilities_;
+    bool validation_;
+    std::map<FramebufferKey, GLuint> framebuffers_;
+
+    struct PushRing {
+        static constexpr GLsizeiptr kChunkSize = 256 * 1024;
+        static constexpr int kChunks = 4;
+        GLuint buffer = 0;
+        std::byte* mapped = nullptr;
+        std::array<GLsync, kChunks> fences{};
+        GLsizeiptr offset = 0;
+        GLsizeiptr alignment = 256;
+    } ring_;
+
+    Texture swapchain_;
+    GLuint presentFramebuffer_ = 0;
+};
+
+}  // namespace facet::gl

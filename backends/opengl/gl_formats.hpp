@@ -1,0 +1,32 @@
+// Facet enums in OpenGL terms.
+#pragma once
+
+#include <glad/gl.h>
+
+#include "facet/descriptions.hpp"
+
+namespace facet::gl {
+
+struct GLFormat {
+    GLenum internalFormat;
+    GLenum format;  // external format for uploads and reads
+    GLenum type;
+};
+
+const GLFormat& glFormat(Format format);
+GLenum glCompare(CompareOp op);
+GLenum glBlendFactor(BlendFactor factor);
+GLenum glBlendOp(BlendOp op);
+GLenum glWrap(WrapMode mode);
+GLenum glMinFilter(Filter filter, MipFilter mip);
+GLenum glTopology(PrimitiveTopology topology);
+
+struct GLVertexFormat {
+    GLint components;
+    GLenum type;
+    GLboolean normalized;
+    bool integer;  // glVertexArrayAttribIFormat
+};
+GLVertexFormat glVertexFormat(VertexFormat format);
+
+}  // namespace facet::gl

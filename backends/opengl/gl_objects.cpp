@@ -1,0 +1,270 @@
+#include "gl_objects.hpp"
+
+#include <cstring>
+
+#include "facet/error.hpp"
+#include "gl_device.hpp"
+#include "gl_formats.hpp"
+
+namespace facet::gl {
+namespace {
+
+GLuint compileStage(GLenum type, const std::string& source, const std::string& name) {
+    const GLuint shader = glCreateShader(type);
+    const char* text = source.c_str();
+    glShaderSource(shader, 1, &text, nullptr);
+    glCompileShader(shader);
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        std::string log(4096, '\0');
+        GLsizei length = 0;
+        glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), &length, log.data());
+        log.resize(static_cast<size_t>(length));
+        glDeleteShader(shader);
+        fail(ErrorCode::ShaderCompilation, name + ": the OpenGL driver rejected the cross-compiled GLSL: " + log);
+    }
+    return shader;
+}
+
+GLenum stageType(ShaderStage stage) {
+    switch (stage) {
+    case ShaderStage::Vertex: return GL_VERTEX_SHADER;
+    case ShaderStage::Fragment: return GL_FRAGMENT_SHADER;
+    case ShaderStage::Compute: return GL_COMPUTE_SHADER;
+    }
+    return GL_VERTEX_SHADER;
+}
+
+}  // namespace
+
+// ---- GLBuffer
+
+GLBuffer::GLBuffer(GLDevice& device, const BufferDesc& desc, const void* initialData) : BufferObject(device, desc) {
+    glCreateBuffers(1, &buffer_);
+    glNamedBufferStorage(buffer_, static_cast<GLsizeiptr>(desc.size), initialData, GL_DYNAMIC_STORAGE_BIT);
+    device.label(GL_BUFFER, buffer_, this->name());
+}
+
+void GLBuffer::releaseApiObject() noexcept { glDeleteBuffers(1, &buffer_); }
+
+void GLBuffer::upload(uint64_t offset, const void* data, uint64_t size) {
+    glNamedBufferSubData(buffer_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(size), data);
+}
+
+void GLBuffer::read(uint64_t offset, void* out, uint64_t size) const {
+    glGetNamedBufferSubData(buffer_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(size), out);
+}
+
+// ---- GLTexture
+
+GLTexture::GLTexture(GLDevice& device, const TextureDesc& desc) : TextureObject(device, desc), glDevice_(device) {
+    const GLFormat& f = glFormat(desc.format);
+    const auto width = static_cast<GLsizei>(desc.width), height = static_cast<GLsizei>(desc.height);
+    if (desc.samples > 1) {
+        target_ = GL_TEXTURE_2D_MULTISAMPLE;
+        glCreateTextures(target_, 1, &texture_);
+        glTextureStorage2DMultisample(texture_, static_cast<GLsizei>(desc.samples), f.internalFormat, width, height,
+                                      GL_TRUE);
+    } else if (desc.type == TextureType::Texture2DArray) {
+        target_ = GL_TEXTURE_2D_ARRAY;
+        glCreateTextures(target_, 1, &texture_);
+        glTextureStorage3D(texture_, static_cast<GLsizei>(desc.mipLevels), f.internalFormat, width, height,
+                           static_cast<GLsizei>(desc.layers));
+    } else {
+        target_ = GL_TEXTURE_2D;
+        glCreateTextures(target_, 1, &texture_);
+        glTextureStorage2D(texture_, static_cast<GLsizei>(desc.mipLevels), f.internalFormat, width, height);
+    }
+    device.label(GL_TEXTURE, texture_, this->name());
+}
+
+void GLTexture::releaseApiObject() noexcept {
+    glDevice_.forgetTexture(texture_);
+    glDeleteTextures(1, &texture_);
+}
+
+void GLTexture::upload(uint32_t mip, uint32_t layer, const void* data, uint64_t size) {
+    const GLFormat& f = glFormat(desc().format);
+    const auto w = static_cast<GLsizei>(mipExtent(desc().width, mip)), h = static_cast<GLsizei>(mipExtent(desc().height, mip));
+    if (target_ == GL_TEXTURE_2D_ARRAY)
+        glTextureSubImage3D(texture_, static_cast<GLint>(mip), 0, 0, static_cast<GLint>(layer), w, h, 1, f.format, f.type, data);
+    else
+        glTextureSubImage2D(texture_, static_cast<GLint>(mip), 0, 0, w, h, f.format, f.type, data);
+    (void)size;
+}
+
+TextureData GLTexture::read(uint32_t mip, uint32_t layer) const {
+    const GLFormat& f = glFormat(desc().format);
+    TextureData data;
+    data.format = desc().format;
+    data.width = mipExtent(desc().width, mip);
+    data.height = mipExtent(desc().height, mip);
+    data.bytes.resize(size_t(data.width) * data.height * formatInfo(data.format).bytesPerTexel);
+    glGetTextureSubImage(texture_, static_cast<GLint>(mip), 0, 0, static_cast<GLint>(layer),
+                         static_cast<GLsizei>(data.width), static_cast<GLsizei>(data.height), 1, f.format, f.type,
+                         static_cast<GLsizei>(data.bytes.size()), data.bytes.data());
+    if (data.format == Format::D24_UNORM_S8_UINT) {
+        // GL packs depth in the high 24 bits; Facet's layout (as Vulkan's) keeps depth low and stencil high.
+        for (size_t i = 0; i < data.bytes.size(); i += 4) {
+            uint32_t v;
+            std::memcpy(&v, &data.bytes[i], 4);
+            v = (v >> 8) | (v << 24);
+            std::memcpy(&data.bytes[i], &v, 4);
+        }
+    }
+    return data;
+}
+
+// ---- GLSampler
+
+GLSampler::GLSampler(GLDevice& device, const SamplerDesc& desc) : SamplerObject(device, desc) {
+    glCreateSamplers(1, &sampler_);
+    glSamplerParameteri(sampler_, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(glMinFilter(desc.minFilter, desc.mipFilter)));
+    glSamplerParameteri(sampler_, GL_TEXTURE_MAG_FILTER, desc.magFilter == Filter::Linear ? GL_LINEAR : GL_NEAREST);
+    glSamplerParameteri(sampler_, GL_TEXTURE_WRAP_S, static_cast<GLint>(glWrap(desc.wrapU)));
+    glSamplerParameteri(sampler_, GL_TEXTURE_WRAP_T, static_cast<GLint>(glWrap(desc.wrapV)));
+    glSamplerParameteri(sampler_, GL_TEXTURE_WRAP_R, static_cast<GLint>(glWrap(desc.wrapW)));
+    glSamplerParameterf(sampler_, GL_TEXTURE_MIN_LOD, desc.minLod);
+    // Without a mip filter only the base level is read, as in Vulkan with maxLod clamped to 0.
+    glSamplerParameterf(sampler_, GL_TEXTURE_MAX_LOD, desc.mipFilter == MipFilter::None ? 0.0f : desc.maxLod);
+    const float maxAnisotropy = device.capabilities().limits.maxSamplerAnisotropy;
+    if (desc.maxAnisotropy > 1.0f && maxAnisotropy > 1.0f)
+        glSamplerParameterf(sampler_, GL_TEXTURE_MAX_ANISOTROPY, std::min(desc.maxAnisotropy, maxAnisotropy));
+    device.label(GL_SAMPLER, sampler_, this->name());
+}
+
+void GLSampler::releaseApiObject() noexcept { glDeleteSamplers(1, &sampler_); }
+
+// ---- GLShader
+
+GLShader::GLShader(GLDevice& device, const CompiledShader& compiled) : ShaderObject(device, compiled) {
+    std::vector<GLuint> stages;
+    try {
+        for (const ShaderStageCode& stage : compiled.stages) {
+            if (stage.glsl.empty())
+                fail(ErrorCode::InvalidArgument, "shader '" + compiled.name + "' has no GLSL for the OpenGL backend");
+            stages.push_back(compileStage(stageType(stage.stage), stage.glsl, compiled.name));
+        }
+    } catch (...) {
+        for (GLuint s : stages) glDeleteShader(s);
+        throw;
+    }
+    program_ = glCreateProgram();
+    for (GLuint s : stages) glAttachShader(program_, s);
+    glLinkProgram(program_);
+    for (GLuint s : stages) {
+        glDetachShader(program_, s);
+        glDeleteShader(s);
+    }
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        std::string log(4096, '\0');
+        GLsizei length = 0;
+        glGetProgramInfoLog(program_, static_cast<GLsizei>(log.size()), &length, log.data());
+        log.resize(static_cast<size_t>(length));
+        glDeleteProgram(program_);
+        program_ = 0;
+        fail(ErrorCode::ShaderCompilation, compiled.name + ": the OpenGL driver cannot link the program: " + log);
+    }
+    baseInstanceLocation_ = glGetUniformLocation(program_, "SPIRV_Cross_BaseInstance");
+    device.label(GL_PROGRAM, program_, this->name());
+}
+
+void GLShader::releaseApiObject() noexcept {
+    if (program_) glDeleteProgram(program_);
+}
+
+// ---- GLPipeline
+
+GLPipeline::GLPipeline(GLDevice& device, const GraphicsPipelineDesc& desc)
+    : PipelineObject(device, desc), shader_(static_cast<const GLShader&>(PipelineObject::shader().object())),
+      topology_(glTopology(desc.topology)) {
+    glCreateVertexArrays(1, &vertexArray_);
+    for (const VertexAttribute& a : desc.vertexLayout.attributes) {
+        const GLVertexFormat f = glVertexFormat(a.format);
+        glEnableVertexArrayAttrib(vertexArray_, a.location);
+        if (f.integer)
+            glVertexArrayAttribIFormat(vertexArray_, a.location, f.components, f.type, a.offset);
+        else
+            glVertexArrayAttribFormat(vertexArray_, a.location, f.components, f.type, f.normalized, a.offset);
+        glVertexArrayAttribBinding(vertexArray_, a.location, a.bufferSlot);
+    }
+    for (size_t slot = 0; slot < desc.vertexLayout.buffers.size(); ++slot)
+        glVertexArrayBindingDivisor(vertexArray_, static_cast<GLuint>(slot),
+                                    desc.vertexLayout.buffers[slot].perInstance ? 1 : 0);
+    device.label(GL_VERTEX_ARRAY, vertexArray_, this->name());
+}
+
+void GLPipeline::releaseApiObject() noexcept { glDeleteVertexArrays(1, &vertexArray_); }
+
+void GLPipeline::applyState() const {
+    const GraphicsPipelineDesc& d = desc();
+    glUseProgram(shader_.program());
+    glBindVertexArray(vertexArray_);
+
+    if (d.cullMode == CullMode::None) {
+        glDisable(GL_CULL_FACE);
+    } else {
+        glEnable(GL_CULL_FACE);
+        glCullFace(d.cullMode == CullMode::Front ? GL_FRONT : GL_BACK);
+    }
+    // The upper-left clip origin mirrors window y, which mirrors the winding GL sees.
+    glFrontFace(d.frontFace == FrontFace::CounterClockwise ? GL_CW : GL_CCW);
+
+    if (d.depthFormat != Format::Undefined && d.depth.testEnable) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(glCompare(d.depth.compare));
+    } else if (d.depthFormat != Format::Undefined && d.depth.writeEnable) {
+        glEnable(GL_DEPTH_TEST);  // GL writes depth only while the test is enabled
+        glDepthFunc(GL_ALWAYS);
+    } else {
+        glDisable(GL_DEPTH_TEST);
+    }
+    glDepthMask(d.depth.writeEnable ? GL_TRUE : GL_FALSE);
+
+    for (GLuint i = 0; i < kMaxColorAttachments; ++i) {
+        const BlendState b = i < d.blend.size() ? d.blend[i] : BlendState{};
+        if (b.enable) {
+            glEnablei(GL_BLEND, i);
+            glBlendFuncSeparatei(i, glBlendFactor(b.srcColor), glBlendFactor(b.dstColor), glBlendFactor(b.srcAlpha),
+                                 glBlendFactor(b.dstAlpha));
+            glBlendEquationSeparatei(i, glBlendOp(b.colorOp), glBlendOp(b.alphaOp));
+        } else {
+            glDisablei(GL_BLEND, i);
+        }
+        glColorMaski(i, hasAny(b.writeMask, ColorMask::R), hasAny(b.writeMask, ColorMask::G),
+                     hasAny(b.writeMask, ColorMask::B), hasAny(b.writeMask, ColorMask::A));
+    }
+}
+
+// ---- GLTimer
+
+GLTimer::GLTimer(GLDevice& device, const std::string& name) : GpuTimerObject(device, name) {
+    glCreateQueries(GL_TIMESTAMP, 2, queries_.data());
+}
+
+void GLTimer::releaseApiObject() noexcept { glDeleteQueries(2, queries_.data()); }
+
+void GLTimer::begin() {
+    glQueryCounter(queries_[0], GL_TIMESTAMP);
+    begun_ = true;
+    ended_ = false;
+}
+
+void GLTimer::end() {
+    if (!begun_) fail(ErrorCode::InvalidUsage, "endTimer on timer '" + name() + "' that was not begun");
+    glQueryCounter(queries_[1], GL_TIMESTAMP);
+    ended_ = true;
+}
+
+double GLTimer::elapsedMilliseconds() const {
+    if (!ended_) fail(ErrorCode::InvalidUsage, "timer '" + name() + "' has not measured anything yet");
+    GLuint64 start = 0, stop = 0;
+    glGetQueryObjectui64v(queries_[0], GL_QUERY_RESULT, &start);
+    glGetQueryObjectui64v(queries_[1], GL_QUERY_RESULT, &stop);
+    return stop >= start ? double(stop - start) * 1e-6 : 0.0;
+}
+
+}  // namespace facet::gl

@@ -1,0 +1,101 @@
+// OpenGL implementations of Facet's GPU objects.
+#pragma once
+
+#include <glad/gl.h>
+
+#include <array>
+#include <vector>
+
+#include "facet/detail/backend_interface.hpp"
+
+namespace facet::gl {
+
+class GLDevice;
+
+class GLBuffer final : public detail::BufferObject {
+public:
+    GLBuffer(GLDevice& device, const BufferDesc& desc, const void* initialData);
+    ~GLBuffer() override { releaseOnce(); }
+    void upload(uint64_t offset, const void* data, uint64_t size) override;
+    void read(uint64_t offset, void* out, uint64_t size) const override;
+    GLuint handle() const noexcept { return buffer_; }
+
+private:
+    void releaseApiObject() noexcept override;
+    GLuint buffer_ = 0;
+};
+
+class GLTexture final : public detail::TextureObject {
+public:
+    GLTexture(GLDevice& device, const TextureDesc& desc);
+    ~GLTexture() override { releaseOnce(); }
+    void upload(uint32_t mip, uint32_t layer, const void* data, uint64_t size) override;
+    TextureData read(uint32_t mip, uint32_t layer) const override;
+    GLuint handle() const noexcept { return texture_; }
+    GLenum target() const noexcept { return target_; }
+
+private:
+    void releaseApiObject() noexcept override;
+    GLDevice& glDevice_;
+    GLuint texture_ = 0;
+    GLenum target_ = GL_TEXTURE_2D;
+};
+
+class GLSampler final : public detail::SamplerObject {
+public:
+    GLSampler(GLDevice& device, const SamplerDesc& desc);
+    ~GLSampler() override { releaseOnce(); }
+    GLuint handle() const noexcept { return sampler_; }
+
+private:
+    void releaseApiObject() noexcept override;
+    GLuint sampler_ = 0;
+};
+
+class GLShader final : public detail::ShaderObject {
+public:
+    GLShader(GLDevice& device, const CompiledShader& compiled);
+    ~GLShader() override { releaseOnce(); }
+    GLuint program() const noexcept { return program_; }
+    // SPIRV-Cross turns gl_InstanceIndex into gl_InstanceID + this uniform; -1 when the shader doesn't use it.
+    GLint baseInstanceLocation() const noexcept { return baseInstanceLocation_; }
+
+private:
+    void releaseApiObject() noexcept override;
+    GLuint program_ = 0;
+    GLint baseInstanceLocation_ = -1;
+};
+
+class GLPipeline final : public detail::PipelineObject {
+public:
+    GLPipeline(GLDevice& device, const GraphicsPipelineDesc& desc);
+    ~GLPipeline() override { releaseOnce(); }
+    const GLShader& glShader() const noexcept { return shader_; }
+    GLuint vertexArray() const noexcept { return vertexArray_; }
+    GLenum topology() const noexcept { return topology_; }
+    // Applies every piece of fixed-function state this pipeline defines.
+    void applyState() const;
+
+private:
+    void releaseApiObject() noexcept override;
+    const GLShader& shader_;
+    GLuint vertexArray_ = 0;
+    GLenum topology_ = GL_TRIANGLES;
+};
+
+class GLTimer final : public detail::GpuTimerObject {
+public:
+    GLTimer(GLDevice& device, const std::string& name);
+    ~GLTimer() override { releaseOnce(); }
+    double elapsedMilliseconds() const override;
+    void begin();
+    void end();
+
+private:
+    void releaseApiObject() noexcept override;
+    std::array<GLuint, 2> queries_{};
+    bool begun_ = false;
+    bool ended_ = false;
+};
+
+}  // namespace facet::gl

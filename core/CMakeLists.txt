@@ -1,0 +1,30 @@
+# facet_core: the RHI's public types, handle semantics and validation, and the shader pipeline.
+# It knows no backend: backends implement detail/backend_interface.hpp.
+pkg_check_modules(SPIRV_CROSS_C REQUIRED spirv-cross-c-shared)
+
+add_library(facet_core STATIC
+  src/backend.cpp
+  src/backend_objects.cpp
+  src/capabilities.cpp
+  src/command_list.cpp
+  src/descriptions.cpp
+  src/device.cpp
+  src/error.cpp
+  src/format.cpp
+  src/image.cpp
+  src/log.cpp
+  src/resources.cpp
+  src/shader/compiler.cpp
+  src/shader/glsl_backend.cpp
+  src/shader/glslang_frontend.cpp
+  src/shader/preprocessor.cpp
+  src/shader/reflection.cpp
+  src/shader/serialization.cpp
+  src/shader/shader_types.cpp)
+target_include_directories(facet_core PUBLIC include)
+target_compile_definitions(facet_core PRIVATE FACET_SPIRV_CROSS_VERSION="${SPIRV_CROSS_C_VERSION}")
+target_link_libraries(facet_core
+  PUBLIC facet_warnings
+  PRIVATE PkgConfig::STB
+  PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+          spirv-cross-glsl spirv-cross-core)

@@ -1,0 +1,94 @@
+// The device: one graphics API instance with a queue, the factory for every GPU object, and the owner of the
+// optional swapchain. Create one with Device::create.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "facet/backend.hpp"
+#include "facet/capabilities.hpp"
+#include "facet/command_list.hpp"
+#include "facet/descriptions.hpp"
+#include "facet/resources.hpp"
+#include "facet/shader_compiler.hpp"
+
+struct GLFWwindow;
+
+namespace facet {
+
+namespace detail {
+class DeviceBackend;
+}
+
+struct DeviceDesc {
+    Backend backend = Backend::OpenGL;
+    // Render into this window (its swapchain); null renders headless into textures only. For OpenGL the
+    // window must have been created with GLFW_CLIENT_API = GLFW_OPENGL_API and a 4.5 core context; for Vulkan
+    // with GLFW_NO_API.
+    GLFWwindow* window = nullptr;
+    bool vsync = true;
+    // KHR_debug (OpenGL) or VK_LAYER_KHRONOS_validation (Vulkan): messages go to the log and are counted.
+    bool validation = true;
+    ShaderCompilerOptions shaderCompiler;
+};
+
+enum class ObjectKind : uint8_t { Buffer, Texture, Sampler, Shader, Pipeline, CommandList, GpuTimer, Count };
+const char* toString(ObjectKind kind);
+
+struct DeviceStats {
+    std::array<uint32_t, static_cast<size_t>(ObjectKind::Count)> live{};
+    uint64_t validationErrors = 0;    // error-severity validation or debug messages since creation
+    uint64_t validationWarnings = 0;  // warning-severity ones
+
+    uint32_t liveObjects(ObjectKind kind) const { return live[static_cast<size_t>(kind)]; }
+    uint32_t totalLiveObjects() const;
+};
+
+class Device {
+public:
+    // Throws Error(BackendUnavailable) when the backend is not built in or its driver cannot start.
+    static Device create(const DeviceDesc& desc);
+
+    Device(Device&&) noexcept;
+    Device& operator=(Device&&) noexcept;
+    // Objects still alive are reported by name in the log, and released; their handles become unusable.
+    ~Device();
+
+    Backend backend() const;
+    const Capabilities& capabilities() const;
+    DeviceStats stats() const;
+
+    Buffer createBuffer(const BufferDesc& desc, const void* initialData = nullptr);
+    Texture createTexture(const TextureDesc& desc);
+    Sampler createSampler(const SamplerDesc& desc);
+    Shader createShader(const CompiledShader& compiled);
+    // Compiles (or takes from the cache) a shader source for this device's backend.
+    Shader loadShader(const std::filesystem::path& file, const std::vector<ShaderDefine>& defines = {});
+    GraphicsPipeline createGraphicsPipeline(const GraphicsPipelineDesc& desc);
+    CommandList createCommandList(const std::string& name = {});
+    GpuTimer createGpuTimer(const std::string& name = {});
+
+    void submit(CommandList& commands);
+    // Blocks until the GPU has finished everything submitted.
+    void waitIdle();
+
+    // Windowed devices only: the texture to render the next frame into, and presenting it.
+    bool hasSwapchain() const;
+    Texture& acquireSwapchainTexture();
+    void present();
+
+    ShaderCompiler& shaderCompiler();
+    ShaderTarget shaderTarget() const;
+
+private:
+    explicit Device(std::unique_ptr<detail::DeviceBackend> backend, ShaderCompilerOptions compilerOptions);
+    detail::DeviceBackend& impl() const;
+    std::unique_ptr<detail::DeviceBackend> backend_;
+    std::unique_ptr<ShaderCompiler> compiler_;
+};
+
+}  // namespace facet

@@ -1,0 +1,92 @@
+#include <string>
+
+#include "facet/detail/backend_interface.hpp"
+#include "facet/error.hpp"
+#include "facet/log.hpp"
+
+namespace facet::detail {
+
+Object::Object(DeviceBackend& device, ObjectKind kind, std::string name)
+    : device_(&device), kind_(kind), name_(std::move(name)) {
+    if (name_.empty()) name_ = std::string("unnamed ") + toString(kind);
+    device.track(*this);
+}
+
+Object::~Object() {
+    if (device_) device_->untrack(*this);
+}
+
+DeviceBackend& Object::device() const {
+    if (!device_)
+        fail(ErrorCode::InvalidUsage,
+             std::string(toString(kind_)) + " '" + name_ + "' is used after its device was destroyed");
+    return *device_;
+}
+
+void Object::releaseOnce() noexcept {
+    if (released_) return;
+    released_ = true;
+    releaseApiObject();
+}
+
+BufferObject::BufferObject(DeviceBackend& device, BufferDesc desc)
+    : Object(device, ObjectKind::Buffer, desc.name), desc_(std::move(desc)) {}
+
+TextureObject::TextureObject(DeviceBackend& device, TextureDesc desc)
+    : Object(device, ObjectKind::Texture, desc.name), desc_(std::move(desc)) {}
+
+SamplerObject::SamplerObject(DeviceBackend& device, SamplerDesc desc)
+    : Object(device, ObjectKind::Sampler, desc.name), desc_(std::move(desc)) {}
+
+ShaderObject::ShaderObject(DeviceBackend& device, const CompiledShader& compiled)
+    : Object(device, ObjectKind::Shader, compiled.name), reflection_(compiled.reflection) {}
+
+PipelineObject::PipelineObject(DeviceBackend& device, const GraphicsPipelineDesc& desc)
+    : Object(device, ObjectKind::Pipeline, desc.name), shader_(*desc.shader), desc_(desc) {
+    desc_.shader = &shader_;
+    const ShaderReflection& reflection = shader_.reflection();
+    for (const UniformBlock& block : reflection.uniformBlocks)
+        requiredResources_[block.set] |= 1ull << block.binding;
+    for (const SampledImage& image : reflection.sampledImages)
+        requiredResources_[image.set] |= 1ull << image.binding;
+    for (const VertexAttribute& attribute : desc_.vertexLayout.attributes)
+        requiredVertexSlots_ |= 1u << attribute.bufferSlot;
+}
+
+GpuTimerObject::GpuTimerObject(DeviceBackend& device, const std::string& name)
+    : Object(device, ObjectKind::GpuTimer, name) {}
+
+CommandListObject::CommandListObject(DeviceBackend& device, const std::string& name)
+    : Object(device, ObjectKind::CommandList, name) {}
+
+DeviceBackend::~DeviceBackend() = default;
+
+void DeviceBackend::track(Object& object) {
+    live_.insert(&object);
+    ++stats_.live[static_cast<size_t>(object.kind())];
+}
+
+void DeviceBackend::untrack(Object& object) noexcept {
+    if (live_.erase(&object)) --stats_.live[static_cast<size_t>(object.kind())];
+}
+
+DeviceStats DeviceBackend::stats() const { return stats_; }
+
+void DeviceBackend::countValidationMessage(bool isError) noexcept {
+    ++(isError ? stats_.validationErrors : stats_.validationWarnings);
+}
+
+void DeviceBackend::releaseLiveObjects() noexcept {
+    if (live_.empty()) return;
+    std::string report = "device destroyed while " + std::to_string(live_.size()) + " object(s) are alive:";
+    for (Object* object : live_) {
+        report += std::string("\n  ") + toString(object->kind()) + " '" + object->name() + "'";
+        object->releaseOnce();
+        object->device_ = nullptr;
+    }
+    log(LogLevel::Warning, report);
+    live_.clear();
+    stats_.live = {};
+}
+
+}  // namespace facet::detail

@@ -1,0 +1,216 @@
+#include "facet/device.hpp"
+
+#include <bit>
+
+#include "facet/detail/backend_interface.hpp"
+#include "facet/error.hpp"
+
+namespace facet {
+namespace {
+
+std::string listCounts(const std::vector<uint32_t>& counts) {
+    std::string text;
+    for (uint32_t c : counts) text += (text.empty() ? "" : ", ") + std::to_string(c);
+    return text.empty() ? "none" : text;
+}
+
+void validateTexture(const TextureDesc& desc, const Capabilities& caps) {
+    const std::string name = "texture '" + desc.name + "'";
+    if (desc.format == Format::Undefined) fail(ErrorCode::InvalidArgument, name + " has an undefined format");
+    if (desc.width == 0 || desc.height == 0 || desc.layers == 0)
+        fail(ErrorCode::InvalidArgument, name + " has a zero width, height or layer count");
+    if (desc.width > caps.limits.maxTextureSize2D || desc.height > caps.limits.maxTextureSize2D)
+        fail(ErrorCode::Unsupported, name + " is " + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
+                                         "; the device allows at most " + std::to_string(caps.limits.maxTextureSize2D));
+    if (desc.type == TextureType::Texture2D && desc.layers != 1)
+        fail(ErrorCode::InvalidArgument, name + " is a Texture2D with " + std::to_string(desc.layers) +
+                                             " layers; use TextureType::Texture2DArray");
+    if (desc.layers > caps.limits.maxTextureArrayLayers)
+        fail(ErrorCode::Unsupported, name + " has more layers than the device allows");
+    const uint32_t fullChain = fullMipCount(desc.width, desc.height);
+    if (desc.mipLevels > fullChain)
+        fail(ErrorCode::InvalidArgument, name + " asks for " + std::to_string(desc.mipLevels) +
+                                             " mip levels; a chain of that size has " + std::to_string(fullChain));
+    if (desc.samples != 1) {
+        if (!caps.supportsSampleCount(desc.format, desc.samples))
+            fail(ErrorCode::Unsupported, name + ": " + std::to_string(desc.samples) + " samples of " +
+                                             std::string(toString(desc.format)) +
+                                             " are not supported; supported sample counts: " +
+                                             listCounts(caps.sampleCounts(desc.format)));
+        if (desc.mipLevels != 1 || desc.type != TextureType::Texture2D)
+            fail(ErrorCode::InvalidArgument, name + ": multisampled textures have one mip level and one layer");
+        if (hasAny(desc.usage, TextureUsage::Sampled))
+            fail(ErrorCode::InvalidArgument,
+                 name + ": multisampled textures cannot be sampled; resolve them into a single-sampled texture");
+    }
+}
+
+void validatePipeline(const GraphicsPipelineDesc& desc, const Capabilities& caps) {
+    const std::string name = "pipeline '" + desc.name + "'";
+    if (!desc.shader || !desc.shader->valid()) fail(ErrorCode::InvalidArgument, name + " has no shader");
+    if (desc.colorFormats.size() > kMaxColorAttachments)
+        fail(ErrorCode::InvalidArgument, name + " has more than 8 colour attachments");
+    if (desc.blend.size() > desc.colorFormats.size())
+        fail(ErrorCode::InvalidArgument, name + " has more blend states than colour attachments");
+    for (Format f : desc.colorFormats)
+        if (!isColorFormat(f)) fail(ErrorCode::InvalidArgument, name + " lists a non-colour colour format");
+    if (desc.depthFormat != Format::Undefined && !isDepthFormat(desc.depthFormat))
+        fail(ErrorCode::InvalidArgument, name + " has a depth format that is not a depth format");
+    if (desc.samples != 1 && !std::has_single_bit(desc.samples))
+        fail(ErrorCode::InvalidArgument, name + " asks for " + std::to_string(desc.samples) + " samples");
+    auto checkSamples = [&](Format f) {
+        if (!caps.supportsSampleCount(f, desc.samples))
+            fail(ErrorCode::Unsupported, name + ": " + std::to_string(desc.samples) + " samples of " +
+                                             std::string(toString(f)) + " are not supported; supported sample counts: " +
+                                             listCounts(caps.sampleCounts(f)));
+    };
+    for (Format f : desc.colorFormats) checkSamples(f);
+    if (desc.depthFormat != Format::Undefined) checkSamples(desc.depthFormat);
+
+    // The vertex layout must feed every input the vertex shader declares, with a matching type.
+    const ShaderReflection& reflection = desc.shader->reflection();
+    for (const VertexInput& input : reflection.vertexInputs) {
+        const VertexAttribute* found = nullptr;
+        for (const VertexAttribute& a : desc.vertexLayout.attributes)
+            if (a.location == input.location) found = &a;
+        if (!found)
+            fail(ErrorCode::InvalidArgument, name + ": shader input '" + input.name + "' at location " +
+                                                 std::to_string(input.location) + " has no vertex attribute");
+        const VertexFormatInfo& info = vertexFormatInfo(found->format);
+        const bool typeMatches =
+            (info.shaderKind == VertexFormatInfo::Kind::Float && input.type.base == ShaderBaseType::Float) ||
+            (info.shaderKind == VertexFormatInfo::Kind::UInt && input.type.base == ShaderBaseType::UInt) ||
+            (info.shaderKind == VertexFormatInfo::Kind::Int && input.type.base == ShaderBaseType::Int);
+        if (!typeMatches)
+            fail(ErrorCode::InvalidArgument, name + ": vertex format " + info.name + " at location " +
+                                                 std::to_string(input.location) + " does not match the type of '" +
+                                                 input.name + "'");
+    }
+    for (const VertexAttribute& a : desc.vertexLayout.attributes) {
+        if (a.bufferSlot >= desc.vertexLayout.buffers.size())
+            fail(ErrorCode::InvalidArgument, name + ": attribute at location " + std::to_string(a.location) +
+                                                 " reads buffer slot " + std::to_string(a.bufferSlot) +
+                                                 " which the layout does not describe");
+        if (a.location >= caps.limits.maxVertexAttributes)
+            fail(ErrorCode::Unsupported, name + ": attribute location " + std::to_string(a.location) + " is too high");
+    }
+    if (reflection.colorOutputs > desc.colorFormats.size())
+        fail(ErrorCode::InvalidArgument, name + ": the shader writes " + std::to_string(reflection.colorOutputs) +
+                                             " colour outputs but the pipeline has " +
+                                             std::to_string(desc.colorFormats.size()) + " colour attachment(s)");
+}
+
+}  // namespace
+
+const char* toString(ObjectKind kind) {
+    switch (kind) {
+    case ObjectKind::Buffer: return "Buffer";
+    case ObjectKind::Texture: return "Texture";
+    case ObjectKind::Sampler: return "Sampler";
+    case ObjectKind::Shader: return "Shader";
+    case ObjectKind::Pipeline: return "GraphicsPipeline";
+    case ObjectKind::CommandList: return "CommandList";
+    case ObjectKind::GpuTimer: return "GpuTimer";
+    case ObjectKind::Count: break;
+    }
+    return "object";
+}
+
+uint32_t DeviceStats::totalLiveObjects() const {
+    uint32_t total = 0;
+    for (uint32_t n : live) total += n;
+    return total;
+}
+
+Device Device::create(const DeviceDesc& desc) {
+    return Device(detail::createBackend(desc), desc.shaderCompiler);
+}
+
+Device::Device(std::unique_ptr<detail::DeviceBackend> backend, ShaderCompilerOptions compilerOptions)
+    : backend_(std::move(backend)), compiler_(std::make_unique<ShaderCompiler>(std::move(compilerOptions))) {}
+
+Device::Device(Device&&) noexcept = default;
+
+detail::DeviceBackend& Device::impl() const {
+    if (!backend_) fail(ErrorCode::InvalidUsage, "use of a moved-from Device");
+    return *backend_;
+}
+Device& Device::operator=(Device&&) noexcept = default;
+Device::~Device() = default;
+
+Backend Device::backend() const { return impl().backend(); }
+const Capabilities& Device::capabilities() const { return impl().capabilities(); }
+DeviceStats Device::stats() const { return impl().stats(); }
+ShaderCompiler& Device::shaderCompiler() { return *compiler_; }
+ShaderTarget Device::shaderTarget() const {
+    return backend() == Backend::Vulkan ? ShaderTarget::Vulkan : ShaderTarget::OpenGL;
+}
+
+Buffer Device::createBuffer(const BufferDesc& desc, const void* initialData) {
+    if (desc.size == 0) fail(ErrorCode::InvalidArgument, "buffer '" + desc.name + "' has size 0");
+    if (desc.usage == BufferUsage::None) fail(ErrorCode::InvalidArgument, "buffer '" + desc.name + "' has no usage");
+    return Buffer(impl().createBuffer(desc, initialData));
+}
+
+Texture Device::createTexture(const TextureDesc& desc) {
+    TextureDesc resolved = desc;
+    if (resolved.mipLevels == kAllMips) resolved.mipLevels = fullMipCount(desc.width, desc.height);
+    validateTexture(resolved, capabilities());
+    return Texture(impl().createTexture(resolved));
+}
+
+Sampler Device::createSampler(const SamplerDesc& desc) {
+    if (desc.maxAnisotropy < 1.0f) fail(ErrorCode::InvalidArgument, "sampler '" + desc.name + "': maxAnisotropy < 1");
+    if (desc.minLod > desc.maxLod) fail(ErrorCode::InvalidArgument, "sampler '" + desc.name + "': minLod > maxLod");
+    return Sampler(impl().createSampler(desc));
+}
+
+Shader Device::createShader(const CompiledShader& compiled) {
+    if (compiled.target != shaderTarget())
+        fail(ErrorCode::InvalidArgument, "shader '" + compiled.name + "' was compiled for " + toString(compiled.target) +
+                                             ", not for this " + toString(backend()) + " device");
+    return Shader(impl().createShader(compiled));
+}
+
+Shader Device::loadShader(const std::filesystem::path& file, const std::vector<ShaderDefine>& defines) {
+    return createShader(compiler_->compile(file, defines, shaderTarget()));
+}
+
+GraphicsPipeline Device::createGraphicsPipeline(const GraphicsPipelineDesc& desc) {
+    validatePipeline(desc, capabilities());
+    return GraphicsPipeline(impl().createPipeline(desc));
+}
+
+CommandList Device::createCommandList(const std::string& name) {
+    return CommandList(impl().createCommandList(name));
+}
+
+GpuTimer Device::createGpuTimer(const std::string& name) {
+    if (!capabilities().timestamps) fail(ErrorCode::Unsupported, "this device has no GPU timestamps");
+    return GpuTimer(impl().createGpuTimer(name));
+}
+
+void Device::submit(CommandList& commands) {
+    commands.requireRecording("submit");
+    if (commands.inPass_) fail(ErrorCode::InvalidUsage, "submit of a command list with an open render pass");
+    if (&commands.object().device() != &impl())
+        fail(ErrorCode::InvalidUsage, "submit of a command list made by another device");
+    impl().submit(commands.object());
+    commands.state_ = CommandList::State::Submitted;
+}
+
+void Device::waitIdle() { impl().waitIdle(); }
+
+bool Device::hasSwapchain() const { return impl().hasSwapchain(); }
+
+Texture& Device::acquireSwapchainTexture() {
+    if (!hasSwapchain()) fail(ErrorCode::InvalidUsage, "acquireSwapchainTexture on a headless device");
+    return impl().acquireSwapchainTexture();
+}
+
+void Device::present() {
+    if (!hasSwapchain()) fail(ErrorCode::InvalidUsage, "present on a headless device");
+    impl().present();
+}
+
+}  // namespace facet

@@ -1,0 +1,147 @@
+#include <spirv_cross/spirv_cross.hpp>
+
+#include <algorithm>
+#include <map>
+
+#include "facet/error.hpp"
+#include "shader_stages.hpp"
+
+namespace facet::shader {
+namespace {
+
+ShaderType typeOf(const spirv_cross::SPIRType& t) {
+    ShaderType type;
+    switch (t.basetype) {
+    case spirv_cross::SPIRType::Float: type.base = ShaderBaseType::Float; break;
+    case spirv_cross::SPIRType::Int: type.base = ShaderBaseType::Int; break;
+    case spirv_cross::SPIRType::UInt: type.base = ShaderBaseType::UInt; break;
+    case spirv_cross::SPIRType::Boolean: type.base = ShaderBaseType::Bool; break;
+    case spirv_cross::SPIRType::Struct: type.base = ShaderBaseType::Struct; break;
+    default: type.base = ShaderBaseType::Other; break;
+    }
+    type.vecSize = t.vecsize;
+    type.columns = t.columns;
+    type.arraySize = t.array.empty() ? 1 : t.array[0];
+    return type;
+}
+
+std::vector<BlockMember> membersOf(const spirv_cross::Compiler& compiler, const spirv_cross::SPIRType& block) {
+    std::vector<BlockMember> members;
+    for (uint32_t i = 0; i < block.member_types.size(); ++i) {
+        BlockMember m;
+        m.name = compiler.get_member_name(block.self, i);
+        m.offset = compiler.type_struct_member_offset(block, i);
+        m.size = static_cast<uint32_t>(compiler.get_declared_struct_member_size(block, i));
+        m.type = typeOf(compiler.get_type(block.member_types[i]));
+        members.push_back(std::move(m));
+    }
+    return members;
+}
+
+template <class Resource>
+void mergeInto(std::vector<Resource>& all, Resource r, const std::string& name, const char* kind) {
+    for (Resource& existing : all) {
+        if (existing.set != r.set || existing.binding != r.binding) continue;
+        if (existing.name != r.name)
+            fail(ErrorCode::ShaderCompilation, name + ":1: error: " + kind + " at (set " + std::to_string(r.set) +
+                                                   ", binding " + std::to_string(r.binding) + ") is '" +
+                                                   existing.name + "' in one stage and '" + r.name + "' in another");
+        existing.stages = existing.stages | r.stages;
+        return;
+    }
+    all.push_back(std::move(r));
+}
+
+}  // namespace
+
+ShaderReflection reflect(const std::vector<PreprocessedStage>& stages, const std::vector<std::vector<uint32_t>>& spirv,
+                         const std::string& name) {
+    ShaderReflection reflection;
+    for (size_t s = 0; s < stages.size(); ++s) {
+        const spirv_cross::Compiler compiler(spirv[s]);
+        const spirv_cross::ShaderResources resources = compiler.get_shader_resources();
+        const ShaderStageBits bit = stageBit(stages[s].stage);
+
+        if (stages[s].stage == ShaderStage::Vertex) {
+            for (const auto& input : resources.stage_inputs) {
+                if (compiler.has_decoration(input.id, spv::DecorationBuiltIn)) continue;
+                reflection.vertexInputs.push_back({input.name, compiler.get_decoration(input.id, spv::DecorationLocation),
+                                                   typeOf(compiler.get_type(input.type_id))});
+            }
+        }
+        if (stages[s].stage == ShaderStage::Fragment) {
+            for (const auto& output : resources.stage_outputs) {
+                const uint32_t location = compiler.get_decoration(output.id, spv::DecorationLocation);
+                reflection.colorOutputs = std::max(reflection.colorOutputs, location + 1);
+            }
+        }
+        for (const auto& ubo : resources.uniform_buffers) {
+            const spirv_cross::SPIRType& type = compiler.get_type(ubo.base_type_id);
+            UniformBlock block;
+            block.name = compiler.get_name(ubo.base_type_id);
+            block.instanceName = compiler.get_name(ubo.id);
+            if (block.name.empty()) block.name = ubo.name;
+            block.set = compiler.get_decoration(ubo.id, spv::DecorationDescriptorSet);
+            block.binding = compiler.get_decoration(ubo.id, spv::DecorationBinding);
+            block.size = static_cast<uint32_t>(compiler.get_declared_struct_size(type));
+            block.members = membersOf(compiler, type);
+            block.stages = bit;
+            mergeInto(reflection.uniformBlocks, std::move(block), name, "uniform block");
+        }
+        for (const auto& image : resources.sampled_images) {
+            const spirv_cross::SPIRType& type = compiler.get_type(image.type_id);
+            SampledImage sampled;
+            sampled.name = image.name;
+            sampled.set = compiler.get_decoration(image.id, spv::DecorationDescriptorSet);
+            sampled.binding = compiler.get_decoration(image.id, spv::DecorationBinding);
+            sampled.arrayed = type.image.arrayed;
+            sampled.stages = bit;
+            mergeInto(reflection.sampledImages, std::move(sampled), name, "texture");
+        }
+        if (!resources.separate_images.empty() || !resources.separate_samplers.empty())
+            fail(ErrorCode::ShaderCompilation,
+                 name + ":1: error: separate texture and sampler objects are not supported; use combined samplers "
+                        "(sampler2D)");
+        for (const auto& pc : resources.push_constant_buffers) {
+            const spirv_cross::SPIRType& type = compiler.get_type(pc.base_type_id);
+            PushConstantBlock block;
+            block.size = static_cast<uint32_t>(compiler.get_declared_struct_size(type));
+            block.members = membersOf(compiler, type);
+            block.stages = bit;
+            if (block.size > kMaxPushConstantBytes)
+                fail(ErrorCode::ShaderCompilation, name + ":1: error: the push-constant block has " +
+                                                       std::to_string(block.size) + " bytes; Facet allows " +
+                                                       std::to_string(kMaxPushConstantBytes));
+            if (reflection.pushConstants) {
+                if (reflection.pushConstants->members != block.members)
+                    fail(ErrorCode::ShaderCompilation,
+                         name + ":1: error: the stages declare different push-constant blocks");
+                reflection.pushConstants->stages = reflection.pushConstants->stages | bit;
+            } else {
+                reflection.pushConstants = std::move(block);
+            }
+        }
+    }
+
+    auto bySetBinding = [](const auto& a, const auto& b) { return std::tie(a.set, a.binding) < std::tie(b.set, b.binding); };
+    std::sort(reflection.uniformBlocks.begin(), reflection.uniformBlocks.end(), bySetBinding);
+    std::sort(reflection.sampledImages.begin(), reflection.sampledImages.end(), bySetBinding);
+    std::sort(reflection.vertexInputs.begin(), reflection.vertexInputs.end(),
+              [](const VertexInput& a, const VertexInput& b) { return a.location < b.location; });
+    for (const UniformBlock& b : reflection.uniformBlocks)
+        for (const SampledImage& i : reflection.sampledImages)
+            if (b.set == i.set && b.binding == i.binding)
+                fail(ErrorCode::ShaderCompilation, name + ":1: error: '" + b.name + "' and '" + i.name +
+                                                       "' share (set " + std::to_string(b.set) + ", binding " +
+                                                       std::to_string(b.binding) + ")");
+
+    // OpenGL has one flat namespace per resource kind: number them in (set, binding) order.
+    uint32_t next = 0;
+    for (UniformBlock& b : reflection.uniformBlocks) b.glBinding = next++;
+    if (reflection.pushConstants) reflection.pushConstants->glBinding = next++;
+    next = 0;
+    for (SampledImage& i : reflection.sampledImages) i.glBinding = next++;
+    return reflection;
+}
+
+}  // namespace facet::shader

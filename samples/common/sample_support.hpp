@@ -1,0 +1,37 @@
+// What every Facet sample needs around the RHI: finding the shader folder, a window, parsing common flags.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "facet/facet.hpp"
+
+struct GLFWwindow;
+
+namespace facet::samples {
+
+// $FACET_SHADER_DIR, else shaders/ beside the executable's bin/ folder, else the source tree's shaders/.
+std::filesystem::path shaderDir();
+
+// True when an X display is there to open windows on.
+bool displayAvailable();
+
+// A GLFW window suited to the backend (an OpenGL 4.5 core context, or no client API for Vulkan).
+class Window {
+public:
+    Window(Backend backend, int width, int height, const std::string& title);
+    ~Window();
+    Window(const Window&) = delete;
+    Window& operator=(const Window&) = delete;
+    GLFWwindow* handle() const { return window_; }
+    bool shouldClose() const;
+    void pollEvents() const;
+    void resize(int width, int height) const;
+
+private:
+    GLFWwindow* window_ = nullptr;
+};
+
+}  // namespace facet::samples

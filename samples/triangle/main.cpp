@@ -1,0 +1,140 @@
+// facet-triangle: the smallest program against Facet's RHI.
+//   facet-triangle [--backend opengl|vulkan] [--headless] [--out FILE.png] [--frames N] [--resize-at N]
+// Without --headless it opens a window when there is a display, and renders to a PNG otherwise.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "facet/facet.hpp"
+#include "sample_support.hpp"
+
+namespace {
+
+struct Options {
+    facet::Backend backend = facet::Backend::OpenGL;
+    bool headless = false;
+    std::string out = "facet-triangle.png";
+    int frames = 0;  // windowed: 0 runs until the window closes
+    int resizeAt = -1;
+    uint32_t width = 640, height = 480;
+};
+
+Options parse(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) facet::fail(facet::ErrorCode::InvalidArgument, arg + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "--backend") o.backend = facet::parseBackend(value());
+        else if (arg == "--headless") o.headless = true;
+        else if (arg == "--out") o.out = value(), o.headless = true;
+        else if (arg == "--frames") o.frames = std::stoi(value());
+        else if (arg == "--resize-at") o.resizeAt = std::stoi(value());
+        else if (arg == "--help" || arg == "-h") {
+            std::printf("usage: facet-triangle [--backend opengl|vulkan] [--headless] [--out FILE.png] [--frames N]\n");
+            std::exit(0);
+        } else facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
+    }
+    if (!o.headless && !facet::samples::displayAvailable()) o.headless = true;
+    return o;
+}
+
+struct Vertex {
+    float position[2];
+    float color[3];
+};
+
+// NDC +y is up; the triangle points up, red at the top.
+constexpr Vertex kTriangle[] = {
+    {{0.0f, 0.6f}, {1.0f, 0.0f, 0.0f}},
+    {{-0.6f, -0.6f}, {0.0f, 1.0f, 0.0f}},
+    {{0.6f, -0.6f}, {0.0f, 0.0f, 1.0f}},
+};
+
+struct TriangleRenderer {
+    facet::Buffer vertices;
+    facet::Shader shader;
+    facet::GraphicsPipeline pipeline;
+
+    TriangleRenderer(facet::Device& device, facet::Format format) {
+        vertices = device.createBuffer({sizeof kTriangle, facet::BufferUsage::Vertex, "triangle vertices"}, kTriangle);
+        shader = device.loadShader(facet::samples::shaderDir() / "triangle.glsl");
+        facet::GraphicsPipelineDesc desc;
+        desc.shader = &shader;
+        desc.vertexLayout.buffers = {{sizeof(Vertex), false}};
+        desc.vertexLayout.attributes = {{0, 0, facet::VertexFormat::Float2, 0},
+                                        {1, 0, facet::VertexFormat::Float3, offsetof(Vertex, color)}};
+        desc.colorFormats = {format};
+        desc.name = "triangle";
+        pipeline = device.createGraphicsPipeline(desc);
+    }
+
+    void record(facet::CommandList& commands, facet::Texture& target) {
+        facet::RenderPassDesc pass;
+        pass.colors.push_back({.texture = &target, .clearColor = {0.08f, 0.08f, 0.1f, 1.0f}});
+        pass.label = "triangle";
+        commands.beginRenderPass(pass);
+        commands.bindPipeline(pipeline);
+        commands.bindVertexBuffer(0, vertices);
+        commands.draw(3);
+        commands.endRenderPass();
+    }
+};
+
+int runHeadless(const Options& o) {
+    facet::DeviceDesc desc;
+    desc.backend = o.backend;
+    facet::Device device = facet::Device::create(desc);
+    facet::Texture target = device.createTexture({.format = facet::Format::RGBA8_UNORM,
+                                                  .width = o.width,
+                                                  .height = o.height,
+                                                  .usage = facet::TextureUsage::RenderTarget | facet::TextureUsage::TransferSrc,
+                                                  .name = "triangle target"});
+    TriangleRenderer renderer(device, target.format());
+    facet::CommandList commands = device.createCommandList("frame");
+    renderer.record(commands, target);
+    device.submit(commands);
+    facet::writePng(o.out, target.read());
+    std::printf("facet-triangle: %s rendered %ux%u to %s\n", facet::toString(o.backend), o.width, o.height,
+                o.out.c_str());
+    return 0;
+}
+
+int runWindowed(const Options& o) {
+    facet::samples::Window window(o.backend, int(o.width), int(o.height), "facet-triangle");
+    facet::DeviceDesc desc;
+    desc.backend = o.backend;
+    desc.window = window.handle();
+    facet::Device device = facet::Device::create(desc);
+    facet::Texture& first = device.acquireSwapchainTexture();
+    TriangleRenderer renderer(device, first.format());
+    facet::CommandList commands = device.createCommandList("frame");
+    int presented = 0;
+    while (!window.shouldClose() && (o.frames == 0 || presented < o.frames)) {
+        window.pollEvents();
+        if (presented == o.resizeAt) window.resize(int(o.width) + 160, int(o.height) + 120);
+        facet::Texture& target = device.acquireSwapchainTexture();
+        commands.reset();
+        renderer.record(commands, target);
+        device.submit(commands);
+        device.present();
+        ++presented;
+    }
+    std::printf("facet-triangle: %s presented %d frames\n", facet::toString(o.backend), presented);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const Options options = parse(argc, argv);
+        return options.headless ? runHeadless(options) : runWindowed(options);
+    } catch (const facet::Error& e) {
+        std::fprintf(stderr, "facet-triangle: %s\n", e.what());
+        return 1;
+    }
+}
