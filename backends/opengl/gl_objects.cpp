@@ -210,8 +210,8 @@ void GLPipeline::applyState() const {
         glEnable(GL_CULL_FACE);
         glCullFace(d.cullMode == CullMode::Front ? GL_FRONT : GL_BACK);
     }
-    // The upper-left clip origin mirrors window y, which mirrors the winding GL sees.
-    glFrontFace(d.frontFace == FrontFace::CounterClockwise ? GL_CW : GL_CCW);
+    // Winding is judged in NDC, where +y is up for every backend.
+    glFrontFace(d.frontFace == FrontFace::CounterClockwise ? GL_CCW : GL_CW);
 
     if (d.depthFormat != Format::Undefined && d.depth.testEnable) {
         glEnable(GL_DEPTH_TEST);

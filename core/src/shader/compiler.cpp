@@ -156,7 +156,6 @@ struct ShaderCompiler::State {
             ++stats.diskHits;
             result = std::move(*cached);
         } else {
-            ++stats.compiles;
             const std::vector<std::vector<uint32_t>> spirv = shader::compileToSpirv(pre, name);
             result.target = target;
             result.reflection = shader::reflect(pre.stages, spirv, name);
@@ -167,6 +166,7 @@ struct ShaderCompiler::State {
                 if (target == ShaderTarget::OpenGL) code.glsl = shader::crossCompileToGlsl(spirv[i], result.reflection);
                 result.stages.push_back(std::move(code));
             }
+            ++stats.compiles;
             storeOnDisk(key, result);
         }
         result.name = name;

@@ -32,8 +32,11 @@ std::string mapDiagnostics(const std::string& log, const PreprocessedStage& stag
         std::smatch m;
         if (std::regex_match(line, m, located)) {
             const SourceLocation at = stage.locate(static_cast<uint32_t>(std::stoul(m[2])));
+            std::string message = m[3].str();
+            if (message.find("compilation terminated") != std::string::npos) continue;
+            while (!message.empty() && message.back() == ' ') message.pop_back();
             const std::string severity = m[1] == "ERROR" ? "error" : "warning";
-            mapped += at.file + ":" + std::to_string(at.line) + ": " + severity + ": " + m[3].str() + "\n";
+            mapped += at.file + ":" + std::to_string(at.line) + ": " + severity + ": " + message + "\n";
         } else if (!line.empty() && !std::regex_match(line, summary)) {
             unlocated += name + ": " + toString(stage.stage) + ": " + line + "\n";
         }

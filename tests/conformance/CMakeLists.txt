@@ -1,0 +1,21 @@
+# Each case is written once; CTest runs it once per backend, named "<backend>.<case>".
+add_executable(facet-conformance
+  main.cpp
+  test_clear_and_readback.cpp
+  test_rasterization.cpp
+  test_vertex_input.cpp
+  test_resource_binding.cpp
+  test_textures.cpp
+  test_depth_and_blend.cpp
+  test_msaa.cpp
+  test_transfers.cpp
+  test_handles.cpp
+  test_device.cpp)
+target_link_libraries(facet-conformance PRIVATE facet_test_support)
+
+foreach(backend opengl vulkan)
+  catch_discover_tests(facet-conformance
+    TEST_PREFIX "${backend}."
+    EXTRA_ARGS --facet-backend ${backend}
+    PROPERTIES LABELS conformance SKIP_RETURN_CODE 77)
+endforeach()

@@ -1,0 +1,85 @@
+// Device-level behaviour: capabilities, GPU timers, command-list life cycle, backend names.
+#include <cmath>
+
+#include "conformance_helpers.hpp"
+
+using namespace facet;
+using namespace facet::test;
+
+CONFORMANCE_CASE("capabilities describe the device", "[device]") {
+    const Capabilities& caps = ctx.device.capabilities();
+    CHECK(caps.apiName == (ctx.device.backend() == Backend::OpenGL ? "OpenGL" : "Vulkan"));
+    CHECK_FALSE(caps.apiVersion.empty());
+    CHECK_FALSE(caps.deviceName.empty());
+    CHECK(caps.limits.maxTextureSize2D >= 4096);
+    CHECK(caps.limits.maxColorAttachments >= 4);
+    CHECK(caps.limits.maxVertexAttributes >= 16);
+    CHECK(caps.limits.uniformBufferOffsetAlignment >= 1);
+    CHECK(caps.limits.maxPushConstantBytes >= kMaxPushConstantBytes);
+    for (Format f : kAllFormats) {
+        INFO("format " << toString(f));
+        CHECK(caps.supportsSampleCount(f, 1));
+    }
+    CHECK_FALSE(caps.supportsSampleCount(Format::RGBA8_UNORM, 3));
+}
+
+CONFORMANCE_CASE("a GPU timer measures submitted work", "[device][timer]") {
+    if (!ctx.device.capabilities().timestamps) {
+        WARN("no timestamps on this device");
+        REQUIRE_FACET_ERROR(ctx.device.createGpuTimer(), ErrorCode::Unsupported, "timestamps");
+        return;
+    }
+    GpuTimer timer = ctx.device.createGpuTimer("pass");
+    REQUIRE_FACET_ERROR(timer.elapsedMilliseconds(), ErrorCode::InvalidUsage, "has not measured");
+    Texture target = ctx.renderTarget(Format::RGBA8_UNORM, 256, 256);
+    ctx.run([&](CommandList& cmd) {
+        cmd.beginTimer(timer);
+        cmd.beginRenderPass(colorPass(target, rgba(1, 0, 0)));
+        cmd.endRenderPass();
+        cmd.endTimer(timer);
+    });
+    const double ms = timer.elapsedMilliseconds();
+    REQUIRE(std::isfinite(ms));
+    REQUIRE(ms >= 0.0);
+}
+
+CONFORMANCE_CASE("a submitted command list must be reset before recording again", "[device][commands]") {
+    Texture target = ctx.renderTarget(Format::RGBA8_UNORM, 4, 4);
+    CommandList cmd = ctx.device.createCommandList("reused");
+    cmd.beginRenderPass(colorPass(target, rgba(1, 0, 0, 1)));
+    REQUIRE_FACET_ERROR(ctx.device.submit(cmd), ErrorCode::InvalidUsage, "open render pass");
+    REQUIRE_FACET_ERROR(cmd.beginRenderPass(colorPass(target)), ErrorCode::InvalidUsage, "inside a render pass");
+    cmd.endRenderPass();
+    ctx.device.submit(cmd);
+    REQUIRE(cmd.submitted());
+    REQUIRE_FACET_ERROR(cmd.beginRenderPass(colorPass(target)), ErrorCode::InvalidUsage, "already submitted");
+    REQUIRE_FACET_ERROR(ctx.device.submit(cmd), ErrorCode::InvalidUsage, "already submitted");
+    cmd.reset();
+    cmd.beginRenderPass(colorPass(target, rgba(0, 1, 0, 1)));
+    cmd.endRenderPass();
+    ctx.device.submit(cmd);
+    requireImage(target.read(), everywhere(rgba(0, 1, 0, 1)), 0.0f);
+}
+
+CONFORMANCE_CASE("render passes reject attachments that cannot work together", "[device][validation]") {
+    Texture small = ctx.renderTarget(Format::RGBA8_UNORM, 4, 4, 1, "small");
+    Texture large = ctx.renderTarget(Format::RGBA8_UNORM, 8, 8, 1, "large");
+    Texture sampledOnly = ctx.device.createTexture({.width = 4, .height = 4, .name = "sampled only"});
+    Texture depth = ctx.renderTarget(Format::D32_FLOAT, 4, 4, 1, "depth");
+    CommandList cmd = ctx.device.createCommandList();
+    RenderPassDesc mixed;
+    mixed.colors = {{.texture = &small}, {.texture = &large}};
+    REQUIRE_FACET_ERROR(cmd.beginRenderPass(mixed), ErrorCode::InvalidArgument, "unlike the others");
+    REQUIRE_FACET_ERROR(cmd.beginRenderPass(colorPass(sampledOnly)), ErrorCode::InvalidUsage, "without TextureUsage::RenderTarget");
+    REQUIRE_FACET_ERROR(cmd.beginRenderPass(colorPass(depth)), ErrorCode::InvalidArgument, "has the depth format");
+    REQUIRE_FACET_ERROR(depth.upload(nullptr, 3), ErrorCode::InvalidArgument, "holds 64");
+    ctx.device.submit(cmd);
+}
+
+CONFORMANCE_CASE("backend names parse, and unknown ones list the valid names", "[device]") {
+    CHECK(parseBackend("opengl") == Backend::OpenGL);
+    CHECK(parseBackend("GL") == Backend::OpenGL);
+    CHECK(parseBackend("vulkan") == Backend::Vulkan);
+    CHECK(parseBackend("vk") == Backend::Vulkan);
+    REQUIRE_FACET_ERROR(parseBackend("metal"), ErrorCode::InvalidArgument, "valid names are opengl (or gl) and vulkan (or vk)");
+}
