@@ -1,6 +1,10 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# Mesa wants a private runtime folder; tests that run programs directly point XDG_RUNTIME_DIR here.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-runtime)
+file(CHMOD ${CMAKE_BINARY_DIR}/test-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+
 add_library(facet_test_support STATIC support/test_context.cpp support/image_compare.cpp support/test_environment.cpp)
 target_include_directories(facet_test_support PUBLIC support)
 target_compile_definitions(facet_test_support

@@ -1,20 +1,24 @@
 #include "gl_command_list.hpp"
 
-#include <bit>
-#include <cstring>
-
 #include "facet/error.hpp"
 #include "gl_device.hpp"
 #include "gl_formats.hpp"
 #include "gl_objects.hpp"
 
+#include <bit>
+#include <cstring>
+
 namespace facet::gl {
 namespace {
 
-const GLBuffer& glBuffer(const detail::BufferObject& b) { return static_cast<const GLBuffer&>(b); }
-const GLTexture& glTexture(const detail::TextureObject& t) { return static_cast<const GLTexture&>(t); }
+const GLBuffer& glBuffer(const detail::BufferObject& b) {
+    return static_cast<const GLBuffer&>(b);
+}
+const GLTexture& glTexture(const detail::TextureObject& t) {
+    return static_cast<const GLTexture&>(t);
+}
 
-}  // namespace
+} // namespace
 
 GLCommandList::GLCommandList(GLDevice& device, const std::string& name)
     : CommandListObject(device, name), device_(device) {}
@@ -37,7 +41,8 @@ void GLCommandList::beginRenderPass(const RenderPassDesc& pass) {
     }
     GLenum depthPoint = GL_DEPTH_ATTACHMENT;
     if (pass.depth.texture) {
-        key.attachments[kMaxColorAttachments] = {glTexture(pass.depth.texture->object()).handle(), 0, pass.depth.layer};
+        key.attachments[kMaxColorAttachments] = {glTexture(pass.depth.texture->object()).handle(), 0,
+                                                 pass.depth.layer};
         if (formatInfo(pass.depth.texture->format()).hasStencil) depthPoint = GL_DEPTH_STENCIL_ATTACHMENT;
     }
     framebuffer_ = device_.framebuffer(key, static_cast<GLsizei>(pass.colors.size()), depthPoint);
@@ -58,12 +63,14 @@ void GLCommandList::beginRenderPass(const RenderPassDesc& pass) {
         const ColorAttachment& c = pass.colors[i];
         const auto index = static_cast<GLint>(i);
         glColorMaski(static_cast<GLuint>(i), GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        if (c.load == LoadOp::Clear) glClearNamedFramebufferfv(framebuffer_, GL_COLOR, index, c.clearColor.data());
+        if (c.load == LoadOp::Clear)
+            glClearNamedFramebufferfv(framebuffer_, GL_COLOR, index, c.clearColor.data());
         if (c.load == LoadOp::DontCare) {
             const GLenum attachment = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
             glInvalidateNamedFramebufferData(framebuffer_, 1, &attachment);
         }
-        if (c.store == StoreOp::DontCare) discards_[static_cast<size_t>(discardCount_++)] = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
+        if (c.store == StoreOp::DontCare)
+            discards_[static_cast<size_t>(discardCount_++)] = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
         if (c.resolveTarget) {
             FramebufferKey source, target;
             source.attachments[0] = key.attachments[i];
@@ -78,12 +85,14 @@ void GLCommandList::beginRenderPass(const RenderPassDesc& pass) {
         if (pass.depth.load == LoadOp::Clear) {
             if (stencil) {
                 glStencilMask(0xff);
-                glClearNamedFramebufferfi(framebuffer_, GL_DEPTH_STENCIL, 0, pass.depth.clearDepth, pass.depth.clearStencil);
+                glClearNamedFramebufferfi(framebuffer_, GL_DEPTH_STENCIL, 0, pass.depth.clearDepth,
+                                          pass.depth.clearStencil);
             } else {
                 glClearNamedFramebufferfv(framebuffer_, GL_DEPTH, 0, &pass.depth.clearDepth);
             }
         }
-        if (pass.depth.store == StoreOp::DontCare) discards_[static_cast<size_t>(discardCount_++)] = depthPoint;
+        if (pass.depth.store == StoreOp::DontCare)
+            discards_[static_cast<size_t>(discardCount_++)] = depthPoint;
     }
     pipeline_ = nullptr;
 }
@@ -157,7 +166,8 @@ void GLCommandList::flushBindings(uint32_t firstInstance) {
     for (uint32_t slots = vertexBuffersDirty_ & pipeline_->requiredVertexSlots(); slots; slots &= slots - 1) {
         const auto slot = static_cast<uint32_t>(std::countr_zero(slots));
         const BoundBuffer& b = vertexBuffers_[slot];
-        glVertexArrayVertexBuffer(vao, slot, b.buffer, b.offset, static_cast<GLsizei>(d.vertexLayout.buffers[slot].stride));
+        glVertexArrayVertexBuffer(vao, slot, b.buffer, b.offset,
+                                  static_cast<GLsizei>(d.vertexLayout.buffers[slot].stride));
     }
     vertexBuffersDirty_ = 0;
     if (indexBufferDirty_ && indexBuffer_.buffer) glVertexArrayElementBuffer(vao, indexBuffer_.buffer);
@@ -177,7 +187,8 @@ void GLCommandList::flushBindings(uint32_t firstInstance) {
         resourcesDirty_ = false;
     }
     if (pushDirty_ && reflection.pushConstants) {
-        device_.bindPushConstants(reflection.pushConstants->glBinding, pushData_.data(), reflection.pushConstants->size);
+        device_.bindPushConstants(reflection.pushConstants->glBinding, pushData_.data(),
+                                  reflection.pushConstants->size);
         pushDirty_ = false;
     }
     if (const GLint location = pipeline_->glShader().baseInstanceLocation(); location >= 0)
@@ -185,19 +196,23 @@ void GLCommandList::flushBindings(uint32_t firstInstance) {
     pipelineChanged_ = false;
 }
 
-void GLCommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex, uint32_t firstInstance) {
+void GLCommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,
+                         uint32_t firstInstance) {
     flushBindings(firstInstance);
     glDrawArraysInstancedBaseInstance(pipeline_->topology(), static_cast<GLint>(firstVertex),
-                                      static_cast<GLsizei>(vertexCount), static_cast<GLsizei>(instanceCount), firstInstance);
+                                      static_cast<GLsizei>(vertexCount), static_cast<GLsizei>(instanceCount),
+                                      firstInstance);
 }
 
-void GLCommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex, int32_t vertexOffset,
-                                uint32_t firstInstance) {
+void GLCommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex,
+                                int32_t vertexOffset, uint32_t firstInstance) {
     flushBindings(firstInstance);
     const uintptr_t indexSize = indexType_ == GL_UNSIGNED_SHORT ? 2 : 4;
-    const auto* start = reinterpret_cast<const void*>(static_cast<uintptr_t>(indexBuffer_.offset) + firstIndex * indexSize);
-    glDrawElementsInstancedBaseVertexBaseInstance(pipeline_->topology(), static_cast<GLsizei>(indexCount), indexType_,
-                                                  start, static_cast<GLsizei>(instanceCount), vertexOffset, firstInstance);
+    const auto* start =
+        reinterpret_cast<const void*>(static_cast<uintptr_t>(indexBuffer_.offset) + firstIndex * indexSize);
+    glDrawElementsInstancedBaseVertexBaseInstance(pipeline_->topology(), static_cast<GLsizei>(indexCount),
+                                                  indexType_, start, static_cast<GLsizei>(instanceCount),
+                                                  vertexOffset, firstInstance);
 }
 
 void GLCommandList::copyBuffer(const detail::BufferObject& src, uint64_t srcOffset, detail::BufferObject& dst,
@@ -206,8 +221,8 @@ void GLCommandList::copyBuffer(const detail::BufferObject& src, uint64_t srcOffs
                              static_cast<GLintptr>(dstOffset), static_cast<GLsizeiptr>(size));
 }
 
-void GLCommandList::copyBufferToTexture(const detail::BufferObject& src, uint64_t srcOffset, detail::TextureObject& dst,
-                                        uint32_t mip, uint32_t layer) {
+void GLCommandList::copyBufferToTexture(const detail::BufferObject& src, uint64_t srcOffset,
+                                        detail::TextureObject& dst, uint32_t mip, uint32_t layer) {
     const GLTexture& t = glTexture(dst);
     const GLFormat& f = glFormat(dst.desc().format);
     const auto w = static_cast<GLsizei>(mipExtent(dst.desc().width, mip));
@@ -215,7 +230,8 @@ void GLCommandList::copyBufferToTexture(const detail::BufferObject& src, uint64_
     glBindBuffer(GL_PIXEL_UNPACK_BUFFER, glBuffer(src).handle());
     const auto* offset = reinterpret_cast<const void*>(static_cast<uintptr_t>(srcOffset));
     if (t.target() == GL_TEXTURE_2D_ARRAY)
-        glTextureSubImage3D(t.handle(), static_cast<GLint>(mip), 0, 0, static_cast<GLint>(layer), w, h, 1, f.format, f.type, offset);
+        glTextureSubImage3D(t.handle(), static_cast<GLint>(mip), 0, 0, static_cast<GLint>(layer), w, h, 1,
+                            f.format, f.type, offset);
     else
         glTextureSubImage2D(t.handle(), static_cast<GLint>(mip), 0, 0, w, h, f.format, f.type, offset);
     glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
@@ -237,15 +253,21 @@ void GLCommandList::copyTexture(const detail::TextureObject& src, uint32_t srcMi
                                 detail::TextureObject& dst, uint32_t dstMip, uint32_t dstLayer) {
     const GLTexture& s = glTexture(src);
     const GLTexture& d = glTexture(dst);
-    glCopyImageSubData(s.handle(), s.target(), static_cast<GLint>(srcMip), 0, 0, static_cast<GLint>(srcLayer), d.handle(),
-                       d.target(), static_cast<GLint>(dstMip), 0, 0, static_cast<GLint>(dstLayer),
+    glCopyImageSubData(s.handle(), s.target(), static_cast<GLint>(srcMip), 0, 0, static_cast<GLint>(srcLayer),
+                       d.handle(), d.target(), static_cast<GLint>(dstMip), 0, 0, static_cast<GLint>(dstLayer),
                        static_cast<GLsizei>(mipExtent(src.desc().width, srcMip)),
                        static_cast<GLsizei>(mipExtent(src.desc().height, srcMip)), 1);
 }
 
-void GLCommandList::generateMips(detail::TextureObject& texture) { glGenerateTextureMipmap(glTexture(texture).handle()); }
+void GLCommandList::generateMips(detail::TextureObject& texture) {
+    glGenerateTextureMipmap(glTexture(texture).handle());
+}
 
-void GLCommandList::beginTimer(detail::GpuTimerObject& timer) { static_cast<GLTimer&>(timer).begin(); }
-void GLCommandList::endTimer(detail::GpuTimerObject& timer) { static_cast<GLTimer&>(timer).end(); }
+void GLCommandList::beginTimer(detail::GpuTimerObject& timer) {
+    static_cast<GLTimer&>(timer).begin();
+}
+void GLCommandList::endTimer(detail::GpuTimerObject& timer) {
+    static_cast<GLTimer&>(timer).end();
+}
 
-}  // namespace facet::gl
+} // namespace facet::gl

@@ -2,11 +2,10 @@
 // through the bound program's flat GL binding points, skipping what is already bound.
 #pragma once
 
-#include <glad/gl.h>
+#include "facet/detail/backend_interface.hpp"
 
 #include <array>
-
-#include "facet/detail/backend_interface.hpp"
+#include <glad/gl.h>
 
 namespace facet::gl {
 
@@ -26,22 +25,23 @@ public:
     void bindPipeline(const detail::PipelineObject& pipeline) override;
     void bindVertexBuffer(uint32_t slot, const detail::BufferObject& buffer, uint64_t offset) override;
     void bindIndexBuffer(const detail::BufferObject& buffer, IndexType type, uint64_t offset) override;
-    void bindUniformBuffer(uint32_t set, uint32_t binding, const detail::BufferObject& buffer, uint64_t offset,
-                           uint64_t size) override;
+    void bindUniformBuffer(uint32_t set, uint32_t binding, const detail::BufferObject& buffer,
+                           uint64_t offset, uint64_t size) override;
     void bindTexture(uint32_t set, uint32_t binding, const detail::TextureObject& texture,
                      const detail::SamplerObject& sampler) override;
     void pushConstants(const void* data, uint32_t size, uint32_t offset) override;
-    void draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex, uint32_t firstInstance) override;
+    void draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,
+              uint32_t firstInstance) override;
     void drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex, int32_t vertexOffset,
                      uint32_t firstInstance) override;
-    void copyBuffer(const detail::BufferObject& src, uint64_t srcOffset, detail::BufferObject& dst, uint64_t dstOffset,
-                    uint64_t size) override;
+    void copyBuffer(const detail::BufferObject& src, uint64_t srcOffset, detail::BufferObject& dst,
+                    uint64_t dstOffset, uint64_t size) override;
     void copyBufferToTexture(const detail::BufferObject& src, uint64_t srcOffset, detail::TextureObject& dst,
                              uint32_t mip, uint32_t layer) override;
-    void copyTextureToBuffer(const detail::TextureObject& src, uint32_t mip, uint32_t layer, detail::BufferObject& dst,
-                             uint64_t dstOffset) override;
-    void copyTexture(const detail::TextureObject& src, uint32_t srcMip, uint32_t srcLayer, detail::TextureObject& dst,
-                     uint32_t dstMip, uint32_t dstLayer) override;
+    void copyTextureToBuffer(const detail::TextureObject& src, uint32_t mip, uint32_t layer,
+                             detail::BufferObject& dst, uint64_t dstOffset) override;
+    void copyTexture(const detail::TextureObject& src, uint32_t srcMip, uint32_t srcLayer,
+                     detail::TextureObject& dst, uint32_t dstMip, uint32_t dstLayer) override;
     void generateMips(detail::TextureObject& texture) override;
     void beginTimer(detail::GpuTimerObject& timer) override;
     void endTimer(detail::GpuTimerObject& timer) override;
@@ -60,7 +60,7 @@ private:
         GLuint sampler = 0;
     };
     struct Resolve {
-        GLuint source = 0, target = 0;  // single-attachment framebuffers
+        GLuint source = 0, target = 0; // single-attachment framebuffers
     };
 
     GLDevice& device_;
@@ -89,4 +89,4 @@ private:
     GLsizei discardCount_ = 0;
 };
 
-}  // namespace facet::gl
+} // namespace facet::gl

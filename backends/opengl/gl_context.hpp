@@ -21,4 +21,4 @@ std::unique_ptr<GLContext> createHeadlessContext(bool debug);
 // The context of a GLFW window that the application created with a 4.5 core profile.
 std::unique_ptr<GLContext> createWindowContext(GLFWwindow* window, bool vsync);
 
-}  // namespace facet::gl
+} // namespace facet::gl

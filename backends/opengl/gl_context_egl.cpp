@@ -1,22 +1,20 @@
-#include <glad/egl.h>
-#include <glad/gl.h>
-
-#include <string>
-
 #include "facet/error.hpp"
 #include "gl_context.hpp"
+
+#include <glad/egl.h>
+#include <glad/gl.h>
+#include <string>
 
 namespace facet::gl {
 namespace {
 
 [[noreturn]] void eglFailure(const std::string& what) {
-    fail(ErrorCode::BackendUnavailable, "OpenGL via EGL: " + what + " (EGL error 0x" +
-                                            [] {
-                                                char hex[16];
-                                                std::snprintf(hex, sizeof hex, "%x", eglGetError());
-                                                return std::string(hex);
-                                            }() +
-                                            ")");
+    fail(
+        ErrorCode::BackendUnavailable, "OpenGL via EGL: " + what + " (EGL error 0x" + [] {
+            char hex[16];
+            std::snprintf(hex, sizeof hex, "%x", eglGetError());
+            return std::string(hex);
+        }() + ")");
 }
 
 bool hasExtension(const char* list, const std::string& name) {
@@ -38,13 +36,16 @@ DisplayRefs& displayRefs() {
 class EglContext final : public GLContext {
 public:
     explicit EglContext(bool debug) {
-        if (!gladLoaderLoadEGL(EGL_NO_DISPLAY)) fail(ErrorCode::BackendUnavailable, "OpenGL via EGL: libEGL cannot be loaded");
+        if (!gladLoaderLoadEGL(EGL_NO_DISPLAY))
+            fail(ErrorCode::BackendUnavailable, "OpenGL via EGL: libEGL cannot be loaded");
         DisplayRefs& refs = displayRefs();
         if (refs.users == 0) {
             const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-            // glad loads the EGL 1.5 eglGetPlatformDisplay only once a display exists; the EXT entry point works.
+            // glad loads the EGL 1.5 eglGetPlatformDisplay only once a display exists; the EXT entry point
+            // works.
             if (hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless") && eglGetPlatformDisplayEXT)
-                refs.display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+                refs.display =
+                    eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
             if (refs.display == EGL_NO_DISPLAY) refs.display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
             if (refs.display == EGL_NO_DISPLAY) eglFailure("no display");
             EGLint major = 0, minor = 0;
@@ -78,8 +79,17 @@ private:
         const bool surfaceless = hasExtension(displayExtensions, "EGL_KHR_surfaceless_context") &&
                                  hasExtension(displayExtensions, "EGL_KHR_no_config_context");
         if (!surfaceless) {
-            const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                            EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
+            const EGLint configAttribs[] = {EGL_SURFACE_TYPE,
+                                            EGL_PBUFFER_BIT,
+                                            EGL_RENDERABLE_TYPE,
+                                            EGL_OPENGL_BIT,
+                                            EGL_RED_SIZE,
+                                            8,
+                                            EGL_GREEN_SIZE,
+                                            8,
+                                            EGL_BLUE_SIZE,
+                                            8,
+                                            EGL_NONE};
             EGLint count = 0;
             if (!eglChooseConfig(display_, configAttribs, &config, 1, &count) || count == 0)
                 eglFailure("no pbuffer config for desktop OpenGL");
@@ -87,10 +97,14 @@ private:
             surface_ = eglCreatePbufferSurface(display_, config, pbufferAttribs);
             if (surface_ == EGL_NO_SURFACE) eglFailure("cannot create a pbuffer");
         }
-        const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
-                                         EGL_CONTEXT_MINOR_VERSION, 5,
-                                         EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                         EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE,
+        const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                         4,
+                                         EGL_CONTEXT_MINOR_VERSION,
+                                         5,
+                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                         EGL_CONTEXT_OPENGL_DEBUG,
+                                         debug ? EGL_TRUE : EGL_FALSE,
                                          EGL_NONE};
         context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttribs);
         if (context_ == EGL_NO_CONTEXT) eglFailure("no OpenGL 4.5 core context");
@@ -117,8 +131,10 @@ private:
     EGLContext context_ = EGL_NO_CONTEXT;
 };
 
-}  // namespace
+} // namespace
 
-std::unique_ptr<GLContext> createHeadlessContext(bool debug) { return std::make_unique<EglContext>(debug); }
+std::unique_ptr<GLContext> createHeadlessContext(bool debug) {
+    return std::make_unique<EglContext>(debug);
+}
 
-}  // namespace facet::gl
+} // namespace facet::gl

@@ -1,20 +1,20 @@
 #include "gl_device.hpp"
 
-#include <algorithm>
-#include <cstring>
-#include <string>
-
 #include "facet/error.hpp"
 #include "facet/log.hpp"
 #include "gl_command_list.hpp"
 #include "gl_formats.hpp"
 #include "gl_objects.hpp"
 
+#include <algorithm>
+#include <cstring>
+#include <string>
+
 namespace facet::gl {
 namespace {
 
-void GLAD_API_PTR debugCallback(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei, const GLchar* message,
-                                const void* user) {
+void GLAD_API_PTR debugCallback(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei,
+                                const GLchar* message, const void* user) {
     static_cast<GLDevice*>(const_cast<void*>(user))->onDebugMessage(source, type, id, severity, message);
 }
 
@@ -23,11 +23,13 @@ std::string glString(GLenum name) {
     return s ? s : "";
 }
 
-}  // namespace
+} // namespace
 
 GLDevice::GLDevice(const DeviceDesc& desc) : validation_(desc.validation) {
-    context_ = desc.window ? createWindowContext(desc.window, desc.vsync) : createHeadlessContext(desc.validation);
-    if (!GLAD_GL_VERSION_4_5) fail(ErrorCode::BackendUnavailable, "OpenGL: the driver offers no 4.5 core context");
+    context_ =
+        desc.window ? createWindowContext(desc.window, desc.vsync) : createHeadlessContext(desc.validation);
+    if (!GLAD_GL_VERSION_4_5)
+        fail(ErrorCode::BackendUnavailable, "OpenGL: the driver offers no 4.5 core context");
     if (validation_) {
         glEnable(GL_DEBUG_OUTPUT);
         glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
@@ -49,7 +51,8 @@ GLDevice::GLDevice(const DeviceDesc& desc) : validation_(desc.validation) {
     glCreateBuffers(1, &ring_.buffer);
     const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
     glNamedBufferStorage(ring_.buffer, PushRing::kChunkSize * PushRing::kChunks, nullptr, flags);
-    ring_.mapped = static_cast<std::byte*>(glMapNamedBufferRange(ring_.buffer, 0, PushRing::kChunkSize * PushRing::kChunks, flags));
+    ring_.mapped = static_cast<std::byte*>(
+        glMapNamedBufferRange(ring_.buffer, 0, PushRing::kChunkSize * PushRing::kChunks, flags));
     label(GL_BUFFER, ring_.buffer, "facet push-constant ring");
     if (context_->windowed()) glCreateFramebuffers(1, &presentFramebuffer_);
 }
@@ -96,12 +99,13 @@ void GLDevice::queryCapabilities() {
     c.timestamps = timestampBits > 0;
 
     for (Format format : kAllFormats) {
-        uint32_t mask = 1;  // every format renders single-sampled
+        uint32_t mask = 1; // every format renders single-sampled
         const GLenum internal = glFormat(format).internalFormat;
         GLint count = 0;
         glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal, GL_NUM_SAMPLE_COUNTS, 1, &count);
         std::vector<GLint> samples(static_cast<size_t>(std::max(count, 0)));
-        if (count > 0) glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal, GL_SAMPLES, count, samples.data());
+        if (count > 0)
+            glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal, GL_SAMPLES, count, samples.data());
         for (GLint s : samples)
             if (s > 1 && (s & (s - 1)) == 0) mask |= static_cast<uint32_t>(s);
         c.sampleCountMask[static_cast<size_t>(format)] = mask;
@@ -109,13 +113,15 @@ void GLDevice::queryCapabilities() {
 }
 
 void GLDevice::label(GLenum identifier, GLuint name, const std::string& text) const {
-    if (validation_ && !text.empty()) glObjectLabel(identifier, name, static_cast<GLsizei>(text.size()), text.c_str());
+    if (validation_ && !text.empty())
+        glObjectLabel(identifier, name, static_cast<GLsizei>(text.size()), text.c_str());
 }
 
 void GLDevice::onDebugMessage(GLenum, GLenum type, GLuint id, GLenum severity, const char* message) {
     const bool isError = type == GL_DEBUG_TYPE_ERROR || type == GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR;
-    const bool isWarning = !isError && (type == GL_DEBUG_TYPE_DEPRECATED_BEHAVIOR ||
-                                        type == GL_DEBUG_TYPE_PORTABILITY || severity == GL_DEBUG_SEVERITY_HIGH);
+    const bool isWarning =
+        !isError && (type == GL_DEBUG_TYPE_DEPRECATED_BEHAVIOR || type == GL_DEBUG_TYPE_PORTABILITY ||
+                     severity == GL_DEBUG_SEVERITY_HIGH);
     const std::string text = "OpenGL debug message " + std::to_string(id) + ": " + message;
     if (isError || isWarning) {
         log(isError ? LogLevel::Error : LogLevel::Warning, text);
@@ -125,7 +131,8 @@ void GLDevice::onDebugMessage(GLenum, GLenum type, GLuint id, GLenum severity, c
     }
 }
 
-std::unique_ptr<detail::BufferObject> GLDevice::createBuffer(const BufferDesc& desc, const void* initialData) {
+std::unique_ptr<detail::BufferObject> GLDevice::createBuffer(const BufferDesc& desc,
+                                                             const void* initialData) {
     return std::make_unique<GLBuffer>(*this, desc, initialData);
 }
 
@@ -148,9 +155,10 @@ std::unique_ptr<detail::TextureObject> GLDevice::cloneTexture(const detail::Text
     auto copy = std::make_unique<GLTexture>(*this, desc);
     const auto& src = static_cast<const GLTexture&>(source);
     for (uint32_t mip = 0; mip < desc.mipLevels; ++mip)
-        glCopyImageSubData(src.handle(), src.target(), static_cast<GLint>(mip), 0, 0, 0, copy->handle(), copy->target(),
-                           static_cast<GLint>(mip), 0, 0, 0, static_cast<GLsizei>(mipExtent(desc.width, mip)),
-                           static_cast<GLsizei>(mipExtent(desc.height, mip)), static_cast<GLsizei>(desc.layers));
+        glCopyImageSubData(
+            src.handle(), src.target(), static_cast<GLint>(mip), 0, 0, 0, copy->handle(), copy->target(),
+            static_cast<GLint>(mip), 0, 0, 0, static_cast<GLsizei>(mipExtent(desc.width, mip)),
+            static_cast<GLsizei>(mipExtent(desc.height, mip)), static_cast<GLsizei>(desc.layers));
     return copy;
 }
 
@@ -164,9 +172,11 @@ std::shared_ptr<const detail::ShaderObject> GLDevice::createShader(const Compile
 
 std::shared_ptr<const detail::PipelineObject> GLDevice::createPipeline(const GraphicsPipelineDesc& desc) {
     if (dynamic_cast<const GLShader*>(&desc.shader->object()) == nullptr)
-        fail(ErrorCode::InvalidArgument, "pipeline '" + desc.name + "': its shader belongs to another backend");
+        fail(ErrorCode::InvalidArgument,
+             "pipeline '" + desc.name + "': its shader belongs to another backend");
     if (&desc.shader->object().device() != this)
-        fail(ErrorCode::InvalidArgument, "pipeline '" + desc.name + "': its shader belongs to another device");
+        fail(ErrorCode::InvalidArgument,
+             "pipeline '" + desc.name + "': its shader belongs to another device");
     return std::make_shared<GLPipeline>(*this, desc);
 }
 
@@ -183,7 +193,9 @@ void GLDevice::submit(detail::CommandListObject&) {
     glFlush();
 }
 
-void GLDevice::waitIdle() { glFinish(); }
+void GLDevice::waitIdle() {
+    glFinish();
+}
 
 GLuint GLDevice::framebuffer(const FramebufferKey& key, GLsizei colorCount, GLenum depthAttachmentPoint) {
     if (auto it = framebuffers_.find(key); it != framebuffers_.end()) return it->second;
@@ -191,7 +203,8 @@ GLuint GLDevice::framebuffer(const FramebufferKey& key, GLsizei colorCount, GLen
     glCreateFramebuffers(1, &fbo);
     auto attach = [&](GLenum point, const std::array<GLuint, 3>& a, bool layered) {
         if (layered)
-            glNamedFramebufferTextureLayer(fbo, point, a[0], static_cast<GLint>(a[1]), static_cast<GLint>(a[2]));
+            glNamedFramebufferTextureLayer(fbo, point, a[0], static_cast<GLint>(a[1]),
+                                           static_cast<GLint>(a[2]));
         else
             glNamedFramebufferTexture(fbo, point, a[0], static_cast<GLint>(a[1]));
     };
@@ -214,13 +227,15 @@ GLuint GLDevice::framebuffer(const FramebufferKey& key, GLsizei colorCount, GLen
     const GLenum status = glCheckNamedFramebufferStatus(fbo, GL_DRAW_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         glDeleteFramebuffers(1, &fbo);
-        fail(ErrorCode::Unsupported, "OpenGL: this combination of attachments is not renderable (framebuffer status 0x" +
-                                         [status] {
-                                             char hex[16];
-                                             std::snprintf(hex, sizeof hex, "%x", status);
-                                             return std::string(hex);
-                                         }() +
-                                         ")");
+        fail(
+            ErrorCode::Unsupported,
+            "OpenGL: this combination of attachments is not renderable (framebuffer status 0x" +
+                [status] {
+                    char hex[16];
+                    std::snprintf(hex, sizeof hex, "%x", status);
+                    return std::string(hex);
+                }() +
+                ")");
     }
     framebuffers_.emplace(key, fbo);
     return fbo;
@@ -295,4 +310,4 @@ void GLDevice::present() {
     context_->swapBuffers();
 }
 
-}  // namespace facet::gl
+} // namespace facet::gl

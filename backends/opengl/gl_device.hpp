@@ -1,14 +1,13 @@
 // The OpenGL 4.5 core device: context, capabilities, framebuffer cache, push-constant ring and swapchain.
 #pragma once
 
-#include <glad/gl.h>
+#include "facet/detail/backend_interface.hpp"
+#include "gl_context.hpp"
 
+#include <glad/gl.h>
 #include <map>
 #include <memory>
 #include <vector>
-
-#include "facet/detail/backend_interface.hpp"
-#include "gl_context.hpp"
 
 namespace facet::gl {
 
@@ -28,7 +27,8 @@ public:
     Backend backend() const override { return Backend::OpenGL; }
     const Capabilities& capabilities() const override { return capabilities_; }
 
-    std::unique_ptr<detail::BufferObject> createBuffer(const BufferDesc& desc, const void* initialData) override;
+    std::unique_ptr<detail::BufferObject> createBuffer(const BufferDesc& desc,
+                                                       const void* initialData) override;
     std::unique_ptr<detail::BufferObject> cloneBuffer(const detail::BufferObject& source) override;
     std::unique_ptr<detail::TextureObject> createTexture(const TextureDesc& desc) override;
     std::unique_ptr<detail::TextureObject> cloneTexture(const detail::TextureObject& source) override;
@@ -77,4 +77,4 @@ private:
     GLuint presentFramebuffer_ = 0;
 };
 
-}  // namespace facet::gl
+} // namespace facet::gl

@@ -1,15 +1,15 @@
 // Facet enums in OpenGL terms.
 #pragma once
 
-#include <glad/gl.h>
-
 #include "facet/descriptions.hpp"
+
+#include <glad/gl.h>
 
 namespace facet::gl {
 
 struct GLFormat {
     GLenum internalFormat;
-    GLenum format;  // external format for uploads and reads
+    GLenum format; // external format for uploads and reads
     GLenum type;
 };
 
@@ -25,8 +25,8 @@ struct GLVertexFormat {
     GLint components;
     GLenum type;
     GLboolean normalized;
-    bool integer;  // glVertexArrayAttribIFormat
+    bool integer; // glVertexArrayAttribIFormat
 };
 GLVertexFormat glVertexFormat(VertexFormat format);
 
-}  // namespace facet::gl
+} // namespace facet::gl

@@ -1,10 +1,10 @@
 #include "gl_objects.hpp"
 
-#include <cstring>
-
 #include "facet/error.hpp"
 #include "gl_device.hpp"
 #include "gl_formats.hpp"
+
+#include <cstring>
 
 namespace facet::gl {
 namespace {
@@ -22,31 +22,38 @@ GLuint compileStage(GLenum type, const std::string& source, const std::string& n
         glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), &length, log.data());
         log.resize(static_cast<size_t>(length));
         glDeleteShader(shader);
-        fail(ErrorCode::ShaderCompilation, name + ": the OpenGL driver rejected the cross-compiled GLSL: " + log);
+        fail(ErrorCode::ShaderCompilation,
+             name + ": the OpenGL driver rejected the cross-compiled GLSL: " + log);
     }
     return shader;
 }
 
 GLenum stageType(ShaderStage stage) {
     switch (stage) {
-    case ShaderStage::Vertex: return GL_VERTEX_SHADER;
-    case ShaderStage::Fragment: return GL_FRAGMENT_SHADER;
-    case ShaderStage::Compute: return GL_COMPUTE_SHADER;
+    case ShaderStage::Vertex:
+        return GL_VERTEX_SHADER;
+    case ShaderStage::Fragment:
+        return GL_FRAGMENT_SHADER;
+    case ShaderStage::Compute:
+        return GL_COMPUTE_SHADER;
     }
     return GL_VERTEX_SHADER;
 }
 
-}  // namespace
+} // namespace
 
 // ---- GLBuffer
 
-GLBuffer::GLBuffer(GLDevice& device, const BufferDesc& desc, const void* initialData) : BufferObject(device, desc) {
+GLBuffer::GLBuffer(GLDevice& device, const BufferDesc& desc, const void* initialData)
+    : BufferObject(device, desc) {
     glCreateBuffers(1, &buffer_);
     glNamedBufferStorage(buffer_, static_cast<GLsizeiptr>(desc.size), initialData, GL_DYNAMIC_STORAGE_BIT);
     device.label(GL_BUFFER, buffer_, this->name());
 }
 
-void GLBuffer::releaseApiObject() noexcept { glDeleteBuffers(1, &buffer_); }
+void GLBuffer::releaseApiObject() noexcept {
+    glDeleteBuffers(1, &buffer_);
+}
 
 void GLBuffer::upload(uint64_t offset, const void* data, uint64_t size) {
     glNamedBufferSubData(buffer_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(size), data);
@@ -58,14 +65,15 @@ void GLBuffer::read(uint64_t offset, void* out, uint64_t size) const {
 
 // ---- GLTexture
 
-GLTexture::GLTexture(GLDevice& device, const TextureDesc& desc) : TextureObject(device, desc), glDevice_(device) {
+GLTexture::GLTexture(GLDevice& device, const TextureDesc& desc)
+    : TextureObject(device, desc), glDevice_(device) {
     const GLFormat& f = glFormat(desc.format);
     const auto width = static_cast<GLsizei>(desc.width), height = static_cast<GLsizei>(desc.height);
     if (desc.samples > 1) {
         target_ = GL_TEXTURE_2D_MULTISAMPLE;
         glCreateTextures(target_, 1, &texture_);
-        glTextureStorage2DMultisample(texture_, static_cast<GLsizei>(desc.samples), f.internalFormat, width, height,
-                                      GL_TRUE);
+        glTextureStorage2DMultisample(texture_, static_cast<GLsizei>(desc.samples), f.internalFormat, width,
+                                      height, GL_TRUE);
     } else if (desc.type == TextureType::Texture2DArray) {
         target_ = GL_TEXTURE_2D_ARRAY;
         glCreateTextures(target_, 1, &texture_);
@@ -86,9 +94,11 @@ void GLTexture::releaseApiObject() noexcept {
 
 void GLTexture::upload(uint32_t mip, uint32_t layer, const void* data, uint64_t size) {
     const GLFormat& f = glFormat(desc().format);
-    const auto w = static_cast<GLsizei>(mipExtent(desc().width, mip)), h = static_cast<GLsizei>(mipExtent(desc().height, mip));
+    const auto w = static_cast<GLsizei>(mipExtent(desc().width, mip)),
+               h = static_cast<GLsizei>(mipExtent(desc().height, mip));
     if (target_ == GL_TEXTURE_2D_ARRAY)
-        glTextureSubImage3D(texture_, static_cast<GLint>(mip), 0, 0, static_cast<GLint>(layer), w, h, 1, f.format, f.type, data);
+        glTextureSubImage3D(texture_, static_cast<GLint>(mip), 0, 0, static_cast<GLint>(layer), w, h, 1,
+                            f.format, f.type, data);
     else
         glTextureSubImage2D(texture_, static_cast<GLint>(mip), 0, 0, w, h, f.format, f.type, data);
     (void)size;
@@ -102,8 +112,8 @@ TextureData GLTexture::read(uint32_t mip, uint32_t layer) const {
     data.height = mipExtent(desc().height, mip);
     data.bytes.resize(size_t(data.width) * data.height * formatInfo(data.format).bytesPerTexel);
     glGetTextureSubImage(texture_, static_cast<GLint>(mip), 0, 0, static_cast<GLint>(layer),
-                         static_cast<GLsizei>(data.width), static_cast<GLsizei>(data.height), 1, f.format, f.type,
-                         static_cast<GLsizei>(data.bytes.size()), data.bytes.data());
+                         static_cast<GLsizei>(data.width), static_cast<GLsizei>(data.height), 1, f.format,
+                         f.type, static_cast<GLsizei>(data.bytes.size()), data.bytes.data());
     if (data.format == Format::D24_UNORM_S8_UINT) {
         // GL packs depth in the high 24 bits; Facet's layout (as Vulkan's) keeps depth low and stencil high.
         for (size_t i = 0; i < data.bytes.size(); i += 4) {
@@ -120,8 +130,10 @@ TextureData GLTexture::read(uint32_t mip, uint32_t layer) const {
 
 GLSampler::GLSampler(GLDevice& device, const SamplerDesc& desc) : SamplerObject(device, desc) {
     glCreateSamplers(1, &sampler_);
-    glSamplerParameteri(sampler_, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(glMinFilter(desc.minFilter, desc.mipFilter)));
-    glSamplerParameteri(sampler_, GL_TEXTURE_MAG_FILTER, desc.magFilter == Filter::Linear ? GL_LINEAR : GL_NEAREST);
+    glSamplerParameteri(sampler_, GL_TEXTURE_MIN_FILTER,
+                        static_cast<GLint>(glMinFilter(desc.minFilter, desc.mipFilter)));
+    glSamplerParameteri(sampler_, GL_TEXTURE_MAG_FILTER,
+                        desc.magFilter == Filter::Linear ? GL_LINEAR : GL_NEAREST);
     glSamplerParameteri(sampler_, GL_TEXTURE_WRAP_S, static_cast<GLint>(glWrap(desc.wrapU)));
     glSamplerParameteri(sampler_, GL_TEXTURE_WRAP_T, static_cast<GLint>(glWrap(desc.wrapV)));
     glSamplerParameteri(sampler_, GL_TEXTURE_WRAP_R, static_cast<GLint>(glWrap(desc.wrapW)));
@@ -134,7 +146,9 @@ GLSampler::GLSampler(GLDevice& device, const SamplerDesc& desc) : SamplerObject(
     device.label(GL_SAMPLER, sampler_, this->name());
 }
 
-void GLSampler::releaseApiObject() noexcept { glDeleteSamplers(1, &sampler_); }
+void GLSampler::releaseApiObject() noexcept {
+    glDeleteSamplers(1, &sampler_);
+}
 
 // ---- GLShader
 
@@ -143,7 +157,8 @@ GLShader::GLShader(GLDevice& device, const CompiledShader& compiled) : ShaderObj
     try {
         for (const ShaderStageCode& stage : compiled.stages) {
             if (stage.glsl.empty())
-                fail(ErrorCode::InvalidArgument, "shader '" + compiled.name + "' has no GLSL for the OpenGL backend");
+                fail(ErrorCode::InvalidArgument,
+                     "shader '" + compiled.name + "' has no GLSL for the OpenGL backend");
             stages.push_back(compileStage(stageType(stage.stage), stage.glsl, compiled.name));
         }
     } catch (...) {
@@ -166,7 +181,8 @@ GLShader::GLShader(GLDevice& device, const CompiledShader& compiled) : ShaderObj
         log.resize(static_cast<size_t>(length));
         glDeleteProgram(program_);
         program_ = 0;
-        fail(ErrorCode::ShaderCompilation, compiled.name + ": the OpenGL driver cannot link the program: " + log);
+        fail(ErrorCode::ShaderCompilation,
+             compiled.name + ": the OpenGL driver cannot link the program: " + log);
     }
     baseInstanceLocation_ = glGetUniformLocation(program_, "SPIRV_Cross_BaseInstance");
     device.label(GL_PROGRAM, program_, this->name());
@@ -197,7 +213,9 @@ GLPipeline::GLPipeline(GLDevice& device, const GraphicsPipelineDesc& desc)
     device.label(GL_VERTEX_ARRAY, vertexArray_, this->name());
 }
 
-void GLPipeline::releaseApiObject() noexcept { glDeleteVertexArrays(1, &vertexArray_); }
+void GLPipeline::releaseApiObject() noexcept {
+    glDeleteVertexArrays(1, &vertexArray_);
+}
 
 void GLPipeline::applyState() const {
     const GraphicsPipelineDesc& d = desc();
@@ -217,7 +235,7 @@ void GLPipeline::applyState() const {
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(glCompare(d.depth.compare));
     } else if (d.depthFormat != Format::Undefined && d.depth.writeEnable) {
-        glEnable(GL_DEPTH_TEST);  // GL writes depth only while the test is enabled
+        glEnable(GL_DEPTH_TEST); // GL writes depth only while the test is enabled
         glDepthFunc(GL_ALWAYS);
     } else {
         glDisable(GL_DEPTH_TEST);
@@ -228,8 +246,8 @@ void GLPipeline::applyState() const {
         const BlendState b = i < d.blend.size() ? d.blend[i] : BlendState{};
         if (b.enable) {
             glEnablei(GL_BLEND, i);
-            glBlendFuncSeparatei(i, glBlendFactor(b.srcColor), glBlendFactor(b.dstColor), glBlendFactor(b.srcAlpha),
-                                 glBlendFactor(b.dstAlpha));
+            glBlendFuncSeparatei(i, glBlendFactor(b.srcColor), glBlendFactor(b.dstColor),
+                                 glBlendFactor(b.srcAlpha), glBlendFactor(b.dstAlpha));
             glBlendEquationSeparatei(i, glBlendOp(b.colorOp), glBlendOp(b.alphaOp));
         } else {
             glDisablei(GL_BLEND, i);
@@ -245,7 +263,9 @@ GLTimer::GLTimer(GLDevice& device, const std::string& name) : GpuTimerObject(dev
     glCreateQueries(GL_TIMESTAMP, 2, queries_.data());
 }
 
-void GLTimer::releaseApiObject() noexcept { glDeleteQueries(2, queries_.data()); }
+void GLTimer::releaseApiObject() noexcept {
+    glDeleteQueries(2, queries_.data());
+}
 
 void GLTimer::begin() {
     glQueryCounter(queries_[0], GL_TIMESTAMP);
@@ -267,4 +287,4 @@ double GLTimer::elapsedMilliseconds() const {
     return stop >= start ? double(stop - start) * 1e-6 : 0.0;
 }
 
-}  // namespace facet::gl
+} // namespace facet::gl

@@ -1,12 +1,11 @@
 // OpenGL implementations of Facet's GPU objects.
 #pragma once
 
-#include <glad/gl.h>
+#include "facet/detail/backend_interface.hpp"
 
 #include <array>
+#include <glad/gl.h>
 #include <vector>
-
-#include "facet/detail/backend_interface.hpp"
 
 namespace facet::gl {
 
@@ -57,7 +56,8 @@ public:
     GLShader(GLDevice& device, const CompiledShader& compiled);
     ~GLShader() override { releaseOnce(); }
     GLuint program() const noexcept { return program_; }
-    // SPIRV-Cross turns gl_InstanceIndex into gl_InstanceID + this uniform; -1 when the shader doesn't use it.
+    // SPIRV-Cross turns gl_InstanceIndex into gl_InstanceID + this uniform; -1 when the shader doesn't use
+    // it.
     GLint baseInstanceLocation() const noexcept { return baseInstanceLocation_; }
 
 private:
@@ -98,4 +98,4 @@ private:
     bool ended_ = false;
 };
 
-}  // namespace facet::gl
+} // namespace facet::gl

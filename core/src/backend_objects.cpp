@@ -1,8 +1,8 @@
-#include <string>
-
 #include "facet/detail/backend_interface.hpp"
 #include "facet/error.hpp"
 #include "facet/log.hpp"
+
+#include <string>
 
 namespace facet::detail {
 
@@ -70,7 +70,9 @@ void DeviceBackend::untrack(Object& object) noexcept {
     if (live_.erase(&object)) --stats_.live[static_cast<size_t>(object.kind())];
 }
 
-DeviceStats DeviceBackend::stats() const { return stats_; }
+DeviceStats DeviceBackend::stats() const {
+    return stats_;
+}
 
 void DeviceBackend::countValidationMessage(bool isError) noexcept {
     ++(isError ? stats_.validationErrors : stats_.validationWarnings);
@@ -89,4 +91,4 @@ void DeviceBackend::releaseLiveObjects() noexcept {
     stats_.live = {};
 }
 
-}  // namespace facet::detail
+} // namespace facet::detail

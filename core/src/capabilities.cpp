@@ -17,4 +17,4 @@ std::vector<uint32_t> Capabilities::sampleCounts(Format format) const {
     return counts;
 }
 
-}  // namespace facet
+} // namespace facet

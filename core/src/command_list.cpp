@@ -1,15 +1,17 @@
 #include "facet/command_list.hpp"
 
-#include <bit>
-#include <string>
-
 #include "facet/detail/backend_interface.hpp"
 #include "facet/error.hpp"
+
+#include <bit>
+#include <string>
 
 namespace facet {
 namespace {
 
-std::string quoted(const std::string& name) { return "'" + name + "'"; }
+std::string quoted(const std::string& name) {
+    return "'" + name + "'";
+}
 
 void checkAttachment(const Texture* texture, uint32_t mip, uint32_t layer, const char* role) {
     if (!texture || !texture->valid())
@@ -20,11 +22,11 @@ void checkAttachment(const Texture* texture, uint32_t mip, uint32_t layer, const
                                           " was created without TextureUsage::RenderTarget");
     if (mip >= d.mipLevels || layer >= d.layers)
         fail(ErrorCode::InvalidArgument, std::string("render pass ") + role + " texture " + quoted(d.name) +
-                                             ": mip " + std::to_string(mip) + " layer " + std::to_string(layer) +
-                                             " does not exist");
+                                             ": mip " + std::to_string(mip) + " layer " +
+                                             std::to_string(layer) + " does not exist");
 }
 
-}  // namespace
+} // namespace
 
 CommandList::CommandList() noexcept = default;
 CommandList::CommandList(std::unique_ptr<detail::CommandListObject> object) : object_(std::move(object)) {}
@@ -34,7 +36,8 @@ CommandList& CommandList::operator=(CommandList&&) noexcept = default;
 
 detail::CommandListObject& CommandList::object() const {
     if (!object_)
-        fail(ErrorCode::InvalidUsage, "use of an empty CommandList handle (default-constructed or moved-from)");
+        fail(ErrorCode::InvalidUsage,
+             "use of an empty CommandList handle (default-constructed or moved-from)");
     return *object_;
 }
 
@@ -61,8 +64,8 @@ void CommandList::requireDrawable(const char* what) const {
     const uint32_t missingSlots = pipeline_->requiredVertexSlots() & ~boundVertexSlots_;
     if (missingSlots)
         fail(ErrorCode::InvalidUsage, std::string(what) + " with pipeline " + quoted(pipeline_->name()) +
-                                          ": vertex buffer slot " + std::to_string(std::countr_zero(missingSlots)) +
-                                          " is not bound");
+                                          ": vertex buffer slot " +
+                                          std::to_string(std::countr_zero(missingSlots)) + " is not bound");
     const auto& required = pipeline_->requiredResources();
     for (uint32_t set = 0; set < required.size(); ++set) {
         const uint64_t missing = required[set] & ~boundResources_[set];
@@ -70,18 +73,20 @@ void CommandList::requireDrawable(const char* what) const {
         const uint32_t binding = static_cast<uint32_t>(std::countr_zero(missing));
         std::string resource = "(set " + std::to_string(set) + ", binding " + std::to_string(binding) + ")";
         for (const UniformBlock& b : pipeline_->reflection().uniformBlocks)
-            if (b.set == set && b.binding == binding) resource = "uniform block " + quoted(b.name) + " " + resource;
+            if (b.set == set && b.binding == binding)
+                resource = "uniform block " + quoted(b.name) + " " + resource;
         for (const SampledImage& s : pipeline_->reflection().sampledImages)
             if (s.set == set && s.binding == binding) resource = "texture " + quoted(s.name) + " " + resource;
-        fail(ErrorCode::InvalidUsage, std::string(what) + " with pipeline " + quoted(pipeline_->name()) + ": " +
-                                          resource + " is not bound");
+        fail(ErrorCode::InvalidUsage, std::string(what) + " with pipeline " + quoted(pipeline_->name()) +
+                                          ": " + resource + " is not bound");
     }
 }
 
 void CommandList::markBound(uint32_t set, uint32_t binding) {
     if (set >= boundResources_.size() || binding >= 64)
         fail(ErrorCode::InvalidArgument, "binding (set " + std::to_string(set) + ", binding " +
-                                             std::to_string(binding) + ") is beyond Facet's 4 sets of 64 bindings");
+                                             std::to_string(binding) +
+                                             ") is beyond Facet's 4 sets of 64 bindings");
     boundResources_[set] |= 1ull << binding;
 }
 
@@ -101,7 +106,8 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
     if (pass.colors.empty() && !pass.depth.texture)
         fail(ErrorCode::InvalidArgument, "render pass '" + pass.label + "' has no attachments");
     if (pass.colors.size() > kMaxColorAttachments)
-        fail(ErrorCode::InvalidArgument, "render pass '" + pass.label + "' has more than 8 colour attachments");
+        fail(ErrorCode::InvalidArgument,
+             "render pass '" + pass.label + "' has more than 8 colour attachments");
 
     uint32_t width = 0, height = 0, samples = 0;
     auto checkExtent = [&](const Texture& t, uint32_t mip) {
@@ -109,11 +115,11 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
         if (samples == 0) {
             width = w, height = h, samples = s;
         } else if (w != width || h != height || s != samples) {
-            fail(ErrorCode::InvalidArgument, "render pass '" + pass.label + "': attachment " + quoted(t.desc().name) +
-                                                 " is " + std::to_string(w) + "x" + std::to_string(h) + " with " +
-                                                 std::to_string(s) + " sample(s), unlike the others (" +
-                                                 std::to_string(width) + "x" + std::to_string(height) + ", " +
-                                                 std::to_string(samples) + ")");
+            fail(ErrorCode::InvalidArgument,
+                 "render pass '" + pass.label + "': attachment " + quoted(t.desc().name) + " is " +
+                     std::to_string(w) + "x" + std::to_string(h) + " with " + std::to_string(s) +
+                     " sample(s), unlike the others (" + std::to_string(width) + "x" +
+                     std::to_string(height) + ", " + std::to_string(samples) + ")");
         }
     };
     passColorCount_ = 0;
@@ -128,9 +134,11 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
             checkAttachment(c.resolveTarget, 0, 0, "resolve target");
             const TextureDesc& r = c.resolveTarget->desc();
             if (c.texture->desc().samples == 1 || r.samples != 1)
-                fail(ErrorCode::InvalidArgument, "render pass '" + pass.label +
-                                                     "': a resolve target needs a multisampled attachment and "
-                                                     "a single-sampled target (" + quoted(r.name) + ")");
+                fail(ErrorCode::InvalidArgument,
+                     "render pass '" + pass.label +
+                         "': a resolve target needs a multisampled attachment and "
+                         "a single-sampled target (" +
+                         quoted(r.name) + ")");
             if (r.format != c.texture->format() || r.width != c.texture->width(c.mip) ||
                 r.height != c.texture->height(c.mip))
                 fail(ErrorCode::InvalidArgument, "render pass '" + pass.label + "': resolve target " +
@@ -144,7 +152,8 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
         checkAttachment(pass.depth.texture, 0, pass.depth.layer, "depth attachment");
         if (!isDepthFormat(pass.depth.texture->format()))
             fail(ErrorCode::InvalidArgument, "render pass '" + pass.label + "': depth attachment " +
-                                                 quoted(pass.depth.texture->desc().name) + " has the colour format " +
+                                                 quoted(pass.depth.texture->desc().name) +
+                                                 " has the colour format " +
                                                  std::string(toString(pass.depth.texture->format())));
         checkExtent(*pass.depth.texture, 0);
         passDepthFormat_ = pass.depth.texture->format();
@@ -181,13 +190,15 @@ void CommandList::bindPipeline(const GraphicsPipeline& pipeline) {
     const GraphicsPipelineDesc& d = p.desc();
     bool matches = d.colorFormats.size() == passColorCount_ && d.depthFormat == passDepthFormat_ &&
                    d.samples == passSamples_;
-    for (uint32_t i = 0; matches && i < passColorCount_; ++i) matches = d.colorFormats[i] == passColorFormats_[i];
+    for (uint32_t i = 0; matches && i < passColorCount_; ++i)
+        matches = d.colorFormats[i] == passColorFormats_[i];
     if (!matches) {
         std::string pass;
-        for (uint32_t i = 0; i < passColorCount_; ++i) pass += std::string(toString(passColorFormats_[i])) + " ";
+        for (uint32_t i = 0; i < passColorCount_; ++i)
+            pass += std::string(toString(passColorFormats_[i])) + " ";
         fail(ErrorCode::InvalidUsage, "pipeline " + quoted(p.name()) +
-                                          " was made for other attachments than the open render pass (" + pass +
-                                          "depth " + std::string(toString(passDepthFormat_)) + ", " +
+                                          " was made for other attachments than the open render pass (" +
+                                          pass + "depth " + std::string(toString(passDepthFormat_)) + ", " +
                                           std::to_string(passSamples_) + " sample(s))");
     }
     pipeline_ = &p;
@@ -199,9 +210,12 @@ void CommandList::bindVertexBuffer(uint32_t slot, const Buffer& buffer, uint64_t
     const detail::BufferObject& b = buffer.object();
     b.device();
     if (!hasAny(b.desc().usage, BufferUsage::Vertex))
-        fail(ErrorCode::InvalidUsage, "buffer " + quoted(b.name()) + " bound as a vertex buffer lacks BufferUsage::Vertex");
-    if (slot >= 16) fail(ErrorCode::InvalidArgument, "vertex buffer slot " + std::to_string(slot) + " is beyond 15");
-    if (offset >= b.desc().size) fail(ErrorCode::InvalidArgument, "vertex buffer offset is beyond buffer " + quoted(b.name()));
+        fail(ErrorCode::InvalidUsage,
+             "buffer " + quoted(b.name()) + " bound as a vertex buffer lacks BufferUsage::Vertex");
+    if (slot >= 16)
+        fail(ErrorCode::InvalidArgument, "vertex buffer slot " + std::to_string(slot) + " is beyond 15");
+    if (offset >= b.desc().size)
+        fail(ErrorCode::InvalidArgument, "vertex buffer offset is beyond buffer " + quoted(b.name()));
     boundVertexSlots_ |= 1u << slot;
     object_->bindVertexBuffer(slot, b, offset);
 }
@@ -211,20 +225,22 @@ void CommandList::bindIndexBuffer(const Buffer& buffer, IndexType type, uint64_t
     const detail::BufferObject& b = buffer.object();
     b.device();
     if (!hasAny(b.desc().usage, BufferUsage::Index))
-        fail(ErrorCode::InvalidUsage, "buffer " + quoted(b.name()) + " bound as an index buffer lacks BufferUsage::Index");
+        fail(ErrorCode::InvalidUsage,
+             "buffer " + quoted(b.name()) + " bound as an index buffer lacks BufferUsage::Index");
     if (offset % (type == IndexType::UInt16 ? 2 : 4))
         fail(ErrorCode::InvalidArgument, "index buffer offset must be a multiple of the index size");
     indexBufferBound_ = true;
     object_->bindIndexBuffer(b, type, offset);
 }
 
-void CommandList::bindUniformBuffer(std::string_view name, const Buffer& buffer, uint64_t offset, uint64_t size) {
+void CommandList::bindUniformBuffer(std::string_view name, const Buffer& buffer, uint64_t offset,
+                                    uint64_t size) {
     requireInPass("bindUniformBuffer");
     if (!pipeline_) fail(ErrorCode::InvalidUsage, "bindUniformBuffer by name before a pipeline is bound");
     const UniformBlock* block = pipeline_->reflection().findUniformBlock(name);
     if (!block)
-        fail(ErrorCode::InvalidArgument, "pipeline " + quoted(pipeline_->name()) + " has no uniform block named '" +
-                                             std::string(name) + "'");
+        fail(ErrorCode::InvalidArgument, "pipeline " + quoted(pipeline_->name()) +
+                                             " has no uniform block named '" + std::string(name) + "'");
     bindUniformBuffer(block->set, block->binding, buffer, offset, size);
 }
 
@@ -234,12 +250,15 @@ void CommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const Buffer
     const detail::BufferObject& b = buffer.object();
     b.device();
     if (!hasAny(b.desc().usage, BufferUsage::Uniform))
-        fail(ErrorCode::InvalidUsage, "buffer " + quoted(b.name()) + " bound as a uniform buffer lacks BufferUsage::Uniform");
+        fail(ErrorCode::InvalidUsage,
+             "buffer " + quoted(b.name()) + " bound as a uniform buffer lacks BufferUsage::Uniform");
     const Limits& limits = b.device().capabilities().limits;
     if (offset % limits.uniformBufferOffsetAlignment)
-        fail(ErrorCode::InvalidArgument, "uniform buffer offset " + std::to_string(offset) + " is not a multiple of " +
+        fail(ErrorCode::InvalidArgument, "uniform buffer offset " + std::to_string(offset) +
+                                             " is not a multiple of " +
                                              std::to_string(limits.uniformBufferOffsetAlignment));
-    if (offset >= b.desc().size) fail(ErrorCode::InvalidArgument, "uniform buffer offset is beyond buffer " + quoted(b.name()));
+    if (offset >= b.desc().size)
+        fail(ErrorCode::InvalidArgument, "uniform buffer offset is beyond buffer " + quoted(b.name()));
     if (size == 0) size = b.desc().size - offset;
     if (size > b.desc().size - offset)
         fail(ErrorCode::InvalidArgument, "uniform buffer range overruns buffer " + quoted(b.name()));
@@ -252,19 +271,21 @@ void CommandList::bindTexture(std::string_view name, const Texture& texture, con
     if (!pipeline_) fail(ErrorCode::InvalidUsage, "bindTexture by name before a pipeline is bound");
     const SampledImage* image = pipeline_->reflection().findSampledImage(name);
     if (!image)
-        fail(ErrorCode::InvalidArgument, "pipeline " + quoted(pipeline_->name()) + " has no texture named '" +
-                                             std::string(name) + "'");
+        fail(ErrorCode::InvalidArgument,
+             "pipeline " + quoted(pipeline_->name()) + " has no texture named '" + std::string(name) + "'");
     bindTexture(image->set, image->binding, texture, sampler);
 }
 
-void CommandList::bindTexture(uint32_t set, uint32_t binding, const Texture& texture, const Sampler& sampler) {
+void CommandList::bindTexture(uint32_t set, uint32_t binding, const Texture& texture,
+                              const Sampler& sampler) {
     requireInPass("bindTexture");
     const detail::TextureObject& t = texture.object();
     const detail::SamplerObject& s = sampler.object();
     t.device();
     s.device();
     if (!hasAny(t.desc().usage, TextureUsage::Sampled))
-        fail(ErrorCode::InvalidUsage, "texture " + quoted(t.name()) + " is bound for sampling but lacks TextureUsage::Sampled");
+        fail(ErrorCode::InvalidUsage,
+             "texture " + quoted(t.name()) + " is bound for sampling but lacks TextureUsage::Sampled");
     markBound(set, binding);
     object_->bindTexture(set, binding, t, s);
 }
@@ -273,27 +294,32 @@ void CommandList::pushConstants(const void* data, uint32_t size, uint32_t offset
     requireInPass("pushConstants");
     if (!pipeline_) fail(ErrorCode::InvalidUsage, "pushConstants before a pipeline is bound");
     const auto& block = pipeline_->reflection().pushConstants;
-    if (!block) fail(ErrorCode::InvalidUsage, "pipeline " + quoted(pipeline_->name()) + " has no push-constant block");
+    if (!block)
+        fail(ErrorCode::InvalidUsage,
+             "pipeline " + quoted(pipeline_->name()) + " has no push-constant block");
     if (!data || offset + uint64_t(size) > block->size)
         fail(ErrorCode::InvalidArgument, "pushConstants of " + std::to_string(size) + " bytes at offset " +
-                                             std::to_string(offset) + " overruns the " + std::to_string(block->size) +
-                                             "-byte block of pipeline " + quoted(pipeline_->name()));
+                                             std::to_string(offset) + " overruns the " +
+                                             std::to_string(block->size) + "-byte block of pipeline " +
+                                             quoted(pipeline_->name()));
     object_->pushConstants(data, size, offset);
 }
 
-void CommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex, uint32_t firstInstance) {
+void CommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,
+                       uint32_t firstInstance) {
     requireDrawable("draw");
     object_->draw(vertexCount, instanceCount, firstVertex, firstInstance);
 }
 
-void CommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex, int32_t vertexOffset,
-                              uint32_t firstInstance) {
+void CommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex,
+                              int32_t vertexOffset, uint32_t firstInstance) {
     requireDrawable("drawIndexed");
     if (!indexBufferBound_) fail(ErrorCode::InvalidUsage, "drawIndexed without a bound index buffer");
     object_->drawIndexed(indexCount, instanceCount, firstIndex, vertexOffset, firstInstance);
 }
 
-void CommandList::copyBuffer(const Buffer& src, uint64_t srcOffset, Buffer& dst, uint64_t dstOffset, uint64_t size) {
+void CommandList::copyBuffer(const Buffer& src, uint64_t srcOffset, Buffer& dst, uint64_t dstOffset,
+                             uint64_t size) {
     requireOutsidePass("copyBuffer");
     const detail::BufferObject& s = src.object();
     detail::BufferObject& d = dst.object();
@@ -304,7 +330,8 @@ void CommandList::copyBuffer(const Buffer& src, uint64_t srcOffset, Buffer& dst,
         fail(ErrorCode::InvalidArgument, "copyBuffer of " + std::to_string(size) + " bytes overruns " +
                                              quoted(s.name()) + " or " + quoted(d.name()));
     if (&s == &d && srcOffset < dstOffset + size && dstOffset < srcOffset + size)
-        fail(ErrorCode::InvalidArgument, "copyBuffer within " + quoted(s.name()) + " with overlapping ranges");
+        fail(ErrorCode::InvalidArgument,
+             "copyBuffer within " + quoted(s.name()) + " with overlapping ranges");
     object_->copyBuffer(s, srcOffset, d, dstOffset, size);
 }
 
@@ -320,7 +347,7 @@ void checkCopyable(const TextureDesc& d, uint32_t mip, uint32_t layer, const cha
                                              std::to_string(mip) + " layer " + std::to_string(layer));
 }
 
-}  // namespace
+} // namespace
 
 void CommandList::copyBufferToTexture(const Buffer& src, uint64_t srcOffset, Texture& dst, uint32_t mip,
                                       uint32_t layer) {
@@ -335,8 +362,9 @@ void CommandList::copyBufferToTexture(const Buffer& src, uint64_t srcOffset, Tex
                                          ": only single-sampled colour textures can be filled from buffers");
     const uint64_t bytes = levelBytes(d.desc(), mip);
     if (srcOffset > s.desc().size || bytes > s.desc().size - srcOffset)
-        fail(ErrorCode::InvalidArgument, "copyBufferToTexture needs " + std::to_string(bytes) + " bytes from buffer " +
-                                             quoted(s.name()) + " at offset " + std::to_string(srcOffset));
+        fail(ErrorCode::InvalidArgument, "copyBufferToTexture needs " + std::to_string(bytes) +
+                                             " bytes from buffer " + quoted(s.name()) + " at offset " +
+                                             std::to_string(srcOffset));
     object_->copyBufferToTexture(s, srcOffset, d, mip, layer);
 }
 
@@ -353,13 +381,14 @@ void CommandList::copyTextureToBuffer(const Texture& src, uint32_t mip, uint32_t
                                          ": only single-sampled colour textures can be copied to buffers");
     const uint64_t bytes = levelBytes(s.desc(), mip);
     if (dstOffset > d.desc().size || bytes > d.desc().size - dstOffset)
-        fail(ErrorCode::InvalidArgument, "copyTextureToBuffer needs " + std::to_string(bytes) + " bytes in buffer " +
-                                             quoted(d.name()) + " at offset " + std::to_string(dstOffset));
+        fail(ErrorCode::InvalidArgument, "copyTextureToBuffer needs " + std::to_string(bytes) +
+                                             " bytes in buffer " + quoted(d.name()) + " at offset " +
+                                             std::to_string(dstOffset));
     object_->copyTextureToBuffer(s, mip, layer, d, dstOffset);
 }
 
-void CommandList::copyTexture(const Texture& src, uint32_t srcMip, uint32_t srcLayer, Texture& dst, uint32_t dstMip,
-                              uint32_t dstLayer) {
+void CommandList::copyTexture(const Texture& src, uint32_t srcMip, uint32_t srcLayer, Texture& dst,
+                              uint32_t dstMip, uint32_t dstLayer) {
     requireOutsidePass("copyTexture");
     const detail::TextureObject& s = src.object();
     detail::TextureObject& d = dst.object();
@@ -373,7 +402,8 @@ void CommandList::copyTexture(const Texture& src, uint32_t srcMip, uint32_t srcL
         fail(ErrorCode::InvalidArgument, "copyTexture from " + quoted(s.name()) + " to " + quoted(d.name()) +
                                              ": formats, sample counts and level sizes must match");
     if (&s == &d && srcMip == dstMip && srcLayer == dstLayer)
-        fail(ErrorCode::InvalidArgument, "copyTexture of " + quoted(s.name()) + " onto the same level and layer");
+        fail(ErrorCode::InvalidArgument,
+             "copyTexture of " + quoted(s.name()) + " onto the same level and layer");
     object_->copyTexture(s, srcMip, srcLayer, d, dstMip, dstLayer);
 }
 
@@ -382,7 +412,8 @@ void CommandList::generateMips(Texture& texture) {
     detail::TextureObject& t = texture.object();
     t.device();
     if (t.desc().samples > 1 || isDepthFormat(t.desc().format))
-        fail(ErrorCode::Unsupported, "generateMips on " + quoted(t.name()) + ": needs a single-sampled colour texture");
+        fail(ErrorCode::Unsupported,
+             "generateMips on " + quoted(t.name()) + ": needs a single-sampled colour texture");
     if (t.desc().mipLevels > 1) object_->generateMips(t);
 }
 
@@ -398,4 +429,4 @@ void CommandList::endTimer(GpuTimer& timer) {
     object_->endTimer(timer.object());
 }
 
-}  // namespace facet
+} // namespace facet

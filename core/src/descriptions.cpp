@@ -1,10 +1,10 @@
 #include "facet/descriptions.hpp"
 
+#include "facet/error.hpp"
+
 #include <algorithm>
 #include <array>
 #include <bit>
-
-#include "facet/error.hpp"
 
 namespace facet {
 
@@ -35,7 +35,8 @@ const VertexFormatInfo& vertexFormatInfo(VertexFormat format) {
         {"Int4", 4, 16, K::Int},
     }};
     const auto index = static_cast<size_t>(format);
-    if (index >= table.size()) fail(ErrorCode::InvalidArgument, "unknown vertex format value " + std::to_string(index));
+    if (index >= table.size())
+        fail(ErrorCode::InvalidArgument, "unknown vertex format value " + std::to_string(index));
     return table[index];
 }
 
@@ -56,4 +57,4 @@ BlendState BlendState::additive() {
     return s;
 }
 
-}  // namespace facet
+} // namespace facet

@@ -1,9 +1,9 @@
 #include "facet/device.hpp"
 
-#include <bit>
-
 #include "facet/detail/backend_interface.hpp"
 #include "facet/error.hpp"
+
+#include <bit>
 
 namespace facet {
 namespace {
@@ -20,8 +20,9 @@ void validateTexture(const TextureDesc& desc, const Capabilities& caps) {
     if (desc.width == 0 || desc.height == 0 || desc.layers == 0)
         fail(ErrorCode::InvalidArgument, name + " has a zero width, height or layer count");
     if (desc.width > caps.limits.maxTextureSize2D || desc.height > caps.limits.maxTextureSize2D)
-        fail(ErrorCode::Unsupported, name + " is " + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
-                                         "; the device allows at most " + std::to_string(caps.limits.maxTextureSize2D));
+        fail(ErrorCode::Unsupported, name + " is " + std::to_string(desc.width) + "x" +
+                                         std::to_string(desc.height) + "; the device allows at most " +
+                                         std::to_string(caps.limits.maxTextureSize2D));
     if (desc.type == TextureType::Texture2D && desc.layers != 1)
         fail(ErrorCode::InvalidArgument, name + " is a Texture2D with " + std::to_string(desc.layers) +
                                              " layers; use TextureType::Texture2DArray");
@@ -30,7 +31,8 @@ void validateTexture(const TextureDesc& desc, const Capabilities& caps) {
     const uint32_t fullChain = fullMipCount(desc.width, desc.height);
     if (desc.mipLevels > fullChain)
         fail(ErrorCode::InvalidArgument, name + " asks for " + std::to_string(desc.mipLevels) +
-                                             " mip levels; a chain of that size has " + std::to_string(fullChain));
+                                             " mip levels; a chain of that size has " +
+                                             std::to_string(fullChain));
     if (desc.samples != 1) {
         if (!caps.supportsSampleCount(desc.format, desc.samples))
             fail(ErrorCode::Unsupported, name + ": " + std::to_string(desc.samples) + " samples of " +
@@ -38,10 +40,12 @@ void validateTexture(const TextureDesc& desc, const Capabilities& caps) {
                                              " are not supported; supported sample counts: " +
                                              listCounts(caps.sampleCounts(desc.format)));
         if (desc.mipLevels != 1 || desc.type != TextureType::Texture2D)
-            fail(ErrorCode::InvalidArgument, name + ": multisampled textures have one mip level and one layer");
+            fail(ErrorCode::InvalidArgument,
+                 name + ": multisampled textures have one mip level and one layer");
         if (hasAny(desc.usage, TextureUsage::Sampled))
             fail(ErrorCode::InvalidArgument,
-                 name + ": multisampled textures cannot be sampled; resolve them into a single-sampled texture");
+                 name +
+                     ": multisampled textures cannot be sampled; resolve them into a single-sampled texture");
     }
 }
 
@@ -60,9 +64,9 @@ void validatePipeline(const GraphicsPipelineDesc& desc, const Capabilities& caps
         fail(ErrorCode::InvalidArgument, name + " asks for " + std::to_string(desc.samples) + " samples");
     auto checkSamples = [&](Format f) {
         if (!caps.supportsSampleCount(f, desc.samples))
-            fail(ErrorCode::Unsupported, name + ": " + std::to_string(desc.samples) + " samples of " +
-                                             std::string(toString(f)) + " are not supported; supported sample counts: " +
-                                             listCounts(caps.sampleCounts(f)));
+            fail(ErrorCode::Unsupported,
+                 name + ": " + std::to_string(desc.samples) + " samples of " + std::string(toString(f)) +
+                     " are not supported; supported sample counts: " + listCounts(caps.sampleCounts(f)));
     };
     for (Format f : desc.colorFormats) checkSamples(f);
     if (desc.depthFormat != Format::Undefined) checkSamples(desc.depthFormat);
@@ -83,8 +87,8 @@ void validatePipeline(const GraphicsPipelineDesc& desc, const Capabilities& caps
             (info.shaderKind == VertexFormatInfo::Kind::Int && input.type.base == ShaderBaseType::Int);
         if (!typeMatches)
             fail(ErrorCode::InvalidArgument, name + ": vertex format " + info.name + " at location " +
-                                                 std::to_string(input.location) + " does not match the type of '" +
-                                                 input.name + "'");
+                                                 std::to_string(input.location) +
+                                                 " does not match the type of '" + input.name + "'");
     }
     for (const VertexAttribute& a : desc.vertexLayout.attributes) {
         if (a.bufferSlot >= desc.vertexLayout.buffers.size())
@@ -92,26 +96,36 @@ void validatePipeline(const GraphicsPipelineDesc& desc, const Capabilities& caps
                                                  " reads buffer slot " + std::to_string(a.bufferSlot) +
                                                  " which the layout does not describe");
         if (a.location >= caps.limits.maxVertexAttributes)
-            fail(ErrorCode::Unsupported, name + ": attribute location " + std::to_string(a.location) + " is too high");
+            fail(ErrorCode::Unsupported,
+                 name + ": attribute location " + std::to_string(a.location) + " is too high");
     }
     if (reflection.colorOutputs > desc.colorFormats.size())
-        fail(ErrorCode::InvalidArgument, name + ": the shader writes " + std::to_string(reflection.colorOutputs) +
-                                             " colour outputs but the pipeline has " +
-                                             std::to_string(desc.colorFormats.size()) + " colour attachment(s)");
+        fail(ErrorCode::InvalidArgument,
+             name + ": the shader writes " + std::to_string(reflection.colorOutputs) +
+                 " colour outputs but the pipeline has " + std::to_string(desc.colorFormats.size()) +
+                 " colour attachment(s)");
 }
 
-}  // namespace
+} // namespace
 
 const char* toString(ObjectKind kind) {
     switch (kind) {
-    case ObjectKind::Buffer: return "Buffer";
-    case ObjectKind::Texture: return "Texture";
-    case ObjectKind::Sampler: return "Sampler";
-    case ObjectKind::Shader: return "Shader";
-    case ObjectKind::Pipeline: return "GraphicsPipeline";
-    case ObjectKind::CommandList: return "CommandList";
-    case ObjectKind::GpuTimer: return "GpuTimer";
-    case ObjectKind::Count: break;
+    case ObjectKind::Buffer:
+        return "Buffer";
+    case ObjectKind::Texture:
+        return "Texture";
+    case ObjectKind::Sampler:
+        return "Sampler";
+    case ObjectKind::Shader:
+        return "Shader";
+    case ObjectKind::Pipeline:
+        return "GraphicsPipeline";
+    case ObjectKind::CommandList:
+        return "CommandList";
+    case ObjectKind::GpuTimer:
+        return "GpuTimer";
+    case ObjectKind::Count:
+        break;
     }
     return "object";
 }
@@ -138,17 +152,26 @@ detail::DeviceBackend& Device::impl() const {
 Device& Device::operator=(Device&&) noexcept = default;
 Device::~Device() = default;
 
-Backend Device::backend() const { return impl().backend(); }
-const Capabilities& Device::capabilities() const { return impl().capabilities(); }
-DeviceStats Device::stats() const { return impl().stats(); }
-ShaderCompiler& Device::shaderCompiler() { return *compiler_; }
+Backend Device::backend() const {
+    return impl().backend();
+}
+const Capabilities& Device::capabilities() const {
+    return impl().capabilities();
+}
+DeviceStats Device::stats() const {
+    return impl().stats();
+}
+ShaderCompiler& Device::shaderCompiler() {
+    return *compiler_;
+}
 ShaderTarget Device::shaderTarget() const {
     return backend() == Backend::Vulkan ? ShaderTarget::Vulkan : ShaderTarget::OpenGL;
 }
 
 Buffer Device::createBuffer(const BufferDesc& desc, const void* initialData) {
     if (desc.size == 0) fail(ErrorCode::InvalidArgument, "buffer '" + desc.name + "' has size 0");
-    if (desc.usage == BufferUsage::None) fail(ErrorCode::InvalidArgument, "buffer '" + desc.name + "' has no usage");
+    if (desc.usage == BufferUsage::None)
+        fail(ErrorCode::InvalidArgument, "buffer '" + desc.name + "' has no usage");
     return Buffer(impl().createBuffer(desc, initialData));
 }
 
@@ -160,15 +183,18 @@ Texture Device::createTexture(const TextureDesc& desc) {
 }
 
 Sampler Device::createSampler(const SamplerDesc& desc) {
-    if (desc.maxAnisotropy < 1.0f) fail(ErrorCode::InvalidArgument, "sampler '" + desc.name + "': maxAnisotropy < 1");
-    if (desc.minLod > desc.maxLod) fail(ErrorCode::InvalidArgument, "sampler '" + desc.name + "': minLod > maxLod");
+    if (desc.maxAnisotropy < 1.0f)
+        fail(ErrorCode::InvalidArgument, "sampler '" + desc.name + "': maxAnisotropy < 1");
+    if (desc.minLod > desc.maxLod)
+        fail(ErrorCode::InvalidArgument, "sampler '" + desc.name + "': minLod > maxLod");
     return Sampler(impl().createSampler(desc));
 }
 
 Shader Device::createShader(const CompiledShader& compiled) {
     if (compiled.target != shaderTarget())
-        fail(ErrorCode::InvalidArgument, "shader '" + compiled.name + "' was compiled for " + toString(compiled.target) +
-                                             ", not for this " + toString(backend()) + " device");
+        fail(ErrorCode::InvalidArgument, "shader '" + compiled.name + "' was compiled for " +
+                                             toString(compiled.target) + ", not for this " +
+                                             toString(backend()) + " device");
     return Shader(impl().createShader(compiled));
 }
 
@@ -199,9 +225,13 @@ void Device::submit(CommandList& commands) {
     commands.state_ = CommandList::State::Submitted;
 }
 
-void Device::waitIdle() { impl().waitIdle(); }
+void Device::waitIdle() {
+    impl().waitIdle();
+}
 
-bool Device::hasSwapchain() const { return impl().hasSwapchain(); }
+bool Device::hasSwapchain() const {
+    return impl().hasSwapchain();
+}
 
 Texture& Device::acquireSwapchainTexture() {
     if (!hasSwapchain()) fail(ErrorCode::InvalidUsage, "acquireSwapchainTexture on a headless device");
@@ -213,4 +243,4 @@ void Device::present() {
     impl().present();
 }
 
-}  // namespace facet
+} // namespace facet

@@ -1,8 +1,8 @@
 #include "facet/format.hpp"
 
-#include <array>
-
 #include "facet/error.hpp"
+
+#include <array>
 
 namespace facet {
 
@@ -22,8 +22,9 @@ const FormatInfo& formatInfo(Format format) {
         {"D24_UNORM_S8_UINT", 4, 2, true, true, false, false},
     }};
     const auto index = static_cast<size_t>(format);
-    if (index >= table.size()) fail(ErrorCode::InvalidArgument, "unknown texture format value " + std::to_string(index));
+    if (index >= table.size())
+        fail(ErrorCode::InvalidArgument, "unknown texture format value " + std::to_string(index));
     return table[index];
 }
 
-}  // namespace facet
+} // namespace facet

@@ -10,10 +10,14 @@ namespace {
 
 const char* levelName(LogLevel level) {
     switch (level) {
-    case LogLevel::Debug: return "debug";
-    case LogLevel::Info: return "info";
-    case LogLevel::Warning: return "warning";
-    case LogLevel::Error: return "error";
+    case LogLevel::Debug:
+        return "debug";
+    case LogLevel::Info:
+        return "info";
+    case LogLevel::Warning:
+        return "warning";
+    case LogLevel::Error:
+        return "error";
     }
     return "?";
 }
@@ -29,7 +33,8 @@ LogLevel initialLevel() {
 }
 
 void printToStderr(LogLevel level, std::string_view message) {
-    std::fprintf(stderr, "facet %s: %.*s\n", levelName(level), static_cast<int>(message.size()), message.data());
+    std::fprintf(stderr, "facet %s: %.*s\n", levelName(level), static_cast<int>(message.size()),
+                 message.data());
 }
 
 struct LogState {
@@ -43,7 +48,7 @@ LogState& state() {
     return s;
 }
 
-}  // namespace
+} // namespace
 
 LogSink setLogSink(LogSink sink) {
     std::lock_guard lock(state().mutex);
@@ -68,4 +73,4 @@ void log(LogLevel level, std::string_view message) {
     state().sink(level, message);
 }
 
-}  // namespace facet
+} // namespace facet

@@ -7,19 +7,19 @@ namespace facet {
 namespace {
 
 [[noreturn]] void emptyHandle(const char* kind) {
-    fail(ErrorCode::InvalidUsage, std::string("use of an empty ") + kind +
-                                      " handle (default-constructed or moved-from)");
+    fail(ErrorCode::InvalidUsage,
+         std::string("use of an empty ") + kind + " handle (default-constructed or moved-from)");
 }
 
 void checkSubresource(const TextureDesc& desc, uint32_t mip, uint32_t layer, const char* what) {
     if (mip >= desc.mipLevels || layer >= desc.layers)
         fail(ErrorCode::InvalidArgument, std::string(what) + " of texture '" + desc.name + "': mip " +
                                              std::to_string(mip) + " layer " + std::to_string(layer) +
-                                             " is outside its " + std::to_string(desc.mipLevels) + " mip(s) and " +
-                                             std::to_string(desc.layers) + " layer(s)");
+                                             " is outside its " + std::to_string(desc.mipLevels) +
+                                             " mip(s) and " + std::to_string(desc.layers) + " layer(s)");
 }
 
-}  // namespace
+} // namespace
 
 // ---- Buffer
 
@@ -46,11 +46,13 @@ detail::BufferObject& Buffer::object() const {
     return *object_;
 }
 
-const BufferDesc& Buffer::desc() const { return object().desc(); }
+const BufferDesc& Buffer::desc() const {
+    return object().desc();
+}
 
 void Buffer::upload(const void* data, uint64_t size, uint64_t offset) {
     detail::BufferObject& buffer = object();
-    buffer.device();  // a buffer whose device is gone cannot be written
+    buffer.device(); // a buffer whose device is gone cannot be written
     if (offset > buffer.desc().size || size > buffer.desc().size - offset)
         fail(ErrorCode::InvalidArgument, "upload of " + std::to_string(size) + " bytes at offset " +
                                              std::to_string(offset) + " overruns buffer '" + buffer.name() +
@@ -99,7 +101,9 @@ detail::TextureObject& Texture::object() const {
     return *object_;
 }
 
-const TextureDesc& Texture::desc() const { return object().desc(); }
+const TextureDesc& Texture::desc() const {
+    return object().desc();
+}
 
 void Texture::upload(const void* data, uint64_t size, uint32_t mip, uint32_t layer) {
     detail::TextureObject& texture = object();
@@ -107,15 +111,18 @@ void Texture::upload(const void* data, uint64_t size, uint32_t mip, uint32_t lay
     const TextureDesc& d = texture.desc();
     checkSubresource(d, mip, layer, "upload");
     if (d.samples > 1)
-        fail(ErrorCode::InvalidUsage, "texture '" + d.name + "' is multisampled: render into it instead of uploading");
+        fail(ErrorCode::InvalidUsage,
+             "texture '" + d.name + "' is multisampled: render into it instead of uploading");
     if (d.format == Format::D24_UNORM_S8_UINT)
-        fail(ErrorCode::Unsupported, "texture '" + d.name + "': uploads to D24_UNORM_S8_UINT are not supported");
-    const uint64_t expected = uint64_t(mipExtent(d.width, mip)) * mipExtent(d.height, mip) *
-                              formatInfo(d.format).bytesPerTexel;
+        fail(ErrorCode::Unsupported,
+             "texture '" + d.name + "': uploads to D24_UNORM_S8_UINT are not supported");
+    const uint64_t expected =
+        uint64_t(mipExtent(d.width, mip)) * mipExtent(d.height, mip) * formatInfo(d.format).bytesPerTexel;
     if (size != expected || !data)
-        fail(ErrorCode::InvalidArgument, "upload to texture '" + d.name + "' mip " + std::to_string(mip) + ": got " +
-                                             std::to_string(size) + " bytes, a " + std::string(toString(d.format)) +
-                                             " level of that size holds " + std::to_string(expected));
+        fail(ErrorCode::InvalidArgument, "upload to texture '" + d.name + "' mip " + std::to_string(mip) +
+                                             ": got " + std::to_string(size) + " bytes, a " +
+                                             std::string(toString(d.format)) + " level of that size holds " +
+                                             std::to_string(expected));
     texture.upload(mip, layer, data, size);
 }
 
@@ -138,7 +145,9 @@ const detail::SamplerObject& Sampler::object() const {
     if (!object_) emptyHandle("Sampler");
     return *object_;
 }
-const SamplerDesc& Sampler::desc() const { return object().desc(); }
+const SamplerDesc& Sampler::desc() const {
+    return object().desc();
+}
 
 Shader::Shader() noexcept = default;
 Shader::Shader(std::shared_ptr<const detail::ShaderObject> object) noexcept : object_(std::move(object)) {}
@@ -146,8 +155,12 @@ const detail::ShaderObject& Shader::object() const {
     if (!object_) emptyHandle("Shader");
     return *object_;
 }
-const ShaderReflection& Shader::reflection() const { return object().reflection(); }
-const std::string& Shader::name() const { return object().name(); }
+const ShaderReflection& Shader::reflection() const {
+    return object().reflection();
+}
+const std::string& Shader::name() const {
+    return object().name();
+}
 
 GraphicsPipeline::GraphicsPipeline() noexcept = default;
 GraphicsPipeline::GraphicsPipeline(std::shared_ptr<const detail::PipelineObject> object) noexcept
@@ -156,8 +169,12 @@ const detail::PipelineObject& GraphicsPipeline::object() const {
     if (!object_) emptyHandle("GraphicsPipeline");
     return *object_;
 }
-const ShaderReflection& GraphicsPipeline::reflection() const { return object().reflection(); }
-const std::string& GraphicsPipeline::name() const { return object().name(); }
+const ShaderReflection& GraphicsPipeline::reflection() const {
+    return object().reflection();
+}
+const std::string& GraphicsPipeline::name() const {
+    return object().name();
+}
 
 // ---- GpuTimer
 
@@ -175,4 +192,4 @@ double GpuTimer::elapsedMilliseconds() const {
     return object().elapsedMilliseconds();
 }
 
-}  // namespace facet
+} // namespace facet

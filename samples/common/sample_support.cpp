@@ -1,9 +1,8 @@
 #include "sample_support.hpp"
 
 #include <GLFW/glfw3.h>
-#include <unistd.h>
-
 #include <cstdlib>
+#include <unistd.h>
 
 namespace facet::samples {
 
@@ -38,7 +37,8 @@ Window::Window(Backend backend, int width, int height, const std::string& title)
     window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (!window_) {
         glfwTerminate();
-        fail(ErrorCode::BackendUnavailable, "GLFW cannot create a window for " + std::string(toString(backend)));
+        fail(ErrorCode::BackendUnavailable,
+             "GLFW cannot create a window for " + std::string(toString(backend)));
     }
 }
 
@@ -47,8 +47,14 @@ Window::~Window() {
     glfwTerminate();
 }
 
-bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
-void Window::pollEvents() const { glfwPollEvents(); }
-void Window::resize(int width, int height) const { glfwSetWindowSize(window_, width, height); }
+bool Window::shouldClose() const {
+    return glfwWindowShouldClose(window_);
+}
+void Window::pollEvents() const {
+    glfwPollEvents();
+}
+void Window::resize(int width, int height) const {
+    glfwSetWindowSize(window_, width, height);
+}
 
-}  // namespace facet::samples
+} // namespace facet::samples

@@ -1,12 +1,12 @@
 // What every Facet sample needs around the RHI: finding the shader folder, a window, parsing common flags.
 #pragma once
 
+#include "facet/facet.hpp"
+
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
-
-#include "facet/facet.hpp"
 
 struct GLFWwindow;
 
@@ -34,4 +34,4 @@ private:
     GLFWwindow* window_ = nullptr;
 };
 
-}  // namespace facet::samples
+} // namespace facet::samples

@@ -1,13 +1,13 @@
 // facet-triangle: the smallest program against Facet's RHI.
 //   facet-triangle [--backend opengl|vulkan] [--headless] [--out FILE.png] [--frames N] [--resize-at N]
 // Without --headless it opens a window when there is a display, and renders to a PNG otherwise.
+#include "facet/facet.hpp"
+#include "sample_support.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
-
-#include "facet/facet.hpp"
-#include "sample_support.hpp"
 
 namespace {
 
@@ -15,7 +15,7 @@ struct Options {
     facet::Backend backend = facet::Backend::OpenGL;
     bool headless = false;
     std::string out = "facet-triangle.png";
-    int frames = 0;  // windowed: 0 runs until the window closes
+    int frames = 0; // windowed: 0 runs until the window closes
     int resizeAt = -1;
     uint32_t width = 640, height = 480;
 };
@@ -28,15 +28,22 @@ Options parse(int argc, char** argv) {
             if (i + 1 >= argc) facet::fail(facet::ErrorCode::InvalidArgument, arg + " needs a value");
             return argv[++i];
         };
-        if (arg == "--backend") o.backend = facet::parseBackend(value());
-        else if (arg == "--headless") o.headless = true;
-        else if (arg == "--out") o.out = value(), o.headless = true;
-        else if (arg == "--frames") o.frames = std::stoi(value());
-        else if (arg == "--resize-at") o.resizeAt = std::stoi(value());
+        if (arg == "--backend")
+            o.backend = facet::parseBackend(value());
+        else if (arg == "--headless")
+            o.headless = true;
+        else if (arg == "--out")
+            o.out = value(), o.headless = true;
+        else if (arg == "--frames")
+            o.frames = std::stoi(value());
+        else if (arg == "--resize-at")
+            o.resizeAt = std::stoi(value());
         else if (arg == "--help" || arg == "-h") {
-            std::printf("usage: facet-triangle [--backend opengl|vulkan] [--headless] [--out FILE.png] [--frames N]\n");
+            std::printf("usage: facet-triangle [--backend opengl|vulkan] [--headless] [--out FILE.png] "
+                        "[--frames N]\n");
             std::exit(0);
-        } else facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
+        } else
+            facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
     }
     if (!o.headless && !facet::samples::displayAvailable()) o.headless = true;
     return o;
@@ -60,7 +67,8 @@ struct TriangleRenderer {
     facet::GraphicsPipeline pipeline;
 
     TriangleRenderer(facet::Device& device, facet::Format format) {
-        vertices = device.createBuffer({sizeof kTriangle, facet::BufferUsage::Vertex, "triangle vertices"}, kTriangle);
+        vertices = device.createBuffer({sizeof kTriangle, facet::BufferUsage::Vertex, "triangle vertices"},
+                                       kTriangle);
         shader = device.loadShader(facet::samples::shaderDir() / "triangle.glsl");
         facet::GraphicsPipelineDesc desc;
         desc.shader = &shader;
@@ -88,11 +96,12 @@ int runHeadless(const Options& o) {
     facet::DeviceDesc desc;
     desc.backend = o.backend;
     facet::Device device = facet::Device::create(desc);
-    facet::Texture target = device.createTexture({.format = facet::Format::RGBA8_UNORM,
-                                                  .width = o.width,
-                                                  .height = o.height,
-                                                  .usage = facet::TextureUsage::RenderTarget | facet::TextureUsage::TransferSrc,
-                                                  .name = "triangle target"});
+    facet::Texture target =
+        device.createTexture({.format = facet::Format::RGBA8_UNORM,
+                              .width = o.width,
+                              .height = o.height,
+                              .usage = facet::TextureUsage::RenderTarget | facet::TextureUsage::TransferSrc,
+                              .name = "triangle target"});
     TriangleRenderer renderer(device, target.format());
     facet::CommandList commands = device.createCommandList("frame");
     renderer.record(commands, target);
@@ -127,7 +136,7 @@ int runWindowed(const Options& o) {
     return 0;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
     try {

@@ -16,6 +16,6 @@ target_link_libraries(facet-conformance PRIVATE facet_test_support)
 foreach(backend opengl vulkan)
   catch_discover_tests(facet-conformance
     TEST_PREFIX "${backend}."
-    EXTRA_ARGS --facet-backend ${backend}
+    EXTRA_ARGS --facet-backend ${backend} --warn NoTests
     PROPERTIES LABELS conformance SKIP_RETURN_CODE 77)
 endforeach()

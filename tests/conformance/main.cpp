@@ -1,12 +1,11 @@
 // The conformance runner: `--facet-backend NAME` picks the backend; a backend that cannot start here makes
 // the run exit with 77, which CTest reports as skipped.
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
-
-#include <cstdio>
-
 #include "test_context.hpp"
 #include "test_environment.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstdio>
 
 int main(int argc, char** argv) {
     facet::test::prepareEnvironment(argc, argv);

@@ -1,23 +1,23 @@
 // Clears, multiple render targets, and reading every format back.
+#include "conformance_helpers.hpp"
+
 #include <cmath>
 #include <cstring>
-
-#include "conformance_helpers.hpp"
 
 using namespace facet;
 using namespace facet::test;
 
 namespace {
 
-constexpr Format kColorFormats[] = {Format::R8_UNORM,    Format::RG8_UNORM,   Format::RGBA8_UNORM,
-                                    Format::RGBA8_SRGB,  Format::BGRA8_UNORM, Format::R32_FLOAT,
+constexpr Format kColorFormats[] = {Format::R8_UNORM,     Format::RG8_UNORM,   Format::RGBA8_UNORM,
+                                    Format::RGBA8_SRGB,   Format::BGRA8_UNORM, Format::R32_FLOAT,
                                     Format::RGBA16_FLOAT, Format::RGBA32_FLOAT};
 
 float srgbEncode(float linear) {
     return linear <= 0.0031308f ? linear * 12.92f : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
 }
 
-}  // namespace
+} // namespace
 
 CONFORMANCE_CASE("clear colour is exact", "[clear]") {
     Texture target = ctx.renderTarget(Format::RGBA8_UNORM, 16, 8);
@@ -40,8 +40,8 @@ CONFORMANCE_CASE("clear and draw into two colour attachments", "[clear][mrt]") {
     Texture first = ctx.renderTarget(Format::RGBA8_UNORM, 8, 8, 1, "first");
     Texture second = ctx.renderTarget(Format::RGBA16_FLOAT, 8, 8, 1, "second");
     Shader shader = ctx.shader("mrt.glsl");
-    GraphicsPipeline pipeline =
-        ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM, Format::RGBA16_FLOAT}, positions2D()));
+    GraphicsPipeline pipeline = ctx.device.createGraphicsPipeline(
+        pipelineDesc(shader, {Format::RGBA8_UNORM, Format::RGBA16_FLOAT}, positions2D()));
     const std::vector<Vec2> left = pixelRect(0, 0, 4, 8, 8, 8);
     Buffer vertices = ctx.vertexBuffer(left.data(), left.size() * sizeof(Vec2));
     ctx.run([&](CommandList& cmd) {
@@ -54,8 +54,11 @@ CONFORMANCE_CASE("clear and draw into two colour attachments", "[clear][mrt]") {
         cmd.draw(6);
         cmd.endRenderPass();
     });
-    requireImage(first.read(), [](uint32_t x, uint32_t) { return x < 4 ? rgba(1, 0, 0) : rgba(0, 1, 0); }, 0.0f);
-    requireImage(second.read(), [](uint32_t x, uint32_t) { return x < 4 ? rgba(0, 0, 1) : rgba(0.25f, 0.25f, 0.25f); }, 0.0f);
+    requireImage(
+        first.read(), [](uint32_t x, uint32_t) { return x < 4 ? rgba(1, 0, 0) : rgba(0, 1, 0); }, 0.0f);
+    requireImage(
+        second.read(), [](uint32_t x, uint32_t) { return x < 4 ? rgba(0, 0, 1) : rgba(0.25f, 0.25f, 0.25f); },
+        0.0f);
 }
 
 CONFORMANCE_CASE("every colour format clears and reads back", "[readback]") {
@@ -79,28 +82,28 @@ CONFORMANCE_CASE("every colour format clears and reads back", "[readback]") {
         } else if (!formatInfo(format).isFloat) {
             for (float& v : expected) v = std::round(v * 255.0f) / 255.0f;
         } else if (format == Format::RGBA16_FLOAT) {
-            tolerance = 1e-3f;  // half precision: 11 significant bits
+            tolerance = 1e-3f; // half precision: 11 significant bits
         }
         requireImage(data, everywhere(expected), tolerance);
     }
 }
 
 CONFORMANCE_CASE("upload and read back round-trip every format", "[readback][upload]") {
-    constexpr Format formats[] = {Format::R8_UNORM,    Format::RG8_UNORM,   Format::RGBA8_UNORM,  Format::RGBA8_SRGB,
-                                  Format::BGRA8_UNORM, Format::R32_FLOAT,   Format::RGBA16_FLOAT, Format::RGBA32_FLOAT,
-                                  Format::D32_FLOAT};
+    constexpr Format formats[] = {Format::R8_UNORM,     Format::RG8_UNORM,    Format::RGBA8_UNORM,
+                                  Format::RGBA8_SRGB,   Format::BGRA8_UNORM,  Format::R32_FLOAT,
+                                  Format::RGBA16_FLOAT, Format::RGBA32_FLOAT, Format::D32_FLOAT};
     for (Format format : formats) {
         INFO("format " << toString(format));
         const uint32_t bpp = formatInfo(format).bytesPerTexel;
         std::vector<std::byte> bytes(5 * 3 * bpp);
         if (formatInfo(format).isFloat && bpp / formatInfo(format).channels == 4) {
             for (size_t i = 0; i < bytes.size() / 4; ++i) {
-                const float v = float(i) / float(bytes.size() / 4);  // in [0,1): valid depth too
+                const float v = float(i) / float(bytes.size() / 4); // in [0,1): valid depth too
                 std::memcpy(&bytes[i * 4], &v, 4);
             }
         } else if (format == Format::RGBA16_FLOAT) {
             for (size_t i = 0; i < bytes.size() / 2; ++i) {
-                const uint16_t half = uint16_t(0x3000 + i * 17);  // finite halves between 0.125 and 1
+                const uint16_t half = uint16_t(0x3000 + i * 17); // finite halves between 0.125 and 1
                 std::memcpy(&bytes[i * 2], &half, 2);
             }
         } else {

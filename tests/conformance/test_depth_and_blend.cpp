@@ -1,7 +1,7 @@
 // Depth test, compare and write; blending and colour write masks.
-#include <cstring>
-
 #include "conformance_helpers.hpp"
+
+#include <cstring>
 
 using namespace facet;
 using namespace facet::test;
@@ -25,12 +25,14 @@ struct DepthScene {
         pipeline = ctx.device.createGraphicsPipeline(desc);
     }
     // Draws the quads in order into a colour target and a D32 depth buffer cleared to `clearDepth`.
-    std::pair<TextureData, TextureData> draw(Context& ctx, const std::vector<std::pair<std::vector<Vec3>, Pixel>>& quads,
+    std::pair<TextureData, TextureData> draw(Context& ctx,
+                                             const std::vector<std::pair<std::vector<Vec3>, Pixel>>& quads,
                                              float clearDepth = 1.0f) {
         Texture color = ctx.renderTarget(Format::RGBA8_UNORM, 8, 8);
         Texture depth = ctx.renderTarget(Format::D32_FLOAT, 8, 8, 1, "depth");
         std::vector<Buffer> buffers;
-        for (const auto& q : quads) buffers.push_back(ctx.vertexBuffer(q.first.data(), q.first.size() * sizeof(Vec3)));
+        for (const auto& q : quads)
+            buffers.push_back(ctx.vertexBuffer(q.first.data(), q.first.size() * sizeof(Vec3)));
         ctx.run([&](CommandList& cmd) {
             RenderPassDesc pass = colorPass(color, rgba(0, 0, 0, 1));
             pass.depth = {.texture = &depth, .clearDepth = clearDepth};
@@ -53,7 +55,7 @@ float depthAt(const TextureData& d, uint32_t x, uint32_t y) {
     return v;
 }
 
-}  // namespace
+} // namespace
 
 CONFORMANCE_CASE("the depth test keeps the nearer surface and writes its depth", "[depth]") {
     DepthScene scene(ctx, {.testEnable = true, .writeEnable = true, .compare = CompareOp::Less});
@@ -61,29 +63,32 @@ CONFORMANCE_CASE("the depth test keeps the nearer surface and writes its depth",
     const auto [color, depth] = scene.draw(ctx, {{quadAt(0, 0, 6, 8, 0.5f, 8), rgba(1, 0, 0)},
                                                  {quadAt(0, 0, 8, 8, 0.75f, 8), rgba(0, 1, 0)},
                                                  {quadAt(4, 0, 8, 8, 0.25f, 8), rgba(0, 0, 1)}});
-    requireImage(color, [](uint32_t x, uint32_t) { return x >= 4 ? rgba(0, 0, 1) : rgba(1, 0, 0); }, 0.0f);
+    requireImage(
+        color, [](uint32_t x, uint32_t) { return x >= 4 ? rgba(0, 0, 1) : rgba(1, 0, 0); }, 0.0f);
     for (uint32_t x = 0; x < 8; ++x) REQUIRE(depthAt(depth, x, 3) == (x >= 4 ? 0.25f : 0.5f));
 }
 
 CONFORMANCE_CASE("depth compare Greater and Always", "[depth]") {
     DepthScene greater(ctx, {.testEnable = true, .writeEnable = true, .compare = CompareOp::Greater});
-    const auto [color, depth] = greater.draw(ctx, {{quadAt(0, 0, 8, 8, 0.5f, 8), rgba(1, 0, 0)},
-                                                   {quadAt(0, 0, 4, 8, 0.25f, 8), rgba(0, 1, 0)},
-                                                   {quadAt(4, 0, 8, 8, 0.75f, 8), rgba(0, 0, 1)}},
+    const auto [color, depth] = greater.draw(ctx,
+                                             {{quadAt(0, 0, 8, 8, 0.5f, 8), rgba(1, 0, 0)},
+                                              {quadAt(0, 0, 4, 8, 0.25f, 8), rgba(0, 1, 0)},
+                                              {quadAt(4, 0, 8, 8, 0.75f, 8), rgba(0, 0, 1)}},
                                              0.0f);
-    requireImage(color, [](uint32_t x, uint32_t) { return x >= 4 ? rgba(0, 0, 1) : rgba(1, 0, 0); }, 0.0f);
+    requireImage(
+        color, [](uint32_t x, uint32_t) { return x >= 4 ? rgba(0, 0, 1) : rgba(1, 0, 0); }, 0.0f);
     DepthScene always(ctx, {.testEnable = true, .writeEnable = true, .compare = CompareOp::Always});
-    const auto [last, lastDepth] = always.draw(ctx, {{quadAt(0, 0, 8, 8, 0.25f, 8), rgba(1, 0, 0)},
-                                                     {quadAt(0, 0, 8, 8, 0.75f, 8), rgba(0, 1, 0)}});
+    const auto [last, lastDepth] = always.draw(
+        ctx, {{quadAt(0, 0, 8, 8, 0.25f, 8), rgba(1, 0, 0)}, {quadAt(0, 0, 8, 8, 0.75f, 8), rgba(0, 1, 0)}});
     requireImage(last, everywhere(rgba(0, 1, 0)), 0.0f);
     REQUIRE(depthAt(lastDepth, 2, 2) == 0.75f);
 }
 
 CONFORMANCE_CASE("with depth writes off the depth buffer keeps its clear value", "[depth]") {
     DepthScene scene(ctx, {.testEnable = true, .writeEnable = false, .compare = CompareOp::Less});
-    const auto [color, depth] = scene.draw(ctx, {{quadAt(0, 0, 8, 8, 0.5f, 8), rgba(1, 0, 0)},
-                                                 {quadAt(0, 0, 8, 8, 0.75f, 8), rgba(0, 1, 0)}},
-                                           0.9f);
+    const auto [color, depth] = scene.draw(
+        ctx, {{quadAt(0, 0, 8, 8, 0.5f, 8), rgba(1, 0, 0)}, {quadAt(0, 0, 8, 8, 0.75f, 8), rgba(0, 1, 0)}},
+        0.9f);
     // Both pass against 0.9 because neither writes: the later one wins.
     requireImage(color, everywhere(rgba(0, 1, 0)), 0.0f);
     for (uint32_t y = 0; y < 8; ++y) REQUIRE(depthAt(depth, 1, y) == 0.9f);
@@ -91,7 +96,8 @@ CONFORMANCE_CASE("with depth writes off the depth buffer keeps its clear value",
 
 namespace {
 
-TextureData blendOnto(Context& ctx, BlendState blend, Pixel clear, Pixel source, Format format = Format::RGBA8_UNORM) {
+TextureData blendOnto(Context& ctx, BlendState blend, Pixel clear, Pixel source,
+                      Format format = Format::RGBA8_UNORM) {
     Shader shader = ctx.shader("solid.glsl");
     GraphicsPipelineDesc desc = pipelineDesc(shader, {format}, positions3D());
     desc.blend = {blend};
@@ -111,26 +117,29 @@ TextureData blendOnto(Context& ctx, BlendState blend, Pixel clear, Pixel source,
     return target.read();
 }
 
-}  // namespace
+} // namespace
 
 CONFORMANCE_CASE("alpha blending mixes source over destination", "[blend]") {
-    const TextureData image = blendOnto(ctx, BlendState::alpha(), rgba(0, 0, 1, 1), rgba(1, 0, 0, 0.25f), Format::RGBA32_FLOAT);
+    const TextureData image =
+        blendOnto(ctx, BlendState::alpha(), rgba(0, 0, 1, 1), rgba(1, 0, 0, 0.25f), Format::RGBA32_FLOAT);
     // colour: src * 0.25 + dst * 0.75; alpha: 0.25 + 1 * 0.75.
     requireImage(image, everywhere(rgba(0.25f, 0, 0.75f, 1.0f)), 1e-6f);
 }
 
 CONFORMANCE_CASE("additive, subtractive and min/max blending", "[blend]") {
-    requireImage(blendOnto(ctx, BlendState::additive(), rgba(0.25f, 0.5f, 0, 0.5f), rgba(0.5f, 0.25f, 0.125f, 0.25f),
-                           Format::RGBA32_FLOAT),
+    requireImage(blendOnto(ctx, BlendState::additive(), rgba(0.25f, 0.5f, 0, 0.5f),
+                           rgba(0.5f, 0.25f, 0.125f, 0.25f), Format::RGBA32_FLOAT),
                  everywhere(rgba(0.75f, 0.75f, 0.125f, 0.75f)), 1e-6f);
     BlendState subtract = BlendState::additive();
-    subtract.colorOp = BlendOp::ReverseSubtract;  // dst - src
-    requireImage(blendOnto(ctx, subtract, rgba(0.75f, 0.5f, 0.25f, 1), rgba(0.25f, 0.25f, 0.25f, 0), Format::RGBA32_FLOAT),
+    subtract.colorOp = BlendOp::ReverseSubtract; // dst - src
+    requireImage(blendOnto(ctx, subtract, rgba(0.75f, 0.5f, 0.25f, 1), rgba(0.25f, 0.25f, 0.25f, 0),
+                           Format::RGBA32_FLOAT),
                  everywhere(rgba(0.5f, 0.25f, 0.0f, 1)), 1e-6f);
     BlendState minimum = BlendState::additive();
     minimum.colorOp = BlendOp::Min;
     minimum.alphaOp = BlendOp::Max;
-    requireImage(blendOnto(ctx, minimum, rgba(0.75f, 0.25f, 0.5f, 0.5f), rgba(0.25f, 0.5f, 0.5f, 0.25f), Format::RGBA32_FLOAT),
+    requireImage(blendOnto(ctx, minimum, rgba(0.75f, 0.25f, 0.5f, 0.5f), rgba(0.25f, 0.5f, 0.5f, 0.25f),
+                           Format::RGBA32_FLOAT),
                  everywhere(rgba(0.25f, 0.25f, 0.5f, 0.5f)), 1e-6f);
 }
 

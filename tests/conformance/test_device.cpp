@@ -1,7 +1,7 @@
 // Device-level behaviour: capabilities, GPU timers, command-list life cycle, backend names.
-#include <cmath>
-
 #include "conformance_helpers.hpp"
+
+#include <cmath>
 
 using namespace facet;
 using namespace facet::test;
@@ -48,7 +48,8 @@ CONFORMANCE_CASE("a submitted command list must be reset before recording again"
     CommandList cmd = ctx.device.createCommandList("reused");
     cmd.beginRenderPass(colorPass(target, rgba(1, 0, 0, 1)));
     REQUIRE_FACET_ERROR(ctx.device.submit(cmd), ErrorCode::InvalidUsage, "open render pass");
-    REQUIRE_FACET_ERROR(cmd.beginRenderPass(colorPass(target)), ErrorCode::InvalidUsage, "inside a render pass");
+    REQUIRE_FACET_ERROR(cmd.beginRenderPass(colorPass(target)), ErrorCode::InvalidUsage,
+                        "inside a render pass");
     cmd.endRenderPass();
     ctx.device.submit(cmd);
     REQUIRE(cmd.submitted());
@@ -70,8 +71,10 @@ CONFORMANCE_CASE("render passes reject attachments that cannot work together", "
     RenderPassDesc mixed;
     mixed.colors = {{.texture = &small}, {.texture = &large}};
     REQUIRE_FACET_ERROR(cmd.beginRenderPass(mixed), ErrorCode::InvalidArgument, "unlike the others");
-    REQUIRE_FACET_ERROR(cmd.beginRenderPass(colorPass(sampledOnly)), ErrorCode::InvalidUsage, "without TextureUsage::RenderTarget");
-    REQUIRE_FACET_ERROR(cmd.beginRenderPass(colorPass(depth)), ErrorCode::InvalidArgument, "has the depth format");
+    REQUIRE_FACET_ERROR(cmd.beginRenderPass(colorPass(sampledOnly)), ErrorCode::InvalidUsage,
+                        "without TextureUsage::RenderTarget");
+    REQUIRE_FACET_ERROR(cmd.beginRenderPass(colorPass(depth)), ErrorCode::InvalidArgument,
+                        "has the depth format");
     REQUIRE_FACET_ERROR(depth.upload(nullptr, 3), ErrorCode::InvalidArgument, "holds 64");
     ctx.device.submit(cmd);
 }
@@ -81,5 +84,6 @@ CONFORMANCE_CASE("backend names parse, and unknown ones list the valid names", "
     CHECK(parseBackend("GL") == Backend::OpenGL);
     CHECK(parseBackend("vulkan") == Backend::Vulkan);
     CHECK(parseBackend("vk") == Backend::Vulkan);
-    REQUIRE_FACET_ERROR(parseBackend("metal"), ErrorCode::InvalidArgument, "valid names are opengl (or gl) and vulkan (or vk)");
+    REQUIRE_FACET_ERROR(parseBackend("metal"), ErrorCode::InvalidArgument,
+                        "valid names are opengl (or gl) and vulkan (or vk)");
 }

@@ -1,19 +1,23 @@
-// Handle semantics: copies are deep, moves transfer, immutable objects are shared, and every object is released
-// exactly once, as the device's live-object counters show.
-#include <cstring>
-
+// Handle semantics: copies are deep, moves transfer, immutable objects are shared, and every object is
+// released exactly once, as the device's live-object counters show.
 #include "conformance_helpers.hpp"
+
+#include <cstring>
 
 using namespace facet;
 using namespace facet::test;
 
 namespace {
 
-std::vector<std::byte> bytes(size_t n, uint8_t value) { return std::vector<std::byte>(n, std::byte(value)); }
+std::vector<std::byte> bytes(size_t n, uint8_t value) {
+    return std::vector<std::byte>(n, std::byte(value));
+}
 
-uint32_t live(const Device& device, ObjectKind kind) { return device.stats().liveObjects(kind); }
+uint32_t live(const Device& device, ObjectKind kind) {
+    return device.stats().liveObjects(kind);
+}
 
-}  // namespace
+} // namespace
 
 CONFORMANCE_CASE("a buffer copy is a new buffer with the same contents", "[handles][copy]") {
     Buffer original = ctx.device.createBuffer({64, BufferUsage::Uniform, "original"}, bytes(64, 1).data());
@@ -32,8 +36,12 @@ CONFORMANCE_CASE("a buffer copy is a new buffer with the same contents", "[handl
 }
 
 CONFORMANCE_CASE("a texture copy copies every mip level and layer", "[handles][copy]") {
-    Texture original = ctx.device.createTexture(
-        {.type = TextureType::Texture2DArray, .width = 4, .height = 4, .layers = 2, .mipLevels = kAllMips, .name = "orig"});
+    Texture original = ctx.device.createTexture({.type = TextureType::Texture2DArray,
+                                                 .width = 4,
+                                                 .height = 4,
+                                                 .layers = 2,
+                                                 .mipLevels = kAllMips,
+                                                 .name = "orig"});
     for (uint32_t layer = 0; layer < 2; ++layer)
         for (uint32_t mip = 0; mip < 3; ++mip) {
             const size_t n = size_t(original.width(mip)) * original.height(mip) * 4;
@@ -41,12 +49,14 @@ CONFORMANCE_CASE("a texture copy copies every mip level and layer", "[handles][c
         }
     Texture copy = original;
     for (uint32_t layer = 0; layer < 2; ++layer)
-        for (uint32_t mip = 0; mip < 3; ++mip) original.upload(bytes(size_t(original.width(mip)) * original.height(mip) * 4, 0xee).data(),
-                                                           size_t(original.width(mip)) * original.height(mip) * 4, mip, layer);
+        for (uint32_t mip = 0; mip < 3; ++mip)
+            original.upload(bytes(size_t(original.width(mip)) * original.height(mip) * 4, 0xee).data(),
+                            size_t(original.width(mip)) * original.height(mip) * 4, mip, layer);
     for (uint32_t layer = 0; layer < 2; ++layer)
         for (uint32_t mip = 0; mip < 3; ++mip) {
             INFO("layer " << layer << " mip " << mip);
-            REQUIRE(copy.read(mip, layer).bytes == bytes(size_t(copy.width(mip)) * copy.height(mip) * 4, uint8_t(10 * layer + mip + 1)));
+            REQUIRE(copy.read(mip, layer).bytes ==
+                    bytes(size_t(copy.width(mip)) * copy.height(mip) * 4, uint8_t(10 * layer + mip + 1)));
         }
     // Render targets, depth and multisampled textures copy too.
     Texture depth = ctx.renderTarget(Format::D32_FLOAT, 4, 4, 1, "depth");
@@ -85,15 +95,16 @@ CONFORMANCE_CASE("self-assignment keeps the object and its contents", "[handles]
     REQUIRE(live(ctx.device, ObjectKind::Texture) == 1);
 }
 
-CONFORMANCE_CASE("a move transfers ownership and leaves an empty handle that errors on use", "[handles][move]") {
+CONFORMANCE_CASE("a move transfers ownership and leaves an empty handle that errors on use",
+                 "[handles][move]") {
     Buffer a = ctx.device.createBuffer({16, BufferUsage::Vertex, "moved"}, bytes(16, 3).data());
     Buffer b = std::move(a);
     REQUIRE(live(ctx.device, ObjectKind::Buffer) == 1);
     REQUIRE(b.read() == bytes(16, 3));
-    REQUIRE_FALSE(a.valid());  // NOLINT(bugprone-use-after-move): checking the moved-from state is the point
+    REQUIRE_FALSE(a.valid()); // NOLINT(bugprone-use-after-move): checking the moved-from state is the point
     REQUIRE_FACET_ERROR(a.read(), ErrorCode::InvalidUsage, "empty Buffer handle");
     REQUIRE_FACET_ERROR(a.upload(bytes(4, 0).data(), 4), ErrorCode::InvalidUsage, "empty Buffer handle");
-    Buffer copyOfEmpty = a;  // copying an empty handle gives an empty handle
+    Buffer copyOfEmpty = a; // copying an empty handle gives an empty handle
     REQUIRE_FALSE(copyOfEmpty.valid());
     Texture t = ctx.device.createTexture({.width = 2, .height = 2, .name = "moved texture"});
     Texture u;
@@ -111,14 +122,16 @@ CONFORMANCE_CASE("a move transfers ownership and leaves an empty handle that err
     REQUIRE(live(ctx.device, ObjectKind::Buffer) == 0);
 }
 
-CONFORMANCE_CASE("copies of samplers, shaders and pipelines share the immutable object", "[handles][shared]") {
+CONFORMANCE_CASE("copies of samplers, shaders and pipelines share the immutable object",
+                 "[handles][shared]") {
     Sampler s1 = ctx.device.createSampler({});
     Sampler s2 = s1;
     REQUIRE(live(ctx.device, ObjectKind::Sampler) == 1);
     Shader shader = ctx.shader("solid.glsl");
     Shader shader2 = shader;
     REQUIRE(live(ctx.device, ObjectKind::Shader) == 1);
-    GraphicsPipeline p1 = ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions3D()));
+    GraphicsPipeline p1 =
+        ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions3D()));
     {
         // The pipeline keeps its shader alive after every Shader handle is gone.
         Shader released = std::move(shader);
@@ -134,7 +147,8 @@ CONFORMANCE_CASE("copies of samplers, shaders and pipelines share the immutable 
     REQUIRE(live(ctx.device, ObjectKind::Shader) == 0);
 }
 
-CONFORMANCE_CASE("a device destroyed before its objects reports them by name and disarms their handles", "[handles][lifetime]") {
+CONFORMANCE_CASE("a device destroyed before its objects reports them by name and disarms their handles",
+                 "[handles][lifetime]") {
     Buffer survivor;
     Texture texture;
     {
@@ -147,18 +161,21 @@ CONFORMANCE_CASE("a device destroyed before its objects reports them by name and
     REQUIRE(ctx.log->contains("Buffer 'survivor buffer'"));
     REQUIRE(ctx.log->contains("Texture 'survivor texture'"));
     REQUIRE_FACET_ERROR(survivor.read(), ErrorCode::InvalidUsage, "used after its device was destroyed");
-    REQUIRE_FACET_ERROR(Buffer copy = survivor, ErrorCode::InvalidUsage, "used after its device was destroyed");
+    REQUIRE_FACET_ERROR(Buffer copy = survivor, ErrorCode::InvalidUsage,
+                        "used after its device was destroyed");
     REQUIRE_FACET_ERROR(texture.read(), ErrorCode::InvalidUsage, "used after its device was destroyed");
     // Destroying the disarmed handles afterwards is safe (the scope ends here).
 }
 
-CONFORMANCE_CASE("live-object counters follow creation and destruction of every kind", "[handles][lifetime]") {
+CONFORMANCE_CASE("live-object counters follow creation and destruction of every kind",
+                 "[handles][lifetime]") {
     Shader shader = ctx.shader("solid.glsl");
     {
         Buffer b = ctx.device.createBuffer({16, BufferUsage::Vertex, "b"});
         Texture t = ctx.device.createTexture({.name = "t"});
         Sampler s = ctx.device.createSampler({});
-        GraphicsPipeline p = ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions3D()));
+        GraphicsPipeline p =
+            ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions3D()));
         CommandList c = ctx.device.createCommandList("c");
         const DeviceStats stats = ctx.device.stats();
         CHECK(stats.liveObjects(ObjectKind::Buffer) == 1);
@@ -173,5 +190,5 @@ CONFORMANCE_CASE("live-object counters follow creation and destruction of every 
         }
         CHECK(ctx.device.stats().totalLiveObjects() == 6);
     }
-    CHECK(ctx.device.stats().totalLiveObjects() == 1);  // the shader
+    CHECK(ctx.device.stats().totalLiveObjects() == 1); // the shader
 }

@@ -20,7 +20,9 @@ CONFORMANCE_CASE("4x MSAA resolves edges to intermediate values and interiors ex
     Texture resolved = ctx.renderTarget(Format::RGBA8_UNORM, 16, 16, 1, "resolved");
     ctx.run([&](CommandList& cmd) {
         RenderPassDesc pass;
-        pass.colors.push_back({.texture = &msaa, .store = StoreOp::DontCare, .clearColor = {0, 0, 0, 1},
+        pass.colors.push_back({.texture = &msaa,
+                               .store = StoreOp::DontCare,
+                               .clearColor = {0, 0, 0, 1},
                                .resolveTarget = &resolved});
         cmd.beginRenderPass(pass);
         cmd.bindPipeline(pipeline);
@@ -35,8 +37,10 @@ CONFORMANCE_CASE("4x MSAA resolves edges to intermediate values and interiors ex
         for (uint32_t x = 0; x < 16; ++x) {
             const float r = pixelAt(image, x, y)[0];
             INFO("pixel (" << x << ", " << y << ") = " << r);
-            if (x + y >= 16) REQUIRE(r == 1.0f);       // all samples inside
-            else if (x + y <= 14) REQUIRE(r == 0.0f);  // all samples outside
+            if (x + y >= 16)
+                REQUIRE(r == 1.0f); // all samples inside
+            else if (x + y <= 14)
+                REQUIRE(r == 0.0f); // all samples outside
             else {
                 REQUIRE(r > 0.0f);
                 REQUIRE(r < 1.0f);
@@ -46,7 +50,8 @@ CONFORMANCE_CASE("4x MSAA resolves edges to intermediate values and interiors ex
     REQUIRE(intermediate == 16);
 }
 
-CONFORMANCE_CASE("an unsupported sample count is a clear error listing the supported ones", "[msaa][validation]") {
+CONFORMANCE_CASE("an unsupported sample count is a clear error listing the supported ones",
+                 "[msaa][validation]") {
     const Capabilities& caps = ctx.device.capabilities();
     const std::vector<uint32_t> supported = caps.sampleCounts(Format::RGBA8_UNORM);
     REQUIRE(!supported.empty());
@@ -61,8 +66,11 @@ CONFORMANCE_CASE("an unsupported sample count is a clear error listing the suppo
     Shader shader = ctx.shader("solid.glsl");
     GraphicsPipelineDesc desc = pipelineDesc(shader, {Format::RGBA8_UNORM}, positions3D());
     desc.samples = unsupported;
-    REQUIRE_FACET_ERROR(ctx.device.createGraphicsPipeline(desc), ErrorCode::Unsupported, "supported sample counts: " + list);
-    TextureDesc sampled{.format = Format::RGBA8_UNORM, .width = 4, .height = 4, .samples = supported.back(), .name = "ms"};
+    REQUIRE_FACET_ERROR(ctx.device.createGraphicsPipeline(desc), ErrorCode::Unsupported,
+                        "supported sample counts: " + list);
+    TextureDesc sampled{
+        .format = Format::RGBA8_UNORM, .width = 4, .height = 4, .samples = supported.back(), .name = "ms"};
     if (supported.back() > 1)
-        REQUIRE_FACET_ERROR(ctx.device.createTexture(sampled), ErrorCode::InvalidArgument, "cannot be sampled");
+        REQUIRE_FACET_ERROR(ctx.device.createTexture(sampled), ErrorCode::InvalidArgument,
+                            "cannot be sampled");
 }

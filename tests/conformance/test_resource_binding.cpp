@@ -1,7 +1,7 @@
 // Uniform buffers by reflected layout, offsets, push constants, binding by name and by (set, binding).
-#include <cstring>
-
 #include "conformance_helpers.hpp"
+
+#include <cstring>
 
 using namespace facet;
 using namespace facet::test;
@@ -13,11 +13,12 @@ struct UniformScene {
     GraphicsPipeline pipeline;
     Buffer quad;
     uint32_t materialOffset = 0, frameOffset = 0;
-    Buffer uniforms;  // junk, then Material and Frame at aligned offsets
+    Buffer uniforms; // junk, then Material and Frame at aligned offsets
 
     explicit UniformScene(Context& ctx) {
         shader = ctx.shader("uniforms.glsl");
-        pipeline = ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA32_FLOAT}, positions2D()));
+        pipeline =
+            ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA32_FLOAT}, positions2D()));
         quad = ctx.vertexBuffer(kFullscreenQuad);
         const ShaderReflection& r = shader.reflection();
         const UniformBlock* material = r.findUniformBlock("Material");
@@ -28,8 +29,9 @@ struct UniformScene {
         auto alignUp = [&](uint32_t v) { return (v + alignment - 1) / alignment * alignment; };
         materialOffset = alignUp(64);
         frameOffset = alignUp(materialOffset + material->size + 1);
-        std::vector<std::byte> data(frameOffset + 256, std::byte{0x7f});  // junk where nothing should be read
-        auto write = [&](const UniformBlock& block, size_t base, const std::string& member, std::vector<float> values) {
+        std::vector<std::byte> data(frameOffset + 256, std::byte{0x7f}); // junk where nothing should be read
+        auto write = [&](const UniformBlock& block, size_t base, const std::string& member,
+                         std::vector<float> values) {
             for (const BlockMember& m : block.members)
                 if (m.name == member) {
                     REQUIRE(values.size() * 4 <= m.size);
@@ -50,9 +52,10 @@ struct UniformScene {
 
 const Pixel kUniformResult = rgba(0.1f + 0.05f + 0.25f, 0.2f + 0.1f + 0.125f, 0.3f + 0.2f + 0.0625f, 1);
 
-}  // namespace
+} // namespace
 
-CONFORMANCE_CASE("reflection gives std140 offsets and sizes of uniform block members", "[binding][reflection]") {
+CONFORMANCE_CASE("reflection gives std140 offsets and sizes of uniform block members",
+                 "[binding][reflection]") {
     Shader shader = ctx.shader("uniforms.glsl");
     const UniformBlock* material = shader.reflection().findUniformBlock("Material");
     REQUIRE(material);
@@ -110,13 +113,15 @@ CONFORMANCE_CASE("missing bindings and pipelines are clear errors", "[binding][v
     REQUIRE_FACET_ERROR(cmd.draw(6), ErrorCode::InvalidUsage, "vertex buffer slot 0 is not bound");
     cmd.bindVertexBuffer(0, scene.quad);
     cmd.bindUniformBuffer("Material", scene.uniforms, scene.materialOffset, 96);
-    REQUIRE_FACET_ERROR(cmd.draw(6), ErrorCode::InvalidUsage, "uniform block 'Frame' (set 1, binding 2) is not bound");
+    REQUIRE_FACET_ERROR(cmd.draw(6), ErrorCode::InvalidUsage,
+                        "uniform block 'Frame' (set 1, binding 2) is not bound");
     REQUIRE_FACET_ERROR(cmd.bindUniformBuffer("Nope", scene.uniforms), ErrorCode::InvalidArgument,
                         "has no uniform block named 'Nope'");
     if (ctx.device.capabilities().limits.uniformBufferOffsetAlignment > 1)
-        REQUIRE_FACET_ERROR(cmd.bindUniformBuffer("Material", scene.uniforms, 1, 16), ErrorCode::InvalidArgument,
-                            "is not a multiple of");
-    REQUIRE_FACET_ERROR(cmd.bindVertexBuffer(1, scene.uniforms), ErrorCode::InvalidUsage, "lacks BufferUsage::Vertex");
+        REQUIRE_FACET_ERROR(cmd.bindUniformBuffer("Material", scene.uniforms, 1, 16),
+                            ErrorCode::InvalidArgument, "is not a multiple of");
+    REQUIRE_FACET_ERROR(cmd.bindVertexBuffer(1, scene.uniforms), ErrorCode::InvalidUsage,
+                        "lacks BufferUsage::Vertex");
     cmd.endRenderPass();
     ctx.device.submit(cmd);
 }
@@ -125,10 +130,12 @@ CONFORMANCE_CASE("push constants change per draw", "[binding][push-constants]") 
     Shader shader = ctx.shader("solid.glsl");
     REQUIRE(shader.reflection().pushConstants);
     CHECK(shader.reflection().pushConstants->size == 16);
-    GraphicsPipeline pipeline = ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions3D()));
+    GraphicsPipeline pipeline =
+        ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions3D()));
     std::vector<Vec3> quads;
     for (int i = 0; i < 4; ++i)
-        for (const Vec2& v : pixelRect(float(i * 4), 0, float(i * 4 + 4), 4, 16, 4)) quads.push_back({v.x, v.y, 0});
+        for (const Vec2& v : pixelRect(float(i * 4), 0, float(i * 4 + 4), 4, 16, 4))
+            quads.push_back({v.x, v.y, 0});
     Buffer vbo = ctx.vertexBuffer(quads.data(), quads.size() * sizeof(Vec3));
     const Pixel colors[] = {rgba(1, 0, 0), rgba(0, 1, 0), rgba(0, 0, 1), rgba(1, 1, 1)};
     Texture target = ctx.renderTarget(Format::RGBA8_UNORM, 16, 4);
@@ -140,8 +147,10 @@ CONFORMANCE_CASE("push constants change per draw", "[binding][push-constants]") 
             cmd.pushConstants(colors[i]);
             cmd.draw(6, 1, i * 6);
         }
-        REQUIRE_FACET_ERROR(cmd.pushConstants(quads.data(), 32), ErrorCode::InvalidArgument, "overruns the 16-byte block");
+        REQUIRE_FACET_ERROR(cmd.pushConstants(quads.data(), 32), ErrorCode::InvalidArgument,
+                            "overruns the 16-byte block");
         cmd.endRenderPass();
     });
-    requireImage(target.read(), [&](uint32_t x, uint32_t) { return colors[x / 4]; }, 0.0f);
+    requireImage(
+        target.read(), [&](uint32_t x, uint32_t) { return colors[x / 4]; }, 0.0f);
 }

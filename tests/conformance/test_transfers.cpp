@@ -1,8 +1,8 @@
 // Copies between buffers and textures recorded in command lists.
+#include "conformance_helpers.hpp"
+
 #include <cstring>
 #include <numeric>
-
-#include "conformance_helpers.hpp"
 
 using namespace facet;
 using namespace facet::test;
@@ -17,7 +17,7 @@ std::vector<std::byte> pattern(size_t n, uint8_t seed) {
 
 constexpr BufferUsage kTransfer = BufferUsage::TransferSrc | BufferUsage::TransferDst;
 
-}  // namespace
+} // namespace
 
 CONFORMANCE_CASE("copyBuffer copies a range", "[transfer]") {
     const std::vector<std::byte> a = pattern(256, 1), b = pattern(256, 2);
@@ -34,10 +34,11 @@ CONFORMANCE_CASE("buffer to texture and texture to buffer copies", "[transfer]")
     const std::vector<std::byte> texels = pattern(8 * 4 * 4, 3);
     Buffer staging = ctx.device.createBuffer({1024, kTransfer, "staging"});
     staging.upload(texels.data(), texels.size(), 64);
-    Texture texture = ctx.device.createTexture({.width = 8, .height = 8, .mipLevels = 2, .name = "copy target"});
+    Texture texture =
+        ctx.device.createTexture({.width = 8, .height = 8, .mipLevels = 2, .name = "copy target"});
     Buffer back = ctx.device.createBuffer({1024, kTransfer, "read back"});
     ctx.run([&](CommandList& cmd) {
-        cmd.copyBufferToTexture(staging, 64, texture, 1, 0);  // mip 1 is 4x4: 64 bytes
+        cmd.copyBufferToTexture(staging, 64, texture, 1, 0); // mip 1 is 4x4: 64 bytes
         cmd.copyTextureToBuffer(texture, 1, 0, back, 8);
     });
     const TextureData level = texture.read(1);
@@ -46,8 +47,12 @@ CONFORMANCE_CASE("buffer to texture and texture to buffer copies", "[transfer]")
 }
 
 CONFORMANCE_CASE("copyTexture copies between levels and layers", "[transfer]") {
-    Texture a = ctx.device.createTexture({.type = TextureType::Texture2DArray, .width = 8, .height = 8, .layers = 2,
-                                          .mipLevels = 2, .name = "a"});
+    Texture a = ctx.device.createTexture({.type = TextureType::Texture2DArray,
+                                          .width = 8,
+                                          .height = 8,
+                                          .layers = 2,
+                                          .mipLevels = 2,
+                                          .name = "a"});
     Texture b = ctx.device.createTexture({.width = 4, .height = 4, .name = "b"});
     const std::vector<std::byte> texels = pattern(4 * 4 * 4, 9);
     b.upload(texels.data(), texels.size());
@@ -59,15 +64,19 @@ CONFORMANCE_CASE("transfer misuse is reported clearly", "[transfer][validation]"
     Buffer small = ctx.device.createBuffer({32, kTransfer, "small"});
     Buffer big = ctx.device.createBuffer({128, kTransfer, "big"});
     Texture texture = ctx.device.createTexture({.width = 4, .height = 4, .name = "tex"});
-    Texture other = ctx.device.createTexture({.format = Format::R8_UNORM, .width = 4, .height = 4, .name = "r8"});
+    Texture other =
+        ctx.device.createTexture({.format = Format::R8_UNORM, .width = 4, .height = 4, .name = "r8"});
     Texture target = ctx.renderTarget(Format::RGBA8_UNORM, 4, 4);
     CommandList cmd = ctx.device.createCommandList("misuse");
     REQUIRE_FACET_ERROR(cmd.copyBuffer(big, 0, small, 0, 64), ErrorCode::InvalidArgument, "overruns");
-    REQUIRE_FACET_ERROR(cmd.copyBufferToTexture(small, 0, texture), ErrorCode::InvalidArgument, "needs 64 bytes");
+    REQUIRE_FACET_ERROR(cmd.copyBufferToTexture(small, 0, texture), ErrorCode::InvalidArgument,
+                        "needs 64 bytes");
     REQUIRE_FACET_ERROR(cmd.copyTexture(texture, 0, 0, other, 0, 0), ErrorCode::InvalidArgument, "formats");
-    REQUIRE_FACET_ERROR(small.upload(big.read().data(), 64), ErrorCode::InvalidArgument, "overruns buffer 'small'");
+    REQUIRE_FACET_ERROR(small.upload(big.read().data(), 64), ErrorCode::InvalidArgument,
+                        "overruns buffer 'small'");
     cmd.beginRenderPass(colorPass(target));
-    REQUIRE_FACET_ERROR(cmd.copyBuffer(big, 0, small, 0, 16), ErrorCode::InvalidUsage, "inside a render pass");
+    REQUIRE_FACET_ERROR(cmd.copyBuffer(big, 0, small, 0, 16), ErrorCode::InvalidUsage,
+                        "inside a render pass");
     cmd.endRenderPass();
     ctx.device.submit(cmd);
 }

@@ -1,7 +1,6 @@
 #include "image_compare.hpp"
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -17,11 +16,14 @@ std::filesystem::path outputFolder() {
     return std::filesystem::path(root ? root : "test-output") / toString(backendUnderTest()) / name;
 }
 
-}  // namespace
+} // namespace
 
-Pixel pixelAt(const TextureData& data, uint32_t x, uint32_t y) { return toRGBA32F(data).at(x, y); }
+Pixel pixelAt(const TextureData& data, uint32_t x, uint32_t y) {
+    return toRGBA32F(data).at(x, y);
+}
 
-Mismatch compareImage(const TextureData& actual, const ExpectedPixel& expected, float tolerance, bool checkAlpha) {
+Mismatch compareImage(const TextureData& actual, const ExpectedPixel& expected, float tolerance,
+                      bool checkAlpha) {
     const ImageRGBA32F image = toRGBA32F(actual);
     const uint32_t channels = isDepthFormat(actual.format) ? 1 : formatInfo(actual.format).channels;
     ImageRGBA32F want{image.width, image.height, {}}, diff{image.width, image.height, {}};
@@ -42,25 +44,27 @@ Mismatch compareImage(const TextureData& actual, const ExpectedPixel& expected, 
             }
             diff.pixels.push_back(d);
             if (bad && result.count++ < 8)
-                report << "  pixel (" << x << ", " << y << "): got (" << a[0] << ", " << a[1] << ", " << a[2] << ", "
-                       << a[3] << "), expected (" << e[0] << ", " << e[1] << ", " << e[2] << ", " << e[3] << ")\n";
+                report << "  pixel (" << x << ", " << y << "): got (" << a[0] << ", " << a[1] << ", " << a[2]
+                       << ", " << a[3] << "), expected (" << e[0] << ", " << e[1] << ", " << e[2] << ", "
+                       << e[3] << ")\n";
         }
     if (result.count) {
         const std::filesystem::path folder = outputFolder();
         writePng(folder / "actual.png", image);
         writePng(folder / "expected.png", want);
         writePng(folder / "diff.png", diff);
-        report << "  " << result.count << " of " << image.width * image.height << " pixels differ by more than "
-               << tolerance << "; images in " << folder.string();
+        report << "  " << result.count << " of " << image.width * image.height
+               << " pixels differ by more than " << tolerance << "; images in " << folder.string();
     }
     result.report = report.str();
     return result;
 }
 
-void requireImage(const TextureData& actual, const ExpectedPixel& expected, float tolerance, bool checkAlpha) {
+void requireImage(const TextureData& actual, const ExpectedPixel& expected, float tolerance,
+                  bool checkAlpha) {
     const Mismatch m = compareImage(actual, expected, tolerance, checkAlpha);
     INFO(m.report);
     REQUIRE(m.count == 0);
 }
 
-}  // namespace facet::test
+} // namespace facet::test

@@ -1,7 +1,6 @@
 #include "test_context.hpp"
 
 #include <catch2/catch.hpp>
-
 #include <cstdlib>
 
 namespace facet::test {
@@ -13,12 +12,16 @@ Backend backendUnderTest() {
 
 LogCapture::LogCapture() {
     previous_ = setLogSink([this](LogLevel level, std::string_view message) {
-        messages_.emplace_back(std::string(level == LogLevel::Error ? "error: " : level == LogLevel::Warning ? "warning: " : "") +
+        messages_.emplace_back(std::string(level == LogLevel::Error     ? "error: "
+                                           : level == LogLevel::Warning ? "warning: "
+                                                                        : "") +
                                std::string(message));
     });
 }
 
-LogCapture::~LogCapture() { setLogSink(std::move(previous_)); }
+LogCapture::~LogCapture() {
+    setLogSink(std::move(previous_));
+}
 
 bool LogCapture::contains(const std::string& text) const {
     for (const auto& m : messages_)
@@ -38,7 +41,8 @@ Shader Context::shader(const std::string& file, const std::vector<ShaderDefine>&
     return device.loadShader(std::string(FACET_TEST_SHADER_DIR) + "/" + file, defines);
 }
 
-Texture Context::renderTarget(Format format, uint32_t width, uint32_t height, uint32_t samples, const std::string& name) {
+Texture Context::renderTarget(Format format, uint32_t width, uint32_t height, uint32_t samples,
+                              const std::string& name) {
     TextureDesc desc;
     desc.format = format;
     desc.width = width;
@@ -72,10 +76,12 @@ void runCase(const std::function<void(Context&)>& body) {
     const DeviceStats stats = ctx.device.stats();
     for (const auto& m : log.messages()) UNSCOPED_INFO(m);
     for (size_t k = 0; k < stats.live.size(); ++k)
-        if (stats.live[k]) UNSCOPED_INFO(stats.live[k] << " " << toString(static_cast<ObjectKind>(k)) << "(s) outlived the case");
+        if (stats.live[k])
+            UNSCOPED_INFO(stats.live[k] << " " << toString(static_cast<ObjectKind>(k))
+                                        << "(s) outlived the case");
     CHECK(stats.totalLiveObjects() == 0);
     CHECK(stats.validationErrors == 0);
     CHECK(stats.validationWarnings == 0);
 }
 
-}  // namespace facet::test
+} // namespace facet::test

@@ -3,11 +3,11 @@
 // was raised.
 #pragma once
 
+#include "facet/facet.hpp"
+
 #include <functional>
 #include <string>
 #include <vector>
-
-#include "facet/facet.hpp"
 
 namespace facet::test {
 
@@ -51,13 +51,16 @@ DeviceDesc testDeviceDesc();
 // messages.
 void runCase(const std::function<void(Context&)>& body);
 
-}  // namespace facet::test
+} // namespace facet::test
 
 #define FACET_TEST_CONCAT_(a, b) a##b
 #define FACET_TEST_CONCAT(a, b) FACET_TEST_CONCAT_(a, b)
-#define FACET_CONFORMANCE_CASE_(fn, name, tags)              \
-    static void fn(::facet::test::Context& ctx);              \
-    TEST_CASE(name, tags) { ::facet::test::runCase(fn); }     \
+#define FACET_CONFORMANCE_CASE_(fn, name, tags)                                                              \
+    static void fn(::facet::test::Context& ctx);                                                             \
+    TEST_CASE(name, tags) {                                                                                  \
+        ::facet::test::runCase(fn);                                                                          \
+    }                                                                                                        \
     static void fn([[maybe_unused]] ::facet::test::Context& ctx)
 // A conformance case: written once, run on every backend (the process's backend comes from the environment).
-#define CONFORMANCE_CASE(name, tags) FACET_CONFORMANCE_CASE_(FACET_TEST_CONCAT(conformanceCase_, __LINE__), name, tags)
+#define CONFORMANCE_CASE(name, tags)                                                                         \
+    FACET_CONFORMANCE_CASE_(FACET_TEST_CONCAT(conformanceCase_, __LINE__), name, tags)

@@ -1,11 +1,10 @@
 #include "test_environment.hpp"
 
-#include <sys/stat.h>
-
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <sys/stat.h>
 
 namespace facet::test {
 
@@ -37,4 +36,4 @@ bool listingOnly(int argc, char** argv) {
     return false;
 }
 
-}  // namespace facet::test
+} // namespace facet::test

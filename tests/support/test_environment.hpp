@@ -9,4 +9,4 @@ void prepareEnvironment(int& argc, char** argv);
 // True when Catch is only asked to list tests, which needs no device.
 bool listingOnly(int argc, char** argv);
 
-}  // namespace facet::test
+} // namespace facet::test

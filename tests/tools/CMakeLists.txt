@@ -1,1 +1,19 @@
+# The command-line tools, run the way a user runs them.
+set(shaderc $<TARGET_FILE:facet-shaderc>)
 
+add_test(NAME tools.shaderc-compiles-every-shader
+  COMMAND ${shaderc} --no-cache ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/tests/conformance/shaders)
+add_test(NAME tools.shaderc-reports-the-original-file-and-line
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${shaderc};--no-cache;${CMAKE_CURRENT_SOURCE_DIR}/data/syntax_error.glsl"
+          "-DEXPECT=data/syntax_error.glsl:9: error: 'undeclaredValue' : undeclared identifier"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+add_test(NAME tools.triangle-opengl-headless
+  COMMAND $<TARGET_FILE:facet-triangle> --backend opengl --headless --out ${CMAKE_BINARY_DIR}/test-output/triangle-opengl.png)
+set_tests_properties(tools.triangle-opengl-headless PROPERTIES PASS_REGULAR_EXPRESSION "rendered 640x480 to .*triangle-opengl.png")
+add_test(NAME tools.triangle-rejects-unknown-backend
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-triangle>;--backend;metal;--headless"
+          "-DEXPECT=unknown backend 'metal': valid names are opengl \\(or gl\\) and vulkan \\(or vk\\)"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+set_tests_properties(tools.shaderc-compiles-every-shader tools.shaderc-reports-the-original-file-and-line
+  tools.triangle-opengl-headless tools.triangle-rejects-unknown-backend
+  PROPERTIES LABELS tools ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")

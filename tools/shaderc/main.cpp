@@ -1,14 +1,14 @@
 // facet-shaderc: compiles Facet shaders, one file or every shader of a folder with all its declared variants,
 // for both targets. Prints diagnostics as FILE:LINE: and exits non-zero on any failure.
+#include "facet/error.hpp"
+#include "facet/shader_compiler.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include "facet/error.hpp"
-#include "facet/shader_compiler.hpp"
 
 namespace {
 
@@ -27,7 +27,8 @@ void usage() {
         "usage: facet-shaderc [options] FILE.glsl|FOLDER...\n"
         "  --target vulkan|opengl|all   code to produce (default: all)\n"
         "  -I DIR                       extra include folder\n"
-        "  -D NAME[=VALUE]              compile only this variant (repeatable); default: every declared variant\n"
+        "  -D NAME[=VALUE]              compile only this variant (repeatable); default: every declared "
+        "variant\n"
         "  --no-cache                   compile everything, neither reading nor writing the disk cache\n"
         "  --cache DIR                  disk cache folder (default: %s)\n"
         "  --print-glsl                 print the OpenGL GLSL of each stage\n"
@@ -45,15 +46,21 @@ Options parse(int argc, char** argv) {
         };
         if (arg == "--target") {
             const std::string t = value();
-            if (t == "vulkan") o.targets = {facet::ShaderTarget::Vulkan};
-            else if (t == "opengl") o.targets = {facet::ShaderTarget::OpenGL};
-            else if (t != "all") facet::fail(facet::ErrorCode::InvalidArgument, "unknown target '" + t + "' (vulkan, opengl, all)");
+            if (t == "vulkan")
+                o.targets = {facet::ShaderTarget::Vulkan};
+            else if (t == "opengl")
+                o.targets = {facet::ShaderTarget::OpenGL};
+            else if (t != "all")
+                facet::fail(facet::ErrorCode::InvalidArgument,
+                            "unknown target '" + t + "' (vulkan, opengl, all)");
         } else if (arg == "-I") {
             o.compiler.includeDirs.push_back(value());
         } else if (arg == "-D") {
             const std::string d = value();
             const auto eq = d.find('=');
-            o.defines.push_back(eq == std::string::npos ? facet::ShaderDefine{d} : facet::ShaderDefine{d.substr(0, eq), d.substr(eq + 1)});
+            o.defines.push_back(eq == std::string::npos
+                                    ? facet::ShaderDefine{d}
+                                    : facet::ShaderDefine{d.substr(0, eq), d.substr(eq + 1)});
             o.explicitDefines = true;
         } else if (arg == "--no-cache") {
             o.compiler.cacheDir.clear();
@@ -72,7 +79,8 @@ Options parse(int argc, char** argv) {
             o.inputs.emplace_back(arg);
         }
     }
-    if (o.inputs.empty()) facet::fail(facet::ErrorCode::InvalidArgument, "no shader file or folder given (see --help)");
+    if (o.inputs.empty())
+        facet::fail(facet::ErrorCode::InvalidArgument, "no shader file or folder given (see --help)");
     return o;
 }
 
@@ -93,7 +101,8 @@ std::vector<std::filesystem::path> collect(const std::vector<std::filesystem::pa
         if (std::filesystem::is_directory(input)) {
             std::vector<std::filesystem::path> found;
             for (const auto& entry : std::filesystem::recursive_directory_iterator(input))
-                if (entry.is_regular_file() && entry.path().extension() == ".glsl" && isShaderSource(entry.path()))
+                if (entry.is_regular_file() && entry.path().extension() == ".glsl" &&
+                    isShaderSource(entry.path()))
                     found.push_back(entry.path());
             std::sort(found.begin(), found.end());
             files.insert(files.end(), found.begin(), found.end());
@@ -104,7 +113,8 @@ std::vector<std::filesystem::path> collect(const std::vector<std::filesystem::pa
     return files;
 }
 
-// Every combination of features while there are at most 6 (64 variants); beyond that none, each alone, and all.
+// Every combination of features while there are at most 6 (64 variants); beyond that none, each alone, and
+// all.
 std::vector<std::vector<facet::ShaderDefine>> variantsOf(const std::vector<std::string>& features) {
     std::vector<std::vector<facet::ShaderDefine>> variants;
     if (features.size() <= 6) {
@@ -127,19 +137,24 @@ std::vector<std::vector<facet::ShaderDefine>> variantsOf(const std::vector<std::
 }
 
 void printReflection(const facet::ShaderReflection& r) {
-    for (const auto& v : r.vertexInputs) std::printf("    input    location %u  %s\n", v.location, v.name.c_str());
+    for (const auto& v : r.vertexInputs)
+        std::printf("    input    location %u  %s\n", v.location, v.name.c_str());
     for (const auto& b : r.uniformBlocks) {
-        std::printf("    uniform  set %u binding %u (gl %u)  %s, %u bytes\n", b.set, b.binding, b.glBinding, b.name.c_str(), b.size);
-        for (const auto& m : b.members) std::printf("               +%-4u %s (%u bytes)\n", m.offset, m.name.c_str(), m.size);
+        std::printf("    uniform  set %u binding %u (gl %u)  %s, %u bytes\n", b.set, b.binding, b.glBinding,
+                    b.name.c_str(), b.size);
+        for (const auto& m : b.members)
+            std::printf("               +%-4u %s (%u bytes)\n", m.offset, m.name.c_str(), m.size);
     }
     for (const auto& s : r.sampledImages)
-        std::printf("    texture  set %u binding %u (gl unit %u)  %s%s\n", s.set, s.binding, s.glBinding, s.name.c_str(),
-                    s.arrayed ? " (array)" : "");
-    if (r.pushConstants) std::printf("    push constants: %u bytes (gl binding %u)\n", r.pushConstants->size, r.pushConstants->glBinding);
+        std::printf("    texture  set %u binding %u (gl unit %u)  %s%s\n", s.set, s.binding, s.glBinding,
+                    s.name.c_str(), s.arrayed ? " (array)" : "");
+    if (r.pushConstants)
+        std::printf("    push constants: %u bytes (gl binding %u)\n", r.pushConstants->size,
+                    r.pushConstants->glBinding);
     std::printf("    colour outputs: %u\n", r.colorOutputs);
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
     try {
@@ -150,7 +165,8 @@ int main(int argc, char** argv) {
         for (const auto& file : collect(options.inputs)) {
             try {
                 std::vector<std::vector<facet::ShaderDefine>> variants{options.defines};
-                if (!options.explicitDefines) variants = variantsOf(preprocessor.preprocess(file, {}).features);
+                if (!options.explicitDefines)
+                    variants = variantsOf(preprocessor.preprocess(file, {}).features);
                 for (const auto& defines : variants)
                     for (facet::ShaderTarget target : options.targets) {
                         const facet::CompiledShader shader = compiler.compile(file, defines, target);
@@ -161,8 +177,8 @@ int main(int argc, char** argv) {
                         }
                         if (options.printGlsl && target == facet::ShaderTarget::OpenGL)
                             for (const auto& stage : shader.stages)
-                                std::printf("// %s, %s stage\n%s\n", shader.name.c_str(), facet::toString(stage.stage),
-                                            stage.glsl.c_str());
+                                std::printf("// %s, %s stage\n%s\n", shader.name.c_str(),
+                                            facet::toString(stage.stage), stage.glsl.c_str());
                     }
                 std::printf("%s: %zu variant(s) x %zu target(s) ok\n", file.string().c_str(), variants.size(),
                             options.targets.size());
@@ -172,8 +188,10 @@ int main(int argc, char** argv) {
             }
         }
         const facet::ShaderCacheStats& stats = compiler.stats();
-        std::printf("facet-shaderc: %d compiled (%llu from the disk cache, %llu compiled now), %d file(s) failed\n", compiled,
-                    static_cast<unsigned long long>(stats.diskHits), static_cast<unsigned long long>(stats.compiles), failures);
+        std::printf(
+            "facet-shaderc: %d compiled (%llu from the disk cache, %llu compiled now), %d file(s) failed\n",
+            compiled, static_cast<unsigned long long>(stats.diskHits),
+            static_cast<unsigned long long>(stats.compiles), failures);
         return failures ? 1 : 0;
     } catch (const facet::Error& e) {
         std::fprintf(stderr, "facet-shaderc: %s\n", e.what());

@@ -9,10 +9,10 @@ namespace facet {
 
 enum class Backend : uint8_t { OpenGL, Vulkan };
 
-const char* toString(Backend backend);  // "opengl", "vulkan"
+const char* toString(Backend backend); // "opengl", "vulkan"
 // Accepts "opengl"/"gl" and "vulkan"/"vk" (any case); anything else throws an Error listing the valid names.
 Backend parseBackend(std::string_view name);
 // The backends this build of Facet contains (a driver may still be missing at run time).
 std::vector<Backend> compiledBackends();
 
-}  // namespace facet
+} // namespace facet

@@ -1,12 +1,12 @@
 // What the device can do, queried from the driver rather than assumed.
 #pragma once
 
+#include "facet/format.hpp"
+
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include "facet/format.hpp"
 
 namespace facet {
 
@@ -22,8 +22,8 @@ struct Limits {
 };
 
 struct Capabilities {
-    std::string apiName;     // "OpenGL", "Vulkan"
-    std::string apiVersion;  // as the driver reports it
+    std::string apiName;    // "OpenGL", "Vulkan"
+    std::string apiVersion; // as the driver reports it
     std::string driver;
     std::string deviceName;
     Limits limits;
@@ -35,4 +35,4 @@ struct Capabilities {
     std::vector<uint32_t> sampleCounts(Format format) const;
 };
 
-}  // namespace facet
+} // namespace facet

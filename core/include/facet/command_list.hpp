@@ -2,13 +2,13 @@
 // recorded again. The checks every backend needs (state, formats, bindings) happen here, once.
 #pragma once
 
+#include "facet/descriptions.hpp"
+#include "facet/resources.hpp"
+
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <string_view>
-
-#include "facet/descriptions.hpp"
-#include "facet/resources.hpp"
 
 namespace facet {
 
@@ -41,7 +41,8 @@ public:
     void bindIndexBuffer(const Buffer& buffer, IndexType type, uint64_t offset = 0);
     // Resources bind by the name the shader declares (block or instance name) or by (set, binding); they stay
     // bound across pipeline changes until replaced. size 0 binds the rest of the buffer.
-    void bindUniformBuffer(std::string_view name, const Buffer& buffer, uint64_t offset = 0, uint64_t size = 0);
+    void bindUniformBuffer(std::string_view name, const Buffer& buffer, uint64_t offset = 0,
+                           uint64_t size = 0);
     void bindUniformBuffer(uint32_t set, uint32_t binding, const Buffer& buffer, uint64_t offset = 0,
                            uint64_t size = 0);
     void bindTexture(std::string_view name, const Texture& texture, const Sampler& sampler);
@@ -63,7 +64,8 @@ public:
     void copyBuffer(const Buffer& src, uint64_t srcOffset, Buffer& dst, uint64_t dstOffset, uint64_t size);
     void copyBufferToTexture(const Buffer& src, uint64_t srcOffset, Texture& dst, uint32_t mip = 0,
                              uint32_t layer = 0);
-    void copyTextureToBuffer(const Texture& src, uint32_t mip, uint32_t layer, Buffer& dst, uint64_t dstOffset = 0);
+    void copyTextureToBuffer(const Texture& src, uint32_t mip, uint32_t layer, Buffer& dst,
+                             uint64_t dstOffset = 0);
     void copyTexture(const Texture& src, uint32_t srcMip, uint32_t srcLayer, Texture& dst, uint32_t dstMip,
                      uint32_t dstLayer);
     // Fills mip levels 1..n-1 of every layer by filtering level 0 down.
@@ -93,9 +95,9 @@ private:
     uint32_t passColorCount_ = 0;
     Format passDepthFormat_ = Format::Undefined;
     uint32_t passSamples_ = 1;
-    uint32_t boundVertexSlots_ = 0;  // bit per slot
+    uint32_t boundVertexSlots_ = 0; // bit per slot
     bool indexBufferBound_ = false;
-    std::array<uint64_t, 4> boundResources_{};  // bit per (set, binding)
+    std::array<uint64_t, 4> boundResources_{}; // bit per (set, binding)
 };
 
-}  // namespace facet
+} // namespace facet

@@ -1,12 +1,12 @@
 // Plain descriptions of GPU objects. A value-initialised description means "the defaults".
 #pragma once
 
+#include "facet/format.hpp"
+
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include "facet/format.hpp"
 
 namespace facet {
 
@@ -37,7 +37,7 @@ enum class TextureType : uint8_t { Texture2D, Texture2DArray };
 enum class TextureUsage : uint32_t {
     None = 0,
     Sampled = 1u << 0,
-    RenderTarget = 1u << 1,  // colour or depth attachment, by format
+    RenderTarget = 1u << 1, // colour or depth attachment, by format
     TransferSrc = 1u << 2,
     TransferDst = 1u << 3,
 };
@@ -48,7 +48,7 @@ constexpr bool hasAny(TextureUsage set, TextureUsage bits) {
     return (static_cast<uint32_t>(set) & static_cast<uint32_t>(bits)) != 0;
 }
 
-inline constexpr uint32_t kAllMips = 0;  // TextureDesc::mipLevels: the full chain down to 1x1
+inline constexpr uint32_t kAllMips = 0; // TextureDesc::mipLevels: the full chain down to 1x1
 
 struct TextureDesc {
     TextureType type = TextureType::Texture2D;
@@ -63,7 +63,9 @@ struct TextureDesc {
 };
 
 uint32_t fullMipCount(uint32_t width, uint32_t height);
-inline uint32_t mipExtent(uint32_t extent, uint32_t mip) { return extent >> mip ? extent >> mip : 1; }
+inline uint32_t mipExtent(uint32_t extent, uint32_t mip) {
+    return extent >> mip ? extent >> mip : 1;
+}
 
 enum class Filter : uint8_t { Nearest, Linear };
 enum class MipFilter : uint8_t { None, Nearest, Linear };
@@ -77,7 +79,7 @@ struct SamplerDesc {
     WrapMode wrapU = WrapMode::Repeat;
     WrapMode wrapV = WrapMode::Repeat;
     WrapMode wrapW = WrapMode::Repeat;
-    float maxAnisotropy = 1.0f;  // 1 disables anisotropic filtering
+    float maxAnisotropy = 1.0f; // 1 disables anisotropic filtering
     float minLod = 0.0f;
     float maxLod = 1000.0f;
     std::string name;
@@ -108,7 +110,7 @@ struct VertexFormatInfo {
     const char* name;
     uint32_t components;
     uint32_t bytes;
-    enum class Kind : uint8_t { Float, UInt, Int } shaderKind;  // the GLSL input type the format feeds
+    enum class Kind : uint8_t { Float, UInt, Int } shaderKind; // the GLSL input type the format feeds
 };
 const VertexFormatInfo& vertexFormatInfo(VertexFormat format);
 
@@ -171,8 +173,8 @@ struct BlendState {
     BlendOp alphaOp = BlendOp::Add;
     ColorMask writeMask = ColorMask::All;
 
-    static BlendState alpha();     // premultiplied-free "over": src*a + dst*(1-a)
-    static BlendState additive();  // src + dst
+    static BlendState alpha();    // premultiplied-free "over": src*a + dst*(1-a)
+    static BlendState additive(); // src + dst
 };
 
 inline constexpr uint32_t kMaxColorAttachments = 8;
@@ -187,7 +189,7 @@ struct GraphicsPipelineDesc {
     FrontFace frontFace = FrontFace::CounterClockwise;
     DepthState depth;
     std::vector<Format> colorFormats;
-    std::vector<BlendState> blend;  // one per colour attachment; missing entries mean "no blending"
+    std::vector<BlendState> blend; // one per colour attachment; missing entries mean "no blending"
     Format depthFormat = Format::Undefined;
     uint32_t samples = 1;
     std::string name;
@@ -205,7 +207,7 @@ struct ColorAttachment {
     LoadOp load = LoadOp::Clear;
     StoreOp store = StoreOp::Store;
     std::array<float, 4> clearColor{0, 0, 0, 0};
-    Texture* resolveTarget = nullptr;  // single-sampled texture that receives the resolved image
+    Texture* resolveTarget = nullptr; // single-sampled texture that receives the resolved image
 };
 
 struct DepthAttachment {
@@ -219,18 +221,18 @@ struct DepthAttachment {
 
 struct RenderPassDesc {
     std::vector<ColorAttachment> colors;
-    DepthAttachment depth;  // unused while depth.texture is null
+    DepthAttachment depth; // unused while depth.texture is null
     std::string label;
 };
 
 struct Viewport {
-    float x = 0, y = 0, width = 0, height = 0;  // origin at the top-left of the target
+    float x = 0, y = 0, width = 0, height = 0; // origin at the top-left of the target
     float minDepth = 0, maxDepth = 1;
 };
 
 struct Rect {
-    int32_t x = 0, y = 0;  // origin at the top-left of the target
+    int32_t x = 0, y = 0; // origin at the top-left of the target
     uint32_t width = 0, height = 0;
 };
 
-}  // namespace facet
+} // namespace facet

@@ -2,19 +2,19 @@
 // optional swapchain. Create one with Device::create.
 #pragma once
 
-#include <array>
-#include <cstdint>
-#include <filesystem>
-#include <memory>
-#include <string>
-#include <vector>
-
 #include "facet/backend.hpp"
 #include "facet/capabilities.hpp"
 #include "facet/command_list.hpp"
 #include "facet/descriptions.hpp"
 #include "facet/resources.hpp"
 #include "facet/shader_compiler.hpp"
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
 
 struct GLFWwindow;
 
@@ -41,8 +41,8 @@ const char* toString(ObjectKind kind);
 
 struct DeviceStats {
     std::array<uint32_t, static_cast<size_t>(ObjectKind::Count)> live{};
-    uint64_t validationErrors = 0;    // error-severity validation or debug messages since creation
-    uint64_t validationWarnings = 0;  // warning-severity ones
+    uint64_t validationErrors = 0;   // error-severity validation or debug messages since creation
+    uint64_t validationWarnings = 0; // warning-severity ones
 
     uint32_t liveObjects(ObjectKind kind) const { return live[static_cast<size_t>(kind)]; }
     uint32_t totalLiveObjects() const;
@@ -91,4 +91,4 @@ private:
     std::unique_ptr<ShaderCompiler> compiler_;
 };
 
-}  // namespace facet
+} // namespace facet

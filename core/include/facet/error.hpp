@@ -7,13 +7,13 @@
 namespace facet {
 
 enum class ErrorCode {
-    InvalidArgument,     // a description or argument the API rejects
-    InvalidUsage,        // the RHI used in a wrong state or order (empty handle, draw without pipeline, ...)
-    Unsupported,         // valid request the device cannot do (format, sample count, ...)
-    BackendUnavailable,  // the backend is not built in or its driver cannot start
-    ShaderCompilation,   // preprocessing, compiling or linking a shader failed
-    Io,                  // reading or writing a file failed
-    DeviceFailure,       // the graphics API reported an error it cannot recover from
+    InvalidArgument,    // a description or argument the API rejects
+    InvalidUsage,       // the RHI used in a wrong state or order (empty handle, draw without pipeline, ...)
+    Unsupported,        // valid request the device cannot do (format, sample count, ...)
+    BackendUnavailable, // the backend is not built in or its driver cannot start
+    ShaderCompilation,  // preprocessing, compiling or linking a shader failed
+    Io,                 // reading or writing a file failed
+    DeviceFailure,      // the graphics API reported an error it cannot recover from
 };
 
 const char* toString(ErrorCode code);
@@ -29,4 +29,4 @@ private:
 
 [[noreturn]] void fail(ErrorCode code, const std::string& message);
 
-}  // namespace facet
+} // namespace facet

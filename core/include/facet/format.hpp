@@ -21,9 +21,9 @@ enum class Format : uint8_t {
 };
 
 inline constexpr Format kAllFormats[] = {
-    Format::R8_UNORM,     Format::RG8_UNORM,    Format::RGBA8_UNORM, Format::RGBA8_SRGB,
-    Format::BGRA8_UNORM,  Format::R32_FLOAT,    Format::RGBA16_FLOAT, Format::RGBA32_FLOAT,
-    Format::D32_FLOAT,    Format::D24_UNORM_S8_UINT,
+    Format::R8_UNORM,    Format::RG8_UNORM,         Format::RGBA8_UNORM,  Format::RGBA8_SRGB,
+    Format::BGRA8_UNORM, Format::R32_FLOAT,         Format::RGBA16_FLOAT, Format::RGBA32_FLOAT,
+    Format::D32_FLOAT,   Format::D24_UNORM_S8_UINT,
 };
 
 struct FormatInfo {
@@ -37,8 +37,14 @@ struct FormatInfo {
 };
 
 const FormatInfo& formatInfo(Format format);
-inline std::string_view toString(Format format) { return formatInfo(format).name; }
-inline bool isDepthFormat(Format format) { return formatInfo(format).isDepth; }
-inline bool isColorFormat(Format format) { return format != Format::Undefined && !isDepthFormat(format); }
+inline std::string_view toString(Format format) {
+    return formatInfo(format).name;
+}
+inline bool isDepthFormat(Format format) {
+    return formatInfo(format).isDepth;
+}
+inline bool isColorFormat(Format format) {
+    return format != Format::Undefined && !isDepthFormat(format);
+}
 
-}  // namespace facet
+} // namespace facet

@@ -1,11 +1,11 @@
 // CPU images for read-back results: conversion of any colour format to float RGBA, and PNG output.
 #pragma once
 
+#include "facet/resources.hpp"
+
 #include <array>
 #include <filesystem>
 #include <vector>
-
-#include "facet/resources.hpp"
 
 namespace facet {
 
@@ -26,4 +26,4 @@ ImageRGBA32F toRGBA32F(const TextureData& data);
 void writePng(const std::filesystem::path& path, const ImageRGBA32F& image);
 void writePng(const std::filesystem::path& path, const TextureData& data);
 
-}  // namespace facet
+} // namespace facet

@@ -19,4 +19,4 @@ LogLevel logLevel();
 
 void log(LogLevel level, std::string_view message);
 
-}  // namespace facet
+} // namespace facet

@@ -1,7 +1,11 @@
-// GPU resource handles. Buffer and Texture are value types with deep-copy semantics: a copy is a new GPU object
-// holding a GPU-side copy of the contents. Sampler, Shader and GraphicsPipeline are immutable, so copies share
-// one GPU object. A move transfers ownership and leaves an empty handle; using an empty handle throws.
+// GPU resource handles. Buffer and Texture are value types with deep-copy semantics: a copy is a new GPU
+// object holding a GPU-side copy of the contents. Sampler, Shader and GraphicsPipeline are immutable, so
+// copies share one GPU object. A move transfers ownership and leaves an empty handle; using an empty handle
+// throws.
 #pragma once
+
+#include "facet/descriptions.hpp"
+#include "facet/shader_types.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -9,9 +13,6 @@
 #include <span>
 #include <string>
 #include <vector>
-
-#include "facet/descriptions.hpp"
-#include "facet/shader_types.hpp"
 
 namespace facet {
 
@@ -22,7 +23,7 @@ class SamplerObject;
 class ShaderObject;
 class PipelineObject;
 class GpuTimerObject;
-}  // namespace detail
+} // namespace detail
 
 class Buffer {
 public:
@@ -49,7 +50,7 @@ public:
 
     static constexpr uint64_t kWholeSize = ~0ull;
 
-    detail::BufferObject& object() const;  // throws Error(InvalidUsage) when empty
+    detail::BufferObject& object() const; // throws Error(InvalidUsage) when empty
 
 private:
     std::unique_ptr<detail::BufferObject> object_;
@@ -82,7 +83,8 @@ public:
 
     // `data` holds width(mip) * height(mip) tightly packed texels, rows from the top.
     void upload(const void* data, uint64_t size, uint32_t mip = 0, uint32_t layer = 0);
-    // Reads one level back to the CPU (colour and depth formats; multisampled textures must be resolved first).
+    // Reads one level back to the CPU (colour and depth formats; multisampled textures must be resolved
+    // first).
     TextureData read(uint32_t mip = 0, uint32_t layer = 0) const;
 
     detail::TextureObject& object() const;
@@ -149,4 +151,4 @@ private:
     std::unique_ptr<detail::GpuTimerObject> object_;
 };
 
-}  // namespace facet
+} // namespace facet

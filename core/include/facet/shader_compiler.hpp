@@ -1,13 +1,13 @@
 // GLSL → SPIR-V (glslang) → reflection and GLSL 450 core (SPIRV-Cross), with an in-memory and on-disk cache.
 #pragma once
 
+#include "facet/shader_preprocessor.hpp"
+#include "facet/shader_types.hpp"
+
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include "facet/shader_preprocessor.hpp"
-#include "facet/shader_types.hpp"
 
 namespace facet {
 
@@ -24,7 +24,7 @@ struct ShaderCacheStats {
     uint64_t memoryHits = 0;
     uint64_t diskHits = 0;
     uint64_t compiles = 0;
-    uint64_t corruptEntries = 0;  // disk entries rejected and recompiled
+    uint64_t corruptEntries = 0; // disk entries rejected and recompiled
 };
 
 // A string naming the compilers that produced cached code; part of every cache key.
@@ -50,4 +50,4 @@ private:
     std::unique_ptr<State> state_;
 };
 
-}  // namespace facet
+} // namespace facet

@@ -10,18 +10,21 @@
 namespace facet {
 
 enum class ShaderStage : uint8_t { Vertex, Fragment, Compute };
-const char* toString(ShaderStage stage);  // "vert", "frag", "comp": the #shader marker names
+const char* toString(ShaderStage stage); // "vert", "frag", "comp": the #shader marker names
 
 enum class ShaderStageBits : uint32_t { None = 0, Vertex = 1, Fragment = 2, Compute = 4 };
 constexpr ShaderStageBits operator|(ShaderStageBits a, ShaderStageBits b) {
     return static_cast<ShaderStageBits>(static_cast<uint32_t>(a) | static_cast<uint32_t>(b));
 }
-constexpr ShaderStageBits stageBit(ShaderStage s) { return static_cast<ShaderStageBits>(1u << static_cast<uint32_t>(s)); }
+constexpr ShaderStageBits stageBit(ShaderStage s) {
+    return static_cast<ShaderStageBits>(1u << static_cast<uint32_t>(s));
+}
 constexpr bool hasAny(ShaderStageBits set, ShaderStageBits bits) {
     return (static_cast<uint32_t>(set) & static_cast<uint32_t>(bits)) != 0;
 }
 
-// The code one backend consumes: SPIR-V for Vulkan, GLSL 450 core (cross-compiled from that SPIR-V) for OpenGL.
+// The code one backend consumes: SPIR-V for Vulkan, GLSL 450 core (cross-compiled from that SPIR-V) for
+// OpenGL.
 enum class ShaderTarget : uint8_t { Vulkan, OpenGL };
 const char* toString(ShaderTarget target);
 
@@ -29,9 +32,9 @@ enum class ShaderBaseType : uint8_t { Float, Int, UInt, Bool, Struct, Other };
 
 struct ShaderType {
     ShaderBaseType base = ShaderBaseType::Other;
-    uint32_t vecSize = 1;    // components per column
-    uint32_t columns = 1;    // >1 for matrices
-    uint32_t arraySize = 1;  // 1 for non-arrays
+    uint32_t vecSize = 1;   // components per column
+    uint32_t columns = 1;   // >1 for matrices
+    uint32_t arraySize = 1; // 1 for non-arrays
     bool operator==(const ShaderType&) const = default;
 };
 
@@ -51,14 +54,14 @@ struct BlockMember {
 };
 
 struct UniformBlock {
-    std::string name;          // the block's type name: `uniform Camera { ... } camera;` gives "Camera"
-    std::string instanceName;  // "camera" (may be empty)
+    std::string name;         // the block's type name: `uniform Camera { ... } camera;` gives "Camera"
+    std::string instanceName; // "camera" (may be empty)
     uint32_t set = 0;
     uint32_t binding = 0;
     uint32_t size = 0;
     std::vector<BlockMember> members;
     ShaderStageBits stages = ShaderStageBits::None;
-    uint32_t glBinding = 0;  // flat GL uniform-buffer binding point assigned by the compiler
+    uint32_t glBinding = 0; // flat GL uniform-buffer binding point assigned by the compiler
     bool operator==(const UniformBlock&) const = default;
 };
 
@@ -66,9 +69,9 @@ struct SampledImage {
     std::string name;
     uint32_t set = 0;
     uint32_t binding = 0;
-    bool arrayed = false;  // sampler2DArray
+    bool arrayed = false; // sampler2DArray
     ShaderStageBits stages = ShaderStageBits::None;
-    uint32_t glBinding = 0;  // flat GL texture unit assigned by the compiler
+    uint32_t glBinding = 0; // flat GL texture unit assigned by the compiler
     bool operator==(const SampledImage&) const = default;
 };
 
@@ -76,28 +79,28 @@ struct PushConstantBlock {
     uint32_t size = 0;
     std::vector<BlockMember> members;
     ShaderStageBits stages = ShaderStageBits::None;
-    uint32_t glBinding = 0;  // OpenGL emulates push constants with a uniform buffer at this binding
+    uint32_t glBinding = 0; // OpenGL emulates push constants with a uniform buffer at this binding
     bool operator==(const PushConstantBlock&) const = default;
 };
 
 inline constexpr uint32_t kMaxPushConstantBytes = 128;
 
 struct ShaderReflection {
-    std::vector<VertexInput> vertexInputs;  // sorted by location
-    std::vector<UniformBlock> uniformBlocks;  // sorted by (set, binding)
-    std::vector<SampledImage> sampledImages;  // sorted by (set, binding)
+    std::vector<VertexInput> vertexInputs;   // sorted by location
+    std::vector<UniformBlock> uniformBlocks; // sorted by (set, binding)
+    std::vector<SampledImage> sampledImages; // sorted by (set, binding)
     std::optional<PushConstantBlock> pushConstants;
-    uint32_t colorOutputs = 0;  // fragment outputs (locations 0..n-1)
+    uint32_t colorOutputs = 0; // fragment outputs (locations 0..n-1)
 
-    const UniformBlock* findUniformBlock(std::string_view name) const;  // by block or instance name
+    const UniformBlock* findUniformBlock(std::string_view name) const; // by block or instance name
     const SampledImage* findSampledImage(std::string_view name) const;
     bool operator==(const ShaderReflection&) const = default;
 };
 
 struct ShaderStageCode {
     ShaderStage stage = ShaderStage::Vertex;
-    std::vector<uint32_t> spirv;  // always present: reflection is taken from it
-    std::string glsl;             // OpenGL target only
+    std::vector<uint32_t> spirv; // always present: reflection is taken from it
+    std::string glsl;            // OpenGL target only
     bool operator==(const ShaderStageCode&) const = default;
 };
 
@@ -108,11 +111,11 @@ struct ShaderDefine {
 };
 
 struct CompiledShader {
-    std::string name;  // the source path as given, plus its defines, for messages and debug labels
+    std::string name; // the source path as given, plus its defines, for messages and debug labels
     ShaderTarget target = ShaderTarget::Vulkan;
     std::vector<ShaderStageCode> stages;
     ShaderReflection reflection;
     bool operator==(const CompiledShader&) const = default;
 };
 
-}  // namespace facet
+} // namespace facet

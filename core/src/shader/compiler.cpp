@@ -1,20 +1,17 @@
+#include "facet/error.hpp"
+#include "facet/log.hpp"
 #include "facet/shader_compiler.hpp"
-
-#include <glslang/build_info.h>
-
-#include <unistd.h>
+#include "shader_stages.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <glslang/build_info.h>
 #include <map>
 #include <sstream>
 #include <system_error>
-
-#include "facet/error.hpp"
-#include "facet/log.hpp"
-#include "shader_stages.hpp"
+#include <unistd.h>
 
 namespace facet {
 namespace {
@@ -29,7 +26,7 @@ struct Hash128 {
             a = (a ^ c) * 0x100000001b3ull;
             b = (b ^ c) * 0x100000001b3ull + 0x9e3779b97f4a7c15ull;
         }
-        a = (a ^ 0xff) * 0x100000001b3ull;  // separator, so that ("ab","c") differs from ("a","bc")
+        a = (a ^ 0xff) * 0x100000001b3ull; // separator, so that ("ab","c") differs from ("a","bc")
         b = (b ^ 0xff) * 0x100000001b3ull;
     }
     std::string hex() const {
@@ -56,16 +53,18 @@ std::vector<uint8_t> readAll(const std::filesystem::path& path) {
 
 std::string describe(const std::string& file, const std::vector<ShaderDefine>& defines) {
     std::string name = file;
-    for (const ShaderDefine& d : defines) name += (&d == &defines.front() ? " [" : " ") + d.name + (d.value == "1" ? "" : "=" + d.value);
+    for (const ShaderDefine& d : defines)
+        name += (&d == &defines.front() ? " [" : " ") + d.name + (d.value == "1" ? "" : "=" + d.value);
     if (!defines.empty()) name += "]";
     return name;
 }
 
-}  // namespace
+} // namespace
 
 std::filesystem::path ShaderCompilerOptions::defaultShaderCacheDir() {
     if (const char* dir = std::getenv("FACET_SHADER_CACHE")) return dir;
-    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "facet" / "shaders";
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+        return std::filesystem::path(xdg) / "facet" / "shaders";
     if (const char* home = std::getenv("HOME"); home && *home)
         return std::filesystem::path(home) / ".cache" / "facet" / "shaders";
     return {};
@@ -123,7 +122,8 @@ struct ShaderCompiler::State {
             out.write(kMagic, sizeof kMagic);
             out.write(key.data(), static_cast<std::streamsize>(key.size()));
             out.write(reinterpret_cast<const char*>(&sum), 8);
-            out.write(reinterpret_cast<const char*>(payload.data()), static_cast<std::streamsize>(payload.size()));
+            out.write(reinterpret_cast<const char*>(payload.data()),
+                      static_cast<std::streamsize>(payload.size()));
             if (!out) {
                 log(LogLevel::Warning, "cannot write shader cache entry " + temp.string());
                 out.close();
@@ -163,7 +163,8 @@ struct ShaderCompiler::State {
                 ShaderStageCode code;
                 code.stage = pre.stages[i].stage;
                 code.spirv = spirv[i];
-                if (target == ShaderTarget::OpenGL) code.glsl = shader::crossCompileToGlsl(spirv[i], result.reflection);
+                if (target == ShaderTarget::OpenGL)
+                    code.glsl = shader::crossCompileToGlsl(spirv[i], result.reflection);
                 result.stages.push_back(std::move(code));
             }
             ++stats.compiles;
@@ -175,13 +176,14 @@ struct ShaderCompiler::State {
     }
 };
 
-ShaderCompiler::ShaderCompiler(ShaderCompilerOptions options) : state_(std::make_unique<State>(std::move(options))) {}
+ShaderCompiler::ShaderCompiler(ShaderCompilerOptions options)
+    : state_(std::make_unique<State>(std::move(options))) {}
 ShaderCompiler::~ShaderCompiler() = default;
 ShaderCompiler::ShaderCompiler(ShaderCompiler&&) noexcept = default;
 ShaderCompiler& ShaderCompiler::operator=(ShaderCompiler&&) noexcept = default;
 
-CompiledShader ShaderCompiler::compile(const std::filesystem::path& file, const std::vector<ShaderDefine>& defines,
-                                       ShaderTarget target) {
+CompiledShader ShaderCompiler::compile(const std::filesystem::path& file,
+                                       const std::vector<ShaderDefine>& defines, ShaderTarget target) {
     const PreprocessedShader pre = state_->preprocessor.preprocess(file, defines);
     return state_->compile(pre, describe(file.string(), defines), target);
 }
@@ -192,7 +194,11 @@ CompiledShader ShaderCompiler::compileSource(const std::string& source, const st
     return state_->compile(pre, describe(fileName, defines), target);
 }
 
-const ShaderCacheStats& ShaderCompiler::stats() const { return state_->stats; }
-const ShaderCompilerOptions& ShaderCompiler::options() const { return state_->options; }
+const ShaderCacheStats& ShaderCompiler::stats() const {
+    return state_->stats;
+}
+const ShaderCompilerOptions& ShaderCompiler::options() const {
+    return state_->options;
+}
 
-}  // namespace facet
+} // namespace facet

@@ -1,7 +1,7 @@
-#include <spirv_cross/spirv_glsl.hpp>
-
 #include "facet/error.hpp"
 #include "shader_stages.hpp"
+
+#include <spirv_cross/spirv_glsl.hpp>
 
 namespace facet::shader {
 
@@ -41,4 +41,4 @@ std::string crossCompileToGlsl(const std::vector<uint32_t>& spirv, const ShaderR
     }
 }
 
-}  // namespace facet::shader
+} // namespace facet::shader

@@ -1,23 +1,25 @@
+#include "facet/error.hpp"
+#include "shader_stages.hpp"
+
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
-
 #include <memory>
 #include <mutex>
 #include <regex>
 #include <sstream>
-
-#include "facet/error.hpp"
-#include "shader_stages.hpp"
 
 namespace facet::shader {
 namespace {
 
 EShLanguage language(ShaderStage stage) {
     switch (stage) {
-    case ShaderStage::Vertex: return EShLangVertex;
-    case ShaderStage::Fragment: return EShLangFragment;
-    case ShaderStage::Compute: return EShLangCompute;
+    case ShaderStage::Vertex:
+        return EShLangVertex;
+    case ShaderStage::Fragment:
+        return EShLangFragment;
+    case ShaderStage::Compute:
+        return EShLangCompute;
     }
     return EShLangVertex;
 }
@@ -51,7 +53,7 @@ void initializeGlslang() {
     std::call_once(once, [] { glslang::InitializeProcess(); });
 }
 
-}  // namespace
+} // namespace
 
 std::vector<std::vector<uint32_t>> compileToSpirv(const PreprocessedShader& shader, const std::string& name) {
     initializeGlslang();
@@ -68,7 +70,8 @@ std::vector<std::vector<uint32_t>> compileToSpirv(const PreprocessedShader& shad
         s->setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
         if (!s->parse(GetDefaultResources(), 450, ECoreProfile, false, false, messages)) {
             const std::string diagnostics = mapDiagnostics(s->getInfoLog(), stage, name);
-            fail(ErrorCode::ShaderCompilation, diagnostics.empty() ? name + ": error: compilation failed" : diagnostics);
+            fail(ErrorCode::ShaderCompilation,
+                 diagnostics.empty() ? name + ": error: compilation failed" : diagnostics);
         }
         program.addShader(s.get());
         parsed.push_back(std::move(s));
@@ -94,4 +97,4 @@ std::vector<std::vector<uint32_t>> compileToSpirv(const PreprocessedShader& shad
     return spirv;
 }
 
-}  // namespace facet::shader
+} // namespace facet::shader

@@ -1,11 +1,10 @@
+#include "facet/error.hpp"
 #include "facet/shader_preprocessor.hpp"
 
 #include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
-
-#include "facet/error.hpp"
 
 namespace facet {
 namespace {
@@ -51,7 +50,8 @@ std::optional<std::string_view> directive(std::string_view line, std::string_vie
 
 bool isIdentifier(std::string_view s) {
     if (s.empty() || std::isdigit(static_cast<unsigned char>(s.front()))) return false;
-    return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+    return std::all_of(s.begin(), s.end(),
+                       [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
 std::optional<std::string> readFromDisk(const std::filesystem::path& path) {
@@ -63,7 +63,7 @@ std::optional<std::string> readFromDisk(const std::filesystem::path& path) {
 }
 
 struct Section {
-    std::optional<ShaderStage> stage;  // nullopt: the shared part before the first marker
+    std::optional<ShaderStage> stage; // nullopt: the shared part before the first marker
     std::vector<SourceLine> lines;
 };
 
@@ -73,9 +73,10 @@ public:
              std::vector<std::string>& features, std::vector<std::string>& dependencies)
         : includeDirs_(includeDirs), reader_(reader), features_(features), dependencies_(dependencies) {}
 
-    // Appends `lines` of `file` to `out`, expanding includes; `once` holds the files with `#pragma once` seen.
-    void expand(const std::vector<SourceLine>& lines, const std::filesystem::path& file, std::vector<SourceLine>& out,
-                std::set<std::filesystem::path>& once) {
+    // Appends `lines` of `file` to `out`, expanding includes; `once` holds the files with `#pragma once`
+    // seen.
+    void expand(const std::vector<SourceLine>& lines, const std::filesystem::path& file,
+                std::vector<SourceLine>& out, std::set<std::filesystem::path>& once) {
         stack_.push_back(file);
         for (const SourceLine& line : lines) {
             if (auto arg = directive(line.text, "include")) {
@@ -83,13 +84,17 @@ public:
             } else if (directive(line.text, "pragma") && trimmed(*directive(line.text, "pragma")) == "once") {
                 once.insert(file);
             } else if (auto name = directive(line.text, "feature")) {
-                if (!isIdentifier(*name)) errorAt(line.location, "#feature needs an identifier, got '" + std::string(*name) + "'");
-                if (std::find(features_.begin(), features_.end(), *name) == features_.end()) features_.emplace_back(*name);
+                if (!isIdentifier(*name))
+                    errorAt(line.location, "#feature needs an identifier, got '" + std::string(*name) + "'");
+                if (std::find(features_.begin(), features_.end(), *name) == features_.end())
+                    features_.emplace_back(*name);
             } else if (directive(line.text, "shader")) {
-                errorAt(line.location, "#shader markers belong in the main shader file, not in an included file");
+                errorAt(line.location,
+                        "#shader markers belong in the main shader file, not in an included file");
             } else if (auto version = directive(line.text, "version")) {
                 if (*version != "450" && *version != "450 core")
-                    errorAt(line.location, "Facet compiles GLSL 450; '#version " + std::string(*version) + "' is not supported");
+                    errorAt(line.location, "Facet compiles GLSL 450; '#version " + std::string(*version) +
+                                               "' is not supported");
             } else {
                 out.push_back(line);
             }
@@ -141,14 +146,17 @@ std::optional<ShaderStage> parseStage(std::string_view name) {
 
 const char* stageMacro(ShaderStage stage) {
     switch (stage) {
-    case ShaderStage::Vertex: return "FACET_STAGE_VERTEX";
-    case ShaderStage::Fragment: return "FACET_STAGE_FRAGMENT";
-    case ShaderStage::Compute: return "FACET_STAGE_COMPUTE";
+    case ShaderStage::Vertex:
+        return "FACET_STAGE_VERTEX";
+    case ShaderStage::Fragment:
+        return "FACET_STAGE_FRAGMENT";
+    case ShaderStage::Compute:
+        return "FACET_STAGE_COMPUTE";
     }
     return "";
 }
 
-}  // namespace
+} // namespace
 
 SourceLocation PreprocessedStage::locate(uint32_t outputLine) const {
     if (outputLine == 0 || outputLine > lineMap.size()) return {"<facet preamble>", outputLine};
@@ -165,7 +173,8 @@ PreprocessedShader ShaderPreprocessor::preprocess(const std::filesystem::path& f
     return preprocessSource(*text, file.string(), defines);
 }
 
-PreprocessedShader ShaderPreprocessor::preprocessSource(const std::string& source, const std::string& fileName,
+PreprocessedShader ShaderPreprocessor::preprocessSource(const std::string& source,
+                                                        const std::string& fileName,
                                                         const std::vector<ShaderDefine>& defines) const {
     PreprocessedShader result;
     result.dependencies.push_back(fileName);
@@ -174,9 +183,12 @@ PreprocessedShader ShaderPreprocessor::preprocessSource(const std::string& sourc
     for (SourceLine& line : splitLines(source, fileName)) {
         if (auto name = directive(line.text, "shader")) {
             const auto stage = parseStage(*name);
-            if (!stage) errorAt(line.location, "unknown shader stage '" + std::string(*name) + "' (use vert, frag or comp)");
+            if (!stage)
+                errorAt(line.location,
+                        "unknown shader stage '" + std::string(*name) + "' (use vert, frag or comp)");
             for (const Section& s : sections)
-                if (s.stage == stage) errorAt(line.location, "a second '#shader " + std::string(*name) + "' section");
+                if (s.stage == stage)
+                    errorAt(line.location, "a second '#shader " + std::string(*name) + "' section");
             sections.push_back({stage, {}});
             continue;
         }
@@ -210,24 +222,28 @@ PreprocessedShader ShaderPreprocessor::preprocessSource(const std::string& sourc
     }
 
     for (const ShaderDefine& d : defines) {
-        if (std::find(result.features.begin(), result.features.end(), d.name) != result.features.end()) continue;
+        if (std::find(result.features.begin(), result.features.end(), d.name) != result.features.end())
+            continue;
         std::string declared;
         for (const auto& f : result.features) declared += (declared.empty() ? "" : ", ") + f;
         fail(ErrorCode::ShaderCompilation, fileName + ":1: error: define '" + d.name +
                                                "' is not a feature this shader declares (declared: " +
                                                (declared.empty() ? "none" : declared) + ")");
     }
-    const bool hasCompute = std::any_of(result.stages.begin(), result.stages.end(),
-                                        [](const PreprocessedStage& s) { return s.stage == ShaderStage::Compute; });
-    const bool hasVertex = std::any_of(result.stages.begin(), result.stages.end(),
-                                       [](const PreprocessedStage& s) { return s.stage == ShaderStage::Vertex; });
+    const bool hasCompute =
+        std::any_of(result.stages.begin(), result.stages.end(),
+                    [](const PreprocessedStage& s) { return s.stage == ShaderStage::Compute; });
+    const bool hasVertex =
+        std::any_of(result.stages.begin(), result.stages.end(),
+                    [](const PreprocessedStage& s) { return s.stage == ShaderStage::Vertex; });
     if (hasCompute && result.stages.size() > 1)
         fail(ErrorCode::ShaderCompilation, fileName + ":1: error: a compute shader cannot have other stages");
     if (!hasCompute && !hasVertex)
-        fail(ErrorCode::ShaderCompilation, fileName + ":1: error: a graphics shader needs a '#shader vert' section");
+        fail(ErrorCode::ShaderCompilation,
+             fileName + ":1: error: a graphics shader needs a '#shader vert' section");
     std::sort(result.stages.begin(), result.stages.end(),
               [](const PreprocessedStage& a, const PreprocessedStage& b) { return a.stage < b.stage; });
     return result;
 }
 
-}  // namespace facet
+} // namespace facet

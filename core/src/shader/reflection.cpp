@@ -1,10 +1,9 @@
-#include <spirv_cross/spirv_cross.hpp>
+#include "facet/error.hpp"
+#include "shader_stages.hpp"
 
 #include <algorithm>
 #include <map>
-
-#include "facet/error.hpp"
-#include "shader_stages.hpp"
+#include <spirv_cross/spirv_cross.hpp>
 
 namespace facet::shader {
 namespace {
@@ -12,12 +11,24 @@ namespace {
 ShaderType typeOf(const spirv_cross::SPIRType& t) {
     ShaderType type;
     switch (t.basetype) {
-    case spirv_cross::SPIRType::Float: type.base = ShaderBaseType::Float; break;
-    case spirv_cross::SPIRType::Int: type.base = ShaderBaseType::Int; break;
-    case spirv_cross::SPIRType::UInt: type.base = ShaderBaseType::UInt; break;
-    case spirv_cross::SPIRType::Boolean: type.base = ShaderBaseType::Bool; break;
-    case spirv_cross::SPIRType::Struct: type.base = ShaderBaseType::Struct; break;
-    default: type.base = ShaderBaseType::Other; break;
+    case spirv_cross::SPIRType::Float:
+        type.base = ShaderBaseType::Float;
+        break;
+    case spirv_cross::SPIRType::Int:
+        type.base = ShaderBaseType::Int;
+        break;
+    case spirv_cross::SPIRType::UInt:
+        type.base = ShaderBaseType::UInt;
+        break;
+    case spirv_cross::SPIRType::Boolean:
+        type.base = ShaderBaseType::Bool;
+        break;
+    case spirv_cross::SPIRType::Struct:
+        type.base = ShaderBaseType::Struct;
+        break;
+    default:
+        type.base = ShaderBaseType::Other;
+        break;
     }
     type.vecSize = t.vecsize;
     type.columns = t.columns;
@@ -25,7 +36,8 @@ ShaderType typeOf(const spirv_cross::SPIRType& t) {
     return type;
 }
 
-std::vector<BlockMember> membersOf(const spirv_cross::Compiler& compiler, const spirv_cross::SPIRType& block) {
+std::vector<BlockMember> membersOf(const spirv_cross::Compiler& compiler,
+                                   const spirv_cross::SPIRType& block) {
     std::vector<BlockMember> members;
     for (uint32_t i = 0; i < block.member_types.size(); ++i) {
         BlockMember m;
@@ -43,19 +55,20 @@ void mergeInto(std::vector<Resource>& all, Resource r, const std::string& name, 
     for (Resource& existing : all) {
         if (existing.set != r.set || existing.binding != r.binding) continue;
         if (existing.name != r.name)
-            fail(ErrorCode::ShaderCompilation, name + ":1: error: " + kind + " at (set " + std::to_string(r.set) +
-                                                   ", binding " + std::to_string(r.binding) + ") is '" +
-                                                   existing.name + "' in one stage and '" + r.name + "' in another");
+            fail(ErrorCode::ShaderCompilation, name + ":1: error: " + kind + " at (set " +
+                                                   std::to_string(r.set) + ", binding " +
+                                                   std::to_string(r.binding) + ") is '" + existing.name +
+                                                   "' in one stage and '" + r.name + "' in another");
         existing.stages = existing.stages | r.stages;
         return;
     }
     all.push_back(std::move(r));
 }
 
-}  // namespace
+} // namespace
 
-ShaderReflection reflect(const std::vector<PreprocessedStage>& stages, const std::vector<std::vector<uint32_t>>& spirv,
-                         const std::string& name) {
+ShaderReflection reflect(const std::vector<PreprocessedStage>& stages,
+                         const std::vector<std::vector<uint32_t>>& spirv, const std::string& name) {
     ShaderReflection reflection;
     for (size_t s = 0; s < stages.size(); ++s) {
         const spirv_cross::Compiler compiler(spirv[s]);
@@ -65,7 +78,8 @@ ShaderReflection reflect(const std::vector<PreprocessedStage>& stages, const std
         if (stages[s].stage == ShaderStage::Vertex) {
             for (const auto& input : resources.stage_inputs) {
                 if (compiler.has_decoration(input.id, spv::DecorationBuiltIn)) continue;
-                reflection.vertexInputs.push_back({input.name, compiler.get_decoration(input.id, spv::DecorationLocation),
+                reflection.vertexInputs.push_back({input.name,
+                                                   compiler.get_decoration(input.id, spv::DecorationLocation),
                                                    typeOf(compiler.get_type(input.type_id))});
             }
         }
@@ -99,9 +113,9 @@ ShaderReflection reflect(const std::vector<PreprocessedStage>& stages, const std
             mergeInto(reflection.sampledImages, std::move(sampled), name, "texture");
         }
         if (!resources.separate_images.empty() || !resources.separate_samplers.empty())
-            fail(ErrorCode::ShaderCompilation,
-                 name + ":1: error: separate texture and sampler objects are not supported; use combined samplers "
-                        "(sampler2D)");
+            fail(ErrorCode::ShaderCompilation, name + ":1: error: separate texture and sampler objects are "
+                                                      "not supported; use combined samplers "
+                                                      "(sampler2D)");
         for (const auto& pc : resources.push_constant_buffers) {
             const spirv_cross::SPIRType& type = compiler.get_type(pc.base_type_id);
             PushConstantBlock block;
@@ -123,7 +137,9 @@ ShaderReflection reflect(const std::vector<PreprocessedStage>& stages, const std
         }
     }
 
-    auto bySetBinding = [](const auto& a, const auto& b) { return std::tie(a.set, a.binding) < std::tie(b.set, b.binding); };
+    auto bySetBinding = [](const auto& a, const auto& b) {
+        return std::tie(a.set, a.binding) < std::tie(b.set, b.binding);
+    };
     std::sort(reflection.uniformBlocks.begin(), reflection.uniformBlocks.end(), bySetBinding);
     std::sort(reflection.sampledImages.begin(), reflection.sampledImages.end(), bySetBinding);
     std::sort(reflection.vertexInputs.begin(), reflection.vertexInputs.end(),
@@ -132,8 +148,8 @@ ShaderReflection reflect(const std::vector<PreprocessedStage>& stages, const std
         for (const SampledImage& i : reflection.sampledImages)
             if (b.set == i.set && b.binding == i.binding)
                 fail(ErrorCode::ShaderCompilation, name + ":1: error: '" + b.name + "' and '" + i.name +
-                                                       "' share (set " + std::to_string(b.set) + ", binding " +
-                                                       std::to_string(b.binding) + ")");
+                                                       "' share (set " + std::to_string(b.set) +
+                                                       ", binding " + std::to_string(b.binding) + ")");
 
     // OpenGL has one flat namespace per resource kind: number them in (set, binding) order.
     uint32_t next = 0;
@@ -144,4 +160,4 @@ ShaderReflection reflect(const std::vector<PreprocessedStage>& stages, const std
     return reflection;
 }
 
-}  // namespace facet::shader
+} // namespace facet::shader

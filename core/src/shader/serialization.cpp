@@ -1,8 +1,8 @@
 // A compact binary form of CompiledShader for the disk cache. Reading never trusts the bytes: every length is
 // checked against what is left, and any inconsistency yields nullopt.
-#include <cstring>
-
 #include "shader_stages.hpp"
+
+#include <cstring>
 
 namespace facet::shader {
 namespace {
@@ -115,7 +115,7 @@ private:
     bool ok_ = true;
 };
 
-}  // namespace
+} // namespace
 
 std::vector<uint8_t> serialize(const CompiledShader& shader) {
     Writer w;
@@ -218,4 +218,4 @@ std::optional<CompiledShader> deserialize(const std::vector<uint8_t>& bytes) {
     return shader;
 }
 
-}  // namespace facet::shader
+} // namespace facet::shader

@@ -1,13 +1,13 @@
 // The steps of the shader pipeline, each in its own file; ShaderCompiler chains them.
 #pragma once
 
+#include "facet/shader_preprocessor.hpp"
+#include "facet/shader_types.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "facet/shader_preprocessor.hpp"
-#include "facet/shader_types.hpp"
 
 namespace facet::shader {
 
@@ -16,8 +16,8 @@ namespace facet::shader {
 std::vector<std::vector<uint32_t>> compileToSpirv(const PreprocessedShader& shader, const std::string& name);
 
 // SPIRV-Cross: reflection of all stages merged, with flat GL binding points assigned.
-ShaderReflection reflect(const std::vector<PreprocessedStage>& stages, const std::vector<std::vector<uint32_t>>& spirv,
-                         const std::string& name);
+ShaderReflection reflect(const std::vector<PreprocessedStage>& stages,
+                         const std::vector<std::vector<uint32_t>>& spirv, const std::string& name);
 
 // SPIRV-Cross: SPIR-V → GLSL 450 core with (set, binding) remapped to the reflection's GL bindings.
 std::string crossCompileToGlsl(const std::vector<uint32_t>& spirv, const ShaderReflection& reflection);
@@ -26,4 +26,4 @@ std::string crossCompileToGlsl(const std::vector<uint32_t>& spirv, const ShaderR
 std::vector<uint8_t> serialize(const CompiledShader& shader);
 std::optional<CompiledShader> deserialize(const std::vector<uint8_t>& bytes);
 
-}  // namespace facet::shader
+} // namespace facet::shader

@@ -4,9 +4,12 @@ namespace facet {
 
 const char* toString(ShaderStage stage) {
     switch (stage) {
-    case ShaderStage::Vertex: return "vert";
-    case ShaderStage::Fragment: return "frag";
-    case ShaderStage::Compute: return "comp";
+    case ShaderStage::Vertex:
+        return "vert";
+    case ShaderStage::Fragment:
+        return "frag";
+    case ShaderStage::Compute:
+        return "comp";
     }
     return "?";
 }
@@ -27,4 +30,4 @@ const SampledImage* ShaderReflection::findSampledImage(std::string_view name) co
     return nullptr;
 }
 
-}  // namespace facet
+} // namespace facet

@@ -3,13 +3,13 @@
 // what outlives it.
 #pragma once
 
+#include "facet/command_list.hpp"
+#include "facet/device.hpp"
+
 #include <array>
 #include <memory>
 #include <string>
 #include <unordered_set>
-
-#include "facet/command_list.hpp"
-#include "facet/device.hpp"
 
 namespace facet::detail {
 
@@ -93,7 +93,7 @@ public:
     uint32_t requiredVertexSlots() const noexcept { return requiredVertexSlots_; }
 
 private:
-    Shader shader_;  // keeps the shader alive for as long as the pipeline
+    Shader shader_; // keeps the shader alive for as long as the pipeline
     GraphicsPipelineDesc desc_;
     std::array<uint64_t, 4> requiredResources_{};
     uint32_t requiredVertexSlots_ = 0;
@@ -118,8 +118,8 @@ public:
     virtual void bindPipeline(const PipelineObject& pipeline) = 0;
     virtual void bindVertexBuffer(uint32_t slot, const BufferObject& buffer, uint64_t offset) = 0;
     virtual void bindIndexBuffer(const BufferObject& buffer, IndexType type, uint64_t offset) = 0;
-    virtual void bindUniformBuffer(uint32_t set, uint32_t binding, const BufferObject& buffer, uint64_t offset,
-                                   uint64_t size) = 0;
+    virtual void bindUniformBuffer(uint32_t set, uint32_t binding, const BufferObject& buffer,
+                                   uint64_t offset, uint64_t size) = 0;
     virtual void bindTexture(uint32_t set, uint32_t binding, const TextureObject& texture,
                              const SamplerObject& sampler) = 0;
     virtual void pushConstants(const void* data, uint32_t size, uint32_t offset) = 0;
@@ -127,12 +127,12 @@ public:
                       uint32_t firstInstance) = 0;
     virtual void drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex,
                              int32_t vertexOffset, uint32_t firstInstance) = 0;
-    virtual void copyBuffer(const BufferObject& src, uint64_t srcOffset, BufferObject& dst, uint64_t dstOffset,
-                            uint64_t size) = 0;
+    virtual void copyBuffer(const BufferObject& src, uint64_t srcOffset, BufferObject& dst,
+                            uint64_t dstOffset, uint64_t size) = 0;
     virtual void copyBufferToTexture(const BufferObject& src, uint64_t srcOffset, TextureObject& dst,
                                      uint32_t mip, uint32_t layer) = 0;
-    virtual void copyTextureToBuffer(const TextureObject& src, uint32_t mip, uint32_t layer, BufferObject& dst,
-                                     uint64_t dstOffset) = 0;
+    virtual void copyTextureToBuffer(const TextureObject& src, uint32_t mip, uint32_t layer,
+                                     BufferObject& dst, uint64_t dstOffset) = 0;
     virtual void copyTexture(const TextureObject& src, uint32_t srcMip, uint32_t srcLayer, TextureObject& dst,
                              uint32_t dstMip, uint32_t dstLayer) = 0;
     virtual void generateMips(TextureObject& texture) = 0;
@@ -185,4 +185,4 @@ private:
 // Defined where the backends are built (backends/registry.cpp): the one place that knows them all.
 std::unique_ptr<DeviceBackend> createBackend(const DeviceDesc& desc);
 
-}  // namespace facet::detail
+} // namespace facet::detail

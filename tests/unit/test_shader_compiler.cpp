@@ -1,0 +1,133 @@
+// glslang → SPIR-V → reflection and GLSL, on the real compilers.
+#include "facet/error.hpp"
+#include "facet/shader_compiler.hpp"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+using namespace facet;
+
+namespace {
+
+const std::string kShaderDir = FACET_TEST_SHADER_DIR;
+
+ShaderCompiler memoryOnlyCompiler() {
+    ShaderCompilerOptions options;
+    options.includeDirs = {kShaderDir};
+    options.cacheDir.clear();
+    return ShaderCompiler(options);
+}
+
+std::string compileError(const std::string& source, const std::string& name = "inline.glsl") {
+    ShaderCompiler compiler = memoryOnlyCompiler();
+    try {
+        compiler.compileSource(source, name, {}, ShaderTarget::Vulkan);
+    } catch (const Error& e) {
+        CHECK(e.code() == ErrorCode::ShaderCompilation);
+        return e.what();
+    }
+    FAIL("the shader compiled");
+    return {};
+}
+
+} // namespace
+
+TEST_CASE("both targets get SPIR-V, and OpenGL also gets GLSL 450 with flat bindings", "[compiler]") {
+    ShaderCompiler compiler = memoryOnlyCompiler();
+    const CompiledShader vk = compiler.compile(kShaderDir + "/uniforms.glsl", {}, ShaderTarget::Vulkan);
+    const CompiledShader gl = compiler.compile(kShaderDir + "/uniforms.glsl", {}, ShaderTarget::OpenGL);
+    REQUIRE(vk.stages.size() == 2);
+    for (const ShaderStageCode& stage : vk.stages) {
+        REQUIRE(stage.spirv.size() > 5);
+        CHECK(stage.spirv[0] == 0x07230203u); // SPIR-V magic
+        CHECK(stage.glsl.empty());
+    }
+    REQUIRE(gl.stages.size() == 2);
+    const std::string& frag = gl.stages[1].glsl;
+    CHECK(frag.rfind("#version 450", 0) == 0);
+    // (set 0, binding 0) and (set 1, binding 2) become GL bindings 0 and 1, as the reflection says.
+    const UniformBlock* material = gl.reflection.findUniformBlock("Material");
+    const UniformBlock* frame = gl.reflection.findUniformBlock("Frame");
+    REQUIRE(material);
+    REQUIRE(frame);
+    CHECK(material->glBinding == 0);
+    CHECK(frame->glBinding == 1);
+    CHECK(frag.find("layout(binding = 0, std140) uniform Material") != std::string::npos);
+    CHECK(frag.find("layout(binding = 1, std140) uniform Frame") != std::string::npos);
+    CHECK(material->stages == ShaderStageBits::Fragment);
+    CHECK(vk.reflection == gl.reflection);
+}
+
+TEST_CASE("reflection lists inputs, textures, push constants and outputs", "[compiler][reflection]") {
+    ShaderCompiler compiler = memoryOnlyCompiler();
+    const CompiledShader shader =
+        compiler.compile(kShaderDir + "/textured.glsl", {{"ARRAY"}, {"EXPLICIT_LOD"}}, ShaderTarget::OpenGL);
+    const ShaderReflection& r = shader.reflection;
+    REQUIRE(r.vertexInputs.size() == 2);
+    CHECK(r.vertexInputs[0].name == "inPosition");
+    CHECK(r.vertexInputs[1].location == 1);
+    CHECK(r.vertexInputs[1].type.base == ShaderBaseType::Float);
+    CHECK(r.vertexInputs[1].type.vecSize == 2);
+    REQUIRE(r.sampledImages.size() == 1);
+    CHECK(r.sampledImages[0].name == "image");
+    CHECK(r.sampledImages[0].arrayed);
+    CHECK(r.sampledImages[0].glBinding == 0);
+    REQUIRE(r.pushConstants);
+    CHECK(r.pushConstants->size == 8);
+    CHECK(r.pushConstants->members.size() == 2);
+    CHECK(r.pushConstants->members[1].name == "layer");
+    CHECK(r.pushConstants->members[1].offset == 4);
+    CHECK(r.colorOutputs == 1);
+    // OpenGL reads push constants from a uniform block at the binding after every other block.
+    CHECK(shader.stages[1].glsl.find("layout(binding = 0, std140) uniform Sampling") != std::string::npos);
+    const CompiledShader plain = compiler.compile(kShaderDir + "/textured.glsl", {}, ShaderTarget::OpenGL);
+    CHECK_FALSE(plain.reflection.sampledImages[0].arrayed);
+    CHECK(plain.name == kShaderDir + "/textured.glsl");
+}
+
+TEST_CASE("compiler diagnostics point at the original file and line", "[compiler][errors]") {
+    const std::string source = "#shader vert\nvoid main() {\n    gl_Position = vec4(1.0);\n}\n#shader frag\n"
+                               "layout(location = 0) out vec4 c;\nvoid main() {\n    c = undefinedName;\n}\n";
+    CHECK_THAT(compileError(source),
+               Catch::Matchers::StartsWith("inline.glsl:8: error: 'undefinedName' : undeclared identifier"));
+
+    // Through an include: the line in the included file, and lines in the main file after it.
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "facet-compiler-test";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "broken.glsl") << "float ok() { return 1.0; }\nfloat bad() { return missing; }\n";
+    std::ofstream(dir / "good.glsl") << "float fine() { return 1.0; }\n\n\n";
+    std::ofstream(dir / "main.glsl")
+        << "#include \"broken.glsl\"\n#shader vert\nvoid main() { gl_Position = vec4(ok()); }\n";
+    std::ofstream(dir / "after.glsl")
+        << "#include \"good.glsl\"\n#shader vert\nvoid main() {\n  gl_Position = vec4(nope);\n}\n";
+    ShaderCompiler compiler = memoryOnlyCompiler();
+    auto errorIn = [&](const std::string& file) -> std::string {
+        try {
+            compiler.compile(dir / file, {}, ShaderTarget::OpenGL);
+        } catch (const Error& e) {
+            return e.what();
+        }
+        return "compiled";
+    };
+    CHECK_THAT(errorIn("main.glsl"),
+               Catch::Matchers::Contains((dir / "broken.glsl").string() + ":2: error: 'missing'"));
+    CHECK_THAT(errorIn("after.glsl"),
+               Catch::Matchers::Contains((dir / "after.glsl").string() + ":4: error: 'nope'"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("shaders Facet cannot bind are rejected with reasons", "[compiler][errors]") {
+    CHECK_THAT(compileError("#shader vert\nlayout(push_constant) uniform P { mat4 a; mat4 b; mat4 c; } p;\n"
+                            "void main() { gl_Position = p.a[0] + p.b[0] + p.c[0]; }\n"),
+               Catch::Matchers::Contains("Facet allows 128"));
+    CHECK_THAT(
+        compileError(
+            "#shader vert\nvoid main() { gl_Position = vec4(0); }\n#shader frag\n"
+            "layout(set = 0, binding = 0) uniform texture2D t;\nlayout(set = 0, binding = 1) uniform sampler "
+            "s;\n"
+            "layout(location = 0) out vec4 c;\nvoid main() { c = texture(sampler2D(t, s), vec2(0)); }\n"),
+        Catch::Matchers::Contains("use combined samplers"));
+    CHECK_THAT(compileError("#shader vert\nvoid main() { gl_Position = vec4(0) }\n"),
+               Catch::Matchers::StartsWith("inline.glsl:2: error:"));
+}
