@@ -23,7 +23,12 @@ const GLTexture& glTexture(const detail::TextureObject& t) {
 GLCommandList::GLCommandList(GLDevice& device, const std::string& name)
     : CommandListObject(device, name), device_(device) {}
 
+void GLCommandList::releaseApiObject() noexcept {
+    device_.leaveRenderPass(*this);
+}
+
 void GLCommandList::reset() {
+    device_.leaveRenderPass(*this);
     pipeline_ = nullptr;
     vertexBuffers_ = {};
     uniformBuffers_ = {};
@@ -34,6 +39,16 @@ void GLCommandList::reset() {
 }
 
 void GLCommandList::beginRenderPass(const RenderPassDesc& pass) {
+    device_.enterRenderPass(*this);
+    try {
+        openRenderPass(pass);
+    } catch (...) {
+        device_.leaveRenderPass(*this);
+        throw;
+    }
+}
+
+void GLCommandList::openRenderPass(const RenderPassDesc& pass) {
     FramebufferKey key;
     for (size_t i = 0; i < pass.colors.size(); ++i) {
         const ColorAttachment& c = pass.colors[i];
@@ -107,6 +122,7 @@ void GLCommandList::endRenderPass() {
     if (discardCount_) glInvalidateNamedFramebufferData(framebuffer_, discardCount_, discards_.data());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     framebuffer_ = 0;
+    device_.leaveRenderPass(*this);
 }
 
 void GLCommandList::setViewport(const Viewport& v) {

@@ -47,7 +47,8 @@ public:
     void endTimer(detail::GpuTimerObject& timer) override;
 
 private:
-    void releaseApiObject() noexcept override {}
+    void releaseApiObject() noexcept override;
+    void openRenderPass(const RenderPassDesc& pass);
     void flushBindings(uint32_t firstInstance);
 
     struct BoundBuffer {

@@ -254,6 +254,20 @@ void GLDevice::forgetTexture(GLuint texture) noexcept {
     }
 }
 
+void GLDevice::enterRenderPass(const detail::CommandListObject& commands) {
+    if (passOwner_ && passOwner_ != &commands)
+        fail(ErrorCode::Unsupported,
+             "OpenGL: command list '" + commands.name() + "' begins a render pass while '" +
+                 passOwner_->name() +
+                 "' is inside one; OpenGL runs commands as they are recorded, so render "
+                 "passes of two command lists cannot interleave");
+    passOwner_ = &commands;
+}
+
+void GLDevice::leaveRenderPass(const detail::CommandListObject& commands) noexcept {
+    if (passOwner_ == &commands) passOwner_ = nullptr;
+}
+
 void GLDevice::bindPushConstants(GLuint binding, const void* data, uint32_t size) {
     constexpr GLsizeiptr chunk = PushRing::kChunkSize;
     const int previous = ring_.offset > 0 ? static_cast<int>((ring_.offset - 1) / chunk) : -1;

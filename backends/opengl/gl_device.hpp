@@ -49,6 +49,10 @@ public:
     GLuint framebuffer(const FramebufferKey& key, GLsizei colorCount, GLenum depthAttachmentPoint);
     void forgetTexture(GLuint texture) noexcept;
 
+    // OpenGL has one set of bound state, so only one command list can be inside a render pass at a time.
+    void enterRenderPass(const detail::CommandListObject& commands);
+    void leaveRenderPass(const detail::CommandListObject& commands) noexcept;
+
     // Copies push-constant data into the ring and binds that range at `binding`.
     void bindPushConstants(GLuint binding, const void* data, uint32_t size);
 
@@ -62,6 +66,7 @@ private:
     Capabilities capabilities_;
     bool validation_;
     std::map<FramebufferKey, GLuint> framebuffers_;
+    const detail::CommandListObject* passOwner_ = nullptr;
 
     struct PushRing {
         static constexpr GLsizeiptr kChunkSize = 256 * 1024;

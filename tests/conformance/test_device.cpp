@@ -62,6 +62,35 @@ CONFORMANCE_CASE("a submitted command list must be reset before recording again"
     requireImage(target.read(), everywhere(rgba(0, 1, 0, 1)), 0.0f);
 }
 
+CONFORMANCE_CASE("render passes of two command lists interleave correctly or are refused",
+                 "[device][commands]") {
+    Texture first = ctx.renderTarget(Format::RGBA8_UNORM, 4, 4, 1, "first");
+    Texture second = ctx.renderTarget(Format::RGBA8_UNORM, 4, 4, 1, "second");
+    CommandList a = ctx.device.createCommandList("a");
+    CommandList b = ctx.device.createCommandList("b");
+    a.beginRenderPass(colorPass(first, rgba(1, 0, 0, 1)));
+    try {
+        b.beginRenderPass(colorPass(second, rgba(0, 0, 1, 1)));
+        b.endRenderPass();
+        ctx.device.submit(b);
+    } catch (const Error& e) {
+        // OpenGL runs commands as they are recorded and refuses this rather than mixing the two passes'
+        // state.
+        INFO(e.what());
+        REQUIRE(e.code() == ErrorCode::Unsupported);
+        CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("cannot interleave"));
+        b.reset();
+        a.endRenderPass();
+        ctx.device.submit(a);
+        requireImage(first.read(), everywhere(rgba(1, 0, 0, 1)), 0.0f);
+        return;
+    }
+    a.endRenderPass();
+    ctx.device.submit(a);
+    requireImage(first.read(), everywhere(rgba(1, 0, 0, 1)), 0.0f);
+    requireImage(second.read(), everywhere(rgba(0, 0, 1, 1)), 0.0f);
+}
+
 CONFORMANCE_CASE("render passes reject attachments that cannot work together", "[device][validation]") {
     Texture small = ctx.renderTarget(Format::RGBA8_UNORM, 4, 4, 1, "small");
     Texture large = ctx.renderTarget(Format::RGBA8_UNORM, 8, 8, 1, "large");
