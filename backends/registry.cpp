@@ -2,11 +2,12 @@
 #include "facet/detail/backend_interface.hpp"
 #include "facet/error.hpp"
 #include "opengl/gl_device.hpp"
+#include "vulkan/vk_device.hpp"
 
 namespace facet {
 
 std::vector<Backend> compiledBackends() {
-    return {Backend::OpenGL};
+    return {Backend::OpenGL, Backend::Vulkan};
 }
 
 namespace detail {
@@ -16,10 +17,10 @@ std::unique_ptr<DeviceBackend> createBackend(const DeviceDesc& desc) {
     case Backend::OpenGL:
         return std::make_unique<gl::GLDevice>(desc);
     case Backend::Vulkan:
-        break;
+        return std::make_unique<vk::VKDevice>(desc);
     }
-    fail(ErrorCode::BackendUnavailable,
-         std::string("the ") + toString(desc.backend) + " backend is not built into this version of Facet");
+    fail(ErrorCode::InvalidArgument,
+         "unknown backend value " + std::to_string(static_cast<int>(desc.backend)));
 }
 
 } // namespace detail

@@ -1,0 +1,368 @@
+#include "vk_command_list.hpp"
+
+#include "facet/error.hpp"
+#include "vk_common.hpp"
+#include "vk_device.hpp"
+#include "vk_objects.hpp"
+
+#include <bit>
+#include <cstring>
+
+namespace facet::vk {
+namespace {
+
+const VKBuffer& vkBuffer(const detail::BufferObject& b) {
+    return static_cast<const VKBuffer&>(b);
+}
+const VKTexture& vkTexture(const detail::TextureObject& t) {
+    return static_cast<const VKTexture&>(t);
+}
+
+VkAttachmentLoadOp loadOp(LoadOp op) {
+    switch (op) {
+    case LoadOp::Load:
+        return VK_ATTACHMENT_LOAD_OP_LOAD;
+    case LoadOp::Clear:
+        return VK_ATTACHMENT_LOAD_OP_CLEAR;
+    case LoadOp::DontCare:
+        return VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    }
+    return VK_ATTACHMENT_LOAD_OP_LOAD;
+}
+
+VkAttachmentStoreOp storeOp(StoreOp op) {
+    return op == StoreOp::Store ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
+}
+
+// Facet's viewport has its origin at the top-left and NDC +y up: a negative height flips Vulkan's y.
+VkViewport flipped(float x, float y, float width, float height, float minDepth, float maxDepth) {
+    return VkViewport{x, y + height, width, -height, minDepth, maxDepth};
+}
+
+} // namespace
+
+VKCommandList::VKCommandList(VKDevice& device, const std::string& name)
+    : CommandListObject(device, name), device_(device) {
+    commands_ = device.allocateCommandBuffer();
+    device.name(VK_OBJECT_TYPE_COMMAND_BUFFER, reinterpret_cast<uint64_t>(commands_), this->name());
+    begin();
+}
+
+void VKCommandList::releaseApiObject() noexcept {
+    if (recording_) {
+        vkEndCommandBuffer(commands_);
+        device_.commandListClosed();
+    }
+    VKDevice& device = device_;
+    device_.destroyLater([&device, commands = commands_, pools = pools_] {
+        device.freeCommandBuffer(commands);
+        for (VkDescriptorPool p : pools) vkDestroyDescriptorPool(device.handle(), p, nullptr);
+    });
+}
+
+void VKCommandList::begin() {
+    VkCommandBufferBeginInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    check(vkBeginCommandBuffer(commands_, &info), "vkBeginCommandBuffer");
+    recording_ = true;
+    device_.commandListOpened();
+    pipeline_ = nullptr;
+    vertexBuffersDirty_ = 0;
+    indexBuffer_ = VK_NULL_HANDLE;
+    indexDirty_ = pushDirty_ = false;
+    setDirty_ = {};
+    uniformBuffers_ = {};
+    textures_ = {};
+}
+
+void VKCommandList::submit() {
+    check(vkEndCommandBuffer(commands_), "vkEndCommandBuffer");
+    recording_ = false;
+    device_.commandListClosed();
+    lastSerial_ = device_.submitCommands(commands_);
+}
+
+void VKCommandList::reset() {
+    if (recording_) {
+        vkEndCommandBuffer(commands_);
+        recording_ = false;
+        device_.commandListClosed();
+    }
+    device_.waitForSerial(lastSerial_);
+    check(vkResetCommandBuffer(commands_, 0), "vkResetCommandBuffer");
+    for (VkDescriptorPool p : pools_) vkResetDescriptorPool(device_.handle(), p, 0);
+    currentPool_ = 0;
+    begin();
+}
+
+VkDescriptorSet VKCommandList::allocateSet(VkDescriptorSetLayout layout) {
+    while (true) {
+        if (currentPool_ == pools_.size()) {
+            const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1024},
+                                                  {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1024}};
+            VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+            info.maxSets = 512;
+            info.poolSizeCount = 2;
+            info.pPoolSizes = sizes;
+            VkDescriptorPool pool = VK_NULL_HANDLE;
+            check(vkCreateDescriptorPool(device_.handle(), &info, nullptr, &pool), "vkCreateDescriptorPool");
+            pools_.push_back(pool);
+        }
+        VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+        info.descriptorPool = pools_[currentPool_];
+        info.descriptorSetCount = 1;
+        info.pSetLayouts = &layout;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+        const VkResult result = vkAllocateDescriptorSets(device_.handle(), &info, &set);
+        if (result == VK_SUCCESS) return set;
+        if (result != VK_ERROR_OUT_OF_POOL_MEMORY && result != VK_ERROR_FRAGMENTED_POOL)
+            vkFailure(result, "vkAllocateDescriptorSets");
+        ++currentPool_; // this pool is full: grow into the next
+    }
+}
+
+void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
+    fullBarrier(commands_);
+    std::vector<VkRenderingAttachmentInfo> colors;
+    for (const ColorAttachment& c : pass.colors) {
+        VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        a.imageView = vkTexture(c.texture->object()).attachmentView(c.mip, c.layer);
+        a.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
+        a.loadOp = loadOp(c.load);
+        a.storeOp = storeOp(c.store);
+        std::memcpy(a.clearValue.color.float32, c.clearColor.data(), sizeof(float) * 4);
+        if (c.resolveTarget) {
+            a.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+            a.resolveImageView = vkTexture(c.resolveTarget->object()).attachmentView(0, 0);
+            a.resolveImageLayout = VK_IMAGE_LAYOUT_GENERAL;
+        }
+        colors.push_back(a);
+    }
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    const bool hasDepth = pass.depth.texture != nullptr;
+    const bool hasStencil = hasDepth && formatInfo(pass.depth.texture->format()).hasStencil;
+    if (hasDepth) {
+        depth.imageView = vkTexture(pass.depth.texture->object()).attachmentView(0, pass.depth.layer);
+        depth.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
+        depth.loadOp = loadOp(pass.depth.load);
+        depth.storeOp = storeOp(pass.depth.store);
+        depth.clearValue.depthStencil = {pass.depth.clearDepth, pass.depth.clearStencil};
+    }
+    const Texture& first = pass.colors.empty() ? *pass.depth.texture : *pass.colors[0].texture;
+    const uint32_t mip = pass.colors.empty() ? 0 : pass.colors[0].mip;
+    passWidth_ = first.width(mip);
+    passHeight_ = first.height(mip);
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = {{0, 0}, {passWidth_, passHeight_}};
+    info.layerCount = 1;
+    info.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+    info.pColorAttachments = colors.data();
+    info.pDepthAttachment = hasDepth ? &depth : nullptr;
+    info.pStencilAttachment = hasStencil ? &depth : nullptr;
+    vkCmdBeginRendering(commands_, &info);
+    const VkViewport viewport = flipped(0, 0, float(passWidth_), float(passHeight_), 0, 1);
+    vkCmdSetViewport(commands_, 0, 1, &viewport);
+    const VkRect2D scissor{{0, 0}, {passWidth_, passHeight_}};
+    vkCmdSetScissor(commands_, 0, 1, &scissor);
+    pipeline_ = nullptr;
+}
+
+void VKCommandList::endRenderPass() {
+    vkCmdEndRendering(commands_);
+    fullBarrier(commands_);
+}
+
+void VKCommandList::setViewport(const Viewport& v) {
+    const VkViewport viewport = flipped(v.x, v.y, v.width, v.height, v.minDepth, v.maxDepth);
+    vkCmdSetViewport(commands_, 0, 1, &viewport);
+}
+
+void VKCommandList::setScissor(const Rect& s) {
+    // Vulkan rejects negative offsets; clip the rectangle to the target instead.
+    const int32_t x = std::max(s.x, 0), y = std::max(s.y, 0);
+    const int64_t right = std::min<int64_t>(int64_t(s.x) + s.width, passWidth_);
+    const int64_t bottom = std::min<int64_t>(int64_t(s.y) + s.height, passHeight_);
+    const VkRect2D scissor{
+        {x, y}, {uint32_t(std::max<int64_t>(right - x, 0)), uint32_t(std::max<int64_t>(bottom - y, 0))}};
+    vkCmdSetScissor(commands_, 0, 1, &scissor);
+}
+
+void VKCommandList::bindPipeline(const detail::PipelineObject& pipeline) {
+    const auto& p = static_cast<const VKPipeline&>(pipeline);
+    if (&p == pipeline_) return;
+    pipeline_ = &p;
+    pipelineDirty_ = true;
+}
+
+void VKCommandList::bindVertexBuffer(uint32_t slot, const detail::BufferObject& buffer, uint64_t offset) {
+    vertexBuffers_[slot] = {vkBuffer(buffer).handle(), offset};
+    vertexBuffersDirty_ |= 1u << slot;
+}
+
+void VKCommandList::bindIndexBuffer(const detail::BufferObject& buffer, IndexType type, uint64_t offset) {
+    indexBuffer_ = vkBuffer(buffer).handle();
+    indexOffset_ = offset;
+    indexType_ = type == IndexType::UInt16 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32;
+    indexDirty_ = true;
+}
+
+void VKCommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const detail::BufferObject& buffer,
+                                      uint64_t offset, uint64_t size) {
+    uniformBuffers_[set][binding] = {vkBuffer(buffer).handle(), offset, size};
+    setDirty_[set] = true;
+}
+
+void VKCommandList::bindTexture(uint32_t set, uint32_t binding, const detail::TextureObject& texture,
+                                const detail::SamplerObject& sampler) {
+    textures_[set][binding] = {static_cast<const VKSampler&>(sampler).handle(),
+                               vkTexture(texture).sampledView(), VK_IMAGE_LAYOUT_GENERAL};
+    setDirty_[set] = true;
+}
+
+void VKCommandList::pushConstants(const void* data, uint32_t size, uint32_t offset) {
+    std::memcpy(pushData_.data() + offset, data, size);
+    pushDirty_ = true;
+}
+
+void VKCommandList::flushBindings() {
+    const VKShader& shader = pipeline_->vkShader();
+    if (pipelineDirty_) {
+        vkCmdBindPipeline(commands_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_->handle());
+        // A new layout may disturb what was bound under the old one: bind everything again.
+        setDirty_.fill(true);
+        pushDirty_ = true;
+        pipelineDirty_ = false;
+    }
+    const ShaderReflection& reflection = pipeline_->reflection();
+    for (uint32_t set = 0; set < shader.setCount(); ++set) {
+        if (!setDirty_[set]) continue;
+        const VkDescriptorSet descriptors = allocateSet(shader.setLayout(set));
+        std::vector<VkWriteDescriptorSet> writes;
+        for (const UniformBlock& b : reflection.uniformBlocks) {
+            if (b.set != set) continue;
+            VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+            w.dstSet = descriptors;
+            w.dstBinding = b.binding;
+            w.descriptorCount = 1;
+            w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+            w.pBufferInfo = &uniformBuffers_[set][b.binding];
+            writes.push_back(w);
+        }
+        for (const SampledImage& s : reflection.sampledImages) {
+            if (s.set != set) continue;
+            VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+            w.dstSet = descriptors;
+            w.dstBinding = s.binding;
+            w.descriptorCount = 1;
+            w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+            w.pImageInfo = &textures_[set][s.binding];
+            writes.push_back(w);
+        }
+        vkUpdateDescriptorSets(device_.handle(), static_cast<uint32_t>(writes.size()), writes.data(), 0,
+                               nullptr);
+        vkCmdBindDescriptorSets(commands_, VK_PIPELINE_BIND_POINT_GRAPHICS, shader.layout(), set, 1,
+                                &descriptors, 0, nullptr);
+        setDirty_[set] = false;
+    }
+    if (pushDirty_ && reflection.pushConstants) {
+        vkCmdPushConstants(commands_, shader.layout(), shader.pushConstantStages(), 0,
+                           reflection.pushConstants->size, pushData_.data());
+        pushDirty_ = false;
+    }
+    for (uint32_t slots = vertexBuffersDirty_; slots; slots &= slots - 1) {
+        const auto slot = static_cast<uint32_t>(std::countr_zero(slots));
+        vkCmdBindVertexBuffers(commands_, slot, 1, &vertexBuffers_[slot].first, &vertexBuffers_[slot].second);
+    }
+    vertexBuffersDirty_ = 0;
+    if (indexDirty_ && indexBuffer_) vkCmdBindIndexBuffer(commands_, indexBuffer_, indexOffset_, indexType_);
+    indexDirty_ = false;
+}
+
+void VKCommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,
+                         uint32_t firstInstance) {
+    flushBindings();
+    vkCmdDraw(commands_, vertexCount, instanceCount, firstVertex, firstInstance);
+}
+
+void VKCommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex,
+                                int32_t vertexOffset, uint32_t firstInstance) {
+    flushBindings();
+    vkCmdDrawIndexed(commands_, indexCount, instanceCount, firstIndex, vertexOffset, firstInstance);
+}
+
+void VKCommandList::copyBuffer(const detail::BufferObject& src, uint64_t srcOffset, detail::BufferObject& dst,
+                               uint64_t dstOffset, uint64_t size) {
+    fullBarrier(commands_);
+    const VkBufferCopy region{srcOffset, dstOffset, size};
+    vkCmdCopyBuffer(commands_, vkBuffer(src).handle(), vkBuffer(dst).handle(), 1, &region);
+    fullBarrier(commands_);
+}
+
+void VKCommandList::copyBufferToTexture(const detail::BufferObject& src, uint64_t srcOffset,
+                                        detail::TextureObject& dst, uint32_t mip, uint32_t layer) {
+    fullBarrier(commands_);
+    VkBufferImageCopy region{};
+    region.bufferOffset = srcOffset;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, layer, 1};
+    region.imageExtent = {mipExtent(dst.desc().width, mip), mipExtent(dst.desc().height, mip), 1};
+    vkCmdCopyBufferToImage(commands_, vkBuffer(src).handle(), vkTexture(dst).image(), VK_IMAGE_LAYOUT_GENERAL,
+                           1, &region);
+    fullBarrier(commands_);
+}
+
+void VKCommandList::copyTextureToBuffer(const detail::TextureObject& src, uint32_t mip, uint32_t layer,
+                                        detail::BufferObject& dst, uint64_t dstOffset) {
+    fullBarrier(commands_);
+    VkBufferImageCopy region{};
+    region.bufferOffset = dstOffset;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, layer, 1};
+    region.imageExtent = {mipExtent(src.desc().width, mip), mipExtent(src.desc().height, mip), 1};
+    vkCmdCopyImageToBuffer(commands_, vkTexture(src).image(), VK_IMAGE_LAYOUT_GENERAL, vkBuffer(dst).handle(),
+                           1, &region);
+    fullBarrier(commands_);
+}
+
+void VKCommandList::copyTexture(const detail::TextureObject& src, uint32_t srcMip, uint32_t srcLayer,
+                                detail::TextureObject& dst, uint32_t dstMip, uint32_t dstLayer) {
+    fullBarrier(commands_);
+    VkImageCopy region{};
+    region.srcSubresource = {aspectsOf(src.desc().format), srcMip, srcLayer, 1};
+    region.dstSubresource = {aspectsOf(dst.desc().format), dstMip, dstLayer, 1};
+    region.extent = {mipExtent(src.desc().width, srcMip), mipExtent(src.desc().height, srcMip), 1};
+    vkCmdCopyImage(commands_, vkTexture(src).image(), VK_IMAGE_LAYOUT_GENERAL, vkTexture(dst).image(),
+                   VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+    fullBarrier(commands_);
+}
+
+void VKCommandList::generateMips(detail::TextureObject& texture) {
+    const TextureDesc& d = texture.desc();
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(device_.physical(), vkFormat(d.format), &props);
+    const VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
+                                        VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+    if ((props.optimalTilingFeatures & needed) != needed)
+        fail(ErrorCode::Unsupported, "generateMips on '" + texture.name() +
+                                         "': the Vulkan device cannot filter " +
+                                         std::string(toString(d.format)) + " images");
+    const VkImage image = vkTexture(texture).image();
+    for (uint32_t mip = 1; mip < d.mipLevels; ++mip) {
+        fullBarrier(commands_);
+        VkImageBlit blit{};
+        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip - 1, 0, d.layers};
+        blit.srcOffsets[1] = {int32_t(mipExtent(d.width, mip - 1)), int32_t(mipExtent(d.height, mip - 1)), 1};
+        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 0, d.layers};
+        blit.dstOffsets[1] = {int32_t(mipExtent(d.width, mip)), int32_t(mipExtent(d.height, mip)), 1};
+        vkCmdBlitImage(commands_, image, VK_IMAGE_LAYOUT_GENERAL, image, VK_IMAGE_LAYOUT_GENERAL, 1, &blit,
+                       VK_FILTER_LINEAR);
+    }
+    fullBarrier(commands_);
+}
+
+void VKCommandList::beginTimer(detail::GpuTimerObject& timer) {
+    static_cast<VKTimer&>(timer).begin(commands_);
+}
+void VKCommandList::endTimer(detail::GpuTimerObject& timer) {
+    static_cast<VKTimer&>(timer).end(commands_);
+}
+
+} // namespace facet::vk

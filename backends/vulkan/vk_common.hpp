@@ -1,0 +1,31 @@
+// Vulkan error handling and the Facet-to-Vulkan enum tables.
+#pragma once
+
+#include "facet/descriptions.hpp"
+
+#include <vulkan/vulkan.h>
+
+namespace facet::vk {
+
+const char* resultName(VkResult result);
+// Throws Error: out-of-memory results as Unsupported, device loss and the rest as DeviceFailure.
+[[noreturn]] void vkFailure(VkResult result, const char* what);
+inline void check(VkResult result, const char* what) {
+    if (result != VK_SUCCESS) vkFailure(result, what);
+}
+
+VkFormat vkFormat(Format format);
+VkImageAspectFlags aspectsOf(Format format);
+VkFormat vkVertexFormat(VertexFormat format);
+VkCompareOp vkCompare(CompareOp op);
+VkBlendFactor vkBlendFactor(BlendFactor factor);
+VkBlendOp vkBlendOp(BlendOp op);
+VkSamplerAddressMode vkWrap(WrapMode mode);
+VkPrimitiveTopology vkTopology(PrimitiveTopology topology);
+VkSampleCountFlagBits vkSamples(uint32_t samples);
+
+// A full memory barrier between everything before and everything after on the queue. Facet keeps every image
+// in VK_IMAGE_LAYOUT_GENERAL, so ordering is all that transfers and passes need.
+void fullBarrier(VkCommandBuffer commands);
+
+} // namespace facet::vk

@@ -1,0 +1,200 @@
+#define GLFW_INCLUDE_VULKAN
+#include "vk_swapchain.hpp"
+
+#include "facet/error.hpp"
+#include "vk_common.hpp"
+#include "vk_device.hpp"
+#include "vk_objects.hpp"
+
+#include <GLFW/glfw3.h>
+#include <algorithm>
+
+namespace facet::vk {
+namespace {
+
+void transition(VkCommandBuffer cb, VkImage image, VkImageLayout from, VkImageLayout to) {
+    VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    barrier.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
+    barrier.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    barrier.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
+    barrier.oldLayout = from;
+    barrier.newLayout = to;
+    barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.image = image;
+    barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.imageMemoryBarrierCount = 1;
+    dependency.pImageMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cb, &dependency);
+}
+
+} // namespace
+
+VkResult glfwCreateSurface(VkInstance instance, GLFWwindow* window, VkSurfaceKHR* surface) {
+    return glfwCreateWindowSurface(instance, window, nullptr, surface);
+}
+
+const char** glfwRequiredExtensions(uint32_t* count) {
+    return glfwGetRequiredInstanceExtensions(count);
+}
+
+Swapchain::Swapchain(VKDevice& device, VkSurfaceKHR surface, GLFWwindow* window, bool vsync)
+    : device_(device), surface_(surface), window_(window), vsync_(vsync) {
+    VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    check(vkCreateFence(device.handle(), &fence, nullptr, &acquired_), "vkCreateFence");
+    create();
+}
+
+Swapchain::~Swapchain() {
+    vkDeviceWaitIdle(device_.handle());
+    destroyImages();
+    if (swapchain_) vkDestroySwapchainKHR(device_.handle(), swapchain_, nullptr);
+    vkDestroyFence(device_.handle(), acquired_, nullptr);
+}
+
+void Swapchain::destroyImages() noexcept {
+    images_.clear();
+    for (VkSemaphore s : rendered_) vkDestroySemaphore(device_.handle(), s, nullptr);
+    rendered_.clear();
+}
+
+void Swapchain::create() {
+    VkSurfaceCapabilitiesKHR caps;
+    check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(device_.physical(), surface_, &caps),
+          "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window_, &width, &height);
+    if (caps.currentExtent.width != 0xFFFFFFFFu) {
+        extent_ = caps.currentExtent;
+    } else {
+        extent_.width =
+            std::clamp(uint32_t(std::max(width, 1)), caps.minImageExtent.width, caps.maxImageExtent.width);
+        extent_.height =
+            std::clamp(uint32_t(std::max(height, 1)), caps.minImageExtent.height, caps.maxImageExtent.height);
+    }
+    if (extent_.width == 0 || extent_.height == 0) return; // minimised: keep what there is
+
+    uint32_t count = 0;
+    vkGetPhysicalDeviceSurfaceFormatsKHR(device_.physical(), surface_, &count, nullptr);
+    std::vector<VkSurfaceFormatKHR> formats(count);
+    vkGetPhysicalDeviceSurfaceFormatsKHR(device_.physical(), surface_, &count, formats.data());
+    VkSurfaceFormatKHR chosen{VK_FORMAT_UNDEFINED, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR};
+    for (const VkSurfaceFormatKHR& f : formats)
+        if ((f.format == VK_FORMAT_B8G8R8A8_UNORM || f.format == VK_FORMAT_R8G8B8A8_UNORM) &&
+            f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR && chosen.format != VK_FORMAT_B8G8R8A8_UNORM)
+            chosen = f;
+    if (chosen.format == VK_FORMAT_UNDEFINED)
+        fail(ErrorCode::Unsupported,
+             "Vulkan: the window offers neither BGRA8 nor RGBA8 unorm swapchain images");
+    format_ = chosen.format == VK_FORMAT_B8G8R8A8_UNORM ? Format::BGRA8_UNORM : Format::RGBA8_UNORM;
+
+    vkGetPhysicalDeviceSurfacePresentModesKHR(device_.physical(), surface_, &count, nullptr);
+    std::vector<VkPresentModeKHR> modes(count);
+    vkGetPhysicalDeviceSurfacePresentModesKHR(device_.physical(), surface_, &count, modes.data());
+    VkPresentModeKHR mode = VK_PRESENT_MODE_FIFO_KHR; // always there: vsync
+    if (!vsync_) {
+        for (VkPresentModeKHR m : {VK_PRESENT_MODE_MAILBOX_KHR, VK_PRESENT_MODE_IMMEDIATE_KHR})
+            if (std::find(modes.begin(), modes.end(), m) != modes.end()) {
+                mode = m;
+                break;
+            }
+    }
+
+    VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
+    info.surface = surface_;
+    info.minImageCount =
+        caps.maxImageCount ? std::min(caps.minImageCount + 1, caps.maxImageCount) : caps.minImageCount + 1;
+    info.imageFormat = chosen.format;
+    info.imageColorSpace = chosen.colorSpace;
+    info.imageExtent = extent_;
+    info.imageArrayLayers = 1;
+    info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                      VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    info.preTransform = caps.currentTransform;
+    info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
+    info.presentMode = mode;
+    info.clipped = VK_TRUE;
+    info.oldSwapchain = swapchain_;
+    VkSwapchainKHR created = VK_NULL_HANDLE;
+    check(vkCreateSwapchainKHR(device_.handle(), &info, nullptr, &created), "vkCreateSwapchainKHR");
+    if (swapchain_) {
+        vkDeviceWaitIdle(device_.handle());
+        destroyImages();
+        vkDestroySwapchainKHR(device_.handle(), swapchain_, nullptr);
+    }
+    swapchain_ = created;
+
+    vkGetSwapchainImagesKHR(device_.handle(), swapchain_, &count, nullptr);
+    std::vector<VkImage> images(count);
+    vkGetSwapchainImagesKHR(device_.handle(), swapchain_, &count, images.data());
+    for (uint32_t i = 0; i < count; ++i) {
+        TextureDesc desc;
+        desc.format = format_;
+        desc.width = extent_.width;
+        desc.height = extent_.height;
+        desc.usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc | TextureUsage::TransferDst;
+        desc.name = "swapchain image " + std::to_string(i);
+        images_.emplace_back(std::make_unique<VKTexture>(device_, desc, images[i]));
+        VkSemaphoreCreateInfo semaphore{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        VkSemaphore s = VK_NULL_HANDLE;
+        check(vkCreateSemaphore(device_.handle(), &semaphore, nullptr, &s), "vkCreateSemaphore");
+        rendered_.push_back(s);
+    }
+    outOfDate_ = false;
+}
+
+Texture& Swapchain::acquire() {
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window_, &width, &height);
+    if (outOfDate_ ||
+        (width > 0 && height > 0 && (uint32_t(width) != extent_.width || uint32_t(height) != extent_.height)))
+        create();
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        const VkResult result = vkAcquireNextImageKHR(device_.handle(), swapchain_, UINT64_MAX,
+                                                      VK_NULL_HANDLE, acquired_, &current_);
+        if (result == VK_ERROR_OUT_OF_DATE_KHR) {
+            create();
+            continue;
+        }
+        if (result != VK_SUCCESS && result != VK_SUBOPTIMAL_KHR) vkFailure(result, "vkAcquireNextImageKHR");
+        outOfDate_ = result == VK_SUBOPTIMAL_KHR;
+        check(vkWaitForFences(device_.handle(), 1, &acquired_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+        vkResetFences(device_.handle(), 1, &acquired_);
+        const VkImage image = static_cast<const VKTexture&>(images_[current_].object()).image();
+        device_.submitImmediate([&](VkCommandBuffer cb) {
+            transition(cb, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL);
+        });
+        return images_[current_];
+    }
+    fail(ErrorCode::DeviceFailure, "Vulkan: the swapchain stays out of date");
+}
+
+void Swapchain::present() {
+    if (current_ == ~0u) fail(ErrorCode::InvalidUsage, "present before acquireSwapchainTexture");
+    const VkImage image = static_cast<const VKTexture&>(images_[current_].object()).image();
+    VkCommandBuffer cb = device_.allocateCommandBuffer();
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    vkBeginCommandBuffer(cb, &begin);
+    transition(cb, image, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+    vkEndCommandBuffer(cb);
+    device_.submitCommands(cb, {}, {rendered_[current_]});
+    device_.inFlight_.back().oneOff = cb;
+
+    VkPresentInfoKHR info{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+    info.waitSemaphoreCount = 1;
+    info.pWaitSemaphores = &rendered_[current_];
+    info.swapchainCount = 1;
+    info.pSwapchains = &swapchain_;
+    info.pImageIndices = &current_;
+    const VkResult result = vkQueuePresentKHR(device_.queue(), &info);
+    if (result == VK_ERROR_OUT_OF_DATE_KHR || result == VK_SUBOPTIMAL_KHR)
+        outOfDate_ = true;
+    else
+        check(result, "vkQueuePresentKHR");
+    current_ = ~0u;
+}
+
+} // namespace facet::vk
