@@ -14,4 +14,5 @@ target_link_libraries(facet_test_support PUBLIC facet Catch2::Catch2)
 
 add_subdirectory(unit)
 add_subdirectory(conformance)
+add_subdirectory(vulkan)
 add_subdirectory(tools)

@@ -1,9 +1,11 @@
 // facet-triangle: the smallest program against Facet's RHI.
-//   facet-triangle [--backend opengl|vulkan] [--headless] [--out FILE.png] [--frames N] [--resize-at N]
+//   facet-triangle [--backend opengl|vulkan] [--headless] [--out FILE.png] [--frames N] [--seconds S]
+//   [--resize-at N]
 // Without --headless it opens a window when there is a display, and renders to a PNG otherwise.
 #include "facet/facet.hpp"
 #include "sample_support.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,7 +17,8 @@ struct Options {
     facet::Backend backend = facet::Backend::OpenGL;
     bool headless = false;
     std::string out = "facet-triangle.png";
-    int frames = 0; // windowed: 0 runs until the window closes
+    int frames = 0;       // windowed: stop after this many frames (0: no limit)
+    double seconds = 0.0; // windowed: stop after this long (0: no limit)
     int resizeAt = -1;
     uint32_t width = 640, height = 480;
 };
@@ -36,11 +39,13 @@ Options parse(int argc, char** argv) {
             o.out = value(), o.headless = true;
         else if (arg == "--frames")
             o.frames = std::stoi(value());
+        else if (arg == "--seconds")
+            o.seconds = std::stod(value());
         else if (arg == "--resize-at")
             o.resizeAt = std::stoi(value());
         else if (arg == "--help" || arg == "-h") {
             std::printf("usage: facet-triangle [--backend opengl|vulkan] [--headless] [--out FILE.png] "
-                        "[--frames N]\n");
+                        "[--frames N] [--seconds S] [--resize-at N]\n");
             std::exit(0);
         } else
             facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
@@ -122,7 +127,12 @@ int runWindowed(const Options& o) {
     TriangleRenderer renderer(device, first.format());
     facet::CommandList commands = device.createCommandList("frame");
     int presented = 0;
-    while (!window.shouldClose() && (o.frames == 0 || presented < o.frames)) {
+    const auto start = std::chrono::steady_clock::now();
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    while (!window.shouldClose() && (o.frames == 0 || presented < o.frames) &&
+           (o.seconds == 0 || elapsed() < o.seconds)) {
         window.pollEvents();
         if (presented == o.resizeAt) window.resize(int(o.width) + 160, int(o.height) + 120);
         facet::Texture& target = device.acquireSwapchainTexture();

@@ -19,3 +19,9 @@ foreach(backend opengl vulkan)
     EXTRA_ARGS --facet-backend ${backend} --warn NoTests
     PROPERTIES LABELS conformance SKIP_RETURN_CODE 77)
 endforeach()
+
+# Once more on Vulkan with synchronization validation: hazards between commands fail the case too.
+catch_discover_tests(facet-conformance
+  TEST_PREFIX "vulkan-sync."
+  EXTRA_ARGS --facet-backend vulkan --facet-sync-validation --warn NoTests
+  PROPERTIES LABELS "conformance-sync" SKIP_RETURN_CODE 77)

@@ -116,3 +116,63 @@ CONFORMANCE_CASE("backend names parse, and unknown ones list the valid names", "
     REQUIRE_FACET_ERROR(parseBackend("metal"), ErrorCode::InvalidArgument,
                         "valid names are opengl (or gl) and vulkan (or vk)");
 }
+
+CONFORMANCE_CASE("resources destroyed right after the submission that uses them stay valid for it", "[device][lifetime]") {
+    Texture target = ctx.renderTarget(Format::RGBA8_UNORM, 8, 8);
+    {
+        Shader shader = ctx.shader("solid.glsl");
+        GraphicsPipeline pipeline = ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions3D()));
+        std::vector<Vec3> quad;
+        for (const Vec2& v : kFullscreenQuad) quad.push_back({v.x, v.y, 0});
+        Buffer vbo = ctx.vertexBuffer(quad.data(), quad.size() * sizeof(Vec3));
+        CommandList cmd = ctx.device.createCommandList("short-lived");
+        cmd.beginRenderPass(colorPass(target));
+        cmd.bindPipeline(pipeline);
+        cmd.bindVertexBuffer(0, vbo);
+        cmd.pushConstants(rgba(0, 1, 1, 1));
+        cmd.draw(6);
+        cmd.endRenderPass();
+        ctx.device.submit(cmd);
+        // Everything the submission uses dies here, before the GPU is known to be done with it.
+    }
+    REQUIRE(ctx.device.stats().totalLiveObjects() == 1);
+    requireImage(target.read(), everywhere(rgba(0, 1, 1, 1)), 0.0f);
+}
+
+CONFORMANCE_CASE("thousands of draws with fresh bindings in one command list", "[device][bindings]") {
+    // Each draw rebinds its texture, so backends that allocate descriptors per draw must grow their pools.
+    Shader shader = ctx.shader("textured.glsl");
+    struct TexturedVertex {
+        Vec2 position, uv;
+    };
+    VertexLayout layout;
+    layout.buffers = {{sizeof(TexturedVertex), false}};
+    layout.attributes = {{0, 0, VertexFormat::Float2, 0}, {1, 0, VertexFormat::Float2, 8}};
+    GraphicsPipeline pipeline = ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, layout));
+    constexpr uint32_t kSide = 64;
+    std::vector<TexturedVertex> vertices;
+    for (uint32_t y = 0; y < kSide; ++y)
+        for (uint32_t x = 0; x < kSide; ++x)
+            for (const Vec2& v : pixelRect(float(x), float(y), float(x + 1), float(y + 1), kSide, kSide)) vertices.push_back({v, {0.5f, 0.5f}});
+    Buffer vbo = ctx.vertexBuffer(vertices.data(), vertices.size() * sizeof(TexturedVertex));
+    const uint8_t red[] = {255, 0, 0, 255}, blue[] = {0, 0, 255, 255};
+    Texture redTexture = ctx.device.createTexture({.name = "red"});
+    Texture blueTexture = ctx.device.createTexture({.name = "blue"});
+    redTexture.upload(red, 4);
+    blueTexture.upload(blue, 4);
+    Sampler sampler = ctx.device.createSampler({.minFilter = Filter::Nearest, .magFilter = Filter::Nearest, .mipFilter = MipFilter::None});
+    Texture target = ctx.renderTarget(Format::RGBA8_UNORM, kSide, kSide);
+    ctx.run([&](CommandList& cmd) {
+        cmd.beginRenderPass(colorPass(target));
+        cmd.bindPipeline(pipeline);
+        cmd.bindVertexBuffer(0, vbo);
+        for (uint32_t i = 0; i < kSide * kSide; ++i) {
+            cmd.bindTexture("image", (i % 3 == 0) ? redTexture : blueTexture, sampler);
+            cmd.draw(6, 1, i * 6);
+        }
+        cmd.endRenderPass();
+    });
+    requireImage(target.read(), [](uint32_t x, uint32_t y) {
+        return ((y * kSide + x) % 3 == 0) ? rgba(1, 0, 0, 1) : rgba(0, 0, 1, 1);
+    }, 0.0f);
+}

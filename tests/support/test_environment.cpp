@@ -15,6 +15,10 @@ void prepareEnvironment(int& argc, char** argv) {
             setenv("FACET_TEST_BACKEND", argv[++i], 1);
             continue;
         }
+        if (std::strcmp(argv[i], "--facet-sync-validation") == 0) {
+            setenv("FACET_VK_SYNC_VALIDATION", "1", 1);
+            continue;
+        }
         argv[kept++] = argv[i];
     }
     argc = kept;

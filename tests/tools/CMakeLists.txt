@@ -17,3 +17,12 @@ add_test(NAME tools.triangle-rejects-unknown-backend
 set_tests_properties(tools.shaderc-compiles-every-shader tools.shaderc-reports-the-original-file-and-line
   tools.triangle-opengl-headless tools.triangle-rejects-unknown-backend
   PROPERTIES LABELS tools ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
+
+# A real window under Xvfb on each backend: 60+ frames, a resize, and a screenshot from the X server.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(backend opengl vulkan)
+  add_test(NAME tools.window-smoke-${backend}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/window_smoke.py $<TARGET_FILE:facet-triangle> ${backend})
+  set_tests_properties(tools.window-smoke-${backend} PROPERTIES LABELS "tools;window" TIMEOUT 120
+    ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
+endforeach()

@@ -1,0 +1,97 @@
+// What only the Vulkan backend has: the persisted pipeline cache and device selection.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "facet/facet.hpp"
+#include "test_context.hpp"
+
+using namespace facet;
+
+namespace {
+
+struct TempDir {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("facet-vulkan-test-" + std::to_string(::getpid()));
+    TempDir() { std::filesystem::remove_all(path); }
+    ~TempDir() { std::filesystem::remove_all(path); }
+};
+
+std::filesystem::path pipelineCacheFile(const std::filesystem::path& dir) {
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.path().filename().string().rfind("vulkan-pipelines-", 0) == 0) return e.path();
+    return {};
+}
+
+void makePipeline(const std::filesystem::path& cacheDir, test::LogCapture& log) {
+    DeviceDesc desc = test::testDeviceDesc();
+    desc.backend = Backend::Vulkan;
+    desc.shaderCompiler.cacheDir = cacheDir;
+    Device device = Device::create(desc);
+    Shader shader = device.loadShader(std::string(FACET_TEST_SHADER_DIR) + "/solid.glsl");
+    GraphicsPipelineDesc p;
+    p.shader = &shader;
+    p.vertexLayout = {{{12, false}}, {{0, 0, VertexFormat::Float3, 0}}};
+    p.colorFormats = {Format::RGBA8_UNORM};
+    p.name = "cached";
+    GraphicsPipeline pipeline = device.createGraphicsPipeline(p);
+    CHECK(device.stats().validationErrors == 0);
+    CHECK(device.stats().validationWarnings == 0);
+    (void)log;
+}
+
+}  // namespace
+
+TEST_CASE("the pipeline cache persists beside the shader cache and a corrupt file is discarded", "[vulkan][cache]") {
+    TempDir dir;
+    test::LogCapture log;
+    makePipeline(dir.path, log);
+    const std::filesystem::path file = pipelineCacheFile(dir.path);
+    REQUIRE_FALSE(file.empty());
+    const auto size = std::filesystem::file_size(file);
+    REQUIRE(size >= 24 + 32);  // Facet's header, then at least the driver's
+    makePipeline(dir.path, log);
+    CHECK_FALSE(log.contains("stale or corrupt"));
+
+    SECTION("a flipped byte in the driver's data") {
+        std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(static_cast<std::streamoff>(size - 1));
+        f.put('\x5a' ^ static_cast<char>(size));
+    }
+    SECTION("a truncated file") { std::filesystem::resize_file(file, size / 2); }
+    SECTION("another device's cache UUID") {
+        std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(24 + 16);
+        f.write("0123456789abcdef", 16);
+    }
+    makePipeline(dir.path, log);
+    CHECK(log.contains("stale or corrupt; discarded"));
+    REQUIRE(std::filesystem::file_size(pipelineCacheFile(dir.path)) >= 24 + 32);
+}
+
+TEST_CASE("FACET_VK_DEVICE picks a device by index or name, and a wrong one lists the devices", "[vulkan][device]") {
+    DeviceDesc desc = test::testDeviceDesc();
+    desc.backend = Backend::Vulkan;
+    std::string firstName;
+    {
+        setenv("FACET_VK_DEVICE", "0", 1);
+        Device device = Device::create(desc);
+        firstName = device.capabilities().deviceName;
+    }
+    setenv("FACET_VK_DEVICE", firstName.substr(0, 4).c_str(), 1);
+    CHECK(Device::create(desc).capabilities().deviceName == firstName);
+    setenv("FACET_VK_DEVICE", "no-such-gpu", 1);
+    try {
+        Device::create(desc);
+        FAIL("a device that does not exist was created");
+    } catch (const Error& e) {
+        CHECK(e.code() == ErrorCode::BackendUnavailable);
+        CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("FACET_VK_DEVICE='no-such-gpu' names no usable device"));
+        CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("0: " + firstName));
+    }
+    unsetenv("FACET_VK_DEVICE");
+}
