@@ -1,1 +1,2 @@
 add_subdirectory(shaderc)
+add_subdirectory(info)

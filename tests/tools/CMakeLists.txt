@@ -26,3 +26,28 @@ foreach(backend opengl vulkan)
   set_tests_properties(tools.window-smoke-${backend} PROPERTIES LABELS "tools;window" TIMEOUT 120
     ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
 endforeach()
+
+add_test(NAME tools.info-describes-every-backend COMMAND $<TARGET_FILE:facet-info>)
+set_tests_properties(tools.info-describes-every-backend PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "opengl\n  device: .*\nvulkan\n  device: "
+  ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime")
+add_test(NAME tools.info-rejects-an-unavailable-backend
+  COMMAND ${CMAKE_COMMAND} -E env FACET_VK_DEVICE=no-such-gpu ${CMAKE_COMMAND}
+          "-DCOMMAND=$<TARGET_FILE:facet-info>;--backend;vulkan"
+          "-DEXPECT=vulkan: unavailable: Vulkan: FACET_VK_DEVICE='no-such-gpu' names no usable device"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+set_tests_properties(tools.info-rejects-an-unavailable-backend PROPERTIES LABELS tools
+  ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime")
+
+# facet-triangle renders the same picture on both backends.
+set(triangle_out ${CMAKE_BINARY_DIR}/test-output)
+add_test(NAME tools.triangle-vulkan-headless
+  COMMAND $<TARGET_FILE:facet-triangle> --backend vulkan --headless --out ${triangle_out}/triangle-vulkan.png)
+set_tests_properties(tools.triangle-vulkan-headless PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "rendered 640x480 to .*triangle-vulkan.png"
+  ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
+set_tests_properties(tools.triangle-opengl-headless tools.triangle-vulkan-headless PROPERTIES FIXTURES_SETUP triangle-images)
+add_test(NAME tools.triangle-images-match
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py ${triangle_out}/triangle-opengl.png
+          ${triangle_out}/triangle-vulkan.png 1)
+set_tests_properties(tools.triangle-images-match PROPERTIES LABELS tools FIXTURES_REQUIRED triangle-images)

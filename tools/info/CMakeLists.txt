@@ -1,0 +1,2 @@
+add_executable(facet-info main.cpp)
+target_link_libraries(facet-info PRIVATE facet)

@@ -1,0 +1,58 @@
+// facet-info: what each backend finds on this machine — device, API version, driver, sample counts, limits.
+//   facet-info [--backend opengl|vulkan]
+// A requested backend that cannot start is an error (exit 1); without --backend every built-in backend is
+// listed and the exit status is 1 only when none starts.
+#include <cstdio>
+#include <string>
+
+#include "facet/facet.hpp"
+
+namespace {
+
+bool describe(facet::Backend backend) {
+    facet::DeviceDesc desc;
+    desc.backend = backend;
+    desc.validation = false;
+    desc.shaderCompiler.cacheDir.clear();
+    try {
+        facet::Device device = facet::Device::create(desc);
+        const facet::Capabilities& c = device.capabilities();
+        std::printf("%s\n  device:      %s\n  API:         %s %s\n  driver:      %s\n  timestamps:  %s\n", facet::toString(backend),
+                    c.deviceName.c_str(), c.apiName.c_str(), c.apiVersion.c_str(), c.driver.c_str(),
+                    c.timestamps ? "yes" : "no");
+        std::printf("  sample counts:\n");
+        for (facet::Format f : facet::kAllFormats) {
+            std::string counts;
+            for (uint32_t s : c.sampleCounts(f)) counts += (counts.empty() ? "" : ", ") + std::to_string(s);
+            std::printf("    %-18s %s\n", std::string(facet::toString(f)).c_str(), counts.c_str());
+        }
+        const facet::Limits& l = c.limits;
+        std::printf("  limits:\n    max texture size %u, array layers %u, colour attachments %u, vertex attributes %u\n"
+                    "    uniform buffer range %llu, offset alignment %u, push constants %u bytes, anisotropy %.0f\n",
+                    l.maxTextureSize2D, l.maxTextureArrayLayers, l.maxColorAttachments, l.maxVertexAttributes,
+                    static_cast<unsigned long long>(l.maxUniformBufferRange), l.uniformBufferOffsetAlignment,
+                    l.maxPushConstantBytes, double(l.maxSamplerAnisotropy));
+        return true;
+    } catch (const facet::Error& e) {
+        std::fprintf(stderr, "%s: unavailable: %s\n", facet::toString(backend), e.what());
+        return false;
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        if (argc == 3 && std::string(argv[1]) == "--backend") return describe(facet::parseBackend(argv[2])) ? 0 : 1;
+        if (argc != 1) {
+            std::fprintf(stderr, "usage: facet-info [--backend opengl|vulkan]\n");
+            return 2;
+        }
+        bool any = false;
+        for (facet::Backend b : facet::compiledBackends()) any = describe(b) || any;
+        return any ? 0 : 1;
+    } catch (const facet::Error& e) {
+        std::fprintf(stderr, "facet-info: %s\n", e.what());
+        return 2;
+    }
+}
