@@ -22,6 +22,6 @@ endforeach()
 
 # Once more on Vulkan with synchronization validation: hazards between commands fail the case too.
 catch_discover_tests(facet-conformance
-  TEST_PREFIX "vulkan-sync."
+  TEST_PREFIX "vksync."
   EXTRA_ARGS --facet-backend vulkan --facet-sync-validation --warn NoTests
-  PROPERTIES LABELS "conformance-sync" SKIP_RETURN_CODE 77)
+  PROPERTIES LABELS "sync-validation" SKIP_RETURN_CODE 77)

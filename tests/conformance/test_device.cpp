@@ -117,11 +117,13 @@ CONFORMANCE_CASE("backend names parse, and unknown ones list the valid names", "
                         "valid names are opengl (or gl) and vulkan (or vk)");
 }
 
-CONFORMANCE_CASE("resources destroyed right after the submission that uses them stay valid for it", "[device][lifetime]") {
+CONFORMANCE_CASE("resources destroyed right after the submission that uses them stay valid for it",
+                 "[device][lifetime]") {
     Texture target = ctx.renderTarget(Format::RGBA8_UNORM, 8, 8);
     {
         Shader shader = ctx.shader("solid.glsl");
-        GraphicsPipeline pipeline = ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions3D()));
+        GraphicsPipeline pipeline =
+            ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions3D()));
         std::vector<Vec3> quad;
         for (const Vec2& v : kFullscreenQuad) quad.push_back({v.x, v.y, 0});
         Buffer vbo = ctx.vertexBuffer(quad.data(), quad.size() * sizeof(Vec3));
@@ -148,19 +150,22 @@ CONFORMANCE_CASE("thousands of draws with fresh bindings in one command list", "
     VertexLayout layout;
     layout.buffers = {{sizeof(TexturedVertex), false}};
     layout.attributes = {{0, 0, VertexFormat::Float2, 0}, {1, 0, VertexFormat::Float2, 8}};
-    GraphicsPipeline pipeline = ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, layout));
+    GraphicsPipeline pipeline =
+        ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, layout));
     constexpr uint32_t kSide = 64;
     std::vector<TexturedVertex> vertices;
     for (uint32_t y = 0; y < kSide; ++y)
         for (uint32_t x = 0; x < kSide; ++x)
-            for (const Vec2& v : pixelRect(float(x), float(y), float(x + 1), float(y + 1), kSide, kSide)) vertices.push_back({v, {0.5f, 0.5f}});
+            for (const Vec2& v : pixelRect(float(x), float(y), float(x + 1), float(y + 1), kSide, kSide))
+                vertices.push_back({v, {0.5f, 0.5f}});
     Buffer vbo = ctx.vertexBuffer(vertices.data(), vertices.size() * sizeof(TexturedVertex));
     const uint8_t red[] = {255, 0, 0, 255}, blue[] = {0, 0, 255, 255};
     Texture redTexture = ctx.device.createTexture({.name = "red"});
     Texture blueTexture = ctx.device.createTexture({.name = "blue"});
     redTexture.upload(red, 4);
     blueTexture.upload(blue, 4);
-    Sampler sampler = ctx.device.createSampler({.minFilter = Filter::Nearest, .magFilter = Filter::Nearest, .mipFilter = MipFilter::None});
+    Sampler sampler = ctx.device.createSampler(
+        {.minFilter = Filter::Nearest, .magFilter = Filter::Nearest, .mipFilter = MipFilter::None});
     Texture target = ctx.renderTarget(Format::RGBA8_UNORM, kSide, kSide);
     ctx.run([&](CommandList& cmd) {
         cmd.beginRenderPass(colorPass(target));
@@ -172,7 +177,10 @@ CONFORMANCE_CASE("thousands of draws with fresh bindings in one command list", "
         }
         cmd.endRenderPass();
     });
-    requireImage(target.read(), [](uint32_t x, uint32_t y) {
-        return ((y * kSide + x) % 3 == 0) ? rgba(1, 0, 0, 1) : rgba(0, 0, 1, 1);
-    }, 0.0f);
+    requireImage(
+        target.read(),
+        [](uint32_t x, uint32_t y) {
+            return ((y * kSide + x) % 3 == 0) ? rgba(1, 0, 0, 1) : rgba(0, 0, 1, 1);
+        },
+        0.0f);
 }

@@ -1,11 +1,10 @@
 // The cross-backend runner: both backends must start here, or the run is reported as skipped (exit 77).
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
-
-#include <cstdio>
-
 #include "test_context.hpp"
 #include "test_environment.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstdio>
 
 int main(int argc, char** argv) {
     facet::test::prepareEnvironment(argc, argv);

@@ -1,17 +1,16 @@
 // The same small scenes rendered on OpenGL and on Vulkan in one process. Scenes whose every pixel the APIs
-// define exactly must come out identical; for the others the maximum and mean absolute differences are printed
-// and must stay within 1/255 on pixels that no primitive edge touches.
-#include <catch2/catch.hpp>
+// define exactly must come out identical; for the others the maximum and mean absolute differences are
+// printed and must stay within 1/255 on pixels that no primitive edge touches.
+#include "facet/facet.hpp"
+#include "image_compare.hpp"
+#include "test_context.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
-
-#include "facet/facet.hpp"
-#include "image_compare.hpp"
-#include "test_context.hpp"
 
 using namespace facet;
 using namespace facet::test;
@@ -25,10 +24,12 @@ struct Vec2 {
 };
 
 struct Edge {
-    Vec2 a, b;  // in pixels, row 0 at the top
+    Vec2 a, b; // in pixels, row 0 at the top
 };
 
-Vec2 toNdc(Vec2 p) { return {ndcX(p.x, kSize), ndcY(p.y, kSize)}; }
+Vec2 toNdc(Vec2 p) {
+    return {ndcX(p.x, kSize), ndcY(p.y, kSize)};
+}
 
 // True when the segment comes within a pixel's half-diagonal of its centre: the pixel touches that edge.
 bool touches(const Edge& e, uint32_t x, uint32_t y) {
@@ -40,8 +41,8 @@ bool touches(const Edge& e, uint32_t x, uint32_t y) {
 
 struct Scene {
     std::string name;
-    bool exact;               // every pixel is defined by the APIs
-    std::vector<Edge> edges;  // pixels touching these are left out of the tolerance check
+    bool exact;              // every pixel is defined by the APIs
+    std::vector<Edge> edges; // pixels touching these are left out of the tolerance check
     std::function<TextureData(Device&)> render;
 };
 
@@ -51,12 +52,17 @@ struct ColoredVertex {
 };
 
 VertexLayout coloredLayout() {
-    return {{{sizeof(ColoredVertex), false}}, {{0, 0, VertexFormat::Float2, 0}, {1, 0, VertexFormat::Float4, 8}}};
+    return {{{sizeof(ColoredVertex), false}},
+            {{0, 0, VertexFormat::Float2, 0}, {1, 0, VertexFormat::Float4, 8}}};
 }
 
 Texture target(Device& device, Format format, uint32_t samples = 1, const std::string& name = "scene") {
-    return device.createTexture({.format = format, .width = kSize, .height = kSize, .samples = samples,
-                                 .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc, .name = name});
+    return device.createTexture({.format = format,
+                                 .width = kSize,
+                                 .height = kSize,
+                                 .samples = samples,
+                                 .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                 .name = name});
 }
 
 Shader load(Device& device, const std::string& file, const std::vector<ShaderDefine>& defines = {}) {
@@ -64,8 +70,8 @@ Shader load(Device& device, const std::string& file, const std::vector<ShaderDef
 }
 
 // Triangles given in pixels, each with its own colour, drawn with `blend` (and 4x MSAA when asked).
-TextureData drawTriangles(Device& device, const std::vector<std::pair<std::array<Vec2, 3>, Pixel>>& triangles, BlendState blend,
-                          uint32_t samples, bool gradient) {
+TextureData drawTriangles(Device& device, const std::vector<std::pair<std::array<Vec2, 3>, Pixel>>& triangles,
+                          BlendState blend, uint32_t samples, bool gradient) {
     Shader shader = load(device, "vertex_color.glsl");
     GraphicsPipelineDesc desc;
     desc.shader = &shader;
@@ -79,15 +85,18 @@ TextureData drawTriangles(Device& device, const std::vector<std::pair<std::array
     for (const auto& [corners, color] : triangles)
         for (int i = 0; i < 3; ++i) {
             ColoredVertex v{toNdc(corners[i]), {color[0], color[1], color[2], color[3]}};
-            if (gradient) v.color[i % 3] = 1.0f;  // interpolated colours: not exact by spec
+            if (gradient) v.color[i % 3] = 1.0f; // interpolated colours: not exact by spec
             vertices.push_back(v);
         }
-    Buffer vbo = device.createBuffer({vertices.size() * sizeof(ColoredVertex), BufferUsage::Vertex, "vertices"}, vertices.data());
+    Buffer vbo = device.createBuffer(
+        {vertices.size() * sizeof(ColoredVertex), BufferUsage::Vertex, "vertices"}, vertices.data());
     Texture color = target(device, Format::RGBA8_UNORM, samples, "colour");
     Texture resolved = samples > 1 ? target(device, Format::RGBA8_UNORM, 1, "resolved") : Texture();
     CommandList cmd = device.createCommandList();
     RenderPassDesc pass;
-    pass.colors.push_back({.texture = &color, .clearColor = {0.1f, 0.1f, 0.1f, 1}, .resolveTarget = samples > 1 ? &resolved : nullptr});
+    pass.colors.push_back({.texture = &color,
+                           .clearColor = {0.1f, 0.1f, 0.1f, 1},
+                           .resolveTarget = samples > 1 ? &resolved : nullptr});
     cmd.beginRenderPass(pass);
     cmd.bindPipeline(pipeline);
     cmd.bindVertexBuffer(0, vbo);
@@ -119,8 +128,10 @@ TextureData texturedQuad(Device& device) {
     std::vector<uint8_t> texels(64 * 64 * 4);
     for (uint32_t y = 0; y < 64; ++y)
         for (uint32_t x = 0; x < 64; ++x)
-            for (uint32_t c = 0; c < 4; ++c) texels[(y * 64 + x) * 4 + c] = c == 3 ? 255 : uint8_t(((x / 4 + y / 4) % 2) * 200 + c * 20);
-    Texture texture = device.createTexture({.width = 64, .height = 64, .mipLevels = kAllMips, .name = "checker"});
+            for (uint32_t c = 0; c < 4; ++c)
+                texels[(y * 64 + x) * 4 + c] = c == 3 ? 255 : uint8_t(((x / 4 + y / 4) % 2) * 200 + c * 20);
+    Texture texture =
+        device.createTexture({.width = 64, .height = 64, .mipLevels = kAllMips, .name = "checker"});
     texture.upload(texels.data(), texels.size());
     Sampler sampler = device.createSampler({.wrapU = WrapMode::ClampToEdge, .wrapV = WrapMode::ClampToEdge});
     Shader shader = load(device, "textured.glsl");
@@ -184,15 +195,18 @@ TextureData depthOverlap(Device& device) {
 std::vector<Scene> scenes() {
     return {
         {"flat triangles", true, {}, [](Device& d) { return drawTriangles(d, kFlat, {}, 1, false); }},
-        {"interpolated triangle", false, edgesOf(kFlat), [](Device& d) { return drawTriangles(d, kFlat, {}, 1, true); }},
+        {"interpolated triangle", false, edgesOf(kFlat),
+         [](Device& d) { return drawTriangles(d, kFlat, {}, 1, true); }},
         {"textured quad with mips", false, {}, texturedQuad},
-        {"blended triangles", false, edgesOf(kBlended), [](Device& d) { return drawTriangles(d, kBlended, BlendState::alpha(), 1, false); }},
+        {"blended triangles", false, edgesOf(kBlended),
+         [](Device& d) { return drawTriangles(d, kBlended, BlendState::alpha(), 1, false); }},
         {"depth overlap", false, {{{24, 0}, {24, 48}}}, depthOverlap},
-        {"4x MSAA edges", false, edgesOf(kFlat), [](Device& d) { return drawTriangles(d, kFlat, {}, 4, false); }},
+        {"4x MSAA edges", false, edgesOf(kFlat),
+         [](Device& d) { return drawTriangles(d, kFlat, {}, 4, false); }},
     };
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("OpenGL and Vulkan render the same scenes alike", "[cross-backend]") {
     DeviceDesc glDesc = testDeviceDesc(), vkDesc = testDeviceDesc();
@@ -205,7 +219,8 @@ TEST_CASE("OpenGL and Vulkan render the same scenes alike", "[cross-backend]") {
         const TextureData a = scene.render(gl), b = scene.render(vk);
         std::string file = scene.name;
         std::replace(file.begin(), file.end(), ' ', '-');
-        const std::filesystem::path folder = std::filesystem::path(std::getenv("FACET_TEST_OUTPUT")) / "cross-backend";
+        const std::filesystem::path folder =
+            std::filesystem::path(std::getenv("FACET_TEST_OUTPUT")) / "cross-backend";
         writePng(folder / (file + "-opengl.png"), a);
         writePng(folder / (file + "-vulkan.png"), b);
         const ImageRGBA32F ia = toRGBA32F(a), ib = toRGBA32F(b);
@@ -214,19 +229,25 @@ TEST_CASE("OpenGL and Vulkan render the same scenes alike", "[cross-backend]") {
         for (uint32_t y = 0; y < kSize; ++y)
             for (uint32_t x = 0; x < kSize; ++x) {
                 double d = 0;
-                for (int c = 0; c < 4; ++c) d = std::max(d, double(std::fabs(ia.at(x, y)[c] - ib.at(x, y)[c])));
+                for (int c = 0; c < 4; ++c)
+                    d = std::max(d, double(std::fabs(ia.at(x, y)[c] - ib.at(x, y)[c])));
                 maxAll = std::max(maxAll, d);
                 sumAll += d;
-                const bool onEdge = std::any_of(scene.edges.begin(), scene.edges.end(), [&](const Edge& e) { return touches(e, x, y); });
+                const bool onEdge = std::any_of(scene.edges.begin(), scene.edges.end(),
+                                                [&](const Edge& e) { return touches(e, x, y); });
                 if (!onEdge) maxInterior = std::max(maxInterior, d), ++interior;
             }
-        std::printf("%-26s max |GL - VK| %.5f (%.2f/255), mean %.6f, off-edge max %.5f over %u pixels%s\n", scene.name.c_str(),
-                    maxAll, maxAll * 255, sumAll / (kSize * kSize), maxInterior, interior, scene.exact ? " [exact by spec]" : "");
+        std::printf("%-26s max |GL - VK| %.5f (%.2f/255), mean %.6f, off-edge max %.5f over %u pixels%s\n",
+                    scene.name.c_str(), maxAll, maxAll * 255, sumAll / (kSize * kSize), maxInterior, interior,
+                    scene.exact ? " [exact by spec]" : "");
         if (scene.exact) {
-            requireImage(b, [&](uint32_t x, uint32_t y) { return ia.at(x, y); }, 0.0f);
+            requireImage(
+                b, [&](uint32_t x, uint32_t y) { return ia.at(x, y); }, 0.0f);
         } else {
             // Where the maximum exceeds 1/255, the images land in the test output folder for a look.
-            if (maxInterior > 1.0 / 255 + 1e-6) requireImage(b, [&](uint32_t x, uint32_t y) { return ia.at(x, y); }, 1.0f / 255);
+            if (maxInterior > 1.0 / 255 + 1e-6)
+                requireImage(
+                    b, [&](uint32_t x, uint32_t y) { return ia.at(x, y); }, 1.0f / 255);
             CHECK(maxInterior <= 1.0 / 255 + 1e-6);
         }
     }

@@ -1,14 +1,12 @@
 // What only the Vulkan backend has: the persisted pipeline cache and device selection.
+#include "facet/facet.hpp"
+#include "test_context.hpp"
+
 #include <catch2/catch.hpp>
-
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-
-#include "facet/facet.hpp"
-#include "test_context.hpp"
+#include <unistd.h>
 
 using namespace facet;
 
@@ -44,16 +42,17 @@ void makePipeline(const std::filesystem::path& cacheDir, test::LogCapture& log) 
     (void)log;
 }
 
-}  // namespace
+} // namespace
 
-TEST_CASE("the pipeline cache persists beside the shader cache and a corrupt file is discarded", "[vulkan][cache]") {
+TEST_CASE("the pipeline cache persists beside the shader cache and a corrupt file is discarded",
+          "[vulkan][cache]") {
     TempDir dir;
     test::LogCapture log;
     makePipeline(dir.path, log);
     const std::filesystem::path file = pipelineCacheFile(dir.path);
     REQUIRE_FALSE(file.empty());
     const auto size = std::filesystem::file_size(file);
-    REQUIRE(size >= 24 + 32);  // Facet's header, then at least the driver's
+    REQUIRE(size >= 24 + 32); // Facet's header, then at least the driver's
     makePipeline(dir.path, log);
     CHECK_FALSE(log.contains("stale or corrupt"));
 
@@ -62,7 +61,9 @@ TEST_CASE("the pipeline cache persists beside the shader cache and a corrupt fil
         f.seekp(static_cast<std::streamoff>(size - 1));
         f.put('\x5a' ^ static_cast<char>(size));
     }
-    SECTION("a truncated file") { std::filesystem::resize_file(file, size / 2); }
+    SECTION("a truncated file") {
+        std::filesystem::resize_file(file, size / 2);
+    }
     SECTION("another device's cache UUID") {
         std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
         f.seekp(24 + 16);
@@ -73,7 +74,8 @@ TEST_CASE("the pipeline cache persists beside the shader cache and a corrupt fil
     REQUIRE(std::filesystem::file_size(pipelineCacheFile(dir.path)) >= 24 + 32);
 }
 
-TEST_CASE("FACET_VK_DEVICE picks a device by index or name, and a wrong one lists the devices", "[vulkan][device]") {
+TEST_CASE("FACET_VK_DEVICE picks a device by index or name, and a wrong one lists the devices",
+          "[vulkan][device]") {
     DeviceDesc desc = test::testDeviceDesc();
     desc.backend = Backend::Vulkan;
     std::string firstName;
@@ -90,7 +92,8 @@ TEST_CASE("FACET_VK_DEVICE picks a device by index or name, and a wrong one list
         FAIL("a device that does not exist was created");
     } catch (const Error& e) {
         CHECK(e.code() == ErrorCode::BackendUnavailable);
-        CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("FACET_VK_DEVICE='no-such-gpu' names no usable device"));
+        CHECK_THAT(std::string(e.what()),
+                   Catch::Matchers::Contains("FACET_VK_DEVICE='no-such-gpu' names no usable device"));
         CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("0: " + firstName));
     }
     unsetenv("FACET_VK_DEVICE");

@@ -2,10 +2,10 @@
 //   facet-info [--backend opengl|vulkan]
 // A requested backend that cannot start is an error (exit 1); without --backend every built-in backend is
 // listed and the exit status is 1 only when none starts.
+#include "facet/facet.hpp"
+
 #include <cstdio>
 #include <string>
-
-#include "facet/facet.hpp"
 
 namespace {
 
@@ -17,9 +17,9 @@ bool describe(facet::Backend backend) {
     try {
         facet::Device device = facet::Device::create(desc);
         const facet::Capabilities& c = device.capabilities();
-        std::printf("%s\n  device:      %s\n  API:         %s %s\n  driver:      %s\n  timestamps:  %s\n", facet::toString(backend),
-                    c.deviceName.c_str(), c.apiName.c_str(), c.apiVersion.c_str(), c.driver.c_str(),
-                    c.timestamps ? "yes" : "no");
+        std::printf("%s\n  device:      %s\n  API:         %s %s\n  driver:      %s\n  timestamps:  %s\n",
+                    facet::toString(backend), c.deviceName.c_str(), c.apiName.c_str(), c.apiVersion.c_str(),
+                    c.driver.c_str(), c.timestamps ? "yes" : "no");
         std::printf("  sample counts:\n");
         for (facet::Format f : facet::kAllFormats) {
             std::string counts;
@@ -27,11 +27,13 @@ bool describe(facet::Backend backend) {
             std::printf("    %-18s %s\n", std::string(facet::toString(f)).c_str(), counts.c_str());
         }
         const facet::Limits& l = c.limits;
-        std::printf("  limits:\n    max texture size %u, array layers %u, colour attachments %u, vertex attributes %u\n"
-                    "    uniform buffer range %llu, offset alignment %u, push constants %u bytes, anisotropy %.0f\n",
-                    l.maxTextureSize2D, l.maxTextureArrayLayers, l.maxColorAttachments, l.maxVertexAttributes,
-                    static_cast<unsigned long long>(l.maxUniformBufferRange), l.uniformBufferOffsetAlignment,
-                    l.maxPushConstantBytes, double(l.maxSamplerAnisotropy));
+        std::printf(
+            "  limits:\n    max texture size %u, array layers %u, colour attachments %u, vertex attributes "
+            "%u\n"
+            "    uniform buffer range %llu, offset alignment %u, push constants %u bytes, anisotropy %.0f\n",
+            l.maxTextureSize2D, l.maxTextureArrayLayers, l.maxColorAttachments, l.maxVertexAttributes,
+            static_cast<unsigned long long>(l.maxUniformBufferRange), l.uniformBufferOffsetAlignment,
+            l.maxPushConstantBytes, double(l.maxSamplerAnisotropy));
         return true;
     } catch (const facet::Error& e) {
         std::fprintf(stderr, "%s: unavailable: %s\n", facet::toString(backend), e.what());
@@ -39,11 +41,12 @@ bool describe(facet::Backend backend) {
     }
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
     try {
-        if (argc == 3 && std::string(argv[1]) == "--backend") return describe(facet::parseBackend(argv[2])) ? 0 : 1;
+        if (argc == 3 && std::string(argv[1]) == "--backend")
+            return describe(facet::parseBackend(argv[2])) ? 0 : 1;
         if (argc != 1) {
             std::fprintf(stderr, "usage: facet-info [--backend opengl|vulkan]\n");
             return 2;
