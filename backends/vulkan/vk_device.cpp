@@ -144,9 +144,12 @@ void VKDevice::createInstance(const DeviceDesc& desc) {
     if (debugUtils_) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     std::vector<const char*> layers;
     const bool validation = desc.validation && hasLayer(kValidationLayer);
-    if (desc.validation && !validation)
+    if (desc.validation && !validation) {
+        // Counted like a validation warning, so that tests cannot pass unvalidated.
         log(LogLevel::Warning,
             "Vulkan: validation requested but VK_LAYER_KHRONOS_validation is not installed");
+        countValidationMessage(false);
+    }
     if (validation) layers.push_back(kValidationLayer);
 
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
