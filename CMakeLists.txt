@@ -31,6 +31,7 @@ include(cmake/FacetGlad.cmake)
 
 add_subdirectory(core)
 add_subdirectory(backends)
+add_subdirectory(renderer)
 add_subdirectory(tools)
 add_subdirectory(samples)
 

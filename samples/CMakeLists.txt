@@ -10,3 +10,4 @@ add_custom_target(facet_shaders ALL
   COMMENT "Copying shaders next to bin/")
 
 add_subdirectory(triangle)
+add_subdirectory(viewer)

@@ -370,7 +370,9 @@ VKPipeline::VKPipeline(VKDevice& device, const GraphicsPipelineDesc& desc)
         stages.push_back(s);
     }
     std::vector<VkVertexInputBindingDescription> buffers;
+    // Only slots an attribute reads exist for Vulkan, as for Facet: the others need no buffer bound.
     for (uint32_t slot = 0; slot < desc.vertexLayout.buffers.size(); ++slot) {
+        if (!(requiredVertexSlots() & (1u << slot))) continue;
         const VertexBufferLayout& b = desc.vertexLayout.buffers[slot];
         buffers.push_back(
             {slot, b.stride, b.perInstance ? VK_VERTEX_INPUT_RATE_INSTANCE : VK_VERTEX_INPUT_RATE_VERTEX});

@@ -1,0 +1,13 @@
+# facet_renderer: scenes, materials, glTF import and the PBR forward pass, written against the public RHI only.
+find_package(glm CONFIG REQUIRED)
+add_library(facet_renderer STATIC
+  src/default_scene.cpp
+  src/gltf_loader.cpp
+  src/material_variant.cpp
+  src/scene.cpp
+  src/scene_renderer.cpp)
+target_include_directories(facet_renderer PUBLIC include)
+target_compile_definitions(facet_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
+target_link_libraries(facet_renderer PUBLIC facet glm::glm PRIVATE PkgConfig::STB)
+# tinygltf's implementation is third-party code: its warnings are not ours to fix.
+set_source_files_properties(src/gltf_loader.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-error")

@@ -1,0 +1,146 @@
+// The CPU-side scene: nodes with transforms, meshes, materials, images, cameras and lights (glTF's model).
+// World transforms and bounds are recomputed only after something changed.
+#pragma once
+
+#include "facet/descriptions.hpp"
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace facet::renderer {
+
+struct Bounds {
+    glm::vec3 min{std::numeric_limits<float>::max()};
+    glm::vec3 max{-std::numeric_limits<float>::max()};
+    bool empty() const { return min.x > max.x; }
+    void add(const glm::vec3& p) { min = glm::min(min, p), max = glm::max(max, p); }
+    void add(const Bounds& b) {
+        if (!b.empty()) add(b.min), add(b.max);
+    }
+    glm::vec3 center() const { return (min + max) * 0.5f; }
+    glm::vec3 extent() const { return max - min; }
+    Bounds transformed(const glm::mat4& m) const;
+};
+
+// KHR_texture_transform: uv' = T * R * S * uv.
+struct TextureTransform {
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f;
+    glm::vec2 scale{1.0f};
+    glm::mat3 matrix() const;
+};
+
+struct TextureRef {
+    int texture = -1; // index into Scene::textures; -1: none
+    uint32_t texCoord = 0;
+    TextureTransform transform;
+    bool present() const { return texture >= 0; }
+};
+
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
+
+struct Material {
+    std::string name;
+    glm::vec4 baseColorFactor{1.0f};
+    float metallicFactor = 1.0f;
+    float roughnessFactor = 1.0f;
+    glm::vec3 emissiveFactor{0.0f};
+    float emissiveStrength = 1.0f; // KHR_materials_emissive_strength
+    float normalScale = 1.0f;
+    float occlusionStrength = 1.0f;
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    bool doubleSided = false;
+    TextureRef baseColor, metallicRoughness, normal, occlusion, emissive;
+};
+
+// Decoded 8-bit RGBA pixels, rows from the top.
+struct Image {
+    std::string name;
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> rgba;
+};
+
+struct SceneTexture {
+    int image = -1;
+    SamplerDesc sampler;
+};
+
+struct Primitive {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;  // empty only before the loader fills flat normals
+    std::vector<glm::vec4> tangents; // xyz and handedness in w; empty: the shader derives a frame
+    std::vector<glm::vec2> uv0, uv1;
+    std::vector<glm::vec4> colors;
+    std::vector<uint32_t> indices; // triangle list
+    int material = -1;             // -1: the default material
+    Bounds bounds;                 // local
+};
+
+struct Mesh {
+    std::string name;
+    std::vector<Primitive> primitives;
+};
+
+struct Camera {
+    enum class Type : uint8_t { Perspective, Orthographic } type = Type::Perspective;
+    std::string name;
+    float yfov = 0.8f;                // radians
+    std::optional<float> aspectRatio; // the viewport's when absent
+    float znear = 0.01f;
+    std::optional<float> zfar;      // infinite when absent
+    float xmag = 1.0f, ymag = 1.0f; // orthographic half extents
+};
+
+// KHR_lights_punctual: lux for directional lights, candela for point and spot lights; they shine down -Z.
+struct Light {
+    enum class Type : uint8_t { Directional, Point, Spot } type = Type::Directional;
+    std::string name;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 0.0f; // 0: infinite
+    float innerConeAngle = 0.0f;
+    float outerConeAngle = 0.78539816f;
+};
+
+struct Node {
+    std::string name;
+    int parent = -1;
+    std::vector<int> children;
+    glm::vec3 translation{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec3 scale{1.0f};
+    std::optional<glm::mat4> matrix; // set when the node gives a matrix instead of TRS
+    int mesh = -1, camera = -1, light = -1;
+    glm::mat4 local() const;
+};
+
+class Scene {
+public:
+    std::vector<Node> nodes;
+    std::vector<int> roots;
+    std::vector<Mesh> meshes;
+    std::vector<Material> materials;
+    std::vector<Image> images;
+    std::vector<SceneTexture> textures;
+    std::vector<Camera> cameras;
+    std::vector<Light> lights;
+
+    // Marks transforms stale after nodes or roots changed.
+    void touch() { dirty_ = true; }
+    const glm::mat4& world(int node) const;
+    Bounds worldBounds() const; // of every mesh instance
+    uint64_t transformUpdates() const { return updates_; }
+
+private:
+    void update() const;
+    mutable std::vector<glm::mat4> world_;
+    mutable Bounds bounds_;
+    mutable bool dirty_ = true;
+    mutable uint64_t updates_ = 0;
+};
+
+} // namespace facet::renderer

@@ -1,0 +1,65 @@
+// The forward renderer: uploads a Scene once, then draws it into an HDR target (MSAA when asked), resolves,
+// and tone maps into the output texture. Opaque first, then alpha-masked, then blended back to front.
+#pragma once
+
+#include "facet/device.hpp"
+#include "facet/renderer/material_variant.hpp"
+#include "facet/renderer/scene.hpp"
+
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace facet::renderer {
+
+enum class ToneMapper : uint8_t { None, KhronosNeutral, Aces };
+ToneMapper parseToneMapper(const std::string& name); // "none", "neutral", "aces"
+
+struct RenderSettings {
+    uint32_t msaa = 4; // must be a count the device supports for RGBA16_FLOAT
+    ToneMapper toneMapper = ToneMapper::KhronosNeutral;
+    float exposure = 1.0f;
+    glm::vec3 ambient{0.08f};
+};
+
+struct View {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::vec3 position{0.0f};
+};
+
+// A perspective view looking at the bounds' centre from (yaw, pitch), far enough to see all of them.
+View frameBounds(const Bounds& bounds, float aspect, float yaw = 0.6f, float pitch = 0.35f,
+                 float distanceScale = 1.0f);
+// The view through camera `index` of the scene (its first node using that camera).
+View sceneCameraView(const Scene& scene, int index, float aspect);
+
+struct FrameStats {
+    uint32_t draws = 0;
+    uint32_t lights = 0;
+};
+
+class SceneRenderer {
+public:
+    SceneRenderer(Device& device, std::filesystem::path shaderDir);
+    ~SceneRenderer();
+    SceneRenderer(const SceneRenderer&) = delete;
+    SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+    void setScene(const Scene& scene);
+    // Records the frame into `commands`; `output` is RGBA8_SRGB, RGBA8_UNORM or BGRA8_UNORM (encoded by
+    // hand).
+    FrameStats render(CommandList& commands, Texture& output, const View& view,
+                      const RenderSettings& settings);
+    // The resolved HDR image of the last frame (RGBA16_FLOAT).
+    const Texture& hdrImage() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace facet::renderer

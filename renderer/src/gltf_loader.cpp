@@ -1,0 +1,606 @@
+// glTF 2.0 → Scene. tinygltf parses the JSON and the containers; everything the renderer consumes is checked
+// here again (indices, ranges, strides, component types, images), since tinygltf accepts many files the
+// specification forbids.
+#define TINYGLTF_IMPLEMENTATION
+#define TINYGLTF_NO_STB_IMAGE
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#define TINYGLTF_USE_CPP14
+#include <tiny_gltf.h>
+// The image decoder comes from Debian's libstb, linked as a library.
+#include "facet/error.hpp"
+#include "facet/renderer/gltf_loader.hpp"
+
+#include <fstream>
+#include <glm/gtc/type_ptr.hpp>
+#include <set>
+#include <sstream>
+#include <stb/stb_image.h>
+
+namespace facet::renderer {
+namespace {
+
+constexpr uint32_t kMaxImageExtent = 16384;
+const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
+                                                    "KHR_texture_transform", "KHR_mesh_quantization"};
+
+class Loader {
+public:
+    Loader(const std::filesystem::path& file, const tinygltf::Model& model,
+           std::vector<std::string>& warnings)
+        : file_(file.string()), m_(model), warnings_(warnings) {}
+
+    [[noreturn]] void error(const std::string& what) const {
+        fail(ErrorCode::InvalidArgument, file_ + ": " + what);
+    }
+
+    Scene build();
+
+private:
+    template <class T>
+    const T& at(const std::vector<T>& list, int index, const char* kind) const {
+        if (index < 0 || static_cast<size_t>(index) >= list.size())
+            error(std::string(kind) + " " + std::to_string(index) + " does not exist (there are " +
+                  std::to_string(list.size()) + ")");
+        return list[static_cast<size_t>(index)];
+    }
+
+    // Reads `components` floats per element (normalised integers converted as the spec says), sparse applied.
+    std::vector<float> readFloats(int accessorIndex, int components, const std::string& what) const;
+    std::vector<uint32_t> readIndices(int accessorIndex, size_t vertexCount) const;
+    void readElements(const tinygltf::Accessor& a, int components, std::vector<float>& out,
+                      const std::string& what) const;
+    Primitive buildPrimitive(const tinygltf::Primitive& p, const std::string& where) const;
+    Material buildMaterial(const tinygltf::Material& m, size_t index) const;
+    TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
+                          const std::string& where) const;
+
+    std::string file_;
+    const tinygltf::Model& m_;
+    std::vector<std::string>& warnings_;
+};
+
+size_t componentSize(int type) {
+    switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return 4;
+    default:
+        return 0;
+    }
+}
+
+int componentCount(int type) {
+    switch (type) {
+    case TINYGLTF_TYPE_SCALAR:
+        return 1;
+    case TINYGLTF_TYPE_VEC2:
+        return 2;
+    case TINYGLTF_TYPE_VEC3:
+        return 3;
+    case TINYGLTF_TYPE_VEC4:
+        return 4;
+    case TINYGLTF_TYPE_MAT2:
+        return 4;
+    case TINYGLTF_TYPE_MAT3:
+        return 9;
+    case TINYGLTF_TYPE_MAT4:
+        return 16;
+    default:
+        return 0;
+    }
+}
+
+float decode(const unsigned char* p, int type, bool normalized) {
+    switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float v;
+        std::memcpy(&v, p, 4);
+        return v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        const auto v = static_cast<int8_t>(*p);
+        return normalized ? std::max(float(v) / 127.0f, -1.0f) : float(v);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return normalized ? float(*p) / 255.0f : float(*p);
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        int16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? std::max(float(v) / 32767.0f, -1.0f) : float(v);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? float(v) / 65535.0f : float(v);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return float(v);
+    }
+    default:
+        return 0.0f;
+    }
+}
+
+void Loader::readElements(const tinygltf::Accessor& a, int components, std::vector<float>& out,
+                          const std::string& what) const {
+    const size_t csize = componentSize(a.componentType);
+    if (csize == 0) error(what + ": unknown component type " + std::to_string(a.componentType));
+    if (componentCount(a.type) != components)
+        error(what + ": expected " + std::to_string(components) + " components per element");
+    out.assign(a.count * size_t(components), 0.0f);
+    if (a.bufferView < 0) return; // all zeros (a sparse accessor may fill it)
+    const tinygltf::BufferView& view = at(m_.bufferViews, a.bufferView, "bufferView");
+    const tinygltf::Buffer& buffer = at(m_.buffers, view.buffer, "buffer");
+    const size_t element = csize * size_t(components);
+    const size_t stride = view.byteStride ? view.byteStride : element;
+    if (view.byteStride && (view.byteStride < element || view.byteStride > 252))
+        error(what + ": bufferView " + std::to_string(a.bufferView) + " has byteStride " +
+              std::to_string(view.byteStride));
+    if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
+        error(what + ": bufferView " + std::to_string(a.bufferView) + " reaches beyond its buffer");
+    if (a.count == 0) return;
+    const uint64_t last = uint64_t(a.byteOffset) + uint64_t(stride) * (a.count - 1) + element;
+    if (last > view.byteLength)
+        error(what + ": accessor of " + std::to_string(a.count) + " elements reaches beyond bufferView " +
+              std::to_string(a.bufferView) + " (" + std::to_string(last) + " > " +
+              std::to_string(view.byteLength) + " bytes)");
+    const unsigned char* base = buffer.data.data() + view.byteOffset + a.byteOffset;
+    for (size_t i = 0; i < a.count; ++i)
+        for (int c = 0; c < components; ++c)
+            out[i * size_t(components) + size_t(c)] =
+                decode(base + i * stride + size_t(c) * csize, a.componentType, a.normalized);
+}
+
+std::vector<float> Loader::readFloats(int accessorIndex, int components, const std::string& what) const {
+    const tinygltf::Accessor& a = at(m_.accessors, accessorIndex, "accessor");
+    std::vector<float> values;
+    readElements(a, components, values, what);
+    if (a.sparse.isSparse) {
+        const auto& s = a.sparse;
+        tinygltf::Accessor indices;
+        indices.bufferView = s.indices.bufferView;
+        indices.byteOffset = s.indices.byteOffset;
+        indices.componentType = s.indices.componentType;
+        indices.count = static_cast<size_t>(s.count);
+        indices.type = TINYGLTF_TYPE_SCALAR;
+        tinygltf::Accessor replacement = a;
+        replacement.bufferView = s.values.bufferView;
+        replacement.byteOffset = s.values.byteOffset;
+        replacement.count = static_cast<size_t>(s.count);
+        replacement.sparse = {};
+        if (s.count < 0 || size_t(s.count) > a.count)
+            error(what + ": sparse count " + std::to_string(s.count) + " is out of range");
+        std::vector<float> where, with;
+        readElements(indices, 1, where, what + " (sparse indices)");
+        readElements(replacement, components, with, what + " (sparse values)");
+        for (size_t i = 0; i < where.size(); ++i) {
+            const auto target = static_cast<size_t>(where[i]);
+            if (target >= a.count)
+                error(what + ": sparse index " + std::to_string(target) + " is out of range");
+            for (int c = 0; c < components; ++c)
+                values[target * size_t(components) + size_t(c)] = with[i * size_t(components) + size_t(c)];
+        }
+    }
+    for (float v : values)
+        if (!std::isfinite(v)) error(what + ": contains NaN or infinity");
+    return values;
+}
+
+std::vector<uint32_t> Loader::readIndices(int accessorIndex, size_t vertexCount) const {
+    const tinygltf::Accessor& a = at(m_.accessors, accessorIndex, "accessor");
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+        error("index accessor " + std::to_string(accessorIndex) + " has component type " +
+              std::to_string(a.componentType));
+    const std::vector<float> raw =
+        readFloats(accessorIndex, 1, "index accessor " + std::to_string(accessorIndex));
+    std::vector<uint32_t> indices(raw.size());
+    for (size_t i = 0; i < raw.size(); ++i) {
+        indices[i] = static_cast<uint32_t>(raw[i]);
+        if (indices[i] >= vertexCount)
+            error("index accessor " + std::to_string(accessorIndex) + ": index " +
+                  std::to_string(indices[i]) + " is out of range for " + std::to_string(vertexCount) +
+                  " vertices");
+    }
+    return indices;
+}
+
+Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, const std::string& where) const {
+    Primitive out;
+    auto attribute = [&](const char* name) -> int {
+        auto it = p.attributes.find(name);
+        return it == p.attributes.end() ? -1 : it->second;
+    };
+    const int position = attribute("POSITION");
+    if (position < 0) error(where + " has no POSITION attribute");
+    const std::vector<float> pos = readFloats(position, 3, where + " POSITION");
+    const size_t count = pos.size() / 3;
+    out.positions.resize(count);
+    std::memcpy(out.positions.data(), pos.data(), pos.size() * 4);
+    auto stream = [&](const char* name, int components, auto& target) {
+        const int index = attribute(name);
+        if (index < 0) return;
+        const std::vector<float> v = readFloats(index, components, where + " " + name);
+        if (v.size() / size_t(components) != count)
+            error(where + " " + name + " has a different count than POSITION");
+        target.resize(count);
+        std::memcpy(target.data(), v.data(), v.size() * 4);
+    };
+    stream("NORMAL", 3, out.normals);
+    stream("TANGENT", 4, out.tangents);
+    stream("TEXCOORD_0", 2, out.uv0);
+    stream("TEXCOORD_1", 2, out.uv1);
+    if (attribute("COLOR_0") >= 0) {
+        const tinygltf::Accessor& c = at(m_.accessors, attribute("COLOR_0"), "accessor");
+        if (c.type == TINYGLTF_TYPE_VEC3) {
+            std::vector<glm::vec3> rgb;
+            stream("COLOR_0", 3, rgb);
+            for (const glm::vec3& v : rgb) out.colors.emplace_back(v, 1.0f);
+        } else {
+            stream("COLOR_0", 4, out.colors);
+        }
+    }
+    std::vector<uint32_t> indices;
+    if (p.indices >= 0) {
+        indices = readIndices(p.indices, count);
+    } else {
+        indices.resize(count);
+        for (uint32_t i = 0; i < count; ++i) indices[i] = i;
+    }
+    switch (p.mode) {
+    case TINYGLTF_MODE_TRIANGLES:
+        out.indices = std::move(indices);
+        break;
+    case TINYGLTF_MODE_TRIANGLE_STRIP:
+        for (size_t i = 2; i < indices.size(); ++i) {
+            const bool odd = i % 2;
+            out.indices.insert(out.indices.end(), {indices[i - 2 + odd], indices[i - 1 - odd], indices[i]});
+        }
+        break;
+    case TINYGLTF_MODE_TRIANGLE_FAN:
+        for (size_t i = 2; i < indices.size(); ++i)
+            out.indices.insert(out.indices.end(), {indices[0], indices[i - 1], indices[i]});
+        break;
+    default:
+        warnings_.push_back(file_ + ": " + where + " draws points or lines, which the renderer skips");
+        return {};
+    }
+    out.indices.resize(out.indices.size() / 3 * 3);
+    if (out.normals.empty()) {
+        // Flat normals: every triangle gets its own three vertices and its face normal.
+        Primitive flat;
+        flat.material = out.material;
+        for (size_t t = 0; t < out.indices.size(); t += 3) {
+            const glm::vec3 a = out.positions[out.indices[t]], b = out.positions[out.indices[t + 1]],
+                            c = out.positions[out.indices[t + 2]];
+            glm::vec3 n = glm::cross(b - a, c - a);
+            const float length = glm::length(n);
+            n = length > 0.0f ? n / length
+                              : glm::vec3(0, 0, 1); // degenerate triangles cover no pixels anyway
+            for (size_t k = 0; k < 3; ++k) {
+                const uint32_t v = out.indices[t + k];
+                flat.positions.push_back(out.positions[v]);
+                flat.normals.push_back(n);
+                if (!out.tangents.empty()) flat.tangents.push_back(out.tangents[v]);
+                if (!out.uv0.empty()) flat.uv0.push_back(out.uv0[v]);
+                if (!out.uv1.empty()) flat.uv1.push_back(out.uv1[v]);
+                if (!out.colors.empty()) flat.colors.push_back(out.colors[v]);
+                flat.indices.push_back(static_cast<uint32_t>(flat.indices.size()));
+            }
+        }
+        out = std::move(flat);
+    }
+    out.material = p.material;
+    if (p.material >= 0) at(m_.materials, p.material, "material");
+    for (const glm::vec3& v : out.positions) out.bounds.add(v);
+    return out;
+}
+
+TextureRef Loader::textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
+                              const std::string& where) const {
+    TextureRef ref;
+    if (index < 0) return ref;
+    const tinygltf::Texture& t = at(m_.textures, index, "texture");
+    if (t.source < 0) {
+        warnings_.push_back(file_ + ": " + where + " uses texture " + std::to_string(index) +
+                            " without an image; ignored");
+        return ref;
+    }
+    at(m_.images, t.source, "image");
+    if (texCoord < 0 || texCoord > 1)
+        error(where + " uses TEXCOORD_" + std::to_string(texCoord) + "; the renderer reads sets 0 and 1");
+    ref.texture = index;
+    ref.texCoord = static_cast<uint32_t>(texCoord);
+    if (auto it = extensions.find("KHR_texture_transform"); it != extensions.end()) {
+        const tinygltf::Value& v = it->second;
+        auto number = [](const tinygltf::Value& x) { return static_cast<float>(x.GetNumberAsDouble()); };
+        if (v.Has("offset") && v.Get("offset").ArrayLen() == 2)
+            ref.transform.offset = {number(v.Get("offset").Get(0)), number(v.Get("offset").Get(1))};
+        if (v.Has("scale") && v.Get("scale").ArrayLen() == 2)
+            ref.transform.scale = {number(v.Get("scale").Get(0)), number(v.Get("scale").Get(1))};
+        if (v.Has("rotation")) ref.transform.rotation = number(v.Get("rotation"));
+        if (v.Has("texCoord")) {
+            const int set = v.Get("texCoord").GetNumberAsInt();
+            if (set < 0 || set > 1)
+                error(where + ": KHR_texture_transform.texCoord " + std::to_string(set) +
+                      " is not supported");
+            ref.texCoord = static_cast<uint32_t>(set);
+        }
+    }
+    return ref;
+}
+
+Material Loader::buildMaterial(const tinygltf::Material& m, size_t index) const {
+    const std::string where =
+        "material " + std::to_string(index) + (m.name.empty() ? "" : " '" + m.name + "'");
+    Material out;
+    out.name = m.name;
+    const auto& pbr = m.pbrMetallicRoughness;
+    if (pbr.baseColorFactor.size() == 4)
+        out.baseColorFactor = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1],
+                                        pbr.baseColorFactor[2], pbr.baseColorFactor[3]);
+    out.metallicFactor = float(pbr.metallicFactor);
+    out.roughnessFactor = float(pbr.roughnessFactor);
+    if (m.emissiveFactor.size() == 3)
+        out.emissiveFactor = glm::vec3(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]);
+    if (auto it = m.extensions.find("KHR_materials_emissive_strength");
+        it != m.extensions.end() && it->second.Has("emissiveStrength"))
+        out.emissiveStrength = float(it->second.Get("emissiveStrength").GetNumberAsDouble());
+    out.alphaCutoff = float(m.alphaCutoff);
+    out.doubleSided = m.doubleSided;
+    if (m.alphaMode == "MASK")
+        out.alphaMode = AlphaMode::Mask;
+    else if (m.alphaMode == "BLEND")
+        out.alphaMode = AlphaMode::Blend;
+    else if (m.alphaMode != "OPAQUE" && !m.alphaMode.empty())
+        error(where + " has alphaMode '" + m.alphaMode + "'");
+    out.baseColor = textureRef(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                               pbr.baseColorTexture.extensions, where);
+    out.metallicRoughness =
+        textureRef(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                   pbr.metallicRoughnessTexture.extensions, where);
+    out.normal =
+        textureRef(m.normalTexture.index, m.normalTexture.texCoord, m.normalTexture.extensions, where);
+    out.normalScale = float(m.normalTexture.scale);
+    out.occlusion = textureRef(m.occlusionTexture.index, m.occlusionTexture.texCoord,
+                               m.occlusionTexture.extensions, where);
+    out.occlusionStrength = float(m.occlusionTexture.strength);
+    out.emissive =
+        textureRef(m.emissiveTexture.index, m.emissiveTexture.texCoord, m.emissiveTexture.extensions, where);
+    return out;
+}
+
+SamplerDesc samplerDesc(const tinygltf::Sampler& s) {
+    SamplerDesc d;
+    auto wrap = [](int mode) {
+        switch (mode) {
+        case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
+            return WrapMode::ClampToEdge;
+        case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:
+            return WrapMode::MirroredRepeat;
+        default:
+            return WrapMode::Repeat;
+        }
+    };
+    d.wrapU = wrap(s.wrapS);
+    d.wrapV = wrap(s.wrapT);
+    d.magFilter = s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ? Filter::Nearest : Filter::Linear;
+    switch (s.minFilter) {
+    case TINYGLTF_TEXTURE_FILTER_NEAREST:
+        d.minFilter = Filter::Nearest, d.mipFilter = MipFilter::None;
+        break;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR:
+        d.minFilter = Filter::Linear, d.mipFilter = MipFilter::None;
+        break;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+        d.minFilter = Filter::Nearest, d.mipFilter = MipFilter::Nearest;
+        break;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
+        d.minFilter = Filter::Linear, d.mipFilter = MipFilter::Nearest;
+        break;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
+        d.minFilter = Filter::Nearest, d.mipFilter = MipFilter::Linear;
+        break;
+    default:
+        d.minFilter = Filter::Linear, d.mipFilter = MipFilter::Linear;
+        break; // unset: trilinear
+    }
+    d.maxAnisotropy = 8.0f;
+    return d;
+}
+
+Scene Loader::build() {
+    for (const std::string& e : m_.extensionsRequired)
+        if (!kSupportedExtensions.count(e))
+            error("requires the extension " + e + ", which Facet does not support");
+    for (const std::string& e : m_.extensionsUsed)
+        if (!kSupportedExtensions.count(e))
+            warnings_.push_back(file_ + ": uses the extension " + e + ", which is ignored");
+
+    Scene scene;
+    for (size_t i = 0; i < m_.images.size(); ++i) {
+        const tinygltf::Image& img = m_.images[i];
+        Image out;
+        out.name = img.name.empty() ? img.uri : img.name;
+        out.width = static_cast<uint32_t>(img.width);
+        out.height = static_cast<uint32_t>(img.height);
+        out.rgba = img.image;
+        scene.images.push_back(std::move(out));
+    }
+    for (size_t i = 0; i < m_.textures.size(); ++i) {
+        const tinygltf::Texture& t = m_.textures[i];
+        SceneTexture out;
+        out.image = t.source;
+        if (t.source >= 0) at(m_.images, t.source, "image");
+        if (t.sampler >= 0)
+            out.sampler = samplerDesc(at(m_.samplers, t.sampler, "sampler"));
+        else
+            out.sampler.maxAnisotropy = 8.0f;
+        scene.textures.push_back(out);
+    }
+    for (size_t i = 0; i < m_.materials.size(); ++i)
+        scene.materials.push_back(buildMaterial(m_.materials[i], i));
+    for (size_t i = 0; i < m_.meshes.size(); ++i) {
+        Mesh mesh;
+        mesh.name = m_.meshes[i].name;
+        for (size_t p = 0; p < m_.meshes[i].primitives.size(); ++p) {
+            Primitive prim = buildPrimitive(m_.meshes[i].primitives[p],
+                                            "mesh " + std::to_string(i) + " primitive " + std::to_string(p));
+            if (!prim.indices.empty()) mesh.primitives.push_back(std::move(prim));
+        }
+        scene.meshes.push_back(std::move(mesh));
+    }
+    for (const tinygltf::Camera& c : m_.cameras) {
+        Camera out;
+        out.name = c.name;
+        if (c.type == "orthographic") {
+            out.type = Camera::Type::Orthographic;
+            out.xmag = float(c.orthographic.xmag);
+            out.ymag = float(c.orthographic.ymag);
+            out.znear = float(c.orthographic.znear);
+            out.zfar = float(c.orthographic.zfar);
+        } else {
+            out.yfov = float(c.perspective.yfov);
+            if (c.perspective.aspectRatio > 0) out.aspectRatio = float(c.perspective.aspectRatio);
+            out.znear = float(c.perspective.znear);
+            if (c.perspective.zfar > 0) out.zfar = float(c.perspective.zfar);
+        }
+        if (!(out.znear > 0.0f) && out.type == Camera::Type::Perspective)
+            error("camera '" + c.name + "' has znear <= 0");
+        scene.cameras.push_back(out);
+    }
+    for (const tinygltf::Light& l : m_.lights) {
+        Light out;
+        out.name = l.name;
+        out.type = l.type == "point"  ? Light::Type::Point
+                   : l.type == "spot" ? Light::Type::Spot
+                                      : Light::Type::Directional;
+        if (l.color.size() == 3) out.color = glm::vec3(l.color[0], l.color[1], l.color[2]);
+        out.intensity = float(l.intensity);
+        out.range = float(l.range);
+        out.innerConeAngle = float(l.spot.innerConeAngle);
+        out.outerConeAngle = float(l.spot.outerConeAngle);
+        scene.lights.push_back(out);
+    }
+    for (size_t i = 0; i < m_.nodes.size(); ++i) {
+        const tinygltf::Node& n = m_.nodes[i];
+        Node out;
+        out.name = n.name;
+        if (n.matrix.size() == 16) {
+            glm::mat4 m;
+            for (int k = 0; k < 16; ++k)
+                glm::value_ptr(m)[k] = float(n.matrix[size_t(k)]); // column-major, as glTF
+            out.matrix = m;
+        }
+        if (n.translation.size() == 3)
+            out.translation = glm::vec3(n.translation[0], n.translation[1], n.translation[2]);
+        if (n.rotation.size() == 4)
+            out.rotation = glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]),
+                                     float(n.rotation[2]));
+        if (n.scale.size() == 3) out.scale = glm::vec3(n.scale[0], n.scale[1], n.scale[2]);
+        if (n.mesh >= 0) at(m_.meshes, n.mesh, "mesh"), out.mesh = n.mesh;
+        if (n.camera >= 0) at(m_.cameras, n.camera, "camera"), out.camera = n.camera;
+        if (auto it = n.extensions.find("KHR_lights_punctual");
+            it != n.extensions.end() && it->second.Has("light")) {
+            out.light = it->second.Get("light").GetNumberAsInt();
+            at(m_.lights, out.light, "light");
+        }
+        for (int c : n.children) at(m_.nodes, c, "node"), out.children.push_back(c);
+        scene.nodes.push_back(std::move(out));
+    }
+    // Every node has at most one parent and the graph has no cycles: a forest.
+    for (size_t i = 0; i < scene.nodes.size(); ++i)
+        for (int c : scene.nodes[i].children) {
+            Node& child = scene.nodes[static_cast<size_t>(c)];
+            if (child.parent >= 0 || size_t(c) == i)
+                error("node " + std::to_string(c) + " has more than one parent or is its own child");
+            child.parent = static_cast<int>(i);
+        }
+    for (size_t i = 0; i < scene.nodes.size(); ++i) {
+        size_t steps = 0;
+        for (int p = scene.nodes[i].parent; p >= 0; p = scene.nodes[static_cast<size_t>(p)].parent)
+            if (++steps > scene.nodes.size())
+                error("the node hierarchy has a cycle through node " + std::to_string(i));
+    }
+    const int sceneIndex = m_.defaultScene >= 0 ? m_.defaultScene : (m_.scenes.empty() ? -1 : 0);
+    if (sceneIndex >= 0) {
+        for (int r : at(m_.scenes, sceneIndex, "scene").nodes) {
+            at(m_.nodes, r, "node");
+            if (scene.nodes[static_cast<size_t>(r)].parent >= 0)
+                error("scene root " + std::to_string(r) + " has a parent");
+            scene.roots.push_back(r);
+        }
+    } else {
+        for (size_t i = 0; i < scene.nodes.size(); ++i)
+            if (scene.nodes[i].parent < 0) scene.roots.push_back(static_cast<int>(i));
+    }
+    scene.touch();
+    return scene;
+}
+
+// tinygltf's image callback: decode with stb_image into 8-bit RGBA, with bounds on the size.
+bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                 const unsigned char* bytes, int size, void*) {
+    int w = 0, h = 0, channels = 0;
+    if (!stbi_info_from_memory(bytes, size, &w, &h, &channels)) {
+        *err = "image " + std::to_string(index) + " ('" + image->uri +
+               "') cannot be decoded: " + stbi_failure_reason();
+        return false;
+    }
+    if (w <= 0 || h <= 0 || uint32_t(w) > kMaxImageExtent || uint32_t(h) > kMaxImageExtent) {
+        *err = "image " + std::to_string(index) + " is " + std::to_string(w) + "x" + std::to_string(h) +
+               "; Facet loads images of 1 to " + std::to_string(kMaxImageExtent) + " pixels a side";
+        return false;
+    }
+    stbi_uc* pixels = stbi_load_from_memory(bytes, size, &w, &h, &channels, 4);
+    if (!pixels) {
+        *err = "image " + std::to_string(index) + " ('" + image->uri +
+               "') cannot be decoded: " + stbi_failure_reason();
+        return false;
+    }
+    image->width = w;
+    image->height = h;
+    image->component = 4;
+    image->bits = 8;
+    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    image->image.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
+    stbi_image_free(pixels);
+    return true;
+}
+
+} // namespace
+
+GltfLoadResult loadGltf(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+        fail(ErrorCode::Io, file.string() + ": cannot open the file");
+    tinygltf::TinyGLTF parser;
+    parser.SetImageLoader(decodeImage, nullptr);
+    parser.SetStoreOriginalJSONForExtrasAndExtensions(false);
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool binary = file.extension() == ".glb" || file.extension() == ".GLB";
+    const bool ok = binary ? parser.LoadBinaryFromFile(&model, &err, &warn, file.string())
+                           : parser.LoadASCIIFromFile(&model, &err, &warn, file.string());
+    if (!ok) {
+        while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+        fail(ErrorCode::InvalidArgument,
+             file.string() + ": " + (err.empty() ? std::string("not a valid glTF file") : err));
+    }
+    GltfLoadResult result;
+    if (!warn.empty()) result.warnings.push_back(file.string() + ": " + warn);
+    Loader loader(file, model, result.warnings);
+    result.scene = loader.build();
+    return result;
+}
+
+} // namespace facet::renderer

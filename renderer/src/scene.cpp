@@ -1,0 +1,63 @@
+#include "facet/renderer/scene.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace facet::renderer {
+
+Bounds Bounds::transformed(const glm::mat4& m) const {
+    Bounds out;
+    if (empty()) return out;
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 corner{i & 1 ? max.x : min.x, i & 2 ? max.y : min.y, i & 4 ? max.z : min.z};
+        out.add(glm::vec3(m * glm::vec4(corner, 1.0f)));
+    }
+    return out;
+}
+
+glm::mat3 TextureTransform::matrix() const {
+    const float c = std::cos(rotation), s = std::sin(rotation);
+    // Columns of T * R * S as KHR_texture_transform defines them (rotation counter-clockwise in UV space).
+    const glm::mat3 t(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
+    const glm::mat3 r(c, -s, 0, s, c, 0, 0, 0, 1);
+    const glm::mat3 sc(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
+    return t * r * sc;
+}
+
+glm::mat4 Node::local() const {
+    if (matrix) return *matrix;
+    return glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(rotation) *
+           glm::scale(glm::mat4(1.0f), scale);
+}
+
+const glm::mat4& Scene::world(int node) const {
+    update();
+    return world_.at(static_cast<size_t>(node));
+}
+
+Bounds Scene::worldBounds() const {
+    update();
+    return bounds_;
+}
+
+void Scene::update() const {
+    if (!dirty_ && world_.size() == nodes.size()) return;
+    world_.assign(nodes.size(), glm::mat4(1.0f));
+    bounds_ = Bounds();
+    // Parents before children: walk down from the roots (the loader has rejected cycles).
+    std::vector<std::pair<int, glm::mat4>> stack;
+    for (int r : roots) stack.emplace_back(r, glm::mat4(1.0f));
+    while (!stack.empty()) {
+        auto [index, parent] = stack.back();
+        stack.pop_back();
+        const Node& n = nodes[static_cast<size_t>(index)];
+        world_[static_cast<size_t>(index)] = parent * n.local();
+        if (n.mesh >= 0)
+            for (const Primitive& p : meshes[static_cast<size_t>(n.mesh)].primitives)
+                bounds_.add(p.bounds.transformed(world_[static_cast<size_t>(index)]));
+        for (int c : n.children) stack.emplace_back(c, world_[static_cast<size_t>(index)]);
+    }
+    dirty_ = false;
+    ++updates_;
+}
+
+} // namespace facet::renderer

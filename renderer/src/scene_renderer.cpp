@@ -1,0 +1,465 @@
+#include "facet/renderer/scene_renderer.hpp"
+
+#include "facet/error.hpp"
+#include "facet/log.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace facet::renderer {
+namespace {
+
+constexpr int kMaxLights = 8;
+
+// std140 mirrors of the blocks in shaders/pbr.glsl.
+struct LightData {
+    glm::vec4 positionRange;
+    glm::vec4 directionType;
+    glm::vec4 colorIntensity;
+    glm::vec4 cone;
+};
+struct FrameData {
+    glm::mat4 viewProjection;
+    glm::vec4 cameraPosition;
+    glm::vec4 ambient;
+    glm::ivec4 lightCount;
+    LightData lights[kMaxLights];
+};
+struct MaterialData {
+    glm::vec4 baseColorFactor;
+    glm::vec4 emissive;
+    glm::vec4 factors;
+    glm::vec4 alpha;
+    glm::ivec4 texCoordSets;
+    glm::ivec4 texCoordSets2;
+    glm::mat4 uvTransforms[5];
+};
+struct DrawData {
+    glm::mat4 model;
+    glm::mat4 normalMatrix;
+};
+static_assert(sizeof(DrawData) == 128, "the push-constant block holds two matrices");
+
+enum Stream { Position, Normal, Tangent, UV0, UV1, Color, StreamCount };
+
+struct GpuPrimitive {
+    std::array<Buffer, StreamCount> streams;
+    Buffer indices;
+    uint32_t indexCount = 0;
+    int material = -1;
+    Bounds bounds;
+};
+
+struct GpuMaterial {
+    Buffer uniforms;
+    // Textures by binding 1..5; empty where the material has no such map.
+    std::array<int, 5> textures{-1, -1, -1, -1, -1};
+};
+
+glm::mat4 asMat4(const glm::mat3& m) {
+    return glm::mat4(m);
+}
+
+} // namespace
+
+ToneMapper parseToneMapper(const std::string& name) {
+    if (name == "none") return ToneMapper::None;
+    if (name == "neutral" || name == "khronos-neutral") return ToneMapper::KhronosNeutral;
+    if (name == "aces") return ToneMapper::Aces;
+    fail(ErrorCode::InvalidArgument, "unknown tone mapper '" + name + "': use none, neutral or aces");
+}
+
+View frameBounds(const Bounds& bounds, float aspect, float yaw, float pitch, float distanceScale) {
+    const Bounds b = bounds.empty() ? Bounds{glm::vec3(-1), glm::vec3(1)} : bounds;
+    const float radius = std::max(glm::length(b.extent()) * 0.5f, 1e-6f);
+    const float fov = 0.8f;
+    const float distance = radius / std::sin(fov * 0.5f * std::min(aspect, 1.0f)) * distanceScale;
+    const glm::vec3 dir{std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch)};
+    View v;
+    v.position = b.center() + dir * distance;
+    v.view = glm::lookAt(v.position, b.center(), glm::vec3(0, 1, 0));
+    // Near and far from the bounds: near/far stays moderate whatever the model's scale.
+    const float znear = std::max(distance - radius * 1.5f, distance * 0.01f);
+    v.projection = glm::perspectiveRH_ZO(fov, aspect, znear, distance + radius * 1.5f);
+    return v;
+}
+
+View sceneCameraView(const Scene& scene, int index, float aspect) {
+    if (index < 0 || size_t(index) >= scene.cameras.size())
+        fail(ErrorCode::InvalidArgument, "camera " + std::to_string(index) +
+                                             " does not exist (the scene has " +
+                                             std::to_string(scene.cameras.size()) + ")");
+    for (size_t n = 0; n < scene.nodes.size(); ++n) {
+        if (scene.nodes[n].camera != index) continue;
+        const Camera& c = scene.cameras[size_t(index)];
+        const glm::mat4 world = scene.world(int(n));
+        View v;
+        v.position = glm::vec3(world[3]);
+        v.view = glm::inverse(world);
+        const float a = c.aspectRatio.value_or(aspect);
+        if (c.type == Camera::Type::Orthographic)
+            v.projection = glm::orthoRH_ZO(-c.xmag, c.xmag, -c.ymag, c.ymag, c.znear,
+                                           c.zfar.value_or(c.znear + 1000.0f));
+        else if (c.zfar)
+            v.projection = glm::perspectiveRH_ZO(c.yfov, a, c.znear, *c.zfar);
+        else
+            v.projection = glm::infinitePerspective(c.yfov, a, c.znear);
+        return v;
+    }
+    fail(ErrorCode::InvalidArgument,
+         "camera " + std::to_string(index) + " is not placed by any node of the scene");
+}
+
+struct SceneRenderer::Impl {
+    Device& device;
+    std::filesystem::path shaderDir;
+    const Scene* scene = nullptr;
+
+    std::vector<std::vector<GpuPrimitive>> meshes;
+    std::vector<GpuMaterial> materials;
+    GpuMaterial defaultMaterial;
+    // One GPU texture per (scene texture, colour space): colour maps are sRGB, data maps linear.
+    std::map<std::pair<int, bool>, Texture> textures;
+    std::vector<Sampler> samplers;
+    Texture white; // stands in nowhere: maps are compiled out when absent; kept for materials with bad refs
+    Sampler defaultSampler;
+
+    std::map<std::string, Shader> shaders;
+    std::map<std::string, GraphicsPipeline> pipelines;
+    Buffer frameUniforms;
+
+    // Targets, made once per size and sample count.
+    uint32_t width = 0, height = 0, samples = 0;
+    Texture hdr, hdrResolved, depth;
+    Sampler nearest;
+    bool warnedLights = false;
+
+    Impl(Device& d, std::filesystem::path dir) : device(d), shaderDir(std::move(dir)) {
+        frameUniforms = device.createBuffer({sizeof(FrameData), BufferUsage::Uniform, "frame uniforms"});
+        nearest = device.createSampler({.minFilter = Filter::Nearest,
+                                        .magFilter = Filter::Nearest,
+                                        .mipFilter = MipFilter::None,
+                                        .wrapU = WrapMode::ClampToEdge,
+                                        .wrapV = WrapMode::ClampToEdge,
+                                        .name = "nearest"});
+        defaultSampler = device.createSampler({.maxAnisotropy = 8.0f, .name = "default"});
+    }
+
+    const Shader& shader(const std::string& file, const std::vector<ShaderDefine>& defines) {
+        std::string key = file;
+        for (const ShaderDefine& d : defines) key += "|" + d.name;
+        auto it = shaders.find(key);
+        if (it == shaders.end())
+            it = shaders.emplace(key, device.loadShader(shaderDir / file, defines)).first;
+        return it->second;
+    }
+
+    Texture& textureFor(int index, bool srgb) {
+        auto it = textures.find({index, srgb});
+        if (it != textures.end()) return it->second;
+        const SceneTexture& t = scene->textures.at(size_t(index));
+        const Image& img = scene->images.at(size_t(t.image));
+        if (img.width == 0 || img.height == 0 || img.rgba.size() != size_t(img.width) * img.height * 4)
+            fail(ErrorCode::InvalidArgument, "image '" + img.name + "' has no decoded pixels");
+        Texture tex = device.createTexture({.format = srgb ? Format::RGBA8_SRGB : Format::RGBA8_UNORM,
+                                            .width = img.width,
+                                            .height = img.height,
+                                            .mipLevels = kAllMips,
+                                            .name = img.name + (srgb ? " (sRGB)" : " (linear)")});
+        tex.upload(img.rgba.data(), img.rgba.size());
+        CommandList cmd = device.createCommandList("mip generation");
+        cmd.generateMips(tex);
+        device.submit(cmd);
+        return textures.emplace(std::make_pair(index, srgb), std::move(tex)).first->second;
+    }
+
+    GpuMaterial makeMaterial(const Material& m, const std::string& name) {
+        MaterialData data{};
+        data.baseColorFactor = m.baseColorFactor;
+        data.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, 0.0f);
+        data.factors = {m.metallicFactor, m.roughnessFactor, m.normalScale, m.occlusionStrength};
+        data.alpha = {m.alphaCutoff, 0, 0, 0};
+        const TextureRef* refs[5] = {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion,
+                                     &m.emissive};
+        GpuMaterial g;
+        for (int i = 0; i < 5; ++i) {
+            data.uvTransforms[i] = asMat4(refs[i]->transform.matrix());
+            const int set = int(refs[i]->texCoord);
+            if (i < 4)
+                data.texCoordSets[i] = set;
+            else
+                data.texCoordSets2.x = set;
+            g.textures[size_t(i)] = refs[i]->texture;
+        }
+        g.uniforms =
+            device.createBuffer({sizeof(MaterialData), BufferUsage::Uniform, "material " + name}, &data);
+        return g;
+    }
+
+    void upload(const Scene& s) {
+        scene = &s;
+        meshes.clear();
+        materials.clear();
+        textures.clear();
+        for (size_t i = 0; i < s.materials.size(); ++i)
+            materials.push_back(makeMaterial(s.materials[i], s.materials[i].name));
+        defaultMaterial = makeMaterial(Material{}, "default");
+        for (const Mesh& mesh : s.meshes) {
+            std::vector<GpuPrimitive> prims;
+            for (const Primitive& p : mesh.primitives) {
+                GpuPrimitive g;
+                auto buffer = [&](const auto& data, const char* what) {
+                    return data.empty() ? Buffer()
+                                        : device.createBuffer({data.size() * sizeof(data[0]),
+                                                               BufferUsage::Vertex, mesh.name + " " + what},
+                                                              data.data());
+                };
+                g.streams[Position] = buffer(p.positions, "positions");
+                g.streams[Normal] = buffer(p.normals, "normals");
+                g.streams[Tangent] = buffer(p.tangents, "tangents");
+                g.streams[UV0] = buffer(p.uv0, "uv0");
+                g.streams[UV1] = buffer(p.uv1, "uv1");
+                g.streams[Color] = buffer(p.colors, "colours");
+                g.indices = device.createBuffer(
+                    {p.indices.size() * 4, BufferUsage::Index, mesh.name + " indices"}, p.indices.data());
+                g.indexCount = static_cast<uint32_t>(p.indices.size());
+                g.material = p.material;
+                g.bounds = p.bounds;
+                prims.push_back(std::move(g));
+            }
+            meshes.push_back(std::move(prims));
+        }
+        // Textures are made on first use, so that unused images cost nothing.
+    }
+
+    void ensureTargets(uint32_t w, uint32_t h, uint32_t msaa) {
+        if (w == width && h == height && msaa == samples) return;
+        const Capabilities& caps = device.capabilities();
+        if (!caps.supportsSampleCount(Format::RGBA16_FLOAT, msaa) ||
+            !caps.supportsSampleCount(Format::D32_FLOAT, msaa)) {
+            std::string list;
+            for (uint32_t s : caps.sampleCounts(Format::RGBA16_FLOAT))
+                if (caps.supportsSampleCount(Format::D32_FLOAT, s))
+                    list += (list.empty() ? "" : ", ") + std::to_string(s);
+            fail(ErrorCode::Unsupported,
+                 "MSAA " + std::to_string(msaa) + "x is not supported by this device; supported: " + list);
+        }
+        width = w, height = h, samples = msaa;
+        const TextureUsage target = TextureUsage::RenderTarget | TextureUsage::TransferSrc;
+        hdr = device.createTexture({.format = Format::RGBA16_FLOAT,
+                                    .width = w,
+                                    .height = h,
+                                    .samples = msaa,
+                                    .usage = msaa > 1 ? target : target | TextureUsage::Sampled,
+                                    .name = "hdr colour"});
+        depth = device.createTexture({.format = Format::D32_FLOAT,
+                                      .width = w,
+                                      .height = h,
+                                      .samples = msaa,
+                                      .usage = TextureUsage::RenderTarget,
+                                      .name = "depth"});
+        hdrResolved = msaa > 1 ? device.createTexture({.format = Format::RGBA16_FLOAT,
+                                                       .width = w,
+                                                       .height = h,
+                                                       .usage = target | TextureUsage::Sampled,
+                                                       .name = "hdr resolved"})
+                               : Texture();
+        pipelines.clear();
+    }
+
+    const GraphicsPipeline& pbrPipeline(const MaterialVariant& variant) {
+        const std::string key = variant.key();
+        if (auto it = pipelines.find(key); it != pipelines.end()) return it->second;
+        const Shader& s = shader("pbr.glsl", variant.defines);
+        GraphicsPipelineDesc d;
+        d.shader = &s;
+        // One buffer per stream, bound only where the variant's shader reads it.
+        static const VertexFormat formats[StreamCount] = {VertexFormat::Float3, VertexFormat::Float3,
+                                                          VertexFormat::Float4, VertexFormat::Float2,
+                                                          VertexFormat::Float2, VertexFormat::Float4};
+        static const uint32_t strides[StreamCount] = {12, 12, 16, 8, 8, 16};
+        for (uint32_t stream = 0; stream < StreamCount; ++stream)
+            d.vertexLayout.buffers.push_back({strides[stream], false});
+        for (const VertexInput& input : s.reflection().vertexInputs)
+            d.vertexLayout.attributes.push_back({input.location, input.location, formats[input.location], 0});
+        d.cullMode = variant.doubleSided ? CullMode::None : CullMode::Back;
+        d.depth = {.testEnable = true, .writeEnable = !variant.blend, .compare = CompareOp::LessOrEqual};
+        d.colorFormats = {Format::RGBA16_FLOAT};
+        if (variant.blend) {
+            BlendState b = BlendState::alpha();
+            d.blend = {b};
+        }
+        d.depthFormat = Format::D32_FLOAT;
+        d.samples = samples;
+        d.name = "pbr " + key;
+        return pipelines.emplace(key, device.createGraphicsPipeline(d)).first->second;
+    }
+
+    const GraphicsPipeline& tonemapPipeline(ToneMapper mapper, Format output) {
+        std::vector<ShaderDefine> defines;
+        if (mapper == ToneMapper::KhronosNeutral) defines.push_back({"TONEMAP_NEUTRAL"});
+        if (mapper == ToneMapper::Aces) defines.push_back({"TONEMAP_ACES"});
+        if (output != Format::RGBA8_SRGB) defines.push_back({"MANUAL_SRGB"});
+        std::string key = "tonemap|" + std::string(toString(output));
+        for (const ShaderDefine& d : defines) key += "|" + d.name;
+        if (auto it = pipelines.find(key); it != pipelines.end()) return it->second;
+        const Shader& s = shader("tonemap.glsl", defines);
+        GraphicsPipelineDesc d;
+        d.shader = &s;
+        d.colorFormats = {output};
+        d.name = key;
+        return pipelines.emplace(key, device.createGraphicsPipeline(d)).first->second;
+    }
+
+    uint32_t writeFrame(const View& view, const RenderSettings& settings) {
+        FrameData f{};
+        f.viewProjection = view.projection * view.view;
+        f.cameraPosition = glm::vec4(view.position, 1.0f);
+        f.ambient = glm::vec4(settings.ambient, 0.0f);
+        // Directional lights first, then the strongest others: beyond eight, the weakest are dropped.
+        std::vector<std::pair<float, LightData>> candidates;
+        for (size_t n = 0; n < scene->nodes.size(); ++n) {
+            const int index = scene->nodes[n].light;
+            if (index < 0) continue;
+            const Light& l = scene->lights[size_t(index)];
+            const glm::mat4& world = scene->world(int(n));
+            LightData d{};
+            d.positionRange = glm::vec4(glm::vec3(world[3]), l.range);
+            const glm::vec3 direction = glm::normalize(glm::vec3(world * glm::vec4(0, 0, -1, 0)));
+            d.directionType = glm::vec4(direction, l.type == Light::Type::Directional ? 0.0f
+                                                   : l.type == Light::Type::Point     ? 1.0f
+                                                                                      : 2.0f);
+            d.colorIntensity = glm::vec4(l.color, l.intensity);
+            const float scale =
+                1.0f / std::max(0.001f, std::cos(l.innerConeAngle) - std::cos(l.outerConeAngle));
+            d.cone = {scale, -std::cos(l.outerConeAngle) * scale, 0, 0};
+            const float rank =
+                l.type == Light::Type::Directional ? std::numeric_limits<float>::max() : l.intensity;
+            candidates.emplace_back(rank, d);
+        }
+        std::stable_sort(candidates.begin(), candidates.end(),
+                         [](const auto& a, const auto& b) { return a.first > b.first; });
+        if (candidates.size() > kMaxLights && !warnedLights) {
+            log(LogLevel::Warning,
+                "the scene has " + std::to_string(candidates.size()) +
+                    " lights; the renderer keeps the directional ones and then the most intense, 8 in all");
+            warnedLights = true;
+        }
+        const size_t count = std::min<size_t>(candidates.size(), kMaxLights);
+        for (size_t i = 0; i < count; ++i) f.lights[i] = candidates[i].second;
+        f.lightCount = glm::ivec4(int(count), 0, 0, 0);
+        frameUniforms.upload(&f, sizeof f);
+        return uint32_t(count);
+    }
+
+    FrameStats render(CommandList& cmd, Texture& output, const View& view, const RenderSettings& settings) {
+        if (!scene) fail(ErrorCode::InvalidUsage, "SceneRenderer::render before setScene");
+        ensureTargets(output.width(), output.height(), settings.msaa);
+        FrameStats stats;
+        stats.lights = writeFrame(view, settings);
+
+        struct Item {
+            const GpuPrimitive* prim;
+            const Material* material;
+            const GpuMaterial* gpu;
+            glm::mat4 world;
+            float depth;
+            int pass; // 0 opaque, 1 mask, 2 blend
+        };
+        static const Material kDefault;
+        std::vector<Item> items;
+        for (size_t n = 0; n < scene->nodes.size(); ++n) {
+            const int mesh = scene->nodes[n].mesh;
+            if (mesh < 0) continue;
+            const glm::mat4& world = scene->world(int(n));
+            for (const GpuPrimitive& p : meshes[size_t(mesh)]) {
+                const bool hasMaterial = p.material >= 0;
+                const Material& m = hasMaterial ? scene->materials[size_t(p.material)] : kDefault;
+                const glm::vec3 center = glm::vec3(world * glm::vec4(p.bounds.center(), 1.0f));
+                const float d = -(view.view * glm::vec4(center, 1.0f)).z;
+                const int pass = m.alphaMode == AlphaMode::Opaque ? 0
+                                 : m.alphaMode == AlphaMode::Mask ? 1
+                                                                  : 2;
+                items.push_back({&p, &m, hasMaterial ? &materials[size_t(p.material)] : &defaultMaterial,
+                                 world, d, pass});
+            }
+        }
+        std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+            if (a.pass != b.pass) return a.pass < b.pass;
+            return a.pass == 2 ? a.depth > b.depth
+                               : a.depth < b.depth; // blended back to front, others front to back
+        });
+
+        RenderPassDesc pass;
+        pass.colors.push_back({.texture = &hdr,
+                               .store = samples > 1 ? StoreOp::DontCare : StoreOp::Store,
+                               .clearColor = {0.02f, 0.02f, 0.025f, 1.0f},
+                               .resolveTarget = samples > 1 ? &hdrResolved : nullptr});
+        pass.depth = {.texture = &depth, .store = StoreOp::DontCare};
+        pass.label = "forward";
+        cmd.beginRenderPass(pass);
+        for (const Item& item : items) {
+            const bool tangents = item.prim->streams[Tangent].valid();
+            const bool colors = item.prim->streams[Color].valid();
+            const bool uv1 = item.prim->streams[UV1].valid();
+            const MaterialVariant variant = selectVariant(*item.material, tangents, colors, uv1);
+            const GraphicsPipeline& pipeline = pbrPipeline(variant);
+            cmd.bindPipeline(pipeline);
+            cmd.bindUniformBuffer("Frame", frameUniforms);
+            cmd.bindUniformBuffer("MaterialParams", item.gpu->uniforms);
+            static const char* names[5] = {"baseColorMap", "metallicRoughnessMap", "normalMap",
+                                           "occlusionMap", "emissiveMap"};
+            for (int i = 0; i < 5; ++i) {
+                const int t = item.gpu->textures[size_t(i)];
+                if (t < 0 || !pipeline.reflection().findSampledImage(names[i])) continue;
+                const bool srgb = i == 0 || i == 4;
+                const SceneTexture& st = scene->textures[size_t(t)];
+                while (samplers.size() <= size_t(t)) samplers.emplace_back();
+                if (!samplers[size_t(t)]) samplers[size_t(t)] = device.createSampler(st.sampler);
+                cmd.bindTexture(names[i], textureFor(t, srgb), samplers[size_t(t)]);
+            }
+            for (const VertexInput& input : pipeline.reflection().vertexInputs) {
+                const Buffer& b = item.prim->streams[input.location];
+                if (!b.valid())
+                    fail(ErrorCode::InvalidArgument,
+                         "a primitive lacks the vertex stream at location " + std::to_string(input.location));
+                cmd.bindVertexBuffer(input.location, b);
+            }
+            cmd.bindIndexBuffer(item.prim->indices, IndexType::UInt32);
+            const DrawData draw{item.world, asMat4(glm::inverseTranspose(glm::mat3(item.world)))};
+            cmd.pushConstants(draw);
+            cmd.drawIndexed(item.prim->indexCount);
+            ++stats.draws;
+        }
+        cmd.endRenderPass();
+
+        RenderPassDesc tonemap;
+        tonemap.colors.push_back({.texture = &output, .load = LoadOp::DontCare});
+        tonemap.label = "tone mapping";
+        cmd.beginRenderPass(tonemap);
+        cmd.bindPipeline(tonemapPipeline(settings.toneMapper, output.format()));
+        cmd.bindTexture("hdrImage", samples > 1 ? hdrResolved : hdr, nearest);
+        cmd.pushConstants(settings.exposure);
+        cmd.draw(3);
+        cmd.endRenderPass();
+        return stats;
+    }
+};
+
+SceneRenderer::SceneRenderer(Device& device, std::filesystem::path shaderDir)
+    : impl_(std::make_unique<Impl>(device, std::move(shaderDir))) {}
+SceneRenderer::~SceneRenderer() = default;
+void SceneRenderer::setScene(const Scene& scene) {
+    impl_->upload(scene);
+}
+FrameStats SceneRenderer::render(CommandList& commands, Texture& output, const View& view,
+                                 const RenderSettings& settings) {
+    return impl_->render(commands, output, view, settings);
+}
+const Texture& SceneRenderer::hdrImage() const {
+    return impl_->samples > 1 ? impl_->hdrResolved : impl_->hdr;
+}
+
+} // namespace facet::renderer

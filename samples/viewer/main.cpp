@@ -1,0 +1,198 @@
+// facet-viewer: glTF 2.0 models (or a built-in scene) through Facet's PBR forward renderer.
+//   facet-viewer [FILE.gltf|FILE.glb] [--backend NAME] [--msaa N] [--size WxH] [--tonemap none|neutral|aces]
+//                [--exposure E] [--camera INDEX] [--headless] [--frames N] [--out FILE.png]
+// Without a display (or with --headless or --out) it renders to a PNG and prints its path.
+#include "facet/facet.hpp"
+#include "facet/renderer/default_scene.hpp"
+#include "facet/renderer/gltf_loader.hpp"
+#include "facet/renderer/scene_renderer.hpp"
+#include "sample_support.hpp"
+
+#include <GLFW/glfw3.h>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+struct Options {
+    std::string file;
+    facet::Backend backend = facet::Backend::OpenGL;
+    facet::renderer::RenderSettings settings;
+    uint32_t width = 1280, height = 720;
+    int camera = -1;
+    bool headless = false;
+    int frames = 0;
+    std::string out = "facet-viewer.png";
+};
+
+Options parse(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) facet::fail(facet::ErrorCode::InvalidArgument, arg + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "--backend")
+            o.backend = facet::parseBackend(value());
+        else if (arg == "--msaa")
+            o.settings.msaa = static_cast<uint32_t>(std::stoul(value()));
+        else if (arg == "--size") {
+            const std::string v = value();
+            const auto x = v.find('x');
+            if (x == std::string::npos)
+                facet::fail(facet::ErrorCode::InvalidArgument, "--size wants WIDTHxHEIGHT, got '" + v + "'");
+            o.width = static_cast<uint32_t>(std::stoul(v.substr(0, x)));
+            o.height = static_cast<uint32_t>(std::stoul(v.substr(x + 1)));
+            if (o.width == 0 || o.height == 0)
+                facet::fail(facet::ErrorCode::InvalidArgument, "--size must be positive");
+        } else if (arg == "--tonemap")
+            o.settings.toneMapper = facet::renderer::parseToneMapper(value());
+        else if (arg == "--exposure")
+            o.settings.exposure = std::stof(value());
+        else if (arg == "--camera")
+            o.camera = std::stoi(value());
+        else if (arg == "--headless")
+            o.headless = true;
+        else if (arg == "--frames")
+            o.frames = std::stoi(value());
+        else if (arg == "--out")
+            o.out = value(), o.headless = true;
+        else if (arg == "--help" || arg == "-h") {
+            std::printf(
+                "usage: facet-viewer [FILE.gltf|FILE.glb] [--backend opengl|vulkan] [--msaa N] [--size WxH]\n"
+                "                    [--tonemap none|neutral|aces] [--exposure E] [--camera INDEX] "
+                "[--headless]\n"
+                "                    [--frames N] [--out FILE.png]\n");
+            std::exit(0);
+        } else if (!arg.empty() && arg[0] == '-')
+            facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
+        else
+            o.file = arg;
+    }
+    if (!o.headless && !facet::samples::displayAvailable()) o.headless = true;
+    return o;
+}
+
+facet::renderer::Scene loadScene(const Options& o) {
+    if (o.file.empty()) return facet::renderer::makeDefaultScene();
+    facet::renderer::GltfLoadResult loaded = facet::renderer::loadGltf(o.file);
+    for (const std::string& w : loaded.warnings) facet::log(facet::LogLevel::Warning, w);
+    return std::move(loaded.scene);
+}
+
+facet::renderer::View viewFor(const facet::renderer::Scene& scene, const Options& o, float aspect, float yaw,
+                              float pitch, float zoom) {
+    if (o.camera >= 0) return facet::renderer::sceneCameraView(scene, o.camera, aspect);
+    return facet::renderer::frameBounds(scene.worldBounds(), aspect, yaw, pitch, zoom);
+}
+
+int runHeadless(const Options& o) {
+    facet::DeviceDesc desc;
+    desc.backend = o.backend;
+    facet::Device device = facet::Device::create(desc);
+    const auto start = Clock::now();
+    facet::renderer::Scene scene = loadScene(o);
+    facet::renderer::SceneRenderer renderer(device, facet::samples::shaderDir());
+    renderer.setScene(scene);
+    const double loadMs = msSince(start);
+    facet::Texture target =
+        device.createTexture({.format = facet::Format::RGBA8_SRGB,
+                              .width = o.width,
+                              .height = o.height,
+                              .usage = facet::TextureUsage::RenderTarget | facet::TextureUsage::TransferSrc,
+                              .name = "viewer output"});
+    const facet::renderer::View view = viewFor(scene, o, float(o.width) / float(o.height), 0.3f, 0.3f, 0.75f);
+    facet::CommandList commands = device.createCommandList("frame");
+    facet::renderer::FrameStats stats;
+    double frameMs = 0;
+    for (int frame = 0; frame < std::max(o.frames, 1); ++frame) {
+        const auto t = Clock::now();
+        if (frame) commands.reset();
+        stats = renderer.render(commands, target, view, o.settings);
+        device.submit(commands);
+        device.waitIdle();
+        frameMs = msSince(t);
+    }
+    facet::writePng(o.out, target.read());
+    std::printf("facet-viewer: %s, %s, %ux%u, MSAA %ux: load %.1f ms, frame %.2f ms, %u draws, %u lights\n",
+                o.file.empty() ? "default scene" : o.file.c_str(), facet::toString(o.backend), o.width,
+                o.height, o.settings.msaa, loadMs, frameMs, stats.draws, stats.lights);
+    std::printf("facet-viewer: wrote %s\n", o.out.c_str());
+    return 0;
+}
+
+struct OrbitInput {
+    float yaw = 0.3f, pitch = 0.3f, zoom = 0.75f;
+    double lastX = 0, lastY = 0;
+    bool dragging = false;
+};
+
+int runWindowed(const Options& o) {
+    facet::samples::Window window(o.backend, int(o.width), int(o.height), "facet-viewer");
+    facet::DeviceDesc desc;
+    desc.backend = o.backend;
+    desc.window = window.handle();
+    facet::Device device = facet::Device::create(desc);
+    const auto start = Clock::now();
+    facet::renderer::Scene scene = loadScene(o);
+    facet::renderer::SceneRenderer renderer(device, facet::samples::shaderDir());
+    renderer.setScene(scene);
+    std::printf("facet-viewer: loaded %s in %.1f ms\n", o.file.empty() ? "the default scene" : o.file.c_str(),
+                msSince(start));
+
+    OrbitInput input;
+    glfwSetWindowUserPointer(window.handle(), &input);
+    glfwSetScrollCallback(window.handle(), [](GLFWwindow* w, double, double dy) {
+        auto* in = static_cast<OrbitInput*>(glfwGetWindowUserPointer(w));
+        in->zoom = std::clamp(in->zoom * float(std::pow(0.9, dy)), 0.05f, 20.0f);
+    });
+    facet::CommandList commands = device.createCommandList("frame");
+    int frames = 0;
+    auto reportAt = Clock::now();
+    while (!window.shouldClose() && (o.frames == 0 || frames < o.frames)) {
+        window.pollEvents();
+        double x, y;
+        glfwGetCursorPos(window.handle(), &x, &y);
+        const bool down = glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+        if (down && input.dragging) {
+            input.yaw -= float(x - input.lastX) * 0.01f;
+            input.pitch = std::clamp(input.pitch + float(y - input.lastY) * 0.01f, -1.5f, 1.5f);
+        }
+        input.dragging = down;
+        input.lastX = x, input.lastY = y;
+        const auto t = Clock::now();
+        facet::Texture& target = device.acquireSwapchainTexture();
+        if (frames) commands.reset();
+        const facet::renderer::View view = viewFor(scene, o, float(target.width()) / float(target.height()),
+                                                   input.yaw, input.pitch, input.zoom);
+        const facet::renderer::FrameStats stats = renderer.render(commands, target, view, o.settings);
+        device.submit(commands);
+        device.present();
+        ++frames;
+        if (msSince(reportAt) > 2000) {
+            std::printf("facet-viewer: frame %.2f ms, %u draws\n", msSince(t), stats.draws);
+            reportAt = Clock::now();
+        }
+    }
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const Options options = parse(argc, argv);
+        return options.headless ? runHeadless(options) : runWindowed(options);
+    } catch (const facet::Error& e) {
+        std::fprintf(stderr, "facet-viewer: %s\n", e.what());
+        return 1;
+    }
+}

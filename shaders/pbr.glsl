@@ -1,0 +1,219 @@
+// Physically based forward shading of glTF metallic-roughness materials into an HDR target.
+#feature HAS_BASE_COLOR_MAP
+#feature HAS_METALLIC_ROUGHNESS_MAP
+#feature HAS_NORMAL_MAP
+#feature HAS_TANGENTS
+#feature HAS_OCCLUSION_MAP
+#feature HAS_EMISSIVE_MAP
+#feature HAS_VERTEX_COLOR
+#feature HAS_UV1
+#feature ALPHA_MASK
+
+#include "pbr_brdf.glsl"
+
+#if defined(HAS_BASE_COLOR_MAP) || defined(HAS_METALLIC_ROUGHNESS_MAP) || defined(HAS_NORMAL_MAP) || \
+    defined(HAS_OCCLUSION_MAP) || defined(HAS_EMISSIVE_MAP)
+#define HAS_TEXTURES 1
+#endif
+
+const int kMaxLights = 8;
+
+struct LightData {
+    vec4 positionRange;   // xyz position, w range (0: infinite)
+    vec4 directionType;   // xyz direction the light shines along, w: 0 directional, 1 point, 2 spot
+    vec4 colorIntensity;  // rgb colour, a intensity (lux or candela)
+    vec4 cone;            // x angle scale, y angle offset (spot lights)
+};
+
+layout(set = 0, binding = 0) uniform Frame {
+    mat4 viewProjection;
+    vec4 cameraPosition;
+    vec4 ambient;  // rgb: uniform ambient radiance standing in for image-based lighting
+    ivec4 lightCount;
+    LightData lights[kMaxLights];
+} frame;
+
+layout(push_constant) uniform Draw {
+    mat4 model;
+    mat4 normalMatrix;  // inverse transpose of the model matrix's upper 3x3, in a mat4 for alignment
+} draw;
+
+#shader vert
+layout(location = 0) in vec3 inPosition;
+layout(location = 1) in vec3 inNormal;
+#ifdef HAS_TANGENTS
+layout(location = 2) in vec4 inTangent;
+#endif
+#ifdef HAS_TEXTURES
+layout(location = 3) in vec2 inUV0;
+#endif
+#ifdef HAS_UV1
+layout(location = 4) in vec2 inUV1;
+#endif
+#ifdef HAS_VERTEX_COLOR
+layout(location = 5) in vec4 inColor;
+#endif
+
+layout(location = 0) out vec3 vWorldPosition;
+layout(location = 1) out vec3 vNormal;
+layout(location = 2) out vec4 vTangent;
+layout(location = 3) out vec4 vUV;
+layout(location = 4) out vec4 vColor;
+
+void main() {
+    vec4 world = draw.model * vec4(inPosition, 1.0);
+    vWorldPosition = world.xyz;
+    vNormal = mat3(draw.normalMatrix) * inNormal;
+#ifdef HAS_TANGENTS
+    vTangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w);
+#else
+    vTangent = vec4(0.0);
+#endif
+    vUV = vec4(0.0);
+#ifdef HAS_TEXTURES
+    vUV.xy = inUV0;
+#endif
+#ifdef HAS_UV1
+    vUV.zw = inUV1;
+#endif
+#ifdef HAS_VERTEX_COLOR
+    vColor = inColor;
+#else
+    vColor = vec4(1.0);
+#endif
+    gl_Position = frame.viewProjection * world;
+}
+
+#shader frag
+layout(set = 1, binding = 0) uniform MaterialParams {
+    vec4 baseColorFactor;
+    vec4 emissive;           // rgb: emissive factor times KHR_materials_emissive_strength
+    vec4 factors;            // metallic, roughness, normal scale, occlusion strength
+    vec4 alpha;              // x: cutoff
+    ivec4 texCoordSets;      // per map: base colour, metallic-roughness, normal, occlusion
+    ivec4 texCoordSets2;     // x: emissive
+    mat4 uvTransforms[5];    // KHR_texture_transform per map (upper 3x3), same order
+} material;
+
+#ifdef HAS_BASE_COLOR_MAP
+layout(set = 1, binding = 1) uniform sampler2D baseColorMap;
+#endif
+#ifdef HAS_METALLIC_ROUGHNESS_MAP
+layout(set = 1, binding = 2) uniform sampler2D metallicRoughnessMap;
+#endif
+#ifdef HAS_NORMAL_MAP
+layout(set = 1, binding = 3) uniform sampler2D normalMap;
+#endif
+#ifdef HAS_OCCLUSION_MAP
+layout(set = 1, binding = 4) uniform sampler2D occlusionMap;
+#endif
+#ifdef HAS_EMISSIVE_MAP
+layout(set = 1, binding = 5) uniform sampler2D emissiveMap;
+#endif
+
+layout(location = 0) in vec3 vWorldPosition;
+layout(location = 1) in vec3 vNormal;
+layout(location = 2) in vec4 vTangent;
+layout(location = 3) in vec4 vUV;
+layout(location = 4) in vec4 vColor;
+layout(location = 0) out vec4 outColor;
+
+vec2 uvFor(int map, int set) {
+    vec2 uv = set == 1 ? vUV.zw : vUV.xy;
+    return (mat3(material.uvTransforms[map]) * vec3(uv, 1.0)).xy;
+}
+
+vec3 safeNormalize(vec3 v, vec3 fallback) {
+    float l2 = dot(v, v);
+    return l2 > 1e-20 ? v * inversesqrt(l2) : fallback;
+}
+
+void main() {
+    vec4 baseColor = material.baseColorFactor * vColor;
+#ifdef HAS_BASE_COLOR_MAP
+    baseColor *= texture(baseColorMap, uvFor(0, material.texCoordSets.x));
+#endif
+#ifdef ALPHA_MASK
+    if (baseColor.a < material.alpha.x) discard;
+    baseColor.a = 1.0;
+#endif
+    float metallic = material.factors.x;
+    float roughness = material.factors.y;
+#ifdef HAS_METALLIC_ROUGHNESS_MAP
+    vec4 mr = texture(metallicRoughnessMap, uvFor(1, material.texCoordSets.y));
+    roughness *= mr.g;
+    metallic *= mr.b;
+#endif
+    metallic = clamp(metallic, 0.0, 1.0);
+
+    vec3 V = safeNormalize(frame.cameraPosition.xyz - vWorldPosition, vec3(0.0, 0.0, 1.0));
+    vec3 N = safeNormalize(vNormal, V);
+    if (!gl_FrontFacing) N = -N;  // double-sided materials light their back faces with the flipped normal
+#ifdef HAS_NORMAL_MAP
+    vec2 normalUV = uvFor(2, material.texCoordSets.z);
+#ifdef HAS_TANGENTS
+    vec3 T = safeNormalize(vTangent.xyz - N * dot(N, vTangent.xyz), vec3(0.0));
+    vec3 B = cross(N, T) * (vTangent.w < 0.0 ? -1.0 : 1.0);
+    if (!gl_FrontFacing) {
+        T = -T;
+        B = -B;
+    }
+#else
+    // No tangents: a frame from screen-space derivatives of position and UV. Constant UVs have no derivative;
+    // a fixed one stands in (the Khronos sample renderer does the same) so the frame stays finite.
+    vec3 dp1 = dFdx(vWorldPosition), dp2 = dFdy(vWorldPosition);
+    vec2 duv1 = dFdx(normalUV), duv2 = dFdy(normalUV);
+    if (length(duv1) <= 1e-2) duv1 = vec2(1.0, 0.0);
+    if (length(duv2) <= 1e-2) duv2 = vec2(0.0, 1.0);
+    vec3 T = safeNormalize((duv2.y * dp1 - duv1.y * dp2) * sign(duv1.x * duv2.y - duv2.x * duv1.y), vec3(0.0));
+    T = safeNormalize(T - N * dot(N, T), vec3(0.0));
+    vec3 B = cross(N, T);
+#endif
+    vec3 tangentNormal = texture(normalMap, normalUV).xyz * 2.0 - 1.0;
+    tangentNormal.xy *= material.factors.z;
+    if (dot(T, T) > 0.0) N = safeNormalize(mat3(T, B, N) * tangentNormal, N);
+#endif
+
+    vec3 color = vec3(0.0);
+    for (int i = 0; i < frame.lightCount.x; ++i) {
+        LightData light = frame.lights[i];
+        int type = int(light.directionType.w);
+        vec3 L;
+        float attenuation = 1.0;
+        if (type == 0) {
+            L = -light.directionType.xyz;
+        } else {
+            vec3 toLight = light.positionRange.xyz - vWorldPosition;
+            // A light at the shaded point has no direction or finite intensity: floor the distance.
+            float d2 = max(dot(toLight, toLight), 1e-8);
+            L = toLight * inversesqrt(d2);
+            float range = light.positionRange.w;
+            float rangeFactor = 1.0;
+            if (range > 0.0) {
+                float r = d2 * d2 / (range * range * range * range);
+                rangeFactor = clamp(1.0 - r, 0.0, 1.0);
+            }
+            attenuation = rangeFactor / d2;
+            if (type == 2) {
+                float cd = dot(light.directionType.xyz, -L);
+                float a = clamp(cd * light.cone.x + light.cone.y, 0.0, 1.0);
+                attenuation *= a * a;
+            }
+        }
+        vec3 radiance = light.colorIntensity.rgb * light.colorIntensity.a * attenuation;
+        color += brdfTimesCosine(N, V, L, baseColor.rgb, metallic, roughness) * radiance;
+    }
+
+    float occlusion = 1.0;
+#ifdef HAS_OCCLUSION_MAP
+    occlusion = 1.0 + material.factors.w * (texture(occlusionMap, uvFor(3, material.texCoordSets.w)).r - 1.0);
+#endif
+    // Occlusion applies to indirect light only, here the uniform ambient term.
+    color += frame.ambient.rgb * baseColor.rgb * occlusion;
+    vec3 emissive = material.emissive.rgb;
+#ifdef HAS_EMISSIVE_MAP
+    emissive *= texture(emissiveMap, uvFor(4, material.texCoordSets2.x)).rgb;
+#endif
+    color += emissive;
+    outColor = vec4(color, baseColor.a);
+}
