@@ -123,7 +123,6 @@ struct SceneRenderer::Impl {
     // One GPU texture per (scene texture, colour space): colour maps are sRGB, data maps linear.
     std::map<std::pair<int, bool>, Texture> textures;
     std::vector<Sampler> samplers;
-    Texture white; // stands in nowhere: maps are compiled out when absent; kept for materials with bad refs
     Sampler defaultSampler;
 
     std::map<std::string, Shader> shaders;

@@ -1,0 +1,240 @@
+// glTF import features, on small files each test writes itself.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "facet/error.hpp"
+#include "facet/renderer/gltf_loader.hpp"
+
+using namespace facet;
+using namespace facet::renderer;
+
+namespace {
+
+struct TempDir {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("facet-gltf-test-" + std::to_string(::getpid()));
+    TempDir() { std::filesystem::create_directories(path); }
+    ~TempDir() { std::filesystem::remove_all(path); }
+};
+
+// A little-endian byte buffer built field by field.
+struct Bytes {
+    std::vector<uint8_t> data;
+    template <class T>
+    Bytes& put(T v) {
+        const auto* p = reinterpret_cast<const uint8_t*>(&v);
+        data.insert(data.end(), p, p + sizeof(T));
+        return *this;
+    }
+};
+
+std::filesystem::path write(const TempDir& dir, const std::string& name, const std::string& json, const Bytes& bin = {}) {
+    if (!bin.data.empty()) {
+        std::ofstream out(dir.path / (name + ".bin"), std::ios::binary);
+        out.write(reinterpret_cast<const char*>(bin.data.data()), static_cast<std::streamsize>(bin.data.size()));
+    }
+    const std::filesystem::path file = dir.path / (name + ".gltf");
+    std::ofstream(file) << json;
+    return file;
+}
+
+std::string errorOf(const std::filesystem::path& file) {
+    try {
+        loadGltf(file);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "loaded";
+}
+
+// One triangle: positions (float) interleaved with UVs (normalised ushort), colours (normalised ubyte), indices.
+Bytes triangleBytes() {
+    Bytes b;
+    const float p[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    const uint16_t uv[3][2] = {{0, 0}, {65535, 0}, {0, 32768}};
+    for (int i = 0; i < 3; ++i) {  // 12 bytes position + 4 bytes uv: stride 16
+        for (float c : p[i]) b.put(c);
+        b.put(uv[i][0]).put(uv[i][1]);
+    }
+    const uint8_t color[3][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 128}};
+    for (const auto& c : color)
+        for (uint8_t v : c) b.put(v);  // offset 48
+    for (uint8_t i : {uint8_t(0), uint8_t(1), uint8_t(2)}) b.put(i);  // offset 60
+    b.put(uint8_t(0));
+    return b;
+}
+
+const char* kTriangleJson = R"({
+  "asset": {"version": "2.0"},
+  "buffers": [{"uri": "NAME.bin", "byteLength": 64}],
+  "bufferViews": [
+    {"buffer": 0, "byteOffset": 0, "byteLength": 48, "byteStride": 16},
+    {"buffer": 0, "byteOffset": 48, "byteLength": 12},
+    {"buffer": 0, "byteOffset": 60, "byteLength": 3}],
+  "accessors": [
+    {"bufferView": 0, "byteOffset": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0,0,0], "max": [1,1,0]},
+    {"bufferView": 0, "byteOffset": 12, "componentType": 5123, "normalized": true, "count": 3, "type": "VEC2"},
+    {"bufferView": 1, "componentType": 5121, "normalized": true, "count": 3, "type": "VEC4"},
+    {"bufferView": 2, "componentType": 5121, "count": 3, "type": "SCALAR"}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1, "COLOR_0": 2}, "indices": 3}]}],
+  "nodes": [{"mesh": 0}],
+  "scenes": [{"nodes": [0]}],
+  "scene": 0
+})";
+
+std::string triangleJson(const std::string& name) {
+    std::string json = kTriangleJson;
+    json.replace(json.find("NAME"), 4, name);
+    return json;
+}
+
+}  // namespace
+
+TEST_CASE("interleaved, normalised and small-integer accessors decode as the spec says", "[gltf]") {
+    TempDir dir;
+    const GltfLoadResult r = loadGltf(write(dir, "triangle", triangleJson("triangle"), triangleBytes()));
+    REQUIRE(r.scene.meshes.size() == 1);
+    const Primitive& p = r.scene.meshes[0].primitives.at(0);
+    // No NORMAL: flat normals, one vertex per corner.
+    REQUIRE(p.positions.size() == 3);
+    CHECK(p.positions[1] == glm::vec3(1, 0, 0));
+    CHECK(p.uv0[1].x == 1.0f);
+    CHECK(p.uv0[2].y == Approx(32768.0f / 65535.0f));
+    CHECK(p.colors[2].a == Approx(128.0f / 255.0f));
+    CHECK(p.indices == std::vector<uint32_t>{0, 1, 2});
+    for (const glm::vec3& n : p.normals) CHECK(n == glm::vec3(0, 0, 1));
+    CHECK(r.scene.worldBounds().max == glm::vec3(1, 1, 0));
+}
+
+TEST_CASE("a data URI buffer loads like an external one", "[gltf]") {
+    TempDir dir;
+    const Bytes bin = triangleBytes();
+    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string base64;
+    for (size_t i = 0; i < bin.data.size(); i += 3) {
+        const uint32_t v = uint32_t(bin.data[i]) << 16 | uint32_t(i + 1 < bin.data.size() ? bin.data[i + 1] : 0) << 8 |
+                           uint32_t(i + 2 < bin.data.size() ? bin.data[i + 2] : 0);
+        base64 += table[v >> 18 & 63];
+        base64 += table[v >> 12 & 63];
+        base64 += i + 1 < bin.data.size() ? table[v >> 6 & 63] : '=';
+        base64 += i + 2 < bin.data.size() ? table[v & 63] : '=';
+    }
+    std::string json = triangleJson("unused");
+    json.replace(json.find("unused.bin"), 10, "data:application/octet-stream;base64," + base64);
+    const GltfLoadResult embedded = loadGltf(write(dir, "embedded", json));
+    const GltfLoadResult external = loadGltf(write(dir, "external", triangleJson("external"), bin));
+    CHECK(embedded.scene.meshes[0].primitives[0].positions == external.scene.meshes[0].primitives[0].positions);
+    CHECK(embedded.scene.meshes[0].primitives[0].colors == external.scene.meshes[0].primitives[0].colors);
+}
+
+TEST_CASE("sparse accessors replace the listed elements", "[gltf]") {
+    TempDir dir;
+    Bytes b;
+    for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) b.put(v);  // 36 bytes of base positions
+    b.put(uint16_t(2)).put(uint16_t(0));                                      // sparse index 2, padding
+    for (float v : {5.f, 6.f, 7.f}) b.put(v);                                 // its replacement
+    const std::string json = R"({"asset": {"version": "2.0"},
+      "buffers": [{"uri": "sparse.bin", "byteLength": 52}],
+      "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 2},
+                      {"buffer": 0, "byteOffset": 40, "byteLength": 12}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0,0,0], "max": [5,6,7],
+                     "sparse": {"count": 1, "indices": {"bufferView": 1, "componentType": 5123},
+                                "values": {"bufferView": 2}}}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+      "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})";
+    const GltfLoadResult r = loadGltf(write(dir, "sparse", json, b));
+    CHECK(r.scene.meshes[0].primitives[0].positions[2] == glm::vec3(5, 6, 7));
+}
+
+TEST_CASE("node hierarchies compose TRS and matrices, and cameras, lights and material extensions are read", "[gltf]") {
+    TempDir dir;
+    const std::string json = R"({"asset": {"version": "2.0"},
+      "extensionsUsed": ["KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform", "EXT_made_up"],
+      "extensions": {"KHR_lights_punctual": {"lights": [
+          {"type": "spot", "color": [1, 0.5, 0.25], "intensity": 40, "range": 10, "spot": {"innerConeAngle": 0.1, "outerConeAngle": 0.5}}]}},
+      "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1, "zfar": 100}},
+                  {"type": "orthographic", "orthographic": {"xmag": 2, "ymag": 1, "znear": 0.1, "zfar": 10}}],
+      "materials": [{"emissiveFactor": [1, 1, 1], "alphaMode": "MASK", "alphaCutoff": 0.3, "doubleSided": true,
+                     "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 5}},
+                     "pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform":
+                         {"offset": [0.5, 0.25], "rotation": 1.5, "scale": [2, 3], "texCoord": 1}}}}}],
+      "textures": [{"source": 0, "sampler": 0}],
+      "samplers": [{"magFilter": 9728, "minFilter": 9984, "wrapS": 33071, "wrapT": 33648}],
+      "images": [{"uri": "pixel.png"}],
+      "nodes": [{"translation": [1, 2, 3], "children": [1]},
+                {"matrix": [2,0,0,0, 0,2,0,0, 0,0,2,0, 10,0,0,1], "camera": 0, "children": [2]},
+                {"rotation": [0, 0.7071068, 0, 0.7071068], "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+      "scenes": [{"nodes": [0]}]})";
+    // A 1x1 PNG, for the texture the material names.
+    const uint8_t png[] = {0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A, 0x00, 0x00, 0x00, 0x0D, 0x49, 0x48, 0x44, 0x52, 0x00,
+                           0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x02, 0x00, 0x00, 0x00, 0x90, 0x77, 0x53, 0xDE, 0x00,
+                           0x00, 0x00, 0x0C, 0x49, 0x44, 0x41, 0x54, 0x08, 0xD7, 0x63, 0xF8, 0xCF, 0xC0, 0x00, 0x00, 0x03, 0x01,
+                           0x01, 0x00, 0x18, 0xDD, 0x8D, 0xB0, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4E, 0x44, 0xAE, 0x42, 0x60, 0x82};
+    std::ofstream(dir.path / "pixel.png", std::ios::binary).write(reinterpret_cast<const char*>(png), sizeof png);
+    const GltfLoadResult r = loadGltf(write(dir, "hierarchy", json));
+    const Scene& s = r.scene;
+    REQUIRE(s.nodes.size() == 3);
+    CHECK(s.nodes[1].parent == 0);
+    // child world = T(1,2,3) * [scale 2, translate (10,0,0)]: its origin lands at (11, 2, 3).
+    CHECK(glm::vec3(s.world(1)[3]) == glm::vec3(11, 2, 3));
+    CHECK(s.world(2)[0][0] == Approx(0.0f).margin(1e-5));  // rotated 90 degrees about Y, scaled by 2
+    CHECK(s.world(2)[0][2] == Approx(-2.0f).margin(1e-5));
+    REQUIRE(s.cameras.size() == 2);
+    CHECK(s.cameras[0].yfov == Approx(0.7f));
+    CHECK(s.cameras[1].type == Camera::Type::Orthographic);
+    REQUIRE(s.lights.size() == 1);
+    CHECK(s.lights[0].type == Light::Type::Spot);
+    CHECK(s.lights[0].outerConeAngle == Approx(0.5f));
+    CHECK(s.nodes[2].light == 0);
+    const Material& m = s.materials.at(0);
+    CHECK(m.emissiveStrength == 5.0f);
+    CHECK(m.alphaMode == AlphaMode::Mask);
+    CHECK(m.alphaCutoff == Approx(0.3f));
+    CHECK(m.doubleSided);
+    CHECK(m.baseColor.texCoord == 1);
+    CHECK(m.baseColor.transform.offset == glm::vec2(0.5f, 0.25f));
+    CHECK(m.baseColor.transform.scale == glm::vec2(2, 3));
+    CHECK(s.textures[0].sampler.wrapU == WrapMode::ClampToEdge);
+    CHECK(s.textures[0].sampler.wrapV == WrapMode::MirroredRepeat);
+    CHECK(s.textures[0].sampler.mipFilter == MipFilter::Nearest);
+    CHECK(s.images.at(0).width == 1);
+    // The unknown optional extension is reported once, not fatal.
+    REQUIRE(r.warnings.size() == 1);
+    CHECK_THAT(r.warnings[0], Catch::Matchers::Contains("EXT_made_up"));
+    // KHR_texture_transform: the offset moves uv (0,0) to (0.5, 0.25).
+    const glm::vec3 moved = m.baseColor.transform.matrix() * glm::vec3(0, 0, 1);
+    CHECK(glm::vec2(moved) == glm::vec2(0.5f, 0.25f));
+}
+
+TEST_CASE("malformed files are errors that name the file and the problem", "[gltf][errors]") {
+    TempDir dir;
+    auto variant = [&](const std::string& name, const std::string& from, const std::string& to) {
+        std::string json = triangleJson(name);
+        const auto at = json.find(from);
+        REQUIRE(at != std::string::npos);
+        json.replace(at, from.size(), to);
+        return write(dir, name, json, triangleBytes());
+    };
+    CHECK_THAT(errorOf(dir.path / "absent.gltf"), Catch::Matchers::Contains("absent.gltf: cannot open the file"));
+    std::ofstream(dir.path / "empty.gltf") << "";
+    CHECK_THAT(errorOf(dir.path / "empty.gltf"), Catch::Matchers::Contains("empty.gltf:"));
+    CHECK_THAT(errorOf(variant("required", R"("asset": {"version": "2.0"},)",
+                               R"("asset": {"version": "2.0"}, "extensionsRequired": ["KHR_draco_mesh_compression"], "extensionsUsed": ["KHR_draco_mesh_compression"],)")),
+               Catch::Matchers::Contains("requires the extension KHR_draco_mesh_compression"));
+    CHECK_THAT(errorOf(variant("overrun", R"("count": 3, "type": "VEC3", "min")", R"("count": 4, "type": "VEC3", "min")")),
+               Catch::Matchers::Contains("reaches beyond bufferView 0"));
+    CHECK_THAT(errorOf(variant("badindex", R"("indices": 3)", R"("indices": 7)")), Catch::Matchers::Contains("badindex.gltf: ") && Catch::Matchers::Contains("accessor"));
+    CHECK_THAT(errorOf(variant("cycle", R"("nodes": [{"mesh": 0}])", R"("nodes": [{"mesh": 0, "children": [1]}, {"children": [0]}])")),
+               Catch::Matchers::Contains("the node hierarchy has a cycle"));
+    CHECK_THAT(errorOf(variant("nostream", R"("POSITION": 0, )", "")), Catch::Matchers::Contains("has no POSITION attribute"));
+    // An index beyond the vertices: the byte 2 of the last index becomes 9.
+    Bytes bad = triangleBytes();
+    bad.data[62] = 9;
+    CHECK_THAT(errorOf(write(dir, "outofrange", triangleJson("outofrange"), bad)),
+               Catch::Matchers::Contains("index 9 is out of range for 3 vertices"));
+}

@@ -1,0 +1,91 @@
+// Material variants and the built-in scene.
+#include <catch2/catch.hpp>
+
+#include "facet/renderer/default_scene.hpp"
+#include "facet/renderer/material_variant.hpp"
+
+using namespace facet;
+using namespace facet::renderer;
+
+namespace {
+
+bool has(const MaterialVariant& v, const std::string& name) {
+    for (const ShaderDefine& d : v.defines)
+        if (d.name == name) return true;
+    return false;
+}
+
+}  // namespace
+
+TEST_CASE("a material's variant carries only the features it uses", "[materials]") {
+    Material plain;
+    const MaterialVariant none = selectVariant(plain, true, false, false);
+    CHECK(none.defines.empty());
+    CHECK_FALSE(none.blend);
+
+    Material mapped;
+    mapped.baseColor.texture = 0;
+    mapped.normal.texture = 1;
+    mapped.alphaMode = AlphaMode::Mask;
+    MaterialVariant v = selectVariant(mapped, true, true, false);
+    CHECK(has(v, "HAS_BASE_COLOR_MAP"));
+    CHECK(has(v, "HAS_NORMAL_MAP"));
+    CHECK(has(v, "HAS_TANGENTS"));
+    CHECK(has(v, "HAS_VERTEX_COLOR"));
+    CHECK(has(v, "ALPHA_MASK"));
+    CHECK_FALSE(has(v, "HAS_OCCLUSION_MAP"));
+    // Tangents only matter under a normal map; without supplied tangents the shader derives a frame.
+    CHECK_FALSE(has(selectVariant(plain, true, false, false), "HAS_TANGENTS"));
+    CHECK_FALSE(has(selectVariant(mapped, false, false, false), "HAS_TANGENTS"));
+    // A second UV set is read only when a map uses it and the primitive has it.
+    mapped.normal.texCoord = 1;
+    CHECK(has(selectVariant(mapped, true, false, true), "HAS_UV1"));
+    CHECK_FALSE(has(selectVariant(mapped, true, false, false), "HAS_UV1"));
+    Material blended;
+    blended.alphaMode = AlphaMode::Blend;
+    blended.doubleSided = true;
+    const MaterialVariant b = selectVariant(blended, false, false, false);
+    CHECK(b.blend);
+    CHECK(b.doubleSided);
+    CHECK(b.key() != none.key());
+}
+
+TEST_CASE("the default scene: a 7x7 metallic-roughness grid, a floor, a normal-mapped ball, two lights", "[scene]") {
+    const Scene s = makeDefaultScene();
+    int spheres = 0;
+    float minMetal = 1, maxMetal = 0, minRough = 1, maxRough = 0;
+    for (const Material& m : s.materials)
+        if (m.name.rfind("metallic", 0) == 0) {
+            ++spheres;
+            minMetal = std::min(minMetal, m.metallicFactor), maxMetal = std::max(maxMetal, m.metallicFactor);
+            minRough = std::min(minRough, m.roughnessFactor), maxRough = std::max(maxRough, m.roughnessFactor);
+        }
+    CHECK(spheres == 49);
+    CHECK(minMetal == 0.0f);
+    CHECK(maxMetal == 1.0f);
+    CHECK(minRough == 0.0f);
+    CHECK(maxRough == 1.0f);
+    bool normalMapped = false;
+    for (const Material& m : s.materials) normalMapped = normalMapped || (m.normal.present() && m.baseColor.present());
+    CHECK(normalMapped);
+    CHECK(s.lights.size() == 2);
+    CHECK_FALSE(s.worldBounds().empty());
+    const Primitive sphere = makeSphere(1.0f, 16, 8);
+    for (size_t i = 0; i < sphere.positions.size(); ++i) {
+        CHECK(glm::length(sphere.normals[i]) == Approx(1.0f));
+        CHECK(std::abs(glm::dot(glm::vec3(sphere.tangents[i]), sphere.normals[i])) < 1e-5f);
+    }
+}
+
+TEST_CASE("world transforms are recomputed only after a change", "[scene]") {
+    Scene s = makeDefaultScene();
+    s.worldBounds();
+    const uint64_t after = s.transformUpdates();
+    s.world(0);
+    s.worldBounds();
+    CHECK(s.transformUpdates() == after);
+    s.nodes[0].translation.x += 1.0f;
+    s.touch();
+    s.world(0);
+    CHECK(s.transformUpdates() == after + 1);
+}
