@@ -221,7 +221,11 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, const std::string
         return it == p.attributes.end() ? -1 : it->second;
     };
     const int position = attribute("POSITION");
-    if (position < 0) error(where + " has no POSITION attribute");
+    if (position < 0) {
+        // Valid glTF: such a primitive is not drawn (the specification's advice).
+        warnings_.push_back(file_ + ": " + where + " has no POSITION attribute and is skipped");
+        return {};
+    }
     const std::vector<float> pos = readFloats(position, 3, where + " POSITION");
     const size_t count = pos.size() / 3;
     out.positions.resize(count);
@@ -589,8 +593,15 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
     tinygltf::Model model;
     std::string err, warn;
     const bool binary = file.extension() == ".glb" || file.extension() == ".GLB";
-    const bool ok = binary ? parser.LoadBinaryFromFile(&model, &err, &warn, file.string())
-                           : parser.LoadASCIIFromFile(&model, &err, &warn, file.string());
+    bool ok = false;
+    try {
+        ok = binary ? parser.LoadBinaryFromFile(&model, &err, &warn, file.string())
+                    : parser.LoadASCIIFromFile(&model, &err, &warn, file.string());
+    } catch (const std::exception& e) {
+        // tinygltf or its JSON parser may throw (allocation of a huge declared length, say): same report.
+        ok = false;
+        err = e.what();
+    }
     if (!ok) {
         while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
         fail(ErrorCode::InvalidArgument,
@@ -599,7 +610,11 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
     GltfLoadResult result;
     if (!warn.empty()) result.warnings.push_back(file.string() + ": " + warn);
     Loader loader(file, model, result.warnings);
-    result.scene = loader.build();
+    try {
+        result.scene = loader.build();
+    } catch (const std::bad_alloc&) {
+        fail(ErrorCode::InvalidArgument, file.string() + ": declares more data than can be loaded");
+    }
     return result;
 }
 

@@ -338,6 +338,16 @@ struct SceneRenderer::Impl {
                 l.type == Light::Type::Directional ? std::numeric_limits<float>::max() : l.intensity;
             candidates.emplace_back(rank, d);
         }
+        if (candidates.empty() && settings.defaultLight) {
+            // A scene without lights gets a key light from over the viewer's left shoulder.
+            const glm::mat4 camera = glm::inverse(view.view);
+            const glm::vec3 right = glm::vec3(camera[0]), up = glm::vec3(camera[1]),
+                            back = glm::vec3(camera[2]);
+            LightData key{};
+            key.directionType = glm::vec4(glm::normalize(right * 0.4f - up * 0.7f - back * 0.6f), 0.0f);
+            key.colorIntensity = glm::vec4(1.0f, 1.0f, 1.0f, 3.0f);
+            candidates.emplace_back(0.0f, key);
+        }
         std::stable_sort(candidates.begin(), candidates.end(),
                          [](const auto& a, const auto& b) { return a.first > b.first; });
         if (candidates.size() > kMaxLights && !warnedLights) {

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <glm/gtc/matrix_transform.hpp>
 #include <string>
 
 namespace {
@@ -131,6 +132,7 @@ int runHeadless(const Options& o) {
 
 struct OrbitInput {
     float yaw = 0.3f, pitch = 0.3f, zoom = 0.75f;
+    glm::vec2 pan{0.0f}; // in view space, as a fraction of the framing distance
     double lastX = 0, lastY = 0;
     bool dragging = false;
 };
@@ -161,18 +163,26 @@ int runWindowed(const Options& o) {
         window.pollEvents();
         double x, y;
         glfwGetCursorPos(window.handle(), &x, &y);
-        const bool down = glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-        if (down && input.dragging) {
+        const bool orbit = glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+        const bool pan = glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
+                         glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+        if (orbit && input.dragging) {
             input.yaw -= float(x - input.lastX) * 0.01f;
             input.pitch = std::clamp(input.pitch + float(y - input.lastY) * 0.01f, -1.5f, 1.5f);
         }
-        input.dragging = down;
+        if (pan && input.dragging)
+            input.pan += glm::vec2(float(x - input.lastX), float(input.lastY - y)) * 0.002f * input.zoom;
+        input.dragging = orbit || pan;
         input.lastX = x, input.lastY = y;
         const auto t = Clock::now();
         facet::Texture& target = device.acquireSwapchainTexture();
         if (frames) commands.reset();
-        const facet::renderer::View view = viewFor(scene, o, float(target.width()) / float(target.height()),
-                                                   input.yaw, input.pitch, input.zoom);
+        facet::renderer::View view = viewFor(scene, o, float(target.width()) / float(target.height()),
+                                             input.yaw, input.pitch, input.zoom);
+        // Panning slides the camera in its own plane, by a share of its distance to the framed centre.
+        const float distance = glm::length(scene.worldBounds().center() - view.position);
+        view.view = glm::translate(glm::mat4(1.0f), -glm::vec3(input.pan * distance, 0.0f)) * view.view;
+        view.position = glm::vec3(glm::inverse(view.view)[3]);
         const facet::renderer::FrameStats stats = renderer.render(commands, target, view, o.settings);
         device.submit(commands);
         device.present();

@@ -1,14 +1,12 @@
 // glTF import features, on small files each test writes itself.
+#include "facet/error.hpp"
+#include "facet/renderer/gltf_loader.hpp"
+
 #include <catch2/catch.hpp>
-
-#include <unistd.h>
-
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-
-#include "facet/error.hpp"
-#include "facet/renderer/gltf_loader.hpp"
+#include <unistd.h>
 
 using namespace facet;
 using namespace facet::renderer;
@@ -33,10 +31,12 @@ struct Bytes {
     }
 };
 
-std::filesystem::path write(const TempDir& dir, const std::string& name, const std::string& json, const Bytes& bin = {}) {
+std::filesystem::path write(const TempDir& dir, const std::string& name, const std::string& json,
+                            const Bytes& bin = {}) {
     if (!bin.data.empty()) {
         std::ofstream out(dir.path / (name + ".bin"), std::ios::binary);
-        out.write(reinterpret_cast<const char*>(bin.data.data()), static_cast<std::streamsize>(bin.data.size()));
+        out.write(reinterpret_cast<const char*>(bin.data.data()),
+                  static_cast<std::streamsize>(bin.data.size()));
     }
     const std::filesystem::path file = dir.path / (name + ".gltf");
     std::ofstream(file) << json;
@@ -52,19 +52,20 @@ std::string errorOf(const std::filesystem::path& file) {
     return "loaded";
 }
 
-// One triangle: positions (float) interleaved with UVs (normalised ushort), colours (normalised ubyte), indices.
+// One triangle: positions (float) interleaved with UVs (normalised ushort), colours (normalised ubyte),
+// indices.
 Bytes triangleBytes() {
     Bytes b;
     const float p[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     const uint16_t uv[3][2] = {{0, 0}, {65535, 0}, {0, 32768}};
-    for (int i = 0; i < 3; ++i) {  // 12 bytes position + 4 bytes uv: stride 16
+    for (int i = 0; i < 3; ++i) { // 12 bytes position + 4 bytes uv: stride 16
         for (float c : p[i]) b.put(c);
         b.put(uv[i][0]).put(uv[i][1]);
     }
     const uint8_t color[3][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 128}};
     for (const auto& c : color)
-        for (uint8_t v : c) b.put(v);  // offset 48
-    for (uint8_t i : {uint8_t(0), uint8_t(1), uint8_t(2)}) b.put(i);  // offset 60
+        for (uint8_t v : c) b.put(v);                                // offset 48
+    for (uint8_t i : {uint8_t(0), uint8_t(1), uint8_t(2)}) b.put(i); // offset 60
     b.put(uint8_t(0));
     return b;
 }
@@ -93,7 +94,7 @@ std::string triangleJson(const std::string& name) {
     return json;
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("interleaved, normalised and small-integer accessors decode as the spec says", "[gltf]") {
     TempDir dir;
@@ -117,7 +118,8 @@ TEST_CASE("a data URI buffer loads like an external one", "[gltf]") {
     static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string base64;
     for (size_t i = 0; i < bin.data.size(); i += 3) {
-        const uint32_t v = uint32_t(bin.data[i]) << 16 | uint32_t(i + 1 < bin.data.size() ? bin.data[i + 1] : 0) << 8 |
+        const uint32_t v = uint32_t(bin.data[i]) << 16 |
+                           uint32_t(i + 1 < bin.data.size() ? bin.data[i + 1] : 0) << 8 |
                            uint32_t(i + 2 < bin.data.size() ? bin.data[i + 2] : 0);
         base64 += table[v >> 18 & 63];
         base64 += table[v >> 12 & 63];
@@ -128,16 +130,17 @@ TEST_CASE("a data URI buffer loads like an external one", "[gltf]") {
     json.replace(json.find("unused.bin"), 10, "data:application/octet-stream;base64," + base64);
     const GltfLoadResult embedded = loadGltf(write(dir, "embedded", json));
     const GltfLoadResult external = loadGltf(write(dir, "external", triangleJson("external"), bin));
-    CHECK(embedded.scene.meshes[0].primitives[0].positions == external.scene.meshes[0].primitives[0].positions);
+    CHECK(embedded.scene.meshes[0].primitives[0].positions ==
+          external.scene.meshes[0].primitives[0].positions);
     CHECK(embedded.scene.meshes[0].primitives[0].colors == external.scene.meshes[0].primitives[0].colors);
 }
 
 TEST_CASE("sparse accessors replace the listed elements", "[gltf]") {
     TempDir dir;
     Bytes b;
-    for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) b.put(v);  // 36 bytes of base positions
-    b.put(uint16_t(2)).put(uint16_t(0));                                      // sparse index 2, padding
-    for (float v : {5.f, 6.f, 7.f}) b.put(v);                                 // its replacement
+    for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) b.put(v); // 36 bytes of base positions
+    b.put(uint16_t(2)).put(uint16_t(0));                                    // sparse index 2, padding
+    for (float v : {5.f, 6.f, 7.f}) b.put(v);                               // its replacement
     const std::string json = R"({"asset": {"version": "2.0"},
       "buffers": [{"uri": "sparse.bin", "byteLength": 52}],
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 2},
@@ -151,7 +154,8 @@ TEST_CASE("sparse accessors replace the listed elements", "[gltf]") {
     CHECK(r.scene.meshes[0].primitives[0].positions[2] == glm::vec3(5, 6, 7));
 }
 
-TEST_CASE("node hierarchies compose TRS and matrices, and cameras, lights and material extensions are read", "[gltf]") {
+TEST_CASE("node hierarchies compose TRS and matrices, and cameras, lights and material extensions are read",
+          "[gltf]") {
     TempDir dir;
     const std::string json = R"({"asset": {"version": "2.0"},
       "extensionsUsed": ["KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform", "EXT_made_up"],
@@ -171,18 +175,20 @@ TEST_CASE("node hierarchies compose TRS and matrices, and cameras, lights and ma
                 {"rotation": [0, 0.7071068, 0, 0.7071068], "extensions": {"KHR_lights_punctual": {"light": 0}}}],
       "scenes": [{"nodes": [0]}]})";
     // A 1x1 PNG, for the texture the material names.
-    const uint8_t png[] = {0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A, 0x00, 0x00, 0x00, 0x0D, 0x49, 0x48, 0x44, 0x52, 0x00,
-                           0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x02, 0x00, 0x00, 0x00, 0x90, 0x77, 0x53, 0xDE, 0x00,
-                           0x00, 0x00, 0x0C, 0x49, 0x44, 0x41, 0x54, 0x08, 0xD7, 0x63, 0xF8, 0xCF, 0xC0, 0x00, 0x00, 0x03, 0x01,
-                           0x01, 0x00, 0x18, 0xDD, 0x8D, 0xB0, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4E, 0x44, 0xAE, 0x42, 0x60, 0x82};
-    std::ofstream(dir.path / "pixel.png", std::ios::binary).write(reinterpret_cast<const char*>(png), sizeof png);
+    const uint8_t png[] = {0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A, 0x00, 0x00, 0x00, 0x0D, 0x49, 0x48,
+                           0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x02, 0x00, 0x00,
+                           0x00, 0x90, 0x77, 0x53, 0xDE, 0x00, 0x00, 0x00, 0x0C, 0x49, 0x44, 0x41, 0x54, 0x08,
+                           0xD7, 0x63, 0xF8, 0xCF, 0xC0, 0x00, 0x00, 0x03, 0x01, 0x01, 0x00, 0x18, 0xDD, 0x8D,
+                           0xB0, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4E, 0x44, 0xAE, 0x42, 0x60, 0x82};
+    std::ofstream(dir.path / "pixel.png", std::ios::binary)
+        .write(reinterpret_cast<const char*>(png), sizeof png);
     const GltfLoadResult r = loadGltf(write(dir, "hierarchy", json));
     const Scene& s = r.scene;
     REQUIRE(s.nodes.size() == 3);
     CHECK(s.nodes[1].parent == 0);
     // child world = T(1,2,3) * [scale 2, translate (10,0,0)]: its origin lands at (11, 2, 3).
     CHECK(glm::vec3(s.world(1)[3]) == glm::vec3(11, 2, 3));
-    CHECK(s.world(2)[0][0] == Approx(0.0f).margin(1e-5));  // rotated 90 degrees about Y, scaled by 2
+    CHECK(s.world(2)[0][0] == Approx(0.0f).margin(1e-5)); // rotated 90 degrees about Y, scaled by 2
     CHECK(s.world(2)[0][2] == Approx(-2.0f).margin(1e-5));
     REQUIRE(s.cameras.size() == 2);
     CHECK(s.cameras[0].yfov == Approx(0.7f));
@@ -220,18 +226,29 @@ TEST_CASE("malformed files are errors that name the file and the problem", "[glt
         json.replace(at, from.size(), to);
         return write(dir, name, json, triangleBytes());
     };
-    CHECK_THAT(errorOf(dir.path / "absent.gltf"), Catch::Matchers::Contains("absent.gltf: cannot open the file"));
+    CHECK_THAT(errorOf(dir.path / "absent.gltf"),
+               Catch::Matchers::Contains("absent.gltf: cannot open the file"));
     std::ofstream(dir.path / "empty.gltf") << "";
     CHECK_THAT(errorOf(dir.path / "empty.gltf"), Catch::Matchers::Contains("empty.gltf:"));
-    CHECK_THAT(errorOf(variant("required", R"("asset": {"version": "2.0"},)",
-                               R"("asset": {"version": "2.0"}, "extensionsRequired": ["KHR_draco_mesh_compression"], "extensionsUsed": ["KHR_draco_mesh_compression"],)")),
-               Catch::Matchers::Contains("requires the extension KHR_draco_mesh_compression"));
-    CHECK_THAT(errorOf(variant("overrun", R"("count": 3, "type": "VEC3", "min")", R"("count": 4, "type": "VEC3", "min")")),
+    CHECK_THAT(
+        errorOf(variant(
+            "required", R"("asset": {"version": "2.0"},)",
+            R"("asset": {"version": "2.0"}, "extensionsRequired": ["KHR_draco_mesh_compression"], "extensionsUsed": ["KHR_draco_mesh_compression"],)")),
+        Catch::Matchers::Contains("requires the extension KHR_draco_mesh_compression"));
+    CHECK_THAT(errorOf(variant("overrun", R"("count": 3, "type": "VEC3", "min")",
+                               R"("count": 4, "type": "VEC3", "min")")),
                Catch::Matchers::Contains("reaches beyond bufferView 0"));
-    CHECK_THAT(errorOf(variant("badindex", R"("indices": 3)", R"("indices": 7)")), Catch::Matchers::Contains("badindex.gltf: ") && Catch::Matchers::Contains("accessor"));
-    CHECK_THAT(errorOf(variant("cycle", R"("nodes": [{"mesh": 0}])", R"("nodes": [{"mesh": 0, "children": [1]}, {"children": [0]}])")),
+    CHECK_THAT(errorOf(variant("badindex", R"("indices": 3)", R"("indices": 7)")),
+               Catch::Matchers::Contains("badindex.gltf: ") && Catch::Matchers::Contains("accessor"));
+    CHECK_THAT(errorOf(variant("cycle", R"("nodes": [{"mesh": 0}])",
+                               R"("nodes": [{"mesh": 0, "children": [1]}, {"children": [0]}])")),
                Catch::Matchers::Contains("the node hierarchy has a cycle"));
-    CHECK_THAT(errorOf(variant("nostream", R"("POSITION": 0, )", "")), Catch::Matchers::Contains("has no POSITION attribute"));
+    // A primitive without positions is valid glTF and is skipped, with a warning.
+    const GltfLoadResult noPositions = loadGltf(variant("nostream", R"("POSITION": 0, )", ""));
+    CHECK(noPositions.scene.meshes.at(0).primitives.empty());
+    REQUIRE(noPositions.warnings.size() == 1);
+    CHECK_THAT(noPositions.warnings[0],
+               Catch::Matchers::Contains("has no POSITION attribute and is skipped"));
     // An index beyond the vertices: the byte 2 of the last index becomes 9.
     Bytes bad = triangleBytes();
     bad.data[62] = 9;

@@ -1,8 +1,8 @@
 // Material variants and the built-in scene.
-#include <catch2/catch.hpp>
-
 #include "facet/renderer/default_scene.hpp"
 #include "facet/renderer/material_variant.hpp"
+
+#include <catch2/catch.hpp>
 
 using namespace facet;
 using namespace facet::renderer;
@@ -15,7 +15,7 @@ bool has(const MaterialVariant& v, const std::string& name) {
     return false;
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("a material's variant carries only the features it uses", "[materials]") {
     Material plain;
@@ -50,7 +50,8 @@ TEST_CASE("a material's variant carries only the features it uses", "[materials]
     CHECK(b.key() != none.key());
 }
 
-TEST_CASE("the default scene: a 7x7 metallic-roughness grid, a floor, a normal-mapped ball, two lights", "[scene]") {
+TEST_CASE("the default scene: a 7x7 metallic-roughness grid, a floor, a normal-mapped ball, two lights",
+          "[scene]") {
     const Scene s = makeDefaultScene();
     int spheres = 0;
     float minMetal = 1, maxMetal = 0, minRough = 1, maxRough = 0;
@@ -58,7 +59,8 @@ TEST_CASE("the default scene: a 7x7 metallic-roughness grid, a floor, a normal-m
         if (m.name.rfind("metallic", 0) == 0) {
             ++spheres;
             minMetal = std::min(minMetal, m.metallicFactor), maxMetal = std::max(maxMetal, m.metallicFactor);
-            minRough = std::min(minRough, m.roughnessFactor), maxRough = std::max(maxRough, m.roughnessFactor);
+            minRough = std::min(minRough, m.roughnessFactor),
+            maxRough = std::max(maxRough, m.roughnessFactor);
         }
     CHECK(spheres == 49);
     CHECK(minMetal == 0.0f);
@@ -66,7 +68,8 @@ TEST_CASE("the default scene: a 7x7 metallic-roughness grid, a floor, a normal-m
     CHECK(minRough == 0.0f);
     CHECK(maxRough == 1.0f);
     bool normalMapped = false;
-    for (const Material& m : s.materials) normalMapped = normalMapped || (m.normal.present() && m.baseColor.present());
+    for (const Material& m : s.materials)
+        normalMapped = normalMapped || (m.normal.present() && m.baseColor.present());
     CHECK(normalMapped);
     CHECK(s.lights.size() == 2);
     CHECK_FALSE(s.worldBounds().empty());

@@ -51,3 +51,20 @@ add_test(NAME tools.triangle-images-match
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py ${triangle_out}/triangle-opengl.png
           ${triangle_out}/triangle-vulkan.png 1)
 set_tests_properties(tools.triangle-images-match PROPERTIES LABELS tools FIXTURES_REQUIRED triangle-images)
+
+# The default scene against its golden image (tests/golden/, made by scripts/regenerate-goldens), on each backend.
+# Tolerance: at most 0.1% of the pixels may have a channel more than 2/255 from the golden (the tiny highlights of
+# the smoothest spheres land a pixel apart between shader compilers), and the PSNR must reach 45 dB.
+foreach(backend opengl vulkan)
+  add_test(NAME tools.viewer-default-scene-${backend}
+    COMMAND $<TARGET_FILE:facet-viewer> --backend ${backend} --headless --size 320x180 --msaa 4
+            --out ${CMAKE_BINARY_DIR}/test-output/default_scene-${backend}.png)
+  set_tests_properties(tools.viewer-default-scene-${backend} PROPERTIES LABELS "tools;golden"
+    FIXTURES_SETUP default-scene-${backend} PASS_REGULAR_EXPRESSION "wrote .*default_scene-${backend}.png"
+    ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
+  add_test(NAME tools.default-scene-matches-golden-${backend}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py ${PROJECT_SOURCE_DIR}/tests/golden/default_scene.png
+            ${CMAKE_BINARY_DIR}/test-output/default_scene-${backend}.png 2 0.001 45)
+  set_tests_properties(tools.default-scene-matches-golden-${backend} PROPERTIES LABELS "tools;golden"
+    FIXTURES_REQUIRED default-scene-${backend})
+endforeach()

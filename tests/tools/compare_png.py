@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """Compares two 8-bit RGBA PNGs (as Facet writes them) pixel by pixel.
 
-usage: compare_png.py A.png B.png TOLERANCE   (TOLERANCE in 8-bit steps; exits 1 when any channel differs more)
+usage: compare_png.py A.png B.png TOLERANCE [MAX_FRACTION [MIN_PSNR]]
+  Passes when at most MAX_FRACTION of the pixels (default 0) have a channel more than TOLERANCE 8-bit steps
+  apart, and the PSNR over the colour channels is at least MIN_PSNR dB (default: not checked).
 """
+import math
 import struct
 import sys
 import zlib
@@ -43,12 +46,25 @@ def read_png(path):
 
 def main():
     (wa, ha, a), (wb, hb, b), tolerance = read_png(sys.argv[1]), read_png(sys.argv[2]), int(sys.argv[3])
+    max_fraction = float(sys.argv[4]) if len(sys.argv) > 4 else 0.0
+    min_psnr = float(sys.argv[5]) if len(sys.argv) > 5 else None
     if (wa, ha) != (wb, hb):
         sys.exit(f"sizes differ: {wa}x{ha} and {wb}x{hb}")
-    worst = max(abs(x - y) for ra, rb in zip(a, b) for x, y in zip(ra, rb))
-    differing = sum(1 for ra, rb in zip(a, b) for i in range(0, len(ra), 4) if ra[i:i + 4] != rb[i:i + 4])
-    print(f"{wa}x{ha}: {differing} pixels differ, largest channel difference {worst}/255 (tolerance {tolerance})")
-    sys.exit(0 if worst <= tolerance else 1)
+    worst, over, differing, squared = 0, 0, 0, 0
+    for ra, rb in zip(a, b):
+        for i in range(0, len(ra), 4):
+            d = [abs(ra[i + c] - rb[i + c]) for c in range(4)]
+            worst = max(worst, max(d))
+            differing += any(d)
+            over += max(d) > tolerance
+            squared += sum(x * x for x in d[:3])
+    mse = squared / (wa * ha * 3)
+    psnr = float("inf") if mse == 0 else 10 * math.log10(255 * 255 / mse)
+    fraction = over / (wa * ha)
+    print(f"{wa}x{ha}: {differing} pixels differ, largest channel difference {worst}/255, {over} beyond {tolerance}/255 "
+          f"({fraction:.4%}, allowed {max_fraction:.4%}), PSNR {psnr:.2f} dB" + (f" (needs {min_psnr})" if min_psnr else ""))
+    ok = fraction <= max_fraction and (min_psnr is None or psnr >= min_psnr)
+    sys.exit(0 if ok else 1)
 
 
 if __name__ == "__main__":

@@ -23,6 +23,7 @@ struct RenderSettings {
     ToneMapper toneMapper = ToneMapper::KhronosNeutral;
     float exposure = 1.0f;
     glm::vec3 ambient{0.08f};
+    bool defaultLight = true; // scenes without lights of their own get a 3 lux key light
 };
 
 struct View {
