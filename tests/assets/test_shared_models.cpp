@@ -218,3 +218,26 @@ TEST_CASE("valid edge cases load, except the documented ones", "[assets][valid]"
     CHECK(files >= 129);
     CHECK(unexpected == 0);
 }
+
+TEST_CASE("a normal-mapped model without its tangents falls back to a screen-space frame on both backends",
+          "[assets][render]") {
+    // NormalTangentMirrorTest's tangents are dropped, so the shader's derivative-based frame is what renders.
+    Scene scene = loadGltf(model("NormalTangentMirrorTest/NormalTangentMirrorTest.gltf")).scene;
+    size_t stripped = 0;
+    for (Mesh& mesh : scene.meshes)
+        for (Primitive& p : mesh.primitives) stripped += !p.tangents.empty(), p.tangents.clear();
+    REQUIRE(stripped > 0);
+    const Rendered gl = render(Backend::OpenGL, scene);
+    const Rendered vk = render(Backend::Vulkan, scene);
+    for (const Rendered* r : {&gl, &vk}) {
+        CHECK(r->stats.validationErrors + r->stats.validationWarnings == 0);
+        size_t bad = 0;
+        for (const auto& p : toRGBA32F(r->hdr).pixels)
+            for (float c : p) bad += !std::isfinite(c);
+        CHECK(bad == 0);
+    }
+    const double db = psnr(gl.output, vk.output);
+    std::printf("NormalTangentMirrorTest without tangents: OpenGL vs Vulkan PSNR %s dB\n",
+                std::isinf(db) ? "inf" : std::to_string(db).c_str());
+    CHECK(db >= 45.0);
+}
