@@ -16,27 +16,7 @@
 #define HAS_TEXTURES 1
 #endif
 
-const int kMaxLights = 8;
-
-struct LightData {
-    vec4 positionRange;   // xyz position, w range (0: infinite)
-    vec4 directionType;   // xyz direction the light shines along, w: 0 directional, 1 point, 2 spot
-    vec4 colorIntensity;  // rgb colour, a intensity (lux or candela)
-    vec4 cone;            // x angle scale, y angle offset (spot lights)
-};
-
-layout(set = 0, binding = 0) uniform Frame {
-    mat4 viewProjection;
-    vec4 cameraPosition;
-    vec4 ambient;  // rgb: uniform ambient radiance standing in for image-based lighting
-    ivec4 lightCount;
-    LightData lights[kMaxLights];
-} frame;
-
-layout(push_constant) uniform Draw {
-    mat4 model;
-    mat4 normalMatrix;  // inverse transpose of the model matrix's upper 3x3, in a mat4 for alignment
-} draw;
+#include "scene_interface.glsl"
 
 #shader vert
 layout(location = 0) in vec3 inPosition;
@@ -85,15 +65,7 @@ void main() {
 }
 
 #shader frag
-layout(set = 1, binding = 0) uniform MaterialParams {
-    vec4 baseColorFactor;
-    vec4 emissive;           // rgb: emissive factor times KHR_materials_emissive_strength
-    vec4 factors;            // metallic, roughness, normal scale, occlusion strength
-    vec4 alpha;              // x: cutoff
-    ivec4 texCoordSets;      // per map: base colour, metallic-roughness, normal, occlusion
-    ivec4 texCoordSets2;     // x: emissive
-    mat4 uvTransforms[5];    // KHR_texture_transform per map (upper 3x3), same order
-} material;
+#include "material_params.glsl"
 
 #ifdef HAS_BASE_COLOR_MAP
 layout(set = 1, binding = 1) uniform sampler2D baseColorMap;

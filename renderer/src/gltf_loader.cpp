@@ -21,7 +21,8 @@ namespace {
 
 constexpr uint32_t kMaxImageExtent = 16384;
 const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
-                                                    "KHR_texture_transform", "KHR_mesh_quantization"};
+                                                    "KHR_materials_unlit", "KHR_texture_transform",
+                                                    "KHR_mesh_quantization"};
 
 class Loader {
 public:
@@ -359,6 +360,7 @@ Material Loader::buildMaterial(const tinygltf::Material& m, size_t index) const 
     if (auto it = m.extensions.find("KHR_materials_emissive_strength");
         it != m.extensions.end() && it->second.Has("emissiveStrength"))
         out.emissiveStrength = float(it->second.Get("emissiveStrength").GetNumberAsDouble());
+    if (m.extensions.count("KHR_materials_unlit")) out.type = "unlit";
     out.alphaCutoff = float(m.alphaCutoff);
     out.doubleSided = m.doubleSided;
     if (m.alphaMode == "MASK")

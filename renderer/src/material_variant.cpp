@@ -1,35 +1,80 @@
 #include "facet/renderer/material_variant.hpp"
 
+#include "facet/error.hpp"
+
 #include <algorithm>
+#include <map>
 
 namespace facet::renderer {
+namespace {
+
+bool usesSet1(const Material& m) {
+    for (const TextureRef* t : {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive})
+        if (t->present() && t->texCoord == 1) return true;
+    return false;
+}
+
+std::vector<ShaderDefine> pbrFeatures(const Material& m, const PrimitiveTraits& p) {
+    std::vector<ShaderDefine> d;
+    if (m.baseColor.present()) d.push_back({"HAS_BASE_COLOR_MAP"});
+    if (m.metallicRoughness.present()) d.push_back({"HAS_METALLIC_ROUGHNESS_MAP"});
+    if (m.normal.present()) {
+        d.push_back({"HAS_NORMAL_MAP"});
+        if (p.tangents) d.push_back({"HAS_TANGENTS"}); // a tangent frame only matters under a normal map
+    }
+    if (m.occlusion.present()) d.push_back({"HAS_OCCLUSION_MAP"});
+    if (m.emissive.present()) d.push_back({"HAS_EMISSIVE_MAP"});
+    if (p.vertexColors) d.push_back({"HAS_VERTEX_COLOR"});
+    if (usesSet1(m) && p.uv1) d.push_back({"HAS_UV1"});
+    if (m.alphaMode == AlphaMode::Mask) d.push_back({"ALPHA_MASK"});
+    return d;
+}
+
+// KHR_materials_unlit: base colour (factor, map, vertex colour) and alpha, nothing else.
+std::vector<ShaderDefine> unlitFeatures(const Material& m, const PrimitiveTraits& p) {
+    std::vector<ShaderDefine> d;
+    if (m.baseColor.present()) d.push_back({"HAS_BASE_COLOR_MAP"});
+    if (p.vertexColors) d.push_back({"HAS_VERTEX_COLOR"});
+    if (m.baseColor.present() && m.baseColor.texCoord == 1 && p.uv1) d.push_back({"HAS_UV1"});
+    if (m.alphaMode == AlphaMode::Mask) d.push_back({"ALPHA_MASK"});
+    return d;
+}
+
+std::map<std::string, MaterialType>& registry() {
+    static std::map<std::string, MaterialType> types = {
+        {"pbr", {"pbr", "pbr.glsl", pbrFeatures}},
+        {"unlit", {"unlit", "unlit.glsl", unlitFeatures}},
+    };
+    return types;
+}
+
+} // namespace
+
+void registerMaterialType(MaterialType type) {
+    if (type.name.empty() || type.shader.empty() || !type.features)
+        fail(ErrorCode::InvalidArgument, "a material type needs a name, a shader and a feature function");
+    const std::string name = type.name;
+    registry()[name] = std::move(type);
+}
+
+const MaterialType& materialType(const std::string& name) {
+    auto it = registry().find(name);
+    if (it == registry().end()) fail(ErrorCode::InvalidArgument, "unknown material type '" + name + "'");
+    return it->second;
+}
 
 std::string MaterialVariant::key() const {
-    std::string k = blend ? "blend" : "opaque";
+    std::string k = type ? type->name : "?";
+    k += blend ? "|blend" : "|opaque";
     k += doubleSided ? "|two-sided" : "|one-sided";
     for (const ShaderDefine& d : defines) k += "|" + d.name;
     return k;
 }
 
-MaterialVariant selectVariant(const Material& m, bool hasTangents, bool hasVertexColors, bool hasUV1) {
+MaterialVariant selectVariant(const Material& m, const PrimitiveTraits& primitive) {
     MaterialVariant v;
-    auto add = [&](const char* name) { v.defines.push_back({name}); };
-    if (m.baseColor.present()) add("HAS_BASE_COLOR_MAP");
-    if (m.metallicRoughness.present()) add("HAS_METALLIC_ROUGHNESS_MAP");
-    if (m.normal.present()) {
-        add("HAS_NORMAL_MAP");
-        if (hasTangents) add("HAS_TANGENTS"); // a tangent frame is only needed under a normal map
-    }
-    if (m.occlusion.present()) add("HAS_OCCLUSION_MAP");
-    if (m.emissive.present()) add("HAS_EMISSIVE_MAP");
-    if (hasVertexColors) add("HAS_VERTEX_COLOR");
-    const bool usesUV1 = (m.baseColor.present() && m.baseColor.texCoord == 1) ||
-                         (m.metallicRoughness.present() && m.metallicRoughness.texCoord == 1) ||
-                         (m.normal.present() && m.normal.texCoord == 1) ||
-                         (m.occlusion.present() && m.occlusion.texCoord == 1) ||
-                         (m.emissive.present() && m.emissive.texCoord == 1);
-    if (usesUV1 && hasUV1) add("HAS_UV1");
-    if (m.alphaMode == AlphaMode::Mask) add("ALPHA_MASK");
+    v.type = &materialType(m.type);
+    v.defines = v.type->features(m, primitive);
     v.blend = m.alphaMode == AlphaMode::Blend;
     v.doubleSided = m.doubleSided;
     std::sort(v.defines.begin(), v.defines.end(),

@@ -268,10 +268,10 @@ struct SceneRenderer::Impl {
         pipelines.clear();
     }
 
-    const GraphicsPipeline& pbrPipeline(const MaterialVariant& variant) {
+    const GraphicsPipeline& materialPipeline(const MaterialVariant& variant) {
         const std::string key = variant.key();
         if (auto it = pipelines.find(key); it != pipelines.end()) return it->second;
-        const Shader& s = shader("pbr.glsl", variant.defines);
+        const Shader& s = shader(variant.type->shader, variant.defines);
         GraphicsPipelineDesc d;
         d.shader = &s;
         // One buffer per stream, bound only where the variant's shader reads it.
@@ -292,7 +292,7 @@ struct SceneRenderer::Impl {
         }
         d.depthFormat = Format::D32_FLOAT;
         d.samples = samples;
-        d.name = "pbr " + key;
+        d.name = key;
         return pipelines.emplace(key, device.createGraphicsPipeline(d)).first->second;
     }
 
@@ -410,11 +410,10 @@ struct SceneRenderer::Impl {
         pass.label = "forward";
         cmd.beginRenderPass(pass);
         for (const Item& item : items) {
-            const bool tangents = item.prim->streams[Tangent].valid();
-            const bool colors = item.prim->streams[Color].valid();
-            const bool uv1 = item.prim->streams[UV1].valid();
-            const MaterialVariant variant = selectVariant(*item.material, tangents, colors, uv1);
-            const GraphicsPipeline& pipeline = pbrPipeline(variant);
+            const PrimitiveTraits traits{item.prim->streams[Tangent].valid(),
+                                         item.prim->streams[Color].valid(), item.prim->streams[UV1].valid()};
+            const MaterialVariant variant = selectVariant(*item.material, traits);
+            const GraphicsPipeline& pipeline = materialPipeline(variant);
             cmd.bindPipeline(pipeline);
             cmd.bindUniformBuffer("Frame", frameUniforms);
             cmd.bindUniformBuffer("MaterialParams", item.gpu->uniforms);

@@ -158,7 +158,8 @@ TEST_CASE("node hierarchies compose TRS and matrices, and cameras, lights and ma
           "[gltf]") {
     TempDir dir;
     const std::string json = R"({"asset": {"version": "2.0"},
-      "extensionsUsed": ["KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform", "EXT_made_up"],
+      "extensionsUsed": ["KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_unlit",
+                         "KHR_texture_transform", "EXT_made_up"],
       "extensions": {"KHR_lights_punctual": {"lights": [
           {"type": "spot", "color": [1, 0.5, 0.25], "intensity": 40, "range": 10, "spot": {"innerConeAngle": 0.1, "outerConeAngle": 0.5}}]}},
       "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1, "zfar": 100}},
@@ -166,7 +167,8 @@ TEST_CASE("node hierarchies compose TRS and matrices, and cameras, lights and ma
       "materials": [{"emissiveFactor": [1, 1, 1], "alphaMode": "MASK", "alphaCutoff": 0.3, "doubleSided": true,
                      "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 5}},
                      "pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform":
-                         {"offset": [0.5, 0.25], "rotation": 1.5, "scale": [2, 3], "texCoord": 1}}}}}],
+                         {"offset": [0.5, 0.25], "rotation": 1.5, "scale": [2, 3], "texCoord": 1}}}}},
+                    {"extensions": {"KHR_materials_unlit": {}}}],
       "textures": [{"source": 0, "sampler": 0}],
       "samplers": [{"magFilter": 9728, "minFilter": 9984, "wrapS": 33071, "wrapT": 33648}],
       "images": [{"uri": "pixel.png"}],
@@ -199,6 +201,8 @@ TEST_CASE("node hierarchies compose TRS and matrices, and cameras, lights and ma
     CHECK(s.nodes[2].light == 0);
     const Material& m = s.materials.at(0);
     CHECK(m.emissiveStrength == 5.0f);
+    CHECK(m.type == "pbr");
+    CHECK(s.materials.at(1).type == "unlit");
     CHECK(m.alphaMode == AlphaMode::Mask);
     CHECK(m.alphaCutoff == Approx(0.3f));
     CHECK(m.doubleSided);

@@ -1,4 +1,5 @@
 // Material variants and the built-in scene.
+#include "facet/error.hpp"
 #include "facet/renderer/default_scene.hpp"
 #include "facet/renderer/material_variant.hpp"
 
@@ -19,7 +20,7 @@ bool has(const MaterialVariant& v, const std::string& name) {
 
 TEST_CASE("a material's variant carries only the features it uses", "[materials]") {
     Material plain;
-    const MaterialVariant none = selectVariant(plain, true, false, false);
+    const MaterialVariant none = selectVariant(plain, {true, false, false});
     CHECK(none.defines.empty());
     CHECK_FALSE(none.blend);
 
@@ -27,7 +28,7 @@ TEST_CASE("a material's variant carries only the features it uses", "[materials]
     mapped.baseColor.texture = 0;
     mapped.normal.texture = 1;
     mapped.alphaMode = AlphaMode::Mask;
-    MaterialVariant v = selectVariant(mapped, true, true, false);
+    MaterialVariant v = selectVariant(mapped, {true, true, false});
     CHECK(has(v, "HAS_BASE_COLOR_MAP"));
     CHECK(has(v, "HAS_NORMAL_MAP"));
     CHECK(has(v, "HAS_TANGENTS"));
@@ -35,19 +36,41 @@ TEST_CASE("a material's variant carries only the features it uses", "[materials]
     CHECK(has(v, "ALPHA_MASK"));
     CHECK_FALSE(has(v, "HAS_OCCLUSION_MAP"));
     // Tangents only matter under a normal map; without supplied tangents the shader derives a frame.
-    CHECK_FALSE(has(selectVariant(plain, true, false, false), "HAS_TANGENTS"));
-    CHECK_FALSE(has(selectVariant(mapped, false, false, false), "HAS_TANGENTS"));
+    CHECK_FALSE(has(selectVariant(plain, {true, false, false}), "HAS_TANGENTS"));
+    CHECK_FALSE(has(selectVariant(mapped, {false, false, false}), "HAS_TANGENTS"));
     // A second UV set is read only when a map uses it and the primitive has it.
     mapped.normal.texCoord = 1;
-    CHECK(has(selectVariant(mapped, true, false, true), "HAS_UV1"));
-    CHECK_FALSE(has(selectVariant(mapped, true, false, false), "HAS_UV1"));
+    CHECK(has(selectVariant(mapped, {true, false, true}), "HAS_UV1"));
+    CHECK_FALSE(has(selectVariant(mapped, {true, false, false}), "HAS_UV1"));
     Material blended;
     blended.alphaMode = AlphaMode::Blend;
     blended.doubleSided = true;
-    const MaterialVariant b = selectVariant(blended, false, false, false);
+    const MaterialVariant b = selectVariant(blended, {false, false, false});
     CHECK(b.blend);
     CHECK(b.doubleSided);
     CHECK(b.key() != none.key());
+}
+
+TEST_CASE("material types: unlit carries only what it reads, and new types register by name", "[materials]") {
+    Material unlit;
+    unlit.type = "unlit";
+    unlit.baseColor.texture = 0;
+    unlit.normal.texture = 1; // an unlit material ignores its normal map
+    const MaterialVariant v = selectVariant(unlit, {true, false, false});
+    CHECK(v.type->shader == "unlit.glsl");
+    CHECK(has(v, "HAS_BASE_COLOR_MAP"));
+    CHECK_FALSE(has(v, "HAS_NORMAL_MAP"));
+    CHECK(v.key().rfind("unlit|", 0) == 0);
+    registerMaterialType({"toon", "toon.glsl", [](const Material&, const PrimitiveTraits&) {
+                              return std::vector<ShaderDefine>{{"BANDS", "4"}};
+                          }});
+    Material toon;
+    toon.type = "toon";
+    const MaterialVariant t = selectVariant(toon, {});
+    CHECK(t.type->shader == "toon.glsl");
+    CHECK(t.defines.at(0).value == "4");
+    toon.type = "nonexistent";
+    CHECK_THROWS_AS(selectVariant(toon, {}), Error);
 }
 
 TEST_CASE("the default scene: a 7x7 metallic-roughness grid, a floor, a normal-mapped ball, two lights",

@@ -1,22 +1,45 @@
-// Which shader variant and pipeline state a material needs: only the features it uses.
+// Material types and the shader variant a material needs: only the features it uses.
+//
+// A material type is a shader source plus a function that picks that shader's `#feature` defines for a
+// material and the primitive it is drawn on. Adding one is a new .glsl file and a MaterialType registered by
+// name (docs/materials.md walks through the built-in "unlit" type).
 #pragma once
 
 #include "facet/renderer/scene.hpp"
 #include "facet/shader_types.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace facet::renderer {
 
-struct MaterialVariant {
-    std::vector<ShaderDefine> defines; // sorted; what pbr.glsl compiles in
-    bool blend = false;
-    bool doubleSided = false;
-    std::string key() const; // identifies the variant and its state
+// What a primitive offers a shader besides positions and normals.
+struct PrimitiveTraits {
+    bool tangents = false;
+    bool vertexColors = false;
+    bool uv1 = false;
 };
 
-// `hasTangents` and `hasVertexColors`, `hasUV1` describe the primitive the material is drawn on.
-MaterialVariant selectVariant(const Material& material, bool hasTangents, bool hasVertexColors, bool hasUV1);
+struct MaterialType {
+    std::string name;   // what Material::type names
+    std::string shader; // file in the shader folder
+    std::function<std::vector<ShaderDefine>(const Material&, const PrimitiveTraits&)> features;
+};
+
+// The built-in types: "pbr" (shaders/pbr.glsl, glTF metallic-roughness) and "unlit" (shaders/unlit.glsl,
+// KHR_materials_unlit). Registering a name again replaces it.
+void registerMaterialType(MaterialType type);
+const MaterialType& materialType(const std::string& name); // throws Error(InvalidArgument) for unknown names
+
+struct MaterialVariant {
+    const MaterialType* type = nullptr;
+    std::vector<ShaderDefine> defines; // sorted
+    bool blend = false;
+    bool doubleSided = false;
+    std::string key() const; // identifies the shader variant and its pipeline state
+};
+
+MaterialVariant selectVariant(const Material& material, const PrimitiveTraits& primitive);
 
 } // namespace facet::renderer

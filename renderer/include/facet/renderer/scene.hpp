@@ -44,6 +44,7 @@ enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
 
 struct Material {
     std::string name;
+    std::string type = "pbr"; // a registered MaterialType: "pbr", or "unlit" for KHR_materials_unlit
     glm::vec4 baseColorFactor{1.0f};
     float metallicFactor = 1.0f;
     float roughnessFactor = 1.0f;

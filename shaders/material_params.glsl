@@ -1,0 +1,12 @@
+// The material block every scene shader reads; mirrored by renderer/src/scene_renderer.cpp.
+#pragma once
+
+layout(set = 1, binding = 0) uniform MaterialParams {
+    vec4 baseColorFactor;
+    vec4 emissive;           // rgb: emissive factor times KHR_materials_emissive_strength
+    vec4 factors;            // metallic, roughness, normal scale, occlusion strength
+    vec4 alpha;              // x: cutoff
+    ivec4 texCoordSets;      // per map: base colour, metallic-roughness, normal, occlusion
+    ivec4 texCoordSets2;     // x: emissive
+    mat4 uvTransforms[5];    // KHR_texture_transform per map (upper 3x3), same order
+} material;

@@ -1,0 +1,129 @@
+// The renderer on both backends, on scenes whose output is known exactly.
+#include "facet/facet.hpp"
+#include "facet/renderer/scene_renderer.hpp"
+#include "image_compare.hpp"
+#include "test_context.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+using namespace facet;
+using namespace facet::renderer;
+using facet::test::Pixel;
+
+namespace {
+
+// One quad filling an orthographic view, with the given material.
+Scene quadScene(const Material& material) {
+    Scene s;
+    s.materials.push_back(material);
+    Primitive quad;
+    quad.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    quad.normals.assign(4, {0, 0, 1});
+    quad.uv0 = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    quad.material = 0;
+    for (const glm::vec3& p : quad.positions) quad.bounds.add(p);
+    s.meshes.push_back({"quad", {quad}});
+    Node n;
+    n.mesh = 0;
+    s.nodes.push_back(n);
+    s.roots.push_back(0);
+    s.touch();
+    return s;
+}
+
+View orthographic() {
+    View v;
+    v.position = {0, 0, 2};
+    v.view = glm::lookAt(v.position, glm::vec3(0), glm::vec3(0, 1, 0));
+    v.projection = glm::orthoRH_ZO(-1.0f, 1.0f, -1.0f, 1.0f, 0.1f, 10.0f);
+    return v;
+}
+
+TextureData render(Backend backend, const Scene& scene, const RenderSettings& settings, DeviceStats& stats) {
+    DeviceDesc desc = test::testDeviceDesc();
+    desc.backend = backend;
+    Device device = Device::create(desc);
+    TextureData out;
+    {
+        SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
+        renderer.setScene(scene);
+        Texture target =
+            device.createTexture({.format = Format::RGBA8_SRGB,
+                                  .width = 16,
+                                  .height = 16,
+                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                  .name = "out"});
+        CommandList commands = device.createCommandList();
+        renderer.render(commands, target, orthographic(), settings);
+        device.submit(commands);
+        out = target.read();
+    }
+    stats = device.stats();
+    return out;
+}
+
+float srgb(float v) {
+    return v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+} // namespace
+
+TEST_CASE("an unlit material renders its base colour, sRGB-encoded, on both backends", "[renderer-gpu]") {
+    Material m;
+    m.type = "unlit";
+    m.baseColorFactor = {0.5f, 0.25f, 0.05f, 1.0f};
+    const Scene scene = quadScene(m);
+    RenderSettings settings;
+    settings.toneMapper = ToneMapper::None;
+    settings.msaa = 1;
+    const Pixel expected{srgb(0.5f), srgb(0.25f), srgb(0.05f), 1.0f};
+    for (Backend b : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(b));
+        DeviceStats stats;
+        const TextureData image = render(b, scene, settings, stats);
+        test::requireImage(
+            image, [&](uint32_t, uint32_t) { return expected; }, 1.0f / 255 + 1e-4f);
+        CHECK(stats.validationErrors + stats.validationWarnings == 0);
+        CHECK(stats.totalLiveObjects() == 0);
+    }
+}
+
+TEST_CASE("a lit Lambertian plane facing a head-on sun reflects E c (1 - F) / pi plus its specular peak",
+          "[renderer-gpu]") {
+    // Roughness 1, metallic 0, sun of 1 lux straight down -Z onto a plane facing +Z, viewed head-on: N.L =
+    // N.V = N.H = V.H = 1, so F = F0 = 0.04, D = 1/pi (alpha = 1) and V = 0.5 / (N.L + N.V) = 0.25: f = 0.96
+    // c / pi + 0.04 / (4 pi).
+    Material m;
+    m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
+    m.metallicFactor = 0.0f;
+    m.roughnessFactor = 1.0f;
+    Scene scene = quadScene(m);
+    Light sun;
+    sun.intensity = 1.0f;
+    scene.lights.push_back(sun);
+    Node light;
+    light.light = 0; // shines down its -Z, onto the plane
+    scene.nodes.push_back(light);
+    scene.roots.push_back(1);
+    scene.touch();
+    RenderSettings settings;
+    settings.toneMapper = ToneMapper::None;
+    settings.ambient = glm::vec3(0.0f);
+    settings.msaa = 1;
+    const float pi = 3.14159265f;
+    const float specular = 0.04f / (4.0f * pi);
+    Pixel expected;
+    for (int c = 0; c < 3; ++c) expected[c] = srgb(0.96f * m.baseColorFactor[c] / pi + specular);
+    expected[3] = 1.0f;
+    for (Backend b : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(b));
+        DeviceStats stats;
+        const TextureData image = render(b, scene, settings, stats);
+        test::requireImage(
+            image, [&](uint32_t, uint32_t) { return expected; }, 1.0f / 255 + 1e-4f);
+        CHECK(stats.validationErrors + stats.validationWarnings == 0);
+    }
+}
