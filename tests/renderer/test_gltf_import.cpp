@@ -259,3 +259,35 @@ TEST_CASE("malformed files are errors that name the file and the problem", "[glt
     CHECK_THAT(errorOf(write(dir, "outofrange", triangleJson("outofrange"), bad)),
                Catch::Matchers::Contains("index 9 is out of range for 3 vertices"));
 }
+
+TEST_CASE("byte, short and unsigned-int accessors (KHR_mesh_quantization style) decode", "[gltf]") {
+    TempDir dir;
+    Bytes b;
+    // Positions as normalised shorts (x, y, z, pad), normals as normalised bytes (x, y, z, pad), UINT
+    // indices.
+    const int16_t positions[3][4] = {{0, 0, 0, 0}, {32767, 0, 0, 0}, {0, -32767, 0, 0}};
+    for (const auto& p : positions)
+        for (int16_t v : p) b.put(v); // 24 bytes, stride 8
+    const int8_t normals[3][4] = {{0, 0, 127, 0}, {0, 0, 127, 0}, {0, 0, -128, 0}};
+    for (const auto& n : normals)
+        for (int8_t v : n) b.put(v);          // 12 bytes at 24, stride 4
+    for (uint32_t i : {0u, 2u, 1u}) b.put(i); // 12 bytes at 36
+    const std::string json = R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_mesh_quantization"],
+      "extensionsRequired": ["KHR_mesh_quantization"],
+      "buffers": [{"uri": "quantized.bin", "byteLength": 48}],
+      "bufferViews": [{"buffer": 0, "byteLength": 24, "byteStride": 8}, {"buffer": 0, "byteOffset": 24, "byteLength": 12, "byteStride": 4},
+                      {"buffer": 0, "byteOffset": 36, "byteLength": 12}],
+      "accessors": [{"bufferView": 0, "componentType": 5122, "normalized": true, "count": 3, "type": "VEC3", "min": [0,-1,0], "max": [1,0,0]},
+                    {"bufferView": 1, "componentType": 5120, "normalized": true, "count": 3, "type": "VEC3"},
+                    {"bufferView": 2, "componentType": 5125, "count": 3, "type": "SCALAR"}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2}]}],
+      "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})";
+    const GltfLoadResult r = loadGltf(write(dir, "quantized", json, b));
+    const Primitive& p = r.scene.meshes.at(0).primitives.at(0);
+    CHECK(p.positions[1] == glm::vec3(1, 0, 0));
+    CHECK(p.positions[2] == glm::vec3(0, -1, 0));
+    CHECK(p.normals[0] == glm::vec3(0, 0, 1));
+    CHECK(p.normals[2].z == -1.0f); // -128 clamps to -1, as the spec's max(c / 127, -1)
+    CHECK(p.indices == std::vector<uint32_t>{0, 2, 1});
+    CHECK(r.warnings.empty());
+}
