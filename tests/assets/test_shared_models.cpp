@@ -85,6 +85,23 @@ size_t jsonCount(const nlohmann::json& j, const char* key) {
     return j.contains(key) ? j[key].size() : 0;
 }
 
+size_t nonFinite(const TextureData& hdr) {
+    size_t bad = 0;
+    for (const auto& p : toRGBA32F(hdr).pixels)
+        for (float c : p) bad += !std::isfinite(c);
+    return bad;
+}
+
+// Every .gltf and .glb below `folder`.
+std::vector<std::filesystem::path> entryFiles(const std::filesystem::path& folder) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(folder)) {
+        const std::string ext = e.path().extension().string();
+        if (ext == ".gltf" || ext == ".glb") files.push_back(e.path());
+    }
+    return files;
+}
+
 } // namespace
 
 TEST_CASE("every shared model loads with the counts its JSON declares", "[assets][gltf]") {
@@ -138,10 +155,7 @@ TEST_CASE("every shared model renders alike on OpenGL and Vulkan, with no NaN an
             CHECK(r->stats.validationErrors == 0);
             CHECK(r->stats.validationWarnings == 0);
             CHECK(r->stats.totalLiveObjects() == 0);
-            size_t bad = 0;
-            for (const auto& p : toRGBA32F(r->hdr).pixels)
-                for (float c : p) bad += !std::isfinite(c);
-            CHECK(bad == 0);
+            CHECK(nonFinite(r->hdr) == 0);
         }
         const double db = psnr(gl.output, vk.output);
         std::printf("%-62s OpenGL vs Vulkan PSNR %s dB\n", entry,
@@ -158,16 +172,14 @@ TEST_CASE("every shared model renders alike on OpenGL and Vulkan, with no NaN an
 
 TEST_CASE("malformed files are rejected with their name, or load safely", "[assets][invalid]") {
     size_t files = 0, rejected = 0;
-    for (const auto& e : std::filesystem::recursive_directory_iterator(test::sharedAssets() / "invalid")) {
-        const std::string ext = e.path().extension().string();
-        if (ext != ".gltf" && ext != ".glb") continue;
+    for (const std::filesystem::path& file : entryFiles(test::sharedAssets() / "invalid")) {
         ++files;
         try {
-            loadGltf(e.path());
+            loadGltf(file);
         } catch (const Error& error) {
             ++rejected;
             INFO(error.what());
-            CHECK_THAT(std::string(error.what()), Catch::Matchers::StartsWith(e.path().string() + ": "));
+            CHECK_THAT(std::string(error.what()), Catch::Matchers::StartsWith(file.string() + ": "));
         }
     }
     std::printf("invalid corpus: %zu files, %zu rejected with an error naming the file, %zu loaded safely\n",
@@ -193,16 +205,13 @@ TEST_CASE("valid edge cases load, except the documented ones", "[assets][valid]"
                                                "EXT_texture_webp/data/image/valid.gltf",
                                                "mesh/valid.gltf"};
     size_t files = 0, failed = 0, unexpected = 0;
-    for (const auto& e :
-         std::filesystem::recursive_directory_iterator(test::sharedAssets() / "valid-edge-cases")) {
-        const std::string ext = e.path().extension().string();
-        if (ext != ".gltf" && ext != ".glb") continue;
+    for (const std::filesystem::path& file : entryFiles(test::sharedAssets() / "valid-edge-cases")) {
         ++files;
         try {
-            loadGltf(e.path());
+            loadGltf(file);
         } catch (const Error& error) {
             ++failed;
-            const std::string path = e.path().generic_string();
+            const std::string path = file.generic_string();
             const bool known = std::any_of(expected.begin(), expected.end(), [&](const std::string& s) {
                 return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
             });
@@ -231,10 +240,7 @@ TEST_CASE("a normal-mapped model without its tangents falls back to a screen-spa
     const Rendered vk = render(Backend::Vulkan, scene);
     for (const Rendered* r : {&gl, &vk}) {
         CHECK(r->stats.validationErrors + r->stats.validationWarnings == 0);
-        size_t bad = 0;
-        for (const auto& p : toRGBA32F(r->hdr).pixels)
-            for (float c : p) bad += !std::isfinite(c);
-        CHECK(bad == 0);
+        CHECK(nonFinite(r->hdr) == 0);
     }
     const double db = psnr(gl.output, vk.output);
     std::printf("NormalTangentMirrorTest without tangents: OpenGL vs Vulkan PSNR %s dB\n",
