@@ -247,3 +247,33 @@ TEST_CASE("a normal-mapped model without its tangents falls back to a screen-spa
                 std::isinf(db) ? "inf" : std::to_string(db).c_str());
     CHECK(db >= 45.0);
 }
+
+TEST_CASE("the scene's perspective and orthographic cameras both show the square", "[assets][render]") {
+    const Scene scene = loadGltf(model("Cameras/glTF/Cameras.gltf")).scene;
+    REQUIRE(scene.cameras.size() == 2);
+    DeviceDesc desc = test::testDeviceDesc();
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        desc.backend = backend;
+        Device device = Device::create(desc);
+        SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
+        renderer.setScene(scene);
+        Texture output =
+            device.createTexture({.format = Format::RGBA8_SRGB,
+                                  .width = 64,
+                                  .height = 64,
+                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                  .name = "output"});
+        for (int camera = 0; camera < 2; ++camera) {
+            INFO(toString(backend) << " camera " << camera);
+            CommandList commands = device.createCommandList();
+            renderer.render(commands, output, sceneCameraView(scene, camera, 1.0f), RenderSettings{});
+            device.submit(commands);
+            const TextureData image = output.read();
+            // The background is nearly black: the pixels clearly brighter are the square's.
+            size_t lit = 0;
+            for (size_t i = 0; i < image.bytes.size(); i += 4)
+                lit += std::to_integer<int>(image.bytes[i]) > 80;
+            CHECK(lit > 64 * 64 / 20);
+        }
+    }
+}

@@ -68,3 +68,9 @@ foreach(backend opengl vulkan)
   set_tests_properties(tools.default-scene-matches-golden-${backend} PROPERTIES LABELS "tools;golden"
     FIXTURES_REQUIRED default-scene-${backend})
 endforeach()
+
+add_test(NAME tools.viewer-rejects-an-unsupported-sample-count
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-viewer>;--headless;--msaa;3;--size;64x64;--out;${CMAKE_BINARY_DIR}/test-output/msaa3.png"
+          "-DEXPECT=MSAA 3x is not supported by this device; supported: 1" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+set_tests_properties(tools.viewer-rejects-an-unsupported-sample-count PROPERTIES LABELS tools
+  ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
