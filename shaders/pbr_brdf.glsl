@@ -7,11 +7,15 @@ const float kMinRoughness = 0.045;
 // N.V floor: grazing view directions would otherwise divide by zero in the visibility term.
 const float kMinNdotV = 1e-4;
 
-// GGX / Trowbridge-Reitz normal distribution, alpha = roughness^2.
-float distributionGgx(float NdotH, float alpha) {
+// GGX / Trowbridge-Reitz normal distribution, alpha = roughness^2. The denominator's (n.h)^2 (a^2 - 1) + 1 is
+// computed as (n.h)^2 a^2 + |n x h|^2 (Lagrange's identity): 1 - (n.h)^2 cancels catastrophically in fp32 near
+// the highlight of smooth surfaces, |n x h|^2 does not.
+float distributionGgx(vec3 N, vec3 H, float alpha) {
     float a2 = alpha * alpha;
-    float d = NdotH * NdotH * (a2 - 1.0) + 1.0;
-    return a2 / (kPi * d * d);
+    float NdotH = clamp(dot(N, H), 0.0, 1.0);
+    vec3 NxH = cross(N, H);
+    float d = NdotH * NdotH * a2 + dot(NxH, NxH);
+    return d > 0.0 ? a2 / (kPi * d * d) : 0.0;
 }
 
 // Height-correlated Smith visibility V = G / (4 N.L N.V) (Heitz 2014), 0 when the denominator vanishes.
@@ -40,7 +44,6 @@ vec3 brdfTimesCosine(vec3 N, vec3 V, vec3 L, vec3 baseColor, float metallic, flo
     float halfLength = length(halfway);
     // L = -V has no half vector; N stands in, and N.L <= 0 already returned for a front-facing V.
     vec3 H = halfLength > 1e-6 ? halfway / halfLength : N;
-    float NdotH = clamp(dot(N, H), 0.0, 1.0);
     float VdotH = clamp(dot(V, H), 0.0, 1.0);
     float roughness = clamp(perceptualRoughness, kMinRoughness, 1.0);
     float alpha = roughness * roughness;
@@ -48,6 +51,6 @@ vec3 brdfTimesCosine(vec3 N, vec3 V, vec3 L, vec3 baseColor, float metallic, flo
     vec3 F = fresnelSchlick(f0, VdotH);
     vec3 diffuseColor = baseColor * (1.0 - metallic);
     vec3 diffuse = (1.0 - F) * diffuseColor / kPi;
-    vec3 specular = F * distributionGgx(NdotH, alpha) * visibilitySmithGgxCorrelated(NdotL, NdotV, alpha);
+    vec3 specular = F * distributionGgx(N, H, alpha) * visibilitySmithGgxCorrelated(NdotL, NdotV, alpha);
     return (diffuse + specular) * NdotL;
 }

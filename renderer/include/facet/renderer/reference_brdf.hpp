@@ -1,0 +1,77 @@
+// The glTF 2.0 metallic-roughness BRDF in C++, written from the formulas (docs/pbr.md) independently of the
+// GLSL, for the numerical-stability suite and as the CPU ground truth. Templated so that the same code runs
+// in double (the reference) and in float (the precision shaders have).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <glm/glm.hpp>
+
+namespace facet::renderer::reference {
+
+template <class T>
+struct BrdfConstants {
+    static constexpr T pi = T(3.14159265358979323846);
+    static constexpr T minRoughness = T(0.045); // the same floors as the shaders, for the same reasons
+    static constexpr T minNdotV = T(1e-4);
+};
+
+// GGX with the denominator's (n.h)^2 (a^2 - 1) + 1 written as (n.h)^2 a^2 + |n x h|^2 (Lagrange's identity):
+// near the highlight 1 - (n.h)^2 cancels catastrophically in fp32, |n x h|^2 does not.
+template <class T>
+T distributionGgx(const glm::vec<3, T>& n, const glm::vec<3, T>& h, T alpha) {
+    const T a2 = alpha * alpha;
+    const T NdotH = std::clamp(glm::dot(n, h), T(0), T(1));
+    const glm::vec<3, T> cross = glm::cross(n, h);
+    const T d = NdotH * NdotH * a2 + glm::dot(cross, cross);
+    return d > T(0) ? a2 / (BrdfConstants<T>::pi * d * d) : T(0);
+}
+
+template <class T>
+T visibilitySmithGgxCorrelated(T NdotL, T NdotV, T alpha) {
+    const T a2 = alpha * alpha;
+    const T denominator = NdotL * std::sqrt(NdotV * NdotV * (T(1) - a2) + a2) +
+                          NdotV * std::sqrt(NdotL * NdotL * (T(1) - a2) + a2);
+    return denominator > T(0) ? T(0.5) / denominator : T(0);
+}
+
+template <class T>
+glm::vec<3, T> fresnelSchlick(const glm::vec<3, T>& f0, T VdotH) {
+    const T m = std::clamp(T(1) - VdotH, T(0), T(1));
+    const T m5 = m * m * m * m * m;
+    return f0 + (glm::vec<3, T>(T(1)) - f0) * m5;
+}
+
+// f(l, v) (n.l) for unit vectors n, v, l; zero below the horizon.
+template <class T>
+glm::vec<3, T> brdfTimesCosine(const glm::vec<3, T>& n, const glm::vec<3, T>& v, const glm::vec<3, T>& l,
+                               const glm::vec<3, T>& baseColor, T metallic, T perceptualRoughness) {
+    using V3 = glm::vec<3, T>;
+    const T NdotL = glm::dot(n, l);
+    if (!(NdotL > T(0))) return V3(T(0));
+    const T NdotV = std::max(glm::dot(n, v), BrdfConstants<T>::minNdotV);
+    const V3 sum = l + v;
+    const T length = glm::length(sum);
+    const V3 h = length > T(1e-6) ? sum / length : n;
+    const T VdotH = std::clamp(glm::dot(v, h), T(0), T(1));
+    const T roughness = std::clamp(perceptualRoughness, BrdfConstants<T>::minRoughness, T(1));
+    const T alpha = roughness * roughness;
+    const V3 f0 = glm::mix(V3(T(0.04)), baseColor, metallic);
+    const V3 F = fresnelSchlick(f0, VdotH);
+    const V3 diffuse = (V3(T(1)) - F) * (baseColor * (T(1) - metallic)) / BrdfConstants<T>::pi;
+    const V3 specular =
+        F * (distributionGgx(n, h, alpha) * visibilitySmithGgxCorrelated(NdotL, NdotV, alpha));
+    return (diffuse + specular) * NdotL;
+}
+
+// Directional albedo: the integral of f (n.l) over the hemisphere for a view at `NdotV`, by stratified
+// importance sampling (GGX half vectors for the specular lobe, cosine-weighted directions for the diffuse
+// one), in double.
+struct Albedo {
+    double specular = 0, diffuse = 0;
+    double total() const { return specular + diffuse; }
+};
+Albedo directionalAlbedo(double NdotV, double perceptualRoughness, const glm::dvec3& baseColor,
+                         double metallic, int samplesPerAxis = 256);
+
+} // namespace facet::renderer::reference

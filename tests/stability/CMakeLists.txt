@@ -1,0 +1,11 @@
+# Numerical stability (label `stability`): CPU sweeps of the shading functions; GPU runs join in this folder.
+add_executable(facet-stability-tests ../unit/main.cpp test_brdf_stability.cpp)
+target_link_libraries(facet-stability-tests PRIVATE facet_test_support facet_reference)
+catch_discover_tests(facet-stability-tests TEST_PREFIX "stability." EXTRA_ARGS --warn NoTests PROPERTIES LABELS stability)
+
+# On both backends (the cross-backend runner: skipped unless both start).
+add_executable(facet-stability-gpu-tests ../cross_backend/main.cpp test_gpu_stability.cpp)
+target_link_libraries(facet-stability-gpu-tests PRIVATE facet_test_support facet_reference facet_renderer)
+target_compile_definitions(facet-stability-gpu-tests PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(facet-stability-gpu-tests TEST_PREFIX "stability-gpu." EXTRA_ARGS --warn NoTests
+  PROPERTIES LABELS stability SKIP_RETURN_CODE 77)
