@@ -187,5 +187,6 @@ void main() {
     emissive *= texture(emissiveMap, uvFor(4, material.texCoordSets2.x)).rgb;
 #endif
     color += emissive;
-    outColor = vec4(color, baseColor.a);
+    // The largest half float: HDR targets of either precision never hold an infinity, whatever the lights.
+    outColor = vec4(min(color, vec3(65504.0)), baseColor.a);
 }

@@ -131,6 +131,7 @@ struct SceneRenderer::Impl {
 
     // Targets, made once per size and sample count.
     uint32_t width = 0, height = 0, samples = 0;
+    Format hdrFormat = Format::Undefined;
     Texture hdr, hdrResolved, depth;
     Sampler nearest;
     bool warnedLights = false;
@@ -233,21 +234,23 @@ struct SceneRenderer::Impl {
         // Textures are made on first use, so that unused images cost nothing.
     }
 
-    void ensureTargets(uint32_t w, uint32_t h, uint32_t msaa) {
-        if (w == width && h == height && msaa == samples) return;
+    void ensureTargets(uint32_t w, uint32_t h, uint32_t msaa, Format format) {
+        if (w == width && h == height && msaa == samples && format == hdrFormat) return;
+        if (format != Format::RGBA16_FLOAT && format != Format::RGBA32_FLOAT)
+            fail(ErrorCode::InvalidArgument, "the HDR target must be RGBA16_FLOAT or RGBA32_FLOAT, not " + std::string(toString(format)));
         const Capabilities& caps = device.capabilities();
-        if (!caps.supportsSampleCount(Format::RGBA16_FLOAT, msaa) ||
+        if (!caps.supportsSampleCount(format, msaa) ||
             !caps.supportsSampleCount(Format::D32_FLOAT, msaa)) {
             std::string list;
-            for (uint32_t s : caps.sampleCounts(Format::RGBA16_FLOAT))
+            for (uint32_t s : caps.sampleCounts(format))
                 if (caps.supportsSampleCount(Format::D32_FLOAT, s))
                     list += (list.empty() ? "" : ", ") + std::to_string(s);
             fail(ErrorCode::Unsupported,
                  "MSAA " + std::to_string(msaa) + "x is not supported by this device; supported: " + list);
         }
-        width = w, height = h, samples = msaa;
+        width = w, height = h, samples = msaa, hdrFormat = format;
         const TextureUsage target = TextureUsage::RenderTarget | TextureUsage::TransferSrc;
-        hdr = device.createTexture({.format = Format::RGBA16_FLOAT,
+        hdr = device.createTexture({.format = format,
                                     .width = w,
                                     .height = h,
                                     .samples = msaa,
@@ -259,7 +262,7 @@ struct SceneRenderer::Impl {
                                       .samples = msaa,
                                       .usage = TextureUsage::RenderTarget,
                                       .name = "depth"});
-        hdrResolved = msaa > 1 ? device.createTexture({.format = Format::RGBA16_FLOAT,
+        hdrResolved = msaa > 1 ? device.createTexture({.format = format,
                                                        .width = w,
                                                        .height = h,
                                                        .usage = target | TextureUsage::Sampled,
@@ -285,7 +288,7 @@ struct SceneRenderer::Impl {
             d.vertexLayout.attributes.push_back({input.location, input.location, formats[input.location], 0});
         d.cullMode = variant.doubleSided ? CullMode::None : CullMode::Back;
         d.depth = {.testEnable = true, .writeEnable = !variant.blend, .compare = CompareOp::LessOrEqual};
-        d.colorFormats = {Format::RGBA16_FLOAT};
+        d.colorFormats = {hdrFormat};
         if (variant.blend) {
             BlendState b = BlendState::alpha();
             d.blend = {b};
@@ -365,7 +368,7 @@ struct SceneRenderer::Impl {
 
     FrameStats render(CommandList& cmd, Texture& output, const View& view, const RenderSettings& settings) {
         if (!scene) fail(ErrorCode::InvalidUsage, "SceneRenderer::render before setScene");
-        ensureTargets(output.width(), output.height(), settings.msaa);
+        ensureTargets(output.width(), output.height(), settings.msaa, settings.hdrFormat);
         FrameStats stats;
         stats.lights = writeFrame(view, settings);
 

@@ -2,11 +2,13 @@
 // them.
 #include "facet/facet.hpp"
 #include "facet/renderer/reference_brdf.hpp"
+#include "facet/renderer/scene_renderer.hpp"
 #include "test_context.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
 
 using namespace facet;
 
@@ -81,4 +83,136 @@ TEST_CASE("the shaders' BRDF matches the double-precision reference within 1e-3 
         CHECK(worst <= 1e-3);
         CHECK(device.stats().validationErrors + device.stats().validationWarnings == 0);
     }
+}
+
+namespace {
+
+using namespace facet::renderer;
+
+// A primitive from positions, with the given normals (may be zero) and constant UVs.
+Primitive triangles(std::vector<glm::vec3> positions, glm::vec3 normal, int material) {
+    Primitive p;
+    p.positions = std::move(positions);
+    p.normals.assign(p.positions.size(), normal);
+    p.uv0.assign(p.positions.size(), glm::vec2(0.5f)); // constant: zero UV derivatives under the normal map
+    for (uint32_t i = 0; i < p.positions.size(); ++i) p.indices.push_back(i);
+    p.material = material;
+    for (const glm::vec3& v : p.positions) p.bounds.add(v);
+    return p;
+}
+
+// Everything that has broken shading code before, in one scene, around `origin`.
+Scene stressScene(glm::vec3 origin) {
+    Scene s;
+    Material mirror; // roughness 0 metal
+    mirror.metallicFactor = 1.0f;
+    mirror.roughnessFactor = 0.0f;
+    Material glossy; // roughness 0 dielectric, normal-mapped without tangents
+    glossy.metallicFactor = 0.0f;
+    glossy.roughnessFactor = 0.0f;
+    glossy.normal.texture = 0;
+    glossy.doubleSided = true;
+    s.materials = {mirror, glossy};
+    Image bumps{"bumps", 2, 2, {255, 128, 128, 255, 128, 255, 128, 255, 0, 128, 128, 255, 128, 0, 128, 255}};
+    s.images.push_back(bumps);
+    s.textures.push_back({0, {}});
+    const glm::vec3 o = origin;
+    Mesh mesh;
+    mesh.name = "stress";
+    // A large floor seen at a grazing angle.
+    mesh.primitives.push_back(
+        triangles({o + glm::vec3(-50, 0, -50), o + glm::vec3(-50, 0, 50), o + glm::vec3(50, 0, 50),
+                   o + glm::vec3(-50, 0, -50), o + glm::vec3(50, 0, 50), o + glm::vec3(50, 0, -50)},
+                  {0, 1, 0}, 0));
+    // A wall with zero-length normals, a zero-area triangle and slivers.
+    mesh.primitives.push_back(triangles(
+        {o + glm::vec3(-1, 0, -2), o + glm::vec3(1, 0, -2), o + glm::vec3(1, 2, -2)}, glm::vec3(0), 1));
+    mesh.primitives.push_back(
+        triangles({o + glm::vec3(0, 1, -1), o + glm::vec3(0, 1, -1), o + glm::vec3(0, 1, -1)}, {0, 0, 1}, 1));
+    mesh.primitives.push_back(triangles(
+        {o + glm::vec3(-2, 0.5f, -1), o + glm::vec3(2, 0.5f, -1), o + glm::vec3(2, 0.5f + 1e-6f, -1)},
+        {0, 0, 1}, 1));
+    mesh.primitives.push_back(triangles(
+        {o + glm::vec3(-2, 1.5f, -1), o + glm::vec3(2, 1.5f, -1), o + glm::vec3(-2, 1.5f, -1.0f + 1e-7f)},
+        {0, 1, 0}, 0));
+    s.meshes.push_back(mesh);
+    Node geometry;
+    geometry.mesh = 0;
+    s.nodes.push_back(geometry);
+    // Extreme lights: a 1e30 lux sun, a point light of 1e30 cd standing on the floor, and a dim spot at the
+    // wall.
+    Light sun;
+    sun.intensity = 1e30f;
+    Light point;
+    point.type = Light::Type::Point;
+    point.intensity = 1e30f;
+    Light spot;
+    spot.type = Light::Type::Spot;
+    spot.intensity = 1e-30f;
+    spot.range = 5.0f;
+    s.lights = {sun, point, spot};
+    for (int i = 0; i < 3; ++i) {
+        Node n;
+        n.light = i;
+        n.translation = i == 1 ? o : o + glm::vec3(0, 1, 0);
+        n.rotation = glm::quat(glm::vec3(-0.3f, 0.2f, 0.0f));
+        s.nodes.push_back(n);
+    }
+    s.roots = {0, 1, 2, 3};
+    s.touch();
+    return s;
+}
+
+} // namespace
+
+TEST_CASE("a scene built to break the shading renders no NaN or infinity on either backend",
+          "[stability][gpu]") {
+    // RGBA32F as the numerics demand; RGBA16F too, the renderer's default, where 1e30 lights overflow a half
+    // float unless the shader keeps radiance finite.
+    for (const Format hdrFormat : {Format::RGBA32_FLOAT, Format::RGBA16_FLOAT})
+        for (const glm::vec3 origin : {glm::vec3(0), glm::vec3(1e6f, 0, 1e6f)}) {
+            const Scene scene = stressScene(origin);
+            for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+                INFO(toString(backend) << ", " << toString(hdrFormat) << ", geometry around (" << origin.x
+                                       << ", 0, " << origin.z << ")");
+                Device device = Device::create(deviceFor(backend));
+                size_t bad = 0, pixels = 0;
+                float largest = 0;
+                {
+                    SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
+                    renderer.setScene(scene);
+                    Texture output =
+                        device.createTexture({.format = Format::RGBA8_SRGB,
+                                              .width = 96,
+                                              .height = 64,
+                                              .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                              .name = "out"});
+                    // The camera beside the geometry, just above the floor (grazing), with a near/far ratio
+                    // of 1e6.
+                    View view;
+                    view.position = origin + glm::vec3(0, 0.05f, 3);
+                    view.view =
+                        glm::lookAt(view.position, origin + glm::vec3(0, 0.05f, -10), glm::vec3(0, 1, 0));
+                    view.projection = glm::perspectiveRH_ZO(1.2f, 1.5f, 1e-3f, 1e3f);
+                    RenderSettings settings;
+                    settings.hdrFormat = hdrFormat;
+                    CommandList commands = device.createCommandList();
+                    renderer.render(commands, output, view, settings);
+                    device.submit(commands);
+                    for (const auto& p : toRGBA32F(renderer.hdrImage().read()).pixels) {
+                        ++pixels;
+                        for (float c : p) {
+                            bad += !std::isfinite(c);
+                            if (std::isfinite(c)) largest = std::max(largest, c);
+                        }
+                    }
+                }
+                std::printf(
+                    "%s, %s, stress scene at %g: %zu of %zu HDR pixels non-finite, largest value %g\n",
+                    toString(backend), std::string(toString(hdrFormat)).c_str(), double(origin.x), bad,
+                    pixels, double(largest));
+                CHECK(bad == 0);
+                CHECK(device.stats().validationErrors + device.stats().validationWarnings == 0);
+            }
+        }
 }

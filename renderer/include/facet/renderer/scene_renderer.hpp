@@ -24,6 +24,7 @@ struct RenderSettings {
     float exposure = 1.0f;
     glm::vec3 ambient{0.08f};
     bool defaultLight = true; // scenes without lights of their own get a 3 lux key light
+    Format hdrFormat = Format::RGBA16_FLOAT;  // or RGBA32_FLOAT
 };
 
 struct View {
@@ -55,7 +56,7 @@ public:
     // hand).
     FrameStats render(CommandList& commands, Texture& output, const View& view,
                       const RenderSettings& settings);
-    // The resolved HDR image of the last frame (RGBA16_FLOAT).
+    // The resolved HDR image of the last frame (RenderSettings::hdrFormat).
     const Texture& hdrImage() const;
 
 private:
