@@ -5,13 +5,14 @@ add_library(facet_renderer STATIC
   src/gltf_loader.cpp
   src/material_variant.cpp
   src/scene.cpp
+  src/scene_lights.cpp
   src/scene_renderer.cpp)
 target_include_directories(facet_renderer PUBLIC include)
 
 # The CPU ground truth: the BRDF from its formulas, independent of the shaders. No RHI.
-add_library(facet_reference STATIC src/reference_brdf.cpp)
+add_library(facet_reference STATIC src/reference_brdf.cpp src/reference_renderer.cpp)
 target_include_directories(facet_reference PUBLIC include)
-target_link_libraries(facet_reference PUBLIC facet_warnings glm::glm)
+target_link_libraries(facet_reference PUBLIC facet_renderer glm::glm)
 target_compile_definitions(facet_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
 target_link_libraries(facet_renderer PUBLIC facet glm::glm PRIVATE PkgConfig::STB)
 # tinygltf's implementation is third-party code: its warnings are not ours to fix.

@@ -6,7 +6,7 @@ const int kMaxLights = 8;
 struct LightData {
     vec4 positionRange;   // xyz position, w range (0: infinite)
     vec4 directionType;   // xyz direction the light shines along, w: 0 directional, 1 point, 2 spot
-    vec4 colorIntensity;  // rgb colour, a intensity (lux or candela)
+    vec4 colorIntensity;  // rgb colour times intensity (lux or candela), a a further scale (the renderer writes 1)
     vec4 cone;            // x angle scale, y angle offset (spot lights)
 };
 

@@ -2,6 +2,7 @@
 
 #include "facet/error.hpp"
 #include "facet/log.hpp"
+#include "facet/renderer/scene_lights.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -237,10 +238,10 @@ struct SceneRenderer::Impl {
     void ensureTargets(uint32_t w, uint32_t h, uint32_t msaa, Format format) {
         if (w == width && h == height && msaa == samples && format == hdrFormat) return;
         if (format != Format::RGBA16_FLOAT && format != Format::RGBA32_FLOAT)
-            fail(ErrorCode::InvalidArgument, "the HDR target must be RGBA16_FLOAT or RGBA32_FLOAT, not " + std::string(toString(format)));
+            fail(ErrorCode::InvalidArgument,
+                 "the HDR target must be RGBA16_FLOAT or RGBA32_FLOAT, not " + std::string(toString(format)));
         const Capabilities& caps = device.capabilities();
-        if (!caps.supportsSampleCount(format, msaa) ||
-            !caps.supportsSampleCount(Format::D32_FLOAT, msaa)) {
+        if (!caps.supportsSampleCount(format, msaa) || !caps.supportsSampleCount(Format::D32_FLOAT, msaa)) {
             std::string list;
             for (uint32_t s : caps.sampleCounts(format))
                 if (caps.supportsSampleCount(Format::D32_FLOAT, s))
@@ -320,47 +321,22 @@ struct SceneRenderer::Impl {
         f.viewProjection = view.projection * view.view;
         f.cameraPosition = glm::vec4(view.position, 1.0f);
         f.ambient = glm::vec4(settings.ambient, 0.0f);
-        // Directional lights first, then the strongest others: beyond eight, the weakest are dropped.
-        std::vector<std::pair<float, LightData>> candidates;
-        for (size_t n = 0; n < scene->nodes.size(); ++n) {
-            const int index = scene->nodes[n].light;
-            if (index < 0) continue;
-            const Light& l = scene->lights[size_t(index)];
-            const glm::mat4& world = scene->world(int(n));
-            LightData d{};
-            d.positionRange = glm::vec4(glm::vec3(world[3]), l.range);
-            const glm::vec3 direction = glm::normalize(glm::vec3(world * glm::vec4(0, 0, -1, 0)));
-            d.directionType = glm::vec4(direction, l.type == Light::Type::Directional ? 0.0f
-                                                   : l.type == Light::Type::Point     ? 1.0f
-                                                                                      : 2.0f);
-            d.colorIntensity = glm::vec4(l.color, l.intensity);
-            const float scale =
-                1.0f / std::max(0.001f, std::cos(l.innerConeAngle) - std::cos(l.outerConeAngle));
-            d.cone = {scale, -std::cos(l.outerConeAngle) * scale, 0, 0};
-            const float rank =
-                l.type == Light::Type::Directional ? std::numeric_limits<float>::max() : l.intensity;
-            candidates.emplace_back(rank, d);
-        }
-        if (candidates.empty() && settings.defaultLight) {
-            // A scene without lights gets a key light from over the viewer's left shoulder.
-            const glm::mat4 camera = glm::inverse(view.view);
-            const glm::vec3 right = glm::vec3(camera[0]), up = glm::vec3(camera[1]),
-                            back = glm::vec3(camera[2]);
-            LightData key{};
-            key.directionType = glm::vec4(glm::normalize(right * 0.4f - up * 0.7f - back * 0.6f), 0.0f);
-            key.colorIntensity = glm::vec4(1.0f, 1.0f, 1.0f, 3.0f);
-            candidates.emplace_back(0.0f, key);
-        }
-        std::stable_sort(candidates.begin(), candidates.end(),
-                         [](const auto& a, const auto& b) { return a.first > b.first; });
-        if (candidates.size() > kMaxLights && !warnedLights) {
+        const FrameLights frameLights = collectLights(*scene, view.view, settings.defaultLight, kMaxLights);
+        if (frameLights.dropped && !warnedLights) {
             log(LogLevel::Warning,
-                "the scene has " + std::to_string(candidates.size()) +
+                "the scene has " + std::to_string(frameLights.lights.size() + frameLights.dropped) +
                     " lights; the renderer keeps the directional ones and then the most intense, 8 in all");
             warnedLights = true;
         }
-        const size_t count = std::min<size_t>(candidates.size(), kMaxLights);
-        for (size_t i = 0; i < count; ++i) f.lights[i] = candidates[i].second;
+        const size_t count = frameLights.lights.size();
+        for (size_t i = 0; i < count; ++i) {
+            const WorldLight& w = frameLights.lights[i];
+            const float type = w.type == Light::Type::Directional ? 0.0f
+                               : w.type == Light::Type::Point     ? 1.0f
+                                                                  : 2.0f;
+            f.lights[i] = {glm::vec4(w.position, w.range), glm::vec4(w.direction, type),
+                           glm::vec4(w.radiantColor, 1.0f), glm::vec4(w.coneScale, w.coneOffset, 0, 0)};
+        }
         f.lightCount = glm::ivec4(int(count), 0, 0, 0);
         frameUniforms.upload(&f, sizeof f);
         return uint32_t(count);

@@ -1,5 +1,7 @@
 // The renderer on both backends, on scenes whose output is known exactly.
 #include "facet/facet.hpp"
+#include "facet/renderer/default_scene.hpp"
+#include "facet/renderer/reference_renderer.hpp"
 #include "facet/renderer/scene_renderer.hpp"
 #include "image_compare.hpp"
 #include "test_context.hpp"
@@ -125,5 +127,58 @@ TEST_CASE("a lit Lambertian plane facing a head-on sun reflects E c (1 - F) / pi
         test::requireImage(
             image, [&](uint32_t, uint32_t) { return expected; }, 1.0f / 255 + 1e-4f);
         CHECK(stats.validationErrors + stats.validationWarnings == 0);
+    }
+}
+
+TEST_CASE("the GPU renderer agrees with the CPU reference on the default scene",
+          "[renderer-gpu][reference]") {
+    const Scene scene = makeDefaultScene();
+    constexpr uint32_t kWidth = 160, kHeight = 90;
+    const View view = frameBounds(scene.worldBounds(), float(kWidth) / float(kHeight), 0.3f, 0.3f, 0.75f);
+    ReferenceSettings reference;
+    reference.width = kWidth;
+    reference.height = kHeight;
+    reference.samplesPerPixel = 16;
+    const ImageRGBA32F truth =
+        toneMap(renderReference(scene, view, reference), ToneMapper::KhronosNeutral, 1.0f);
+    writePng(std::filesystem::path(std::getenv("FACET_TEST_OUTPUT")) / "reference" /
+                 "default-scene-reference.png",
+             truth);
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        DeviceDesc desc = test::testDeviceDesc();
+        desc.backend = backend;
+        Device device = Device::create(desc);
+        SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
+        renderer.setScene(scene);
+        Texture output =
+            device.createTexture({.format = Format::RGBA8_SRGB,
+                                  .width = kWidth,
+                                  .height = kHeight,
+                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                  .name = "out"});
+        CommandList commands = device.createCommandList();
+        renderer.render(commands, output, view, RenderSettings{});
+        device.submit(commands);
+        const ImageRGBA32F gpu = toRGBA32F(output.read());
+        writePng(std::filesystem::path(std::getenv("FACET_TEST_OUTPUT")) / "reference" /
+                     ("default-scene-" + std::string(toString(backend)) + ".png"),
+                 gpu);
+        double squared = 0;
+        size_t within = 0;
+        for (size_t i = 0; i < gpu.pixels.size(); ++i) {
+            float worst = 0;
+            for (int c = 0; c < 3; ++c) {
+                const double d = double(gpu.pixels[i][c]) - double(truth.pixels[i][c]);
+                squared += d * d;
+                worst = std::max(worst, float(std::fabs(d)));
+            }
+            within += worst <= 4.0f / 255;
+        }
+        const double psnr = 10 * std::log10(1.0 / (squared / double(gpu.pixels.size() * 3)));
+        std::printf("%s against the CPU reference (16 spp): PSNR %.2f dB, %.1f%% of pixels within 4/255\n",
+                    toString(backend), psnr, 100.0 * double(within) / double(gpu.pixels.size()));
+        // Measured 30.8 dB on Mesa: most of the difference is the floor checker, which the GPU minifies
+        // through mipmaps and the reference by averaging 16 samples of the base level.
+        CHECK(psnr >= 28.0);
     }
 }

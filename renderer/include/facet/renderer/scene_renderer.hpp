@@ -23,8 +23,8 @@ struct RenderSettings {
     ToneMapper toneMapper = ToneMapper::KhronosNeutral;
     float exposure = 1.0f;
     glm::vec3 ambient{0.08f};
-    bool defaultLight = true; // scenes without lights of their own get a 3 lux key light
-    Format hdrFormat = Format::RGBA16_FLOAT;  // or RGBA32_FLOAT
+    bool defaultLight = true;                // scenes without lights of their own get a 3 lux key light
+    Format hdrFormat = Format::RGBA16_FLOAT; // or RGBA32_FLOAT
 };
 
 struct View {

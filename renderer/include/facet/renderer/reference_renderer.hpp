@@ -1,0 +1,35 @@
+// The CPU ground truth: the same scene, camera, lights, materials and textures as SceneRenderer, rendered in
+// double precision by casting rays against the triangles (through a BVH) with stratified supersampling, and
+// shaded with reference_brdf.hpp — no code shared with the shaders.
+//
+// What it models: the glTF BRDF per light, the ambient term times occlusion, emission, base-colour and vertex
+// colours, normal maps (supplied tangents, else the triangle's own UV frame), alpha MASK (rays pass where
+// alpha is below the cutoff) and BLEND (composited front to back along the ray), single-sided culling. What
+// it does not: texture filtering beyond bilinear sampling of the base level (supersampling integrates the
+// rest), shadows (the GPU renderer has none either), anything the forward pass does not do.
+#pragma once
+
+#include "facet/image.hpp"
+#include "facet/renderer/scene.hpp"
+#include "facet/renderer/scene_renderer.hpp"
+
+namespace facet::renderer {
+
+struct ReferenceSettings {
+    uint32_t width = 0, height = 0;
+    uint32_t samplesPerPixel = 64; // rounded down to a square: stratified in an n x n grid
+    glm::dvec3 ambient{0.08};
+    bool defaultLight = true;
+    glm::dvec3 background{0.02, 0.02, 0.025}; // the GPU renderer's clear colour
+};
+
+// Linear HDR radiance, rows from the top.
+ImageRGBA32F renderReference(const Scene& scene, const View& view, const ReferenceSettings& settings);
+
+// The GPU renderer's tone mapping and sRGB encoding in C++, for comparing tone-mapped images.
+ImageRGBA32F toneMap(const ImageRGBA32F& hdr, ToneMapper mapper, float exposure);
+
+// Portable float map (little-endian, rows from the bottom as the format wants).
+void writePfm(const std::filesystem::path& path, const ImageRGBA32F& image);
+
+} // namespace facet::renderer

@@ -1,0 +1,441 @@
+#include "facet/renderer/reference_renderer.hpp"
+
+#include "facet/error.hpp"
+#include "facet/renderer/reference_brdf.hpp"
+#include "facet/renderer/scene_lights.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace facet::renderer {
+namespace {
+
+using glm::dvec2;
+using glm::dvec3;
+using glm::dvec4;
+
+constexpr double kMaxRadiance = 65504.0; // as the shaders: the largest half float
+
+double srgbToLinear(double v) {
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+double linearToSrgb(double v) {
+    return v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+}
+
+double wrap(double t, WrapMode mode) {
+    switch (mode) {
+    case WrapMode::Repeat:
+        return t - std::floor(t);
+    case WrapMode::MirroredRepeat: {
+        const double m = std::fmod(std::fabs(t), 2.0);
+        return m > 1.0 ? 2.0 - m : m;
+    }
+    case WrapMode::ClampToEdge:
+        return std::clamp(t, 0.0, 1.0);
+    }
+    return t;
+}
+
+struct TextureSampler {
+    const Image* image = nullptr;
+    SamplerDesc sampler;
+    // Bilinear on the base level, sRGB decoded per texel before filtering (as the GPU does).
+    dvec4 sample(dvec2 uv, bool srgb) const {
+        const int w = int(image->width), h = int(image->height);
+        auto texel = [&](int x, int y) {
+            auto clampOrWrap = [](int i, int n, WrapMode m) {
+                if (m == WrapMode::ClampToEdge) return std::clamp(i, 0, n - 1);
+                if (m == WrapMode::Repeat) return ((i % n) + n) % n;
+                const int period = 2 * n, k = ((i % period) + period) % period;
+                return k < n ? k : period - 1 - k;
+            };
+            x = clampOrWrap(x, w, sampler.wrapU);
+            y = clampOrWrap(y, h, sampler.wrapV);
+            const uint8_t* p = &image->rgba[(size_t(y) * size_t(w) + size_t(x)) * 4];
+            dvec4 c(p[0] / 255.0, p[1] / 255.0, p[2] / 255.0, p[3] / 255.0);
+            if (srgb) c = dvec4(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b), c.a);
+            return c;
+        };
+        const double u = wrap(uv.x, sampler.wrapU) * w - 0.5, v = wrap(uv.y, sampler.wrapV) * h - 0.5;
+        const int x0 = int(std::floor(u)), y0 = int(std::floor(v));
+        const double fx = u - x0, fy = v - y0;
+        return glm::mix(glm::mix(texel(x0, y0), texel(x0 + 1, y0), fx),
+                        glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), fx), fy);
+    }
+};
+
+struct Vertex {
+    dvec3 position, normal;
+    dvec4 tangent{0.0};
+    dvec2 uv0{0.0}, uv1{0.0};
+    dvec4 color{1.0};
+};
+
+struct Triangle {
+    std::array<uint32_t, 3> v;
+    int material;
+    bool hasTangents;
+    bool mirrored; // the node's transform flips winding
+};
+
+struct BvhNode {
+    dvec3 min, max;
+    uint32_t first = 0, count = 0; // leaf: triangles [first, first + count)
+    uint32_t right = 0;            // inner: the left child follows this node
+};
+
+struct Hit {
+    double t = std::numeric_limits<double>::infinity();
+    uint32_t triangle = 0;
+    double u = 0, v = 0;
+};
+
+class Tracer {
+public:
+    Tracer(const Scene& scene) : scene_(scene) {
+        for (size_t n = 0; n < scene.nodes.size(); ++n) {
+            const int mesh = scene.nodes[n].mesh;
+            if (mesh < 0) continue;
+            const glm::dmat4 world(scene.world(int(n)));
+            const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(world)));
+            const bool mirrored = glm::determinant(glm::dmat3(world)) < 0;
+            for (const Primitive& p : scene.meshes[size_t(mesh)].primitives) {
+                const auto base = uint32_t(vertices_.size());
+                for (size_t i = 0; i < p.positions.size(); ++i) {
+                    Vertex v;
+                    v.position = dvec3(world * dvec4(dvec3(p.positions[i]), 1.0));
+                    v.normal = normalMatrix * dvec3(p.normals[i]);
+                    if (!p.tangents.empty())
+                        v.tangent = dvec4(glm::dmat3(world) * dvec3(p.tangents[i]), p.tangents[i].w);
+                    if (!p.uv0.empty()) v.uv0 = dvec2(p.uv0[i]);
+                    if (!p.uv1.empty()) v.uv1 = dvec2(p.uv1[i]);
+                    if (!p.colors.empty()) v.color = dvec4(p.colors[i]);
+                    vertices_.push_back(v);
+                }
+                for (size_t t = 0; t + 2 < p.indices.size(); t += 3)
+                    triangles_.push_back(
+                        {{base + p.indices[t], base + p.indices[t + 1], base + p.indices[t + 2]},
+                         p.material,
+                         !p.tangents.empty(),
+                         mirrored});
+            }
+        }
+        order_.resize(triangles_.size());
+        for (uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
+        centroids_.resize(triangles_.size());
+        for (size_t i = 0; i < triangles_.size(); ++i)
+            centroids_[i] =
+                (position(triangles_[i], 0) + position(triangles_[i], 1) + position(triangles_[i], 2)) / 3.0;
+        if (!triangles_.empty()) build(0, uint32_t(triangles_.size()));
+        std::vector<Triangle> sorted;
+        for (uint32_t i : order_) sorted.push_back(triangles_[i]);
+        triangles_ = std::move(sorted);
+    }
+
+    const dvec3& position(const Triangle& t, int k) const { return vertices_[t.v[size_t(k)]].position; }
+    const Triangle& triangle(uint32_t i) const { return triangles_[i]; }
+    const Vertex& vertex(uint32_t i) const { return vertices_[i]; }
+
+    // The closest triangle hit along the ray beyond tMin.
+    Hit closest(const dvec3& origin, const dvec3& dir, double tMin) const {
+        Hit hit;
+        if (nodes_.empty()) return hit;
+        const dvec3 inv(1.0 / dir.x, 1.0 / dir.y, 1.0 / dir.z);
+        uint32_t stack[64];
+        int top = 0;
+        stack[top++] = 0;
+        while (top) {
+            const BvhNode& node = nodes_[stack[--top]];
+            if (!slab(node, origin, inv, tMin, hit.t)) continue;
+            if (node.count) {
+                for (uint32_t i = node.first; i < node.first + node.count; ++i)
+                    intersect(i, origin, dir, tMin, hit);
+            } else {
+                const uint32_t self = uint32_t(&node - nodes_.data());
+                stack[top++] = node.right;
+                stack[top++] = self + 1;
+            }
+        }
+        return hit;
+    }
+
+private:
+    uint32_t build(uint32_t first, uint32_t count) {
+        const auto index = uint32_t(nodes_.size());
+        nodes_.emplace_back();
+        dvec3 mn(std::numeric_limits<double>::max()), mx(-std::numeric_limits<double>::max());
+        dvec3 cmn = mn, cmx = mx;
+        for (uint32_t i = first; i < first + count; ++i) {
+            const Triangle& t = triangles_[order_[i]];
+            for (int k = 0; k < 3; ++k) mn = glm::min(mn, position(t, k)), mx = glm::max(mx, position(t, k));
+            cmn = glm::min(cmn, centroids_[order_[i]]), cmx = glm::max(cmx, centroids_[order_[i]]);
+        }
+        nodes_[index].min = mn;
+        nodes_[index].max = mx;
+        if (count <= 4) {
+            nodes_[index].first = first;
+            nodes_[index].count = count;
+            return index;
+        }
+        const dvec3 extent = cmx - cmn;
+        const int axis = extent.x > extent.y ? (extent.x > extent.z ? 0 : 2) : (extent.y > extent.z ? 1 : 2);
+        const uint32_t half = count / 2;
+        std::nth_element(order_.begin() + first, order_.begin() + first + half,
+                         order_.begin() + first + count,
+                         [&](uint32_t a, uint32_t b) { return centroids_[a][axis] < centroids_[b][axis]; });
+        build(first, half);
+        const uint32_t right = build(first + half, count - half);
+        nodes_[index].right = right;
+        return index;
+    }
+
+    static bool slab(const BvhNode& n, const dvec3& o, const dvec3& inv, double tMin, double tMax) {
+        for (int a = 0; a < 3; ++a) {
+            double t0 = (n.min[a] - o[a]) * inv[a], t1 = (n.max[a] - o[a]) * inv[a];
+            if (t0 > t1) std::swap(t0, t1);
+            tMin = std::max(tMin, t0);
+            tMax = std::min(tMax, t1);
+            if (tMax < tMin) return false;
+        }
+        return true;
+    }
+
+    void intersect(uint32_t index, const dvec3& o, const dvec3& d, double tMin, Hit& hit) const {
+        const Triangle& tri = triangles_[index];
+        const dvec3 e1 = position(tri, 1) - position(tri, 0), e2 = position(tri, 2) - position(tri, 0);
+        const dvec3 p = glm::cross(d, e2);
+        const double det = glm::dot(e1, p);
+        if (std::fabs(det) < 1e-300) return; // zero-area or edge-on
+        const double invDet = 1.0 / det;
+        const dvec3 s = o - position(tri, 0);
+        const double u = glm::dot(s, p) * invDet;
+        if (u < 0 || u > 1) return;
+        const dvec3 q = glm::cross(s, e1);
+        const double v = glm::dot(d, q) * invDet;
+        if (v < 0 || u + v > 1) return;
+        const double t = glm::dot(e2, q) * invDet;
+        if (t > tMin && t < hit.t) hit = {t, index, u, v};
+    }
+
+    const Scene& scene_;
+    std::vector<Vertex> vertices_;
+    std::vector<Triangle> triangles_;
+    std::vector<uint32_t> order_;
+    std::vector<dvec3> centroids_;
+    std::vector<BvhNode> nodes_;
+};
+
+class Shader {
+public:
+    Shader(const Scene& scene, const Tracer& tracer, const ReferenceSettings& settings, const View& view)
+        : scene_(scene), tracer_(tracer), settings_(settings), camera_(view.position),
+          lights_(collectLights(scene, view.view, settings.defaultLight, 8).lights) {}
+
+    // Radiance along a camera ray, compositing blended surfaces front to back.
+    dvec3 trace(const dvec3& origin, const dvec3& dir) const {
+        dvec3 color(0.0);
+        double transmittance = 1.0;
+        double tMin = 0.0;
+        for (int layer = 0; layer < 32 && transmittance > 1e-6; ++layer) {
+            const Hit hit = tracer_.closest(origin, dir, tMin);
+            if (!std::isfinite(hit.t)) break;
+            tMin = hit.t * (1 + 1e-9) + 1e-12;
+            double alpha = 1.0;
+            const auto surface = shade(hit, origin + dir * hit.t, dir, alpha);
+            if (!surface) continue; // culled or masked out: the ray goes on
+            color += transmittance * alpha * *surface;
+            transmittance *= 1.0 - alpha;
+        }
+        return color + transmittance * settings_.background;
+    }
+
+private:
+    std::optional<dvec3> shade(const Hit& hit, const dvec3& point, const dvec3& dir, double& alpha) const {
+        static const Material kDefault;
+        const Triangle& tri = tracer_.triangle(hit.triangle);
+        const Material& m = tri.material >= 0 ? scene_.materials[size_t(tri.material)] : kDefault;
+        const Vertex& a = tracer_.vertex(tri.v[0]);
+        const Vertex& b = tracer_.vertex(tri.v[1]);
+        const Vertex& c = tracer_.vertex(tri.v[2]);
+        dvec3 ng = glm::cross(b.position - a.position, c.position - a.position);
+        if (tri.mirrored) ng = -ng;
+        const bool front = glm::dot(ng, dir) < 0;
+        if (!front && !m.doubleSided) return std::nullopt;
+        const double w0 = 1 - hit.u - hit.v, w1 = hit.u, w2 = hit.v;
+        auto lerp = [&](auto Vertex::*field) { return a.*field * w0 + b.*field * w1 + c.*field * w2; };
+        const dvec2 uv0 = lerp(&Vertex::uv0), uv1 = lerp(&Vertex::uv1);
+        auto sample = [&](const TextureRef& ref, bool srgb) {
+            const SceneTexture& t = scene_.textures[size_t(ref.texture)];
+            const glm::dmat3 transform(ref.transform.matrix());
+            const dvec2 uv = dvec2(transform * dvec3(ref.texCoord == 1 ? uv1 : uv0, 1.0));
+            return TextureSampler{&scene_.images[size_t(t.image)], t.sampler}.sample(uv, srgb);
+        };
+        dvec4 base = dvec4(m.baseColorFactor) * lerp(&Vertex::color);
+        if (m.baseColor.present()) base *= sample(m.baseColor, true);
+        if (m.alphaMode == AlphaMode::Mask && base.a < m.alphaCutoff) return std::nullopt;
+        alpha = m.alphaMode == AlphaMode::Blend ? std::clamp(base.a, 0.0, 1.0) : 1.0;
+        if (m.type == "unlit") return glm::min(dvec3(base), dvec3(kMaxRadiance));
+
+        double metallic = m.metallicFactor, roughness = m.roughnessFactor;
+        if (m.metallicRoughness.present()) {
+            const dvec4 mr = sample(m.metallicRoughness, false);
+            roughness *= mr.g;
+            metallic *= mr.b;
+        }
+        metallic = std::clamp(metallic, 0.0, 1.0);
+        const dvec3 V = glm::normalize(camera_ - point);
+        dvec3 N = lerp(&Vertex::normal);
+        N = glm::dot(N, N) > 1e-40 ? glm::normalize(N) : V;
+        if (!front) N = -N;
+        if (m.normal.present()) {
+            dvec3 T, B;
+            bool frame = false;
+            if (tri.hasTangents) {
+                const dvec4 t = lerp(&Vertex::tangent);
+                const dvec3 ortho = dvec3(t) - N * glm::dot(N, dvec3(t));
+                if (glm::dot(ortho, ortho) > 1e-40) {
+                    T = glm::normalize(ortho);
+                    B = glm::cross(N, T) * (t.w < 0 ? -1.0 : 1.0);
+                    if (!front) T = -T, B = -B;
+                    frame = true;
+                }
+            } else {
+                // The triangle's own UV frame, which screen-space derivatives approximate on the GPU.
+                const dvec2 ta = m.normal.texCoord == 1 ? a.uv1 : a.uv0,
+                            tb = m.normal.texCoord == 1 ? b.uv1 : b.uv0,
+                            tc = m.normal.texCoord == 1 ? c.uv1 : c.uv0;
+                const dvec2 d1 = tb - ta, d2 = tc - ta;
+                const double det = d1.x * d2.y - d2.x * d1.y;
+                if (std::fabs(det) > 1e-20) {
+                    const dvec3 raw =
+                        ((b.position - a.position) * d2.y - (c.position - a.position) * d1.y) / det;
+                    const dvec3 ortho = raw - N * glm::dot(N, raw);
+                    if (glm::dot(ortho, ortho) > 1e-40) {
+                        T = glm::normalize(ortho);
+                        B = glm::cross(N, T);
+                        frame = true;
+                    }
+                }
+            }
+            if (frame) {
+                dvec3 tn = dvec3(sample(m.normal, false)) * 2.0 - 1.0;
+                tn.x *= m.normalScale;
+                tn.y *= m.normalScale;
+                const dvec3 mapped = glm::dmat3(T, B, N) * tn;
+                if (glm::dot(mapped, mapped) > 1e-40) N = glm::normalize(mapped);
+            }
+        }
+        dvec3 color(0.0);
+        for (const WorldLight& l : lights_) {
+            dvec3 L;
+            double attenuation = 1.0;
+            if (l.type == Light::Type::Directional) {
+                L = -dvec3(l.direction);
+            } else {
+                const dvec3 toLight = dvec3(l.position) - point;
+                const double d2 = std::max(glm::dot(toLight, toLight), 1e-8);
+                L = toLight / std::sqrt(d2);
+                double window = 1.0;
+                if (l.range > 0)
+                    window = std::clamp(1.0 - d2 * d2 / std::pow(double(l.range), 4.0), 0.0, 1.0);
+                attenuation = window / d2;
+                if (l.type == Light::Type::Spot) {
+                    const double cone =
+                        std::clamp(glm::dot(dvec3(l.direction), -L) * l.coneScale + l.coneOffset, 0.0, 1.0);
+                    attenuation *= cone * cone;
+                }
+            }
+            color += reference::brdfTimesCosine(N, V, L, dvec3(base), metallic, roughness) *
+                     dvec3(l.radiantColor) * attenuation;
+        }
+        double occlusion = 1.0;
+        if (m.occlusion.present())
+            occlusion = 1.0 + m.occlusionStrength * (sample(m.occlusion, false).r - 1.0);
+        color += settings_.ambient * dvec3(base) * occlusion;
+        dvec3 emissive = dvec3(m.emissiveFactor) * double(m.emissiveStrength);
+        if (m.emissive.present()) emissive *= dvec3(sample(m.emissive, true));
+        return glm::min(color + emissive, dvec3(kMaxRadiance));
+    }
+
+    const Scene& scene_;
+    const Tracer& tracer_;
+    const ReferenceSettings& settings_;
+    dvec3 camera_;
+    std::vector<WorldLight> lights_;
+};
+
+glm::dvec3 neutral(glm::dvec3 c) {
+    const double start = 0.8 - 0.04, desaturation = 0.15;
+    const double x = std::min({c.r, c.g, c.b});
+    const double offset = x < 0.08 ? x - 6.25 * x * x : 0.04;
+    c -= offset;
+    const double peak = std::max({c.r, c.g, c.b});
+    if (peak < start) return c;
+    const double d = 1.0 - start;
+    const double newPeak = 1.0 - d * d / (peak + d - start);
+    c *= newPeak / peak;
+    const double g = 1.0 - 1.0 / (desaturation * (peak - newPeak) + 1.0);
+    return glm::mix(c, glm::dvec3(newPeak), g);
+}
+
+} // namespace
+
+ImageRGBA32F renderReference(const Scene& scene, const View& view, const ReferenceSettings& settings) {
+    if (settings.width == 0 || settings.height == 0)
+        fail(ErrorCode::InvalidArgument, "reference render of zero size");
+    const Tracer tracer(scene);
+    const Shader shader(scene, tracer, settings, view);
+    const auto grid = std::max(1u, uint32_t(std::sqrt(double(settings.samplesPerPixel))));
+    const glm::dmat4 inverse = glm::inverse(glm::dmat4(view.projection) * glm::dmat4(view.view));
+    ImageRGBA32F image{settings.width, settings.height, {}};
+    image.pixels.resize(size_t(settings.width) * settings.height);
+    for (uint32_t y = 0; y < settings.height; ++y)
+        for (uint32_t x = 0; x < settings.width; ++x) {
+            dvec3 sum(0.0);
+            for (uint32_t sy = 0; sy < grid; ++sy)
+                for (uint32_t sx = 0; sx < grid; ++sx) {
+                    const double px = x + (sx + 0.5) / grid, py = y + (sy + 0.5) / grid;
+                    const double ndcX = 2.0 * px / settings.width - 1.0,
+                                 ndcY = 1.0 - 2.0 * py / settings.height;
+                    const dvec4 nearPoint = inverse * dvec4(ndcX, ndcY, 0.0, 1.0);
+                    const dvec4 midPoint = inverse * dvec4(ndcX, ndcY, 0.5, 1.0);
+                    const dvec3 origin = dvec3(nearPoint) / nearPoint.w;
+                    const dvec3 dir = glm::normalize(dvec3(midPoint) / midPoint.w - origin);
+                    sum += shader.trace(origin, dir);
+                }
+            const dvec3 c = sum / double(grid * grid);
+            image.pixels[size_t(y) * settings.width + x] = {float(c.r), float(c.g), float(c.b), 1.0f};
+        }
+    return image;
+}
+
+ImageRGBA32F toneMap(const ImageRGBA32F& hdr, ToneMapper mapper, float exposure) {
+    ImageRGBA32F out = hdr;
+    for (auto& p : out.pixels) {
+        dvec3 c = dvec3(p[0], p[1], p[2]) * double(exposure);
+        if (mapper == ToneMapper::KhronosNeutral)
+            c = neutral(c);
+        else if (mapper == ToneMapper::Aces)
+            c = glm::clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
+        for (int k = 0; k < 3; ++k) p[size_t(k)] = float(linearToSrgb(std::clamp(c[k], 0.0, 1.0)));
+        p[3] = 1.0f;
+    }
+    return out;
+}
+
+void writePfm(const std::filesystem::path& path, const ImageRGBA32F& image) {
+    std::ofstream out(path, std::ios::binary);
+    out << "PF\n" << image.width << " " << image.height << "\n-1.0\n";
+    for (uint32_t y = image.height; y-- > 0;)
+        for (uint32_t x = 0; x < image.width; ++x) {
+            const auto& p = image.at(x, y);
+            out.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(float));
+        }
+    if (!out) fail(ErrorCode::Io, path.string() + ": cannot write PFM");
+}
+
+} // namespace facet::renderer
