@@ -1,2 +1,3 @@
 add_subdirectory(shaderc)
 add_subdirectory(info)
+add_subdirectory(reference)

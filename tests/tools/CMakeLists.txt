@@ -74,3 +74,8 @@ add_test(NAME tools.viewer-rejects-an-unsupported-sample-count
           "-DEXPECT=MSAA 3x is not supported by this device; supported: 1" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 set_tests_properties(tools.viewer-rejects-an-unsupported-sample-count PROPERTIES LABELS tools
   ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
+
+add_test(NAME tools.reference-writes-pfm-and-png
+  COMMAND $<TARGET_FILE:facet-reference> --size 64x36 --spp 4 --out ${CMAKE_BINARY_DIR}/test-output/reference-tool)
+set_tests_properties(tools.reference-writes-pfm-and-png PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "wrote .*reference-tool/reference.pfm and .*reference-tool/reference.png")
