@@ -11,3 +11,4 @@ add_custom_target(facet_shaders ALL
 
 add_subdirectory(triangle)
 add_subdirectory(viewer)
+add_subdirectory(bench)

@@ -79,3 +79,14 @@ add_test(NAME tools.reference-writes-pfm-and-png
   COMMAND $<TARGET_FILE:facet-reference> --size 64x36 --spp 4 --out ${CMAKE_BINARY_DIR}/test-output/reference-tool)
 set_tests_properties(tools.reference-writes-pfm-and-png PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "wrote .*reference-tool/reference.pfm and .*reference-tool/reference.png")
+
+# facet-bench --quick keeps the benchmark working: it must write its table, its data, its chart and its images.
+add_test(NAME tools.bench-quick
+  COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
+          $<TARGET_FILE:facet-bench> --quick --out ${CMAKE_BINARY_DIR}/test-output/bench)
+set_tests_properties(tools.bench-quick PROPERTIES LABELS "tools;bench" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "wrote .*bench/results.csv, results.json, chart.png and images/" FIXTURES_SETUP bench-output)
+add_test(NAME tools.bench-quick-csv-header
+  COMMAND ${Python3_EXECUTABLE} -c "import sys; h = open(sys.argv[1]).readline().strip(); sys.exit(0 if h == 'scene,backend,aa,variant,width,height,cpu_ms_median,cpu_ms_p95,gpu_ms_median,rmse,psnr_db,max_abs_err,edge_rmse,interior_rmse' else 1)"
+          ${CMAKE_BINARY_DIR}/test-output/bench/results.csv)
+set_tests_properties(tools.bench-quick-csv-header PROPERTIES LABELS "tools;bench" FIXTURES_REQUIRED bench-output)
