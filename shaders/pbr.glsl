@@ -8,6 +8,7 @@
 #feature HAS_VERTEX_COLOR
 #feature HAS_UV1
 #feature ALPHA_MASK
+#feature SPECULAR_AA
 
 #include "pbr_brdf.glsl"
 
@@ -146,6 +147,14 @@ void main() {
     if (dot(T, T) > 0.0) N = safeNormalize(mat3(T, B, N) * tangentNormal, N);
 #endif
 
+#ifdef SPECULAR_AA
+    // Kaplanyan and Tokuyoshi: widen alpha^2 by the screen-space variance of the normal, clamped, so that
+    // highlights narrower than a pixel stop sparkling.
+    vec3 dndu = dFdx(N), dndv = dFdy(N);
+    float variance = 0.25 * (dot(dndu, dndu) + dot(dndv, dndv));
+    float r = clamp(roughness, kMinRoughness, 1.0);
+    roughness = sqrt(sqrt(clamp(r * r * r * r + min(2.0 * variance, 0.18), 0.0, 1.0)));
+#endif
     vec3 color = vec3(0.0);
     for (int i = 0; i < frame.lightCount.x; ++i) {
         LightData light = frame.lights[i];

@@ -1,5 +1,8 @@
 // The glTF 2.0 metallic-roughness BRDF (specification, Appendix B), with the guards docs/pbr.md explains.
 #pragma once
+// Shading variants that trade accuracy for speed, measured by facet-bench against the CPU reference.
+#feature FAST_VISIBILITY
+#feature FRESNEL_POW
 
 const float kPi = 3.14159265358979;
 // Perceptual roughness floor: keeps alpha^2 = roughness^4 far from 0, where D becomes 0/0 at N.H = 1.
@@ -20,6 +23,10 @@ float distributionGgx(vec3 N, vec3 H, float alpha) {
 
 // Height-correlated Smith visibility V = G / (4 N.L N.V) (Heitz 2014), 0 when the denominator vanishes.
 float visibilitySmithGgxCorrelated(float NdotL, float NdotV, float alpha) {
+#ifdef FAST_VISIBILITY
+    // Hammon's approximation of the height-correlated form: no square roots.
+    return 0.5 / mix(2.0 * NdotL * NdotV, NdotL + NdotV, alpha);
+#endif
     float a2 = alpha * alpha;
     float ggxV = NdotL * sqrt(NdotV * NdotV * (1.0 - a2) + a2);
     float ggxL = NdotV * sqrt(NdotL * NdotL * (1.0 - a2) + a2);
@@ -30,8 +37,12 @@ float visibilitySmithGgxCorrelated(float NdotL, float NdotV, float alpha) {
 // Schlick's Fresnel with f90 = 1.
 vec3 fresnelSchlick(vec3 f0, float VdotH) {
     float m = clamp(1.0 - VdotH, 0.0, 1.0);
+#ifdef FRESNEL_POW
+    return f0 + (1.0 - f0) * pow(m, 5.0);
+#else
     float m2 = m * m;
     return f0 + (1.0 - f0) * (m2 * m2 * m);
+#endif
 }
 
 // Outgoing radiance per unit incoming radiance times N.L for one light direction. Fresnel weighs the specular

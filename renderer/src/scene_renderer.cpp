@@ -391,7 +391,7 @@ struct SceneRenderer::Impl {
         for (const Item& item : items) {
             const PrimitiveTraits traits{item.prim->streams[Tangent].valid(),
                                          item.prim->streams[Color].valid(), item.prim->streams[UV1].valid()};
-            const MaterialVariant variant = selectVariant(*item.material, traits);
+            const MaterialVariant variant = selectVariant(*item.material, traits, settings.shading);
             const GraphicsPipeline& pipeline = materialPipeline(variant);
             cmd.bindPipeline(pipeline);
             cmd.bindUniformBuffer("Frame", frameUniforms);

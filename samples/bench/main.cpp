@@ -172,8 +172,22 @@ int main(int argc, char** argv) {
                     scenes.emplace_back(std::filesystem::path(model).stem().string(),
                                         loadGltf(o.assets / "gltf" / model).scene);
         }
-        const std::vector<AaMode> modes = {
-            {"msaa1", 1, 1}, {"msaa4", 4, 1}, {"ssaa2x2", 1, 2}, {"ssaa2x2+msaa4", 4, 2}};
+        struct Config {
+            AaMode mode;
+            std::string variant;
+            std::vector<ShaderDefine> shading;
+        };
+        // Every anti-aliasing mode with the exact shading; the shading variants at MSAA 4x.
+        std::vector<Config> configs;
+        for (const AaMode& m : std::vector<AaMode>{
+                 {"msaa1", 1, 1}, {"msaa4", 4, 1}, {"ssaa2x2", 1, 2}, {"ssaa2x2+msaa4", 4, 2}})
+            configs.push_back({m, "exact", {}});
+        const AaMode msaa4{"msaa4", 4, 1};
+        configs.push_back({msaa4, "fast-visibility", {{"FAST_VISIBILITY"}}});
+        if (!o.quick) {
+            configs.push_back({msaa4, "fresnel-pow", {{"FRESNEL_POW"}}});
+            configs.push_back({msaa4, "specular-aa", {{"SPECULAR_AA"}}});
+        }
         std::filesystem::create_directories(o.out / "images");
         std::vector<Row> rows;
         std::vector<bench::ChartPoint> points;
@@ -204,7 +218,8 @@ int main(int argc, char** argv) {
                     {"driver", device.capabilities().driver}};
                 SceneRenderer renderer(device, samples::shaderDir());
                 renderer.setScene(scene);
-                for (const AaMode& mode : modes) {
+                for (const Config& config : configs) {
+                    const AaMode& mode = config.mode;
                     if (!device.capabilities().supportsSampleCount(Format::RGBA32_FLOAT, mode.msaa)) continue;
                     Texture output =
                         device.createTexture({.format = Format::RGBA8_SRGB,
@@ -215,6 +230,7 @@ int main(int argc, char** argv) {
                     RenderSettings settings;
                     settings.msaa = mode.msaa;
                     settings.hdrFormat = Format::RGBA32_FLOAT;
+                    settings.shading = config.shading;
                     GpuTimer timer = device.createGpuTimer("frame");
                     CommandList commands = device.createCommandList("frame");
                     std::vector<double> cpu, gpu;
@@ -238,20 +254,24 @@ int main(int argc, char** argv) {
                     Row row{name,
                             toString(backend),
                             mode.name,
-                            "exact",
+                            config.variant,
                             width,
                             height,
                             percentile(cpu, 0.5),
                             percentile(cpu, 0.95),
                             percentile(gpu, 0.5),
                             compare(mapped, truth, edges, hdr, hdrTruth)};
-                    writePng(o.out / "images" / (name + "-" + row.backend + "-" + mode.name + ".png"),
+                    writePng(o.out / "images" /
+                                 (name + "-" + row.backend + "-" + mode.name + "-" + row.variant + ".png"),
                              mapped);
-                    std::printf("facet-bench: %-12s %-7s %-14s cpu %8.2f ms (p95 %8.2f)  gpu %8.2f ms  PSNR "
-                                "%6.2f dB  rmse %.5f\n",
-                                name.c_str(), row.backend.c_str(), mode.name.c_str(), row.cpuMedian,
-                                row.cpuP95, row.gpuMedian, row.errors.psnr, row.errors.rmse);
-                    points.push_back({name, row.backend + " " + mode.name, row.gpuMedian, row.errors.rmse});
+                    std::printf(
+                        "facet-bench: %-12s %-7s %-14s %-16s cpu %8.2f ms (p95 %8.2f)  gpu %8.2f ms  PSNR "
+                        "%6.2f dB  rmse %.5f\n",
+                        name.c_str(), row.backend.c_str(), mode.name.c_str(), row.variant.c_str(),
+                        row.cpuMedian, row.cpuP95, row.gpuMedian, row.errors.psnr, row.errors.rmse);
+                    const std::string label =
+                        row.backend + " " + mode.name + (row.variant == "exact" ? "" : " " + row.variant);
+                    points.push_back({name, label, row.gpuMedian, row.errors.rmse});
                     rows.push_back(row);
                 }
             }

@@ -25,6 +25,8 @@ struct MaterialType {
     std::string name;   // what Material::type names
     std::string shader; // file in the shader folder
     std::function<std::vector<ShaderDefine>(const Material&, const PrimitiveTraits&)> features;
+    // Renderer-wide shading options (RenderSettings::shading) this type's shader accepts.
+    std::vector<std::string> shadingOptions;
 };
 
 // The built-in types: "pbr" (shaders/pbr.glsl, glTF metallic-roughness) and "unlit" (shaders/unlit.glsl,
@@ -40,6 +42,8 @@ struct MaterialVariant {
     std::string key() const; // identifies the shader variant and its pipeline state
 };
 
-MaterialVariant selectVariant(const Material& material, const PrimitiveTraits& primitive);
+// `shading` are renderer-wide options; the ones the material's type accepts join its defines.
+MaterialVariant selectVariant(const Material& material, const PrimitiveTraits& primitive,
+                              const std::vector<ShaderDefine>& shading = {});
 
 } // namespace facet::renderer

@@ -25,6 +25,8 @@ struct RenderSettings {
     glm::vec3 ambient{0.08f};
     bool defaultLight = true;                // scenes without lights of their own get a 3 lux key light
     Format hdrFormat = Format::RGBA16_FLOAT; // or RGBA32_FLOAT
+    // Shading variants for the materials that accept them: FAST_VISIBILITY, FRESNEL_POW, SPECULAR_AA (pbr.glsl).
+    std::vector<ShaderDefine> shading;
 };
 
 struct View {
