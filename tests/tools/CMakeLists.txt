@@ -2,7 +2,8 @@
 set(shaderc $<TARGET_FILE:facet-shaderc>)
 
 add_test(NAME tools.shaderc-compiles-every-shader
-  COMMAND ${shaderc} --no-cache ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/tests/conformance/shaders)
+  COMMAND ${shaderc} --no-cache -I ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/shaders
+          ${PROJECT_SOURCE_DIR}/tests/conformance/shaders ${PROJECT_SOURCE_DIR}/tests/stability/shaders)
 add_test(NAME tools.shaderc-reports-the-original-file-and-line
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${shaderc};--no-cache;${CMAKE_CURRENT_SOURCE_DIR}/data/syntax_error.glsl"
           "-DEXPECT=data/syntax_error.glsl:9: error: 'undeclaredValue' : undeclared identifier"
