@@ -12,6 +12,11 @@ target_compile_definitions(facet_test_support
   PRIVATE FACET_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}")
 target_link_libraries(facet_test_support PUBLIC facet Catch2::Catch2)
 
+# Rendering whole scenes, for the tests of the renderer.
+add_library(facet_test_rendering STATIC support/scene_rendering.cpp)
+target_compile_definitions(facet_test_rendering PRIVATE FACET_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(facet_test_rendering PUBLIC facet_test_support facet_renderer)
+
 add_subdirectory(unit)
 add_subdirectory(conformance)
 add_subdirectory(vulkan)

@@ -1,6 +1,6 @@
 # Tests over the shared assets (../shared/assets): skipped, not passed, where that folder is missing.
 add_executable(facet-asset-tests main.cpp test_shared_models.cpp)
-target_link_libraries(facet-asset-tests PRIVATE facet_test_support facet_renderer)
+target_link_libraries(facet-asset-tests PRIVATE facet_test_rendering)
 target_compile_definitions(facet-asset-tests PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(facet-asset-tests TEST_PREFIX "assets." EXTRA_ARGS --warn NoTests
   PROPERTIES LABELS assets SKIP_RETURN_CODE 77 TIMEOUT 600)

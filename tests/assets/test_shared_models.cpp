@@ -3,6 +3,7 @@
 #include "facet/facet.hpp"
 #include "facet/renderer/gltf_loader.hpp"
 #include "facet/renderer/scene_renderer.hpp"
+#include "scene_rendering.hpp"
 #include "shared_assets.hpp"
 #include "test_context.hpp"
 
@@ -39,35 +40,9 @@ std::filesystem::path model(const std::string& entry) {
     return test::sharedAssets() / "gltf" / entry;
 }
 
-struct Rendered {
-    TextureData output;
-    TextureData hdr;
-    DeviceStats stats;
-};
-
-Rendered render(Backend backend, const Scene& scene) {
-    DeviceDesc desc = test::testDeviceDesc();
-    desc.backend = backend;
-    Device device = Device::create(desc);
-    Rendered r;
-    {
-        SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
-        renderer.setScene(scene);
-        Texture output =
-            device.createTexture({.format = Format::RGBA8_SRGB,
-                                  .width = 160,
-                                  .height = 120,
-                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
-                                  .name = "output"});
-        CommandList commands = device.createCommandList("frame");
-        renderer.render(commands, output, frameBounds(scene.worldBounds(), 160.0f / 120.0f),
-                        RenderSettings{});
-        device.submit(commands);
-        r.output = output.read();
-        r.hdr = renderer.hdrImage().read();
-    }
-    r.stats = device.stats();
-    return r;
+test::RenderedScene render(Backend backend, const Scene& scene) {
+    return test::renderScene(backend, scene, frameBounds(scene.worldBounds(), 160.0f / 120.0f),
+                             RenderSettings{}, 160, 120);
 }
 
 double psnr(const TextureData& a, const TextureData& b) {
@@ -83,13 +58,6 @@ double psnr(const TextureData& a, const TextureData& b) {
 
 size_t jsonCount(const nlohmann::json& j, const char* key) {
     return j.contains(key) ? j[key].size() : 0;
-}
-
-size_t nonFinite(const TextureData& hdr) {
-    size_t bad = 0;
-    for (const auto& p : toRGBA32F(hdr).pixels)
-        for (float c : p) bad += !std::isfinite(c);
-    return bad;
 }
 
 // Every .gltf and .glb below `folder`.
@@ -149,13 +117,13 @@ TEST_CASE("every shared model renders alike on OpenGL and Vulkan, with no NaN an
     for (const char* entry : kEntryFiles) {
         INFO(entry);
         const Scene scene = loadGltf(model(entry)).scene;
-        const Rendered gl = render(Backend::OpenGL, scene);
-        const Rendered vk = render(Backend::Vulkan, scene);
-        for (const Rendered* r : {&gl, &vk}) {
+        const test::RenderedScene gl = render(Backend::OpenGL, scene);
+        const test::RenderedScene vk = render(Backend::Vulkan, scene);
+        for (const test::RenderedScene* r : {&gl, &vk}) {
             CHECK(r->stats.validationErrors == 0);
             CHECK(r->stats.validationWarnings == 0);
             CHECK(r->stats.totalLiveObjects() == 0);
-            CHECK(nonFinite(r->hdr) == 0);
+            CHECK(test::nonFiniteCount(r->hdr) == 0);
         }
         const double db = psnr(gl.output, vk.output);
         std::printf("%-62s OpenGL vs Vulkan PSNR %s dB\n", entry,
@@ -236,11 +204,11 @@ TEST_CASE("a normal-mapped model without its tangents falls back to a screen-spa
     for (Mesh& mesh : scene.meshes)
         for (Primitive& p : mesh.primitives) stripped += !p.tangents.empty(), p.tangents.clear();
     REQUIRE(stripped > 0);
-    const Rendered gl = render(Backend::OpenGL, scene);
-    const Rendered vk = render(Backend::Vulkan, scene);
-    for (const Rendered* r : {&gl, &vk}) {
+    const test::RenderedScene gl = render(Backend::OpenGL, scene);
+    const test::RenderedScene vk = render(Backend::Vulkan, scene);
+    for (const test::RenderedScene* r : {&gl, &vk}) {
         CHECK(r->stats.validationErrors + r->stats.validationWarnings == 0);
-        CHECK(nonFinite(r->hdr) == 0);
+        CHECK(test::nonFiniteCount(r->hdr) == 0);
     }
     const double db = psnr(gl.output, vk.output);
     std::printf("NormalTangentMirrorTest without tangents: OpenGL vs Vulkan PSNR %s dB\n",

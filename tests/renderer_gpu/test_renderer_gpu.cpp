@@ -4,6 +4,7 @@
 #include "facet/renderer/reference_renderer.hpp"
 #include "facet/renderer/scene_renderer.hpp"
 #include "image_compare.hpp"
+#include "scene_rendering.hpp"
 #include "test_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -45,26 +46,9 @@ View orthographic() {
 }
 
 TextureData render(Backend backend, const Scene& scene, const RenderSettings& settings, DeviceStats& stats) {
-    DeviceDesc desc = test::testDeviceDesc();
-    desc.backend = backend;
-    Device device = Device::create(desc);
-    TextureData out;
-    {
-        SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
-        renderer.setScene(scene);
-        Texture target =
-            device.createTexture({.format = Format::RGBA8_SRGB,
-                                  .width = 16,
-                                  .height = 16,
-                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
-                                  .name = "out"});
-        CommandList commands = device.createCommandList();
-        renderer.render(commands, target, orthographic(), settings);
-        device.submit(commands);
-        out = target.read();
-    }
-    stats = device.stats();
-    return out;
+    const test::RenderedScene rendered = test::renderScene(backend, scene, orthographic(), settings, 16, 16);
+    stats = rendered.stats;
+    return rendered.output;
 }
 
 float srgb(float v) {
@@ -145,21 +129,10 @@ TEST_CASE("the GPU renderer agrees with the CPU reference on the default scene",
                  "default-scene-reference.png",
              truth);
     for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
-        DeviceDesc desc = test::testDeviceDesc();
-        desc.backend = backend;
-        Device device = Device::create(desc);
-        SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
-        renderer.setScene(scene);
-        Texture output =
-            device.createTexture({.format = Format::RGBA8_SRGB,
-                                  .width = kWidth,
-                                  .height = kHeight,
-                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
-                                  .name = "out"});
-        CommandList commands = device.createCommandList();
-        renderer.render(commands, output, view, RenderSettings{});
-        device.submit(commands);
-        const ImageRGBA32F gpu = toRGBA32F(output.read());
+        const test::RenderedScene rendered =
+            test::renderScene(backend, scene, view, RenderSettings{}, kWidth, kHeight);
+        CHECK(rendered.stats.validationErrors + rendered.stats.validationWarnings == 0);
+        const ImageRGBA32F gpu = toRGBA32F(rendered.output);
         writePng(std::filesystem::path(std::getenv("FACET_TEST_OUTPUT")) / "reference" /
                      ("default-scene-" + std::string(toString(backend)) + ".png"),
                  gpu);

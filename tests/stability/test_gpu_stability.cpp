@@ -3,6 +3,7 @@
 #include "facet/facet.hpp"
 #include "facet/renderer/reference_brdf.hpp"
 #include "facet/renderer/scene_renderer.hpp"
+#include "scene_rendering.hpp"
 #include "test_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -175,44 +176,26 @@ TEST_CASE("a scene built to break the shading renders no NaN or infinity on eith
             for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
                 INFO(toString(backend) << ", " << toString(hdrFormat) << ", geometry around (" << origin.x
                                        << ", 0, " << origin.z << ")");
-                Device device = Device::create(deviceFor(backend));
-                size_t bad = 0, pixels = 0;
+                // The camera beside the geometry, just above the floor (grazing), with a near/far ratio of
+                // 1e6.
+                View view;
+                view.position = origin + glm::vec3(0, 0.05f, 3);
+                view.view = glm::lookAt(view.position, origin + glm::vec3(0, 0.05f, -10), glm::vec3(0, 1, 0));
+                view.projection = glm::perspectiveRH_ZO(1.2f, 1.5f, 1e-3f, 1e3f);
+                RenderSettings settings;
+                settings.hdrFormat = hdrFormat;
+                const test::RenderedScene rendered =
+                    test::renderScene(backend, scene, view, settings, 96, 64);
+                const size_t bad = test::nonFiniteCount(rendered.hdr);
                 float largest = 0;
-                {
-                    SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
-                    renderer.setScene(scene);
-                    Texture output =
-                        device.createTexture({.format = Format::RGBA8_SRGB,
-                                              .width = 96,
-                                              .height = 64,
-                                              .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
-                                              .name = "out"});
-                    // The camera beside the geometry, just above the floor (grazing), with a near/far ratio
-                    // of 1e6.
-                    View view;
-                    view.position = origin + glm::vec3(0, 0.05f, 3);
-                    view.view =
-                        glm::lookAt(view.position, origin + glm::vec3(0, 0.05f, -10), glm::vec3(0, 1, 0));
-                    view.projection = glm::perspectiveRH_ZO(1.2f, 1.5f, 1e-3f, 1e3f);
-                    RenderSettings settings;
-                    settings.hdrFormat = hdrFormat;
-                    CommandList commands = device.createCommandList();
-                    renderer.render(commands, output, view, settings);
-                    device.submit(commands);
-                    for (const auto& p : toRGBA32F(renderer.hdrImage().read()).pixels) {
-                        ++pixels;
-                        for (float c : p) {
-                            bad += !std::isfinite(c);
-                            if (std::isfinite(c)) largest = std::max(largest, c);
-                        }
-                    }
-                }
-                std::printf(
-                    "%s, %s, stress scene at %g: %zu of %zu HDR pixels non-finite, largest value %g\n",
-                    toString(backend), std::string(toString(hdrFormat)).c_str(), double(origin.x), bad,
-                    pixels, double(largest));
+                for (const auto& p : toRGBA32F(rendered.hdr).pixels)
+                    for (float c : p)
+                        if (std::isfinite(c)) largest = std::max(largest, c);
+                std::printf("%s, %s, stress scene at %g: %zu of %u HDR pixels non-finite, largest value %g\n",
+                            toString(backend), std::string(toString(hdrFormat)).c_str(), double(origin.x),
+                            bad, 96u * 64u, double(largest));
                 CHECK(bad == 0);
-                CHECK(device.stats().validationErrors + device.stats().validationWarnings == 0);
+                CHECK(rendered.stats.validationErrors + rendered.stats.validationWarnings == 0);
             }
         }
 }

@@ -1,0 +1,42 @@
+#include "scene_rendering.hpp"
+
+#include "test_context.hpp"
+
+#include <cmath>
+
+namespace facet::test {
+
+RenderedScene renderScene(Backend backend, const renderer::Scene& scene, const renderer::View& view,
+                          const renderer::RenderSettings& settings, uint32_t width, uint32_t height) {
+    DeviceDesc desc = testDeviceDesc();
+    desc.backend = backend;
+    Device device = Device::create(desc);
+    RenderedScene result;
+    {
+        renderer::SceneRenderer sceneRenderer(device,
+                                              std::filesystem::path(FACET_TEST_SOURCE_DIR) / "shaders");
+        sceneRenderer.setScene(scene);
+        Texture output =
+            device.createTexture({.format = Format::RGBA8_SRGB,
+                                  .width = width,
+                                  .height = height,
+                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                  .name = "output"});
+        CommandList commands = device.createCommandList("frame");
+        sceneRenderer.render(commands, output, view, settings);
+        device.submit(commands);
+        result.output = output.read();
+        result.hdr = sceneRenderer.hdrImage().read();
+    }
+    result.stats = device.stats();
+    return result;
+}
+
+size_t nonFiniteCount(const TextureData& data) {
+    size_t bad = 0;
+    for (const auto& p : toRGBA32F(data).pixels)
+        for (float c : p) bad += !std::isfinite(c);
+    return bad;
+}
+
+} // namespace facet::test

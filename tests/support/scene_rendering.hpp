@@ -1,0 +1,21 @@
+// One frame of a scene through SceneRenderer on a fresh device of the given backend, for the renderer tests.
+#pragma once
+
+#include "facet/facet.hpp"
+#include "facet/renderer/scene_renderer.hpp"
+
+namespace facet::test {
+
+struct RenderedScene {
+    TextureData output; // RGBA8_SRGB
+    TextureData hdr;    // the resolved HDR target
+    DeviceStats stats;  // after every object of the frame is gone
+};
+
+RenderedScene renderScene(Backend backend, const renderer::Scene& scene, const renderer::View& view,
+                          const renderer::RenderSettings& settings, uint32_t width, uint32_t height);
+
+// Channels that are NaN or infinite.
+size_t nonFiniteCount(const TextureData& data);
+
+} // namespace facet::test
