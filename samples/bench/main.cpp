@@ -3,6 +3,7 @@
 // images under DIR/images/ and DIR/chart.png.
 //   facet-bench [--quick] [--out DIR] [--backend opengl|vulkan] [--assets DIR]
 #include "chart.hpp"
+#include "drawstress.hpp"
 #include "facet/facet.hpp"
 #include "facet/renderer/default_scene.hpp"
 #include "facet/renderer/gltf_loader.hpp"
@@ -315,7 +316,48 @@ int main(int argc, char** argv) {
             {"results", results}};
         std::ofstream(o.out / "results.json") << document.dump(2) << "\n";
         bench::writeChart(o.out / "chart.png", points);
-        std::printf("facet-bench: wrote %s/results.csv, results.json, chart.png and images/\n",
+
+        // RHI overhead: the drawstress workload through Facet and through raw OpenGL, in this same process.
+        const std::vector<uint32_t> drawCounts =
+            o.quick ? std::vector<uint32_t>{1000} : std::vector<uint32_t>{1000, 10000, 50000};
+        const uint32_t warmup = o.quick ? 3 : 10, measured = o.quick ? 5 : 30;
+        ShaderCompiler compiler;
+        const CompiledShader rawShader =
+            compiler.compile(samples::shaderDir() / "drawstress.glsl", {}, ShaderTarget::OpenGL);
+        std::ofstream overhead(o.out / "overhead.csv");
+        overhead << "backend,draws,facet_ms,raw_ms,ratio\n";
+        nlohmann::json overheadJson = nlohmann::json::array();
+        for (uint32_t draws : drawCounts) {
+            const bench::DrawstressWorkload workload = bench::makeDrawstress(draws, false);
+            for (Backend backend : o.backends) {
+                const bench::FrameTimes facet =
+                    bench::runDrawstressFacet(backend, workload, warmup, measured, samples::shaderDir());
+                nlohmann::json entry = {{"backend", toString(backend)},
+                                        {"draws", draws},
+                                        {"facet_ms", facet.median},
+                                        {"facet_p10", facet.p10},
+                                        {"facet_p90", facet.p90}};
+                if (backend == Backend::OpenGL) {
+                    const bench::FrameTimes raw =
+                        bench::runDrawstressRawGl(workload, warmup, measured, rawShader);
+                    entry["raw_ms"] = raw.median;
+                    char line[160];
+                    std::snprintf(line, sizeof line, "opengl,%u,%.3f,%.3f,%.3f\n", draws, facet.median,
+                                  raw.median, facet.median / raw.median);
+                    overhead << line;
+                    std::printf("facet-bench: drawstress %6u draws  opengl  facet %8.2f ms  raw %8.2f ms  "
+                                "ratio %.3f\n",
+                                draws, facet.median, raw.median, facet.median / raw.median);
+                } else {
+                    std::printf(
+                        "facet-bench: drawstress %6u draws  %-6s  facet %8.2f ms  (no raw baseline yet)\n",
+                        draws, toString(backend), facet.median);
+                }
+                overheadJson.push_back(entry);
+            }
+        }
+        std::ofstream(o.out / "overhead.json") << overheadJson.dump(2) << "\n";
+        std::printf("facet-bench: wrote %s/results.csv, results.json, chart.png, images/ and overhead.csv\n",
                     o.out.c_str());
         return 0;
     } catch (const Error& e) {

@@ -1,0 +1,39 @@
+// The drawstress workload (shared/notes/bench-workloads.md), through Facet and through raw OpenGL, to measure
+// what Facet's RHI costs per draw.
+#pragma once
+
+#include "facet/facet.hpp"
+
+#include <array>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace facet::bench {
+
+struct DrawstressWorkload {
+    uint32_t draws = 0;
+    bool noFragments = false;
+    std::vector<float> vertices;    // 24 vertices of position (3), uv (2), brightness (1): a 24-byte stride
+    std::vector<uint16_t> indices;  // 36, clockwise front faces
+    std::vector<glm::vec4> perDraw; // offset (xyz) and brightness (w), one per draw
+    std::array<std::vector<uint8_t>, 3> textures; // 8x8 RGBA8 each
+    static constexpr uint32_t kWidth = 1280, kHeight = 720;
+};
+
+DrawstressWorkload makeDrawstress(uint32_t draws, bool noFragments);
+// The orbiting camera's view-projection for a frame.
+glm::mat4 drawstressCamera(uint32_t frame);
+
+struct FrameTimes {
+    double median = 0, p10 = 0, p90 = 0;
+};
+FrameTimes summarize(std::vector<double> ms);
+
+FrameTimes runDrawstressFacet(Backend backend, const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
+                              const std::filesystem::path& shaderDir);
+// Raw OpenGL 4.5 through its own EGL context, with the GLSL Facet's shader pipeline makes of the same source.
+FrameTimes runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
+                              const CompiledShader& shader);
+
+} // namespace facet::bench

@@ -1,0 +1,151 @@
+// The drawstress workload written directly against OpenGL 4.5 (DSA), as an application without Facet would:
+// the baseline of the RHI-overhead figures. This file alone in the samples talks to a graphics API, on
+// purpose.
+#include "drawstress.hpp"
+
+#include <chrono>
+#include <cstring>
+#include <glad/egl.h>
+#include <glad/gl.h>
+#include <string>
+
+namespace facet::bench {
+namespace {
+
+struct EglContext {
+    EGLDisplay display = EGL_NO_DISPLAY;
+    EGLContext context = EGL_NO_CONTEXT;
+    EglContext() {
+        if (!gladLoaderLoadEGL(EGL_NO_DISPLAY)) fail(ErrorCode::BackendUnavailable, "raw OpenGL: no libEGL");
+        display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+        EGLint major = 0, minor = 0;
+        if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor))
+            fail(ErrorCode::BackendUnavailable, "raw OpenGL: no surfaceless EGL display");
+        gladLoaderLoadEGL(display);
+        eglBindAPI(EGL_OPENGL_API);
+        const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                  4,
+                                  EGL_CONTEXT_MINOR_VERSION,
+                                  5,
+                                  EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                  EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                  EGL_NONE};
+        context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
+        if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) ||
+            !gladLoadGL(reinterpret_cast<GLADloadfunc>(eglGetProcAddress)))
+            fail(ErrorCode::BackendUnavailable, "raw OpenGL: no 4.5 core context");
+    }
+    ~EglContext() {
+        eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(display, context);
+        eglTerminate(display);
+    }
+};
+
+GLuint compile(GLenum type, const std::string& source) {
+    const GLuint s = glCreateShader(type);
+    const char* text = source.c_str();
+    glShaderSource(s, 1, &text, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) fail(ErrorCode::ShaderCompilation, "raw OpenGL: the drawstress shader does not compile");
+    return s;
+}
+
+} // namespace
+
+FrameTimes runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
+                              const CompiledShader& shader) {
+    EglContext egl;
+    glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE); // the same conventions as Facet's backend, so the same work
+    const GLuint program = glCreateProgram();
+    for (const ShaderStageCode& stage : shader.stages)
+        glAttachShader(
+            program,
+            compile(stage.stage == ShaderStage::Vertex ? GL_VERTEX_SHADER : GL_FRAGMENT_SHADER, stage.glsl));
+    glLinkProgram(program);
+    const UniformBlock& cameraBlock = shader.reflection.uniformBlocks.at(0);
+    const GLuint perDrawBinding = shader.reflection.pushConstants->glBinding;
+    const GLuint textureUnit = shader.reflection.sampledImages.at(0).glBinding;
+
+    GLuint buffers[4], vao, textures[3], sampler, fbo, attachments[2];
+    glCreateBuffers(4, buffers); // vertices, indices, camera, per-draw data
+    glNamedBufferStorage(buffers[0], GLsizeiptr(w.vertices.size() * 4), w.vertices.data(), 0);
+    glNamedBufferStorage(buffers[1], GLsizeiptr(w.indices.size() * 2), w.indices.data(), 0);
+    glNamedBufferStorage(buffers[2], 64, nullptr, GL_DYNAMIC_STORAGE_BIT);
+    GLint alignment = 256;
+    glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &alignment);
+    const auto stride = GLsizeiptr(std::max(alignment, 16));
+    std::vector<uint8_t> perDraw(size_t(stride) * std::max<uint32_t>(w.draws, 1));
+    for (uint32_t i = 0; i < w.draws; ++i)
+        std::memcpy(&perDraw[size_t(i) * size_t(stride)], &w.perDraw[i], 16);
+    glNamedBufferStorage(buffers[3], GLsizeiptr(perDraw.size()), perDraw.data(), 0);
+    glCreateVertexArrays(1, &vao);
+    glVertexArrayVertexBuffer(vao, 0, buffers[0], 0, 24);
+    glVertexArrayElementBuffer(vao, buffers[1]);
+    const GLint sizes[3] = {3, 2, 1};
+    const GLuint offsets[3] = {0, 12, 20};
+    for (GLuint a = 0; a < 3; ++a) {
+        glEnableVertexArrayAttrib(vao, a);
+        glVertexArrayAttribFormat(vao, a, sizes[a], GL_FLOAT, GL_FALSE, offsets[a]);
+        glVertexArrayAttribBinding(vao, a, 0);
+    }
+    glCreateTextures(GL_TEXTURE_2D, 3, textures);
+    for (int t = 0; t < 3; ++t) {
+        glTextureStorage2D(textures[t], 1, GL_RGBA8, 8, 8);
+        glTextureSubImage2D(textures[t], 0, 0, 0, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE,
+                            w.textures[size_t(t)].data());
+    }
+    glCreateSamplers(1, &sampler);
+    glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glCreateTextures(GL_TEXTURE_2D, 2, attachments);
+    glTextureStorage2D(attachments[0], 1, GL_RGBA8, DrawstressWorkload::kWidth, DrawstressWorkload::kHeight);
+    glTextureStorage2D(attachments[1], 1, GL_DEPTH_COMPONENT32F, DrawstressWorkload::kWidth,
+                       DrawstressWorkload::kHeight);
+    glCreateFramebuffers(1, &fbo);
+    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, attachments[0], 0);
+    glNamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, attachments[1], 0);
+
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+    glViewport(0, 0, DrawstressWorkload::kWidth, DrawstressWorkload::kHeight);
+    glEnable(GL_CULL_FACE);
+    glFrontFace(GL_CW);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glUseProgram(program);
+    glBindVertexArray(vao);
+    glBindBufferBase(GL_UNIFORM_BUFFER, cameraBlock.glBinding, buffers[2]);
+    glBindSampler(textureUnit, sampler);
+    std::vector<double> times;
+    auto last = std::chrono::steady_clock::now();
+    const float clear[4] = {0.1f, 0.1f, 0.1f, 1.0f};
+    const float one = 1.0f;
+    for (uint32_t frame = 0; frame <= warmup + frames; ++frame) {
+        const auto start = std::chrono::steady_clock::now();
+        if (frame > warmup) times.push_back(std::chrono::duration<double, std::milli>(start - last).count());
+        last = start;
+        if (frame == warmup + frames) break;
+        const glm::mat4 vp = drawstressCamera(frame);
+        glNamedBufferSubData(buffers[2], 0, 64, &vp);
+        glClearNamedFramebufferfv(fbo, GL_COLOR, 0, clear);
+        glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
+        for (uint32_t i = 0; i < w.draws; ++i) {
+            if (i % 1000 == 0) glBindTextureUnit(textureUnit, textures[(i / 1000) % 3]);
+            glBindBufferRange(GL_UNIFORM_BUFFER, perDrawBinding, buffers[3], GLintptr(i) * stride, 16);
+            glDrawElements(GL_TRIANGLES, 36, GL_UNSIGNED_SHORT, nullptr);
+        }
+        glFinish();
+    }
+    glDeleteFramebuffers(1, &fbo);
+    glDeleteTextures(2, attachments);
+    glDeleteSamplers(1, &sampler);
+    glDeleteTextures(3, textures);
+    glDeleteVertexArrays(1, &vao);
+    glDeleteBuffers(4, buffers);
+    glDeleteProgram(program);
+    return summarize(times);
+}
+
+} // namespace facet::bench
