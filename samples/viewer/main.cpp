@@ -126,7 +126,7 @@ int runHeadless(const Options& o) {
     std::printf("facet-viewer: %s, %s, %ux%u, MSAA %ux: load %.1f ms, frame %.2f ms, %u draws, %u lights\n",
                 o.file.empty() ? "default scene" : o.file.c_str(), facet::toString(o.backend), o.width,
                 o.height, o.settings.msaa, loadMs, frameMs, stats.draws, stats.lights);
-    std::printf("facet-viewer: wrote %s\n", o.out.c_str());
+    std::printf("facet-viewer: wrote %s\n", std::filesystem::absolute(o.out).c_str());
     return 0;
 }
 
