@@ -204,6 +204,7 @@ struct SceneRenderer::Impl {
         meshes.clear();
         materials.clear();
         textures.clear();
+        samplers.clear();  // indexed by the scene's textures, like `textures`
         for (size_t i = 0; i < s.materials.size(); ++i)
             materials.push_back(makeMaterial(s.materials[i], s.materials[i].name));
         defaultMaterial = makeMaterial(Material{}, "default");

@@ -155,3 +155,49 @@ TEST_CASE("the GPU renderer agrees with the CPU reference on the default scene",
         CHECK(psnr >= 28.0);
     }
 }
+
+TEST_CASE("a second scene on the same renderer uses its own samplers", "[renderer-gpu]") {
+    // One textured quad whose UVs run past 1: clamped in the first scene, repeated in the second.
+    auto scene = [](WrapMode wrap) {
+        Material m;
+        m.type = "unlit";
+        m.baseColor.texture = 0;
+        m.baseColor.transform.scale = glm::vec2(3.0f);
+        Scene s = quadScene(m);
+        s.images.push_back({"two texels", 2, 1, {255, 0, 0, 255, 0, 0, 255, 255}});
+        SceneTexture t;
+        t.image = 0;
+        t.sampler.minFilter = t.sampler.magFilter = Filter::Nearest;
+        t.sampler.mipFilter = MipFilter::None;
+        t.sampler.wrapU = t.sampler.wrapV = wrap;
+        s.textures.push_back(t);
+        return s;
+    };
+    const Scene clamped = scene(WrapMode::ClampToEdge), repeated = scene(WrapMode::Repeat);
+    RenderSettings settings;
+    settings.toneMapper = ToneMapper::None;
+    settings.msaa = 1;
+    for (Backend b : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(b));
+        DeviceStats stats;
+        const TextureData fresh = render(b, repeated, settings, stats);
+        DeviceDesc desc = test::testDeviceDesc();
+        desc.backend = b;
+        Device device = Device::create(desc);
+        SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
+        Texture target =
+            device.createTexture({.format = Format::RGBA8_SRGB,
+                                  .width = 16,
+                                  .height = 16,
+                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                  .name = "out"});
+        for (const Scene* s : {&clamped, &repeated}) {
+            renderer.setScene(*s);
+            CommandList commands = device.createCommandList();
+            renderer.render(commands, target, orthographic(), settings);
+            device.submit(commands);
+        }
+        const TextureData reused = target.read();
+        CHECK(reused.bytes == fresh.bytes);
+    }
+}
