@@ -140,7 +140,6 @@ void GLCommandList::bindPipeline(const detail::PipelineObject& pipeline) {
     if (&p == pipeline_) return;
     pipeline_ = &p;
     p.applyState();
-    pipelineChanged_ = true;
     vertexBuffersDirty_ = ~0u;
     indexBufferDirty_ = true;
     resourcesDirty_ = true;
@@ -209,7 +208,6 @@ void GLCommandList::flushBindings(uint32_t firstInstance) {
     }
     if (const GLint location = pipeline_->glShader().baseInstanceLocation(); location >= 0)
         glProgramUniform1i(pipeline_->glShader().program(), location, static_cast<GLint>(firstInstance));
-    pipelineChanged_ = false;
 }
 
 void GLCommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,

@@ -66,7 +66,6 @@ private:
 
     GLDevice& device_;
     const GLPipeline* pipeline_ = nullptr;
-    bool pipelineChanged_ = false;
 
     std::array<BoundBuffer, 16> vertexBuffers_{};
     uint32_t vertexBuffersDirty_ = 0;

@@ -92,7 +92,7 @@ void GLTexture::releaseApiObject() noexcept {
     glDeleteTextures(1, &texture_);
 }
 
-void GLTexture::upload(uint32_t mip, uint32_t layer, const void* data, uint64_t size) {
+void GLTexture::upload(uint32_t mip, uint32_t layer, const void* data, uint64_t) {
     const GLFormat& f = glFormat(desc().format);
     const auto w = static_cast<GLsizei>(mipExtent(desc().width, mip)),
                h = static_cast<GLsizei>(mipExtent(desc().height, mip));
@@ -101,7 +101,6 @@ void GLTexture::upload(uint32_t mip, uint32_t layer, const void* data, uint64_t 
                             f.format, f.type, data);
     else
         glTextureSubImage2D(texture_, static_cast<GLint>(mip), 0, 0, w, h, f.format, f.type, data);
-    (void)size;
 }
 
 TextureData GLTexture::read(uint32_t mip, uint32_t layer) const {
