@@ -59,14 +59,6 @@ glm::mat4 drawstressCamera(uint32_t frame) {
            view;
 }
 
-FrameTimes summarize(std::vector<double> ms) {
-    std::sort(ms.begin(), ms.end());
-    auto at = [&](double p) {
-        return ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, size_t(p * double(ms.size() - 1) + 0.5))];
-    };
-    return {at(0.5), at(0.1), at(0.9)};
-}
-
 FrameTimes runDrawstressFacet(Backend backend, const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
                               const std::filesystem::path& shaderDir) {
     DeviceDesc desc;

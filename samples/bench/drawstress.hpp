@@ -3,6 +3,7 @@
 #pragma once
 
 #include "facet/facet.hpp"
+#include "timing.hpp"
 
 #include <array>
 #include <cstdint>
@@ -24,11 +25,6 @@ struct DrawstressWorkload {
 DrawstressWorkload makeDrawstress(uint32_t draws, bool noFragments);
 // The orbiting camera's view-projection for a frame.
 glm::mat4 drawstressCamera(uint32_t frame);
-
-struct FrameTimes {
-    double median = 0, p10 = 0, p90 = 0;
-};
-FrameTimes summarize(std::vector<double> ms);
 
 FrameTimes runDrawstressFacet(Backend backend, const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
                               const std::filesystem::path& shaderDir);

@@ -49,11 +49,6 @@ struct Row {
     Errors errors;
 };
 
-double percentile(std::vector<double> v, double p) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0 : v[std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5))];
-}
-
 ImageRGBA32F boxDown(const ImageRGBA32F& big, uint32_t scale) {
     ImageRGBA32F small{big.width / scale, big.height / scale, {}};
     small.pixels.resize(size_t(small.width) * small.height);
@@ -258,9 +253,9 @@ int main(int argc, char** argv) {
                             config.variant,
                             width,
                             height,
-                            percentile(cpu, 0.5),
-                            percentile(cpu, 0.95),
-                            percentile(gpu, 0.5),
+                            bench::percentile(cpu, 0.5),
+                            bench::percentile(cpu, 0.95),
+                            bench::percentile(gpu, 0.5),
                             compare(mapped, truth, edges, hdr, hdrTruth)};
                     writePng(o.out / "images" /
                                  (name + "-" + row.backend + "-" + mode.name + "-" + row.variant + ".png"),
