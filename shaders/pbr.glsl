@@ -152,7 +152,7 @@ void main() {
     // highlights narrower than a pixel stop sparkling.
     vec3 dndu = dFdx(N), dndv = dFdy(N);
     float variance = 0.25 * (dot(dndu, dndu) + dot(dndv, dndv));
-    float r = clamp(roughness, kMinRoughness, 1.0);
+    float r = clamp(roughness, float(kMinRoughness), 1.0);
     roughness = sqrt(sqrt(clamp(r * r * r * r + min(2.0 * variance, 0.18), 0.0, 1.0)));
 #endif
     vec3 color = vec3(0.0);

@@ -3,65 +3,89 @@
 // Shading variants that trade accuracy for speed, measured by facet-bench against the CPU reference.
 #feature FAST_VISIBILITY
 #feature FRESNEL_POW
+// The BRDF's arithmetic in 16-bit floats (needs Capabilities::shaderFloat16); inputs and result stay fp32.
+#feature HALF_PRECISION
 
-const float kPi = 3.14159265358979;
+#ifdef HALF_PRECISION
+#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require
+#define real float16_t
+#define real3 f16vec3
+// The largest half float: D and V saturate there instead of overflowing to infinity.
+#define saturateReal(x) min(x, real(65504.0))
+// alpha^2 = roughness^4 stays above the smallest normal half (6.1e-5), as in Filament's mobile floor.
+const real kMinRoughness = real(0.089);
+// Below this |L + V| the half vector's normalisation loses its bits.
+const real kMinHalfLength = real(1e-2);
+#else
+#define real float
+#define real3 vec3
+#define saturateReal(x) (x)
 // Perceptual roughness floor: keeps alpha^2 = roughness^4 far from 0, where D becomes 0/0 at N.H = 1.
-const float kMinRoughness = 0.045;
+const real kMinRoughness = real(0.045);
+const real kMinHalfLength = real(1e-6);
+#endif
+
+const real kPi = real(3.14159265358979);
 // N.V floor: grazing view directions would otherwise divide by zero in the visibility term.
-const float kMinNdotV = 1e-4;
+const real kMinNdotV = real(1e-4);
 
 // GGX / Trowbridge-Reitz normal distribution, alpha = roughness^2. The denominator's (n.h)^2 (a^2 - 1) + 1 is
-// computed as (n.h)^2 a^2 + |n x h|^2 (Lagrange's identity): 1 - (n.h)^2 cancels catastrophically in fp32 near
-// the highlight of smooth surfaces, |n x h|^2 does not.
-float distributionGgx(vec3 N, vec3 H, float alpha) {
-    float a2 = alpha * alpha;
-    float NdotH = clamp(dot(N, H), 0.0, 1.0);
-    vec3 NxH = cross(N, H);
-    float d = NdotH * NdotH * a2 + dot(NxH, NxH);
-    return d > 0.0 ? a2 / (kPi * d * d) : 0.0;
+// computed as (n.h)^2 a^2 + |n x h|^2 (Lagrange's identity): 1 - (n.h)^2 cancels catastrophically near the
+// highlight of smooth surfaces, |n x h|^2 does not. D = (alpha / d)^2 / pi never forms d^2, which underflows
+// in fp16.
+real distributionGgx(real3 N, real3 H, real alpha) {
+    real NdotH = clamp(dot(N, H), real(0.0), real(1.0));
+    real3 NxH = cross(N, H);
+    real d = NdotH * NdotH * alpha * alpha + dot(NxH, NxH);
+    real k = d > real(0.0) ? alpha / d : real(0.0);
+    return saturateReal(k * k * (real(1.0) / kPi));
 }
 
 // Height-correlated Smith visibility V = G / (4 N.L N.V) (Heitz 2014), 0 when the denominator vanishes.
-float visibilitySmithGgxCorrelated(float NdotL, float NdotV, float alpha) {
+real visibilitySmithGgxCorrelated(real NdotL, real NdotV, real alpha) {
 #ifdef FAST_VISIBILITY
     // Hammon's approximation of the height-correlated form: no square roots.
-    return 0.5 / mix(2.0 * NdotL * NdotV, NdotL + NdotV, alpha);
+    return saturateReal(real(0.5) / mix(real(2.0) * NdotL * NdotV, NdotL + NdotV, alpha));
 #endif
-    float a2 = alpha * alpha;
-    float ggxV = NdotL * sqrt(NdotV * NdotV * (1.0 - a2) + a2);
-    float ggxL = NdotV * sqrt(NdotL * NdotL * (1.0 - a2) + a2);
-    float denominator = ggxV + ggxL;
-    return denominator > 0.0 ? 0.5 / denominator : 0.0;
+    real a2 = alpha * alpha;
+    real ggxV = NdotL * sqrt(NdotV * NdotV * (real(1.0) - a2) + a2);
+    real ggxL = NdotV * sqrt(NdotL * NdotL * (real(1.0) - a2) + a2);
+    real denominator = ggxV + ggxL;
+    return denominator > real(0.0) ? saturateReal(real(0.5) / denominator) : real(0.0);
 }
 
 // Schlick's Fresnel with f90 = 1.
-vec3 fresnelSchlick(vec3 f0, float VdotH) {
-    float m = clamp(1.0 - VdotH, 0.0, 1.0);
+real3 fresnelSchlick(real3 f0, real VdotH) {
+    real m = clamp(real(1.0) - VdotH, real(0.0), real(1.0));
 #ifdef FRESNEL_POW
-    return f0 + (1.0 - f0) * pow(m, 5.0);
+    return f0 + (real3(1.0) - f0) * pow(m, real(5.0));
 #else
-    float m2 = m * m;
-    return f0 + (1.0 - f0) * (m2 * m2 * m);
+    real m2 = m * m;
+    return f0 + (real3(1.0) - f0) * (m2 * m2 * m);
 #endif
 }
 
 // Outgoing radiance per unit incoming radiance times N.L for one light direction. Fresnel weighs the specular
-// lobe and, as (1 - F), the diffuse one: once each.
-vec3 brdfTimesCosine(vec3 N, vec3 V, vec3 L, vec3 baseColor, float metallic, float perceptualRoughness) {
-    float NdotL = dot(N, L);
-    if (NdotL <= 0.0) return vec3(0.0);
-    float NdotV = max(dot(N, V), kMinNdotV);
-    vec3 halfway = L + V;
-    float halfLength = length(halfway);
+// lobe and, as (1 - F), the diffuse one: once each. The terms are products of saturated factors, formed in
+// fp32 so that a half-precision D * V cannot overflow.
+vec3 brdfTimesCosine(vec3 n, vec3 v, vec3 l, vec3 baseColorIn, float metallicIn, float perceptualRoughness) {
+    real3 N = real3(n), V = real3(v), L = real3(l), baseColor = real3(baseColorIn);
+    real metallic = real(metallicIn);
+    real NdotL = dot(N, L);
+    if (NdotL <= real(0.0)) return vec3(0.0);
+    real NdotV = max(dot(N, V), kMinNdotV);
+    real3 halfway = L + V;
+    real halfLength = length(halfway);
     // L = -V has no half vector; N stands in, and N.L <= 0 already returned for a front-facing V.
-    vec3 H = halfLength > 1e-6 ? halfway / halfLength : N;
-    float VdotH = clamp(dot(V, H), 0.0, 1.0);
-    float roughness = clamp(perceptualRoughness, kMinRoughness, 1.0);
-    float alpha = roughness * roughness;
-    vec3 f0 = mix(vec3(0.04), baseColor, metallic);
-    vec3 F = fresnelSchlick(f0, VdotH);
-    vec3 diffuseColor = baseColor * (1.0 - metallic);
-    vec3 diffuse = (1.0 - F) * diffuseColor / kPi;
-    vec3 specular = F * distributionGgx(N, H, alpha) * visibilitySmithGgxCorrelated(NdotL, NdotV, alpha);
-    return (diffuse + specular) * NdotL;
+    real3 H = halfLength > kMinHalfLength ? halfway / halfLength : N;
+    real VdotH = clamp(dot(V, H), real(0.0), real(1.0));
+    real roughness = clamp(real(perceptualRoughness), kMinRoughness, real(1.0));
+    real alpha = roughness * roughness;
+    real3 f0 = mix(real3(0.04), baseColor, metallic);
+    real3 F = fresnelSchlick(f0, VdotH);
+    real3 diffuseColor = baseColor * (real(1.0) - metallic);
+    vec3 diffuse = vec3((real3(1.0) - F) * diffuseColor * (real(1.0) / kPi));
+    vec3 specular = vec3(F) * float(distributionGgx(N, H, alpha)) *
+                    float(visibilitySmithGgxCorrelated(NdotL, NdotV, alpha));
+    return (diffuse + specular) * float(NdotL);
 }

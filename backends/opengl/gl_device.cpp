@@ -97,6 +97,14 @@ void GLDevice::queryCapabilities() {
     GLint timestampBits = 0;
     glGetQueryiv(GL_TIMESTAMP, GL_QUERY_COUNTER_BITS, &timestampBits);
     c.timestamps = timestampBits > 0;
+    // SPIRV-Cross writes float16_t under either extension.
+    GLint extensionCount = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &extensionCount);
+    for (GLint i = 0; i < extensionCount; ++i) {
+        const std::string name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i)));
+        c.shaderFloat16 =
+            c.shaderFloat16 || name == "GL_AMD_gpu_shader_half_float" || name == "GL_NV_gpu_shader5";
+    }
 
     for (Format format : kAllFormats) {
         uint32_t mask = 1; // every format renders single-sampled

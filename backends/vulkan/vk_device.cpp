@@ -270,6 +270,8 @@ void VKDevice::createDevice(bool needsSwapchain) {
     want.pNext = &want12;
     anisotropy_ = has.features.samplerAnisotropy;
     want.features.samplerAnisotropy = has.features.samplerAnisotropy;
+    shaderFloat16_ = has12.shaderFloat16;
+    want12.shaderFloat16 = has12.shaderFloat16;
 
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queue{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -320,6 +322,7 @@ void VKDevice::queryCapabilities() {
     vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
     std::vector<VkQueueFamilyProperties> families(familyCount);
     vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, families.data());
+    c.shaderFloat16 = shaderFloat16_;
     c.timestamps = l.timestampComputeAndGraphics && l.timestampPeriod > 0 &&
                    families[queueFamily_].timestampValidBits > 0;
     timestampPeriod_ = l.timestampPeriod;

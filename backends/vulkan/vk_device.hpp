@@ -90,6 +90,7 @@ private:
     std::filesystem::path pipelineCachePath_;
     bool debugUtils_ = false;
     bool anisotropy_ = false;
+    bool shaderFloat16_ = false;
     float timestampPeriod_ = 1.0f;
     Capabilities capabilities_;
     std::unique_ptr<MemoryAllocator> memory_;

@@ -42,7 +42,11 @@ std::vector<ShaderDefine> unlitFeatures(const Material& m, const PrimitiveTraits
 
 std::map<std::string, MaterialType>& registry() {
     static std::map<std::string, MaterialType> types = {
-        {"pbr", {"pbr", "pbr.glsl", pbrFeatures, {"FAST_VISIBILITY", "FRESNEL_POW", "SPECULAR_AA"}}},
+        {"pbr",
+         {"pbr",
+          "pbr.glsl",
+          pbrFeatures,
+          {"FAST_VISIBILITY", "FRESNEL_POW", "SPECULAR_AA", "HALF_PRECISION"}}},
         {"unlit", {"unlit", "unlit.glsl", unlitFeatures}},
     };
     return types;
@@ -71,12 +75,14 @@ std::string MaterialVariant::key() const {
     return k;
 }
 
-MaterialVariant selectVariant(const Material& m, const PrimitiveTraits& primitive, const std::vector<ShaderDefine>& shading) {
+MaterialVariant selectVariant(const Material& m, const PrimitiveTraits& primitive,
+                              const std::vector<ShaderDefine>& shading) {
     MaterialVariant v;
     v.type = &materialType(m.type);
     v.defines = v.type->features(m, primitive);
     for (const ShaderDefine& option : shading)
-        if (std::find(v.type->shadingOptions.begin(), v.type->shadingOptions.end(), option.name) != v.type->shadingOptions.end())
+        if (std::find(v.type->shadingOptions.begin(), v.type->shadingOptions.end(), option.name) !=
+            v.type->shadingOptions.end())
             v.defines.push_back(option);
     v.blend = m.alphaMode == AlphaMode::Blend;
     v.doubleSided = m.doubleSided;

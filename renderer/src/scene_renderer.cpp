@@ -204,7 +204,7 @@ struct SceneRenderer::Impl {
         meshes.clear();
         materials.clear();
         textures.clear();
-        samplers.clear();  // indexed by the scene's textures, like `textures`
+        samplers.clear(); // indexed by the scene's textures, like `textures`
         for (size_t i = 0; i < s.materials.size(); ++i)
             materials.push_back(makeMaterial(s.materials[i], s.materials[i].name));
         defaultMaterial = makeMaterial(Material{}, "default");
@@ -345,6 +345,11 @@ struct SceneRenderer::Impl {
 
     FrameStats render(CommandList& cmd, Texture& output, const View& view, const RenderSettings& settings) {
         if (!scene) fail(ErrorCode::InvalidUsage, "SceneRenderer::render before setScene");
+        for (const ShaderDefine& option : settings.shading)
+            if (option.name == "HALF_PRECISION" && !device.capabilities().shaderFloat16)
+                fail(ErrorCode::Unsupported,
+                     "HALF_PRECISION shading needs 16-bit float arithmetic in shaders, which " +
+                         device.capabilities().deviceName + " lacks (Capabilities::shaderFloat16)");
         ensureTargets(output.width(), output.height(), settings.msaa, settings.hdrFormat);
         FrameStats stats;
         stats.lights = writeFrame(view, settings);

@@ -22,66 +22,97 @@ DeviceDesc deviceFor(Backend backend) {
     return desc;
 }
 
+struct GridError {
+    double worst = 0, worstValue = 0;
+    uint32_t compared = 0;
+};
+
+// Renders tests/stability/shaders/brdf_grid.glsl with the given variant and compares every value whose
+// roughness is at least minRoughness with renderer::reference::brdfTimesCosine in double precision.
+GridError brdfGridError(Device& device, const std::vector<ShaderDefine>& defines, double minRoughness) {
+    constexpr uint32_t kWidth = 16 * 8, kHeight = 16 * 4 * 2;
+    TextureData grid;
+    {
+        Shader shader = device.loadShader(
+            std::string(FACET_SOURCE_DIR) + "/tests/stability/shaders/brdf_grid.glsl", defines);
+        GraphicsPipelineDesc desc;
+        desc.shader = &shader;
+        desc.colorFormats = {Format::RGBA32_FLOAT};
+        desc.name = "brdf grid";
+        GraphicsPipeline pipeline = device.createGraphicsPipeline(desc);
+        Texture target = device.createTexture({.format = Format::RGBA32_FLOAT,
+                                               .width = kWidth,
+                                               .height = kHeight,
+                                               .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                               .name = "grid"});
+        CommandList commands = device.createCommandList();
+        RenderPassDesc pass;
+        pass.colors.push_back({.texture = &target});
+        commands.beginRenderPass(pass);
+        commands.bindPipeline(pipeline);
+        commands.draw(3);
+        commands.endRenderPass();
+        device.submit(commands);
+        grid = target.read();
+    }
+    const ImageRGBA32F gpu = toRGBA32F(grid);
+    GridError e;
+    for (uint32_t y = 0; y < kHeight; ++y)
+        for (uint32_t x = 0; x < kWidth; ++x) {
+            const double NdotV = ((x / 8) + 0.5) / 16.0, roughness = double(x % 8) / 7.0;
+            if (roughness < minRoughness) continue;
+            const uint32_t row = y / 2;
+            const double NdotL = ((row / 4) + 0.5) / 16.0, azimuth = double(row % 4) * 0.785398,
+                         metallic = double(y % 2);
+            const double s = std::sqrt(1 - NdotL * NdotL);
+            const glm::dvec3 exact = renderer::reference::brdfTimesCosine(
+                glm::dvec3(0, 0, 1), glm::dvec3(std::sqrt(1 - NdotV * NdotV), 0, NdotV),
+                glm::dvec3(s * std::cos(azimuth), s * std::sin(azimuth), NdotL), glm::dvec3(0.9, 0.5, 0.1),
+                metallic, roughness);
+            for (int c = 0; c < 3; ++c) {
+                // Relative error where the value is meaningful; below 1e-4 radiance per unit irradiance, the
+                // absolute error is what counts, scaled the same way.
+                const double error = std::abs(double(gpu.at(x, y)[c]) - exact[c]) / std::max(exact[c], 1e-4);
+                if (error > e.worst) e.worst = error, e.worstValue = exact[c];
+                ++e.compared;
+            }
+        }
+    return e;
+}
+
 } // namespace
 
 TEST_CASE("the shaders' BRDF matches the double-precision reference within 1e-3 on both backends",
           "[stability][gpu]") {
-    constexpr uint32_t kWidth = 16 * 8, kHeight = 16 * 4 * 2;
     for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
         INFO(toString(backend));
         Device device = Device::create(deviceFor(backend));
-        TextureData grid;
-        {
-            Shader shader =
-                device.loadShader(std::string(FACET_SOURCE_DIR) + "/tests/stability/shaders/brdf_grid.glsl");
-            GraphicsPipelineDesc desc;
-            desc.shader = &shader;
-            desc.colorFormats = {Format::RGBA32_FLOAT};
-            desc.name = "brdf grid";
-            GraphicsPipeline pipeline = device.createGraphicsPipeline(desc);
-            Texture target =
-                device.createTexture({.format = Format::RGBA32_FLOAT,
-                                      .width = kWidth,
-                                      .height = kHeight,
-                                      .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
-                                      .name = "grid"});
-            CommandList commands = device.createCommandList();
-            RenderPassDesc pass;
-            pass.colors.push_back({.texture = &target});
-            commands.beginRenderPass(pass);
-            commands.bindPipeline(pipeline);
-            commands.draw(3);
-            commands.endRenderPass();
-            device.submit(commands);
-            grid = target.read();
-        }
-        const ImageRGBA32F gpu = toRGBA32F(grid);
-        double worst = 0, worstValue = 0;
-        uint32_t compared = 0;
-        for (uint32_t y = 0; y < kHeight; ++y)
-            for (uint32_t x = 0; x < kWidth; ++x) {
-                const double NdotV = ((x / 8) + 0.5) / 16.0, roughness = double(x % 8) / 7.0;
-                const uint32_t row = y / 2;
-                const double NdotL = ((row / 4) + 0.5) / 16.0, azimuth = double(row % 4) * 0.785398,
-                             metallic = double(y % 2);
-                const double s = std::sqrt(1 - NdotL * NdotL);
-                const glm::dvec3 exact = renderer::reference::brdfTimesCosine(
-                    glm::dvec3(0, 0, 1), glm::dvec3(std::sqrt(1 - NdotV * NdotV), 0, NdotV),
-                    glm::dvec3(s * std::cos(azimuth), s * std::sin(azimuth), NdotL),
-                    glm::dvec3(0.9, 0.5, 0.1), metallic, roughness);
-                for (int c = 0; c < 3; ++c) {
-                    // Relative error where the value is meaningful; below 1e-4 radiance per unit irradiance,
-                    // the absolute error is what counts, scaled the same way.
-                    const double error =
-                        std::abs(double(gpu.at(x, y)[c]) - exact[c]) / std::max(exact[c], 1e-4);
-                    if (error > worst) worst = error, worstValue = exact[c];
-                    ++compared;
-                }
-            }
+        const GridError e = brdfGridError(device, {}, 0.0);
         std::printf(
             "%s: BRDF over %u grid values, largest relative error against fp64 %.3g (at a value of %.3g)\n",
-            toString(backend), compared, worst, worstValue);
-        CHECK(worst <= 1e-3);
+            toString(backend), e.compared, e.worst, e.worstValue);
+        CHECK(e.worst <= 1e-3);
+        CHECK(device.stats().validationErrors + device.stats().validationWarnings == 0);
+    }
+}
+
+// fp16 carries 11 significant bits (relative steps of 4.9e-4): a few steps of error is the expected cost. The
+// half variant floors perceptual roughness at 0.089 instead of 0.045, so roughness 0 is left out here.
+TEST_CASE("the HALF_PRECISION BRDF stays within 1% of the reference where the device has fp16",
+          "[stability][gpu]") {
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        Device device = Device::create(deviceFor(backend));
+        if (!device.capabilities().shaderFloat16) {
+            std::printf("%s: no fp16 shader arithmetic on %s, nothing to measure\n", toString(backend),
+                        device.capabilities().deviceName.c_str());
+            continue;
+        }
+        const GridError e = brdfGridError(device, {{"HALF_PRECISION"}}, 0.089);
+        std::printf("%s: fp16 BRDF over %u grid values, largest relative error against fp64 %.3g (at a value "
+                    "of %.3g)\n",
+                    toString(backend), e.compared, e.worst, e.worstValue);
+        CHECK(e.worst <= 1e-2);
         CHECK(device.stats().validationErrors + device.stats().validationWarnings == 0);
     }
 }
@@ -198,4 +229,31 @@ TEST_CASE("a scene built to break the shading renders no NaN or infinity on eith
                 CHECK(rendered.stats.validationErrors + rendered.stats.validationWarnings == 0);
             }
         }
+}
+
+TEST_CASE("the HALF_PRECISION variant keeps the stress scene finite, and is refused where fp16 is missing",
+          "[stability][gpu]") {
+    const Scene scene = stressScene(glm::vec3(0));
+    View view;
+    view.position = glm::vec3(0, 0.05f, 3);
+    view.view = glm::lookAt(view.position, glm::vec3(0, 0.05f, -10), glm::vec3(0, 1, 0));
+    view.projection = glm::perspectiveRH_ZO(1.2f, 1.5f, 1e-3f, 1e3f);
+    RenderSettings settings;
+    settings.hdrFormat = Format::RGBA32_FLOAT;
+    settings.shading = {{"HALF_PRECISION"}};
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        const bool fp16 = Device::create(deviceFor(backend)).capabilities().shaderFloat16;
+        if (!fp16) {
+            REQUIRE_THROWS_WITH(test::renderScene(backend, scene, view, settings, 96, 64),
+                                Catch::Contains("HALF_PRECISION") && Catch::Contains("shaderFloat16"));
+            continue;
+        }
+        const test::RenderedScene rendered = test::renderScene(backend, scene, view, settings, 96, 64);
+        const size_t bad = test::nonFiniteCount(rendered.hdr);
+        std::printf("%s, fp16 shading, stress scene: %zu of %u HDR pixels non-finite\n", toString(backend), bad,
+                    96u * 64u);
+        CHECK(bad == 0);
+        CHECK(rendered.stats.validationErrors + rendered.stats.validationWarnings == 0);
+    }
 }

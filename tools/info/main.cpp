@@ -17,9 +17,10 @@ bool describe(facet::Backend backend) {
     try {
         facet::Device device = facet::Device::create(desc);
         const facet::Capabilities& c = device.capabilities();
-        std::printf("%s\n  device:      %s\n  API:         %s %s\n  driver:      %s\n  timestamps:  %s\n",
+        std::printf("%s\n  device:      %s\n  API:         %s %s\n  driver:      %s\n  timestamps:  %s\n"
+                    "  fp16 shaders: %s\n",
                     facet::toString(backend), c.deviceName.c_str(), c.apiName.c_str(), c.apiVersion.c_str(),
-                    c.driver.c_str(), c.timestamps ? "yes" : "no");
+                    c.driver.c_str(), c.timestamps ? "yes" : "no", c.shaderFloat16 ? "yes" : "no");
         std::printf("  sample counts:\n");
         for (facet::Format f : facet::kAllFormats) {
             std::string counts;

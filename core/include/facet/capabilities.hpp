@@ -28,6 +28,8 @@ struct Capabilities {
     std::string deviceName;
     Limits limits;
     bool timestamps = false;
+    // 16-bit float arithmetic in shaders (float16_t), which the HALF_PRECISION shading variant needs.
+    bool shaderFloat16 = false;
     // Bit n set: 2^n samples supported as a render target of that format (bit 0: one sample).
     std::array<uint32_t, 16> sampleCountMask{};
 

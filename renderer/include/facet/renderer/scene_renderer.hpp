@@ -25,7 +25,8 @@ struct RenderSettings {
     glm::vec3 ambient{0.08f};
     bool defaultLight = true;                // scenes without lights of their own get a 3 lux key light
     Format hdrFormat = Format::RGBA16_FLOAT; // or RGBA32_FLOAT
-    // Shading variants for the materials that accept them: FAST_VISIBILITY, FRESNEL_POW, SPECULAR_AA (pbr.glsl).
+    // Shading variants for the materials that accept them: FAST_VISIBILITY, FRESNEL_POW, SPECULAR_AA and
+    // HALF_PRECISION (pbr_brdf.glsl; the last needs Capabilities::shaderFloat16, else render() refuses it).
     std::vector<ShaderDefine> shading;
 };
 
