@@ -45,6 +45,12 @@ struct Canvas {
     }
 };
 
+struct Box {
+    double x0, y0, x1, y1;
+    static Box around(double x, double y, double r) { return {x - r, y - r, x + r, y + r}; }
+    bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+
 std::array<float, 4> colourFor(size_t i) {
     static const std::array<float, 4> palette[] = {{0.85f, 0.2f, 0.15f, 1}, {0.15f, 0.45f, 0.85f, 1},
                                                    {0.2f, 0.65f, 0.25f, 1}, {0.8f, 0.55f, 0.1f, 1},
@@ -57,7 +63,7 @@ std::array<float, 4> colourFor(size_t i) {
 void writeChart(const std::filesystem::path& path, const std::vector<ChartPoint>& points) {
     std::map<std::string, std::vector<ChartPoint>> scenes;
     for (const ChartPoint& p : points) scenes[p.scene].push_back(p);
-    const uint32_t panelW = 520, panelH = 380;
+    const uint32_t panelW = 640, panelH = 400;
     Canvas canvas(panelW, panelH * uint32_t(std::max<size_t>(scenes.size(), 1)));
     uint32_t panel = 0;
     for (auto& [scene, list] : scenes) {
@@ -99,10 +105,33 @@ void writeChart(const std::filesystem::path& path, const std::vector<ChartPoint>
         for (size_t i = 1; i < frontier.size(); ++i)
             canvas.line(px(frontier[i - 1].milliseconds), py(frontier[i - 1].error),
                         px(frontier[i].milliseconds), py(frontier[i].error), {0.4f, 0.4f, 0.4f, 1});
+        // Points often coincide (a variant that changes nothing measurable): each label takes the nearest
+        // free slot beside its point, joined to it by a thin line when it had to move away.
+        std::vector<Box> taken;
+        for (const ChartPoint& p : sorted) taken.push_back(Box::around(px(p.milliseconds), py(p.error), 5));
         for (size_t i = 0; i < sorted.size(); ++i) {
             const ChartPoint& p = sorted[i];
-            canvas.disc(px(p.milliseconds), py(p.error), 4, colourFor(i));
-            canvas.text(px(p.milliseconds) + 7, py(p.error) - 4, p.label, colourFor(i));
+            const double x = px(p.milliseconds), y = py(p.error);
+            canvas.disc(x, y, 4, colourFor(i));
+            const double w = stb_easy_font_width(const_cast<char*>(p.label.c_str())), h = 10;
+            Box label{x + 7, y - 4, x + 7 + w, y - 4 + h};
+            for (int attempt = 0; attempt < 40; ++attempt) {
+                const double dy = 12.0 * ((attempt / 2 + 1) / 2) * ((attempt / 2) % 2 ? 1 : -1);
+                const double lx = attempt % 2 ? x - 7 - w : x + 7;
+                const Box candidate{lx, y - 4 + dy, lx + w, y - 4 + dy + h};
+                const bool inside = candidate.x0 > left && candidate.x1 < panelW &&
+                                    candidate.y0 >= plotTop - 20 && candidate.y1 < bottom;
+                if (inside && std::none_of(taken.begin(), taken.end(),
+                                           [&](const Box& b) { return b.overlaps(candidate); })) {
+                    label = candidate;
+                    break;
+                }
+            }
+            taken.push_back(label);
+            if (std::fabs(label.y0 - (y - 4)) > 1)
+                canvas.line(x, y, label.x0 < x ? label.x1 : label.x0, (label.y0 + label.y1) / 2,
+                            {0.75f, 0.75f, 0.75f, 1});
+            canvas.text(label.x0, label.y0, p.label, colourFor(i));
         }
         canvas.text(left, bottom + 24,
                     "grey line: the Pareto frontier (nothing is both faster and more accurate)");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace facet::bench {
@@ -59,13 +60,14 @@ glm::mat4 drawstressCamera(uint32_t frame) {
            view;
 }
 
-FrameTimes runDrawstressFacet(Backend backend, const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
-                              const std::filesystem::path& shaderDir) {
+DrawstressResult runDrawstressFacet(Backend backend, const DrawstressWorkload& w, uint32_t warmup,
+                                    uint32_t frames, const std::filesystem::path& shaderDir) {
     DeviceDesc desc;
     desc.backend = backend;
     desc.validation = false;
     Device device = Device::create(desc);
     std::vector<double> times;
+    std::vector<uint8_t> image;
     {
         const std::vector<ShaderDefine> defines =
             w.noFragments ? std::vector<ShaderDefine>{{"NO_FRAGMENTS"}} : std::vector<ShaderDefine>{};
@@ -133,8 +135,23 @@ FrameTimes runDrawstressFacet(Backend backend, const DrawstressWorkload& w, uint
             device.submit(cmd);
             device.waitIdle();
         }
+        const TextureData finalFrame = color.read();
+        image.resize(finalFrame.bytes.size());
+        std::memcpy(image.data(), finalFrame.bytes.data(), image.size());
     }
-    return summarize(times);
+    return {summarize(times), std::move(image)};
+}
+
+double imageMismatch(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+    if (a.size() != b.size() || a.empty()) return 1.0;
+    size_t differing = 0;
+    for (size_t p = 0; p < a.size(); p += 4)
+        for (size_t c = 0; c < 4; ++c)
+            if (std::abs(int(a[p + c]) - int(b[p + c])) > 1) {
+                ++differing;
+                break;
+            }
+    return double(differing) / double(a.size() / 4);
 }
 
 } // namespace facet::bench

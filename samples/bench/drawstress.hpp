@@ -1,5 +1,5 @@
-// The drawstress workload (shared/notes/bench-workloads.md), through Facet and through raw OpenGL, to measure
-// what Facet's RHI costs per draw.
+// The drawstress workload (shared/notes/bench-workloads.md), through Facet and through raw OpenGL and Vulkan,
+// to measure what Facet's RHI costs per draw.
 #pragma once
 
 #include "facet/facet.hpp"
@@ -26,10 +26,22 @@ DrawstressWorkload makeDrawstress(uint32_t draws, bool noFragments);
 // The orbiting camera's view-projection for a frame.
 glm::mat4 drawstressCamera(uint32_t frame);
 
-FrameTimes runDrawstressFacet(Backend backend, const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
-                              const std::filesystem::path& shaderDir);
+// The frame times, and the last frame's colour image (RGBA8, rows top to bottom) to check that Facet and a
+// baseline drew the same picture.
+struct DrawstressResult {
+    FrameTimes times;
+    std::vector<uint8_t> image;
+};
+
+DrawstressResult runDrawstressFacet(Backend backend, const DrawstressWorkload& w, uint32_t warmup,
+                                    uint32_t frames, const std::filesystem::path& shaderDir);
 // Raw OpenGL 4.5 through its own EGL context, with the GLSL Facet's shader pipeline makes of the same source.
-FrameTimes runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
-                              const CompiledShader& shader);
+DrawstressResult runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
+                                    const CompiledShader& shader);
+// Raw Vulkan 1.3 through its own instance and device (chosen by Facet's rule), with Facet's SPIR-V.
+DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
+                                        const CompiledShader& shader);
+// The fraction of pixels whose channels differ by more than 1/255 between two such images.
+double imageMismatch(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b);
 
 } // namespace facet::bench

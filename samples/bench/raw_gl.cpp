@@ -55,8 +55,8 @@ GLuint compile(GLenum type, const std::string& source) {
 
 } // namespace
 
-FrameTimes runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
-                              const CompiledShader& shader) {
+DrawstressResult runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
+                                    const CompiledShader& shader) {
     EglContext egl;
     glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE); // the same conventions as Facet's backend, so the same work
     const GLuint program = glCreateProgram();
@@ -138,6 +138,13 @@ FrameTimes runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup, uint
         }
         glFinish();
     }
+    DrawstressResult result{summarize(times), std::vector<uint8_t>(size_t(DrawstressWorkload::kWidth) *
+                                                                   DrawstressWorkload::kHeight * 4)};
+    glGetTextureImage(attachments[0], 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(result.image.size()),
+                      result.image.data());
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR)
+        fail(ErrorCode::DeviceFailure,
+             "raw OpenGL: the drawstress frames raised GL error " + std::to_string(error));
     glDeleteFramebuffers(1, &fbo);
     glDeleteTextures(2, attachments);
     glDeleteSamplers(1, &sampler);
@@ -145,7 +152,7 @@ FrameTimes runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup, uint
     glDeleteVertexArrays(1, &vao);
     glDeleteBuffers(4, buffers);
     glDeleteProgram(program);
-    return summarize(times);
+    return result;
 }
 
 } // namespace facet::bench

@@ -86,8 +86,16 @@ add_test(NAME tools.bench-quick
   COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
           $<TARGET_FILE:facet-bench> --quick --out ${CMAKE_BINARY_DIR}/test-output/bench)
 set_tests_properties(tools.bench-quick PROPERTIES LABELS "tools;bench" TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "wrote .*bench/results.csv, results.json, chart.png, images/ and overhead.csv" FIXTURES_SETUP bench-output)
-add_test(NAME tools.bench-quick-csv-header
-  COMMAND ${Python3_EXECUTABLE} -c "import sys; r = open(sys.argv[1]).readline().strip(); o = open(sys.argv[2]).readlines(); sys.exit(0 if r == 'scene,backend,aa,variant,width,height,cpu_ms_median,cpu_ms_p95,gpu_ms_median,rmse,psnr_db,max_abs_err,edge_rmse,interior_rmse' and o[0].strip() == 'backend,draws,facet_ms,raw_ms,ratio' and len(o) > 1 else 1)"
-          ${CMAKE_BINARY_DIR}/test-output/bench/results.csv ${CMAKE_BINARY_DIR}/test-output/bench/overhead.csv)
-set_tests_properties(tools.bench-quick-csv-header PROPERTIES LABELS "tools;bench" FIXTURES_REQUIRED bench-output)
+  PASS_REGULAR_EXPRESSION "wrote .*bench/overhead.csv and overhead.json" FIXTURES_SETUP bench-output)
+# The raw Vulkan baseline is checked by the validation layer (synchronization included), forced on through the
+# loader because facet-bench times with validation off; the raw OpenGL one checks glGetError itself.
+add_test(NAME tools.bench-overhead-validated
+  COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
+          VK_LOADER_LAYERS_ENABLE=*validation VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT
+          $<TARGET_FILE:facet-bench> --quick --overhead --out ${CMAKE_BINARY_DIR}/test-output/bench-overhead)
+set_tests_properties(tools.bench-overhead-validated PROPERTIES LABELS "tools;bench;vulkan" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "wrote .*bench-overhead/overhead.csv and overhead.json"
+  FAIL_REGULAR_EXPRESSION "Validation Error|Validation Warning|drew different images")
+add_test(NAME tools.bench-quick-output
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.py ${CMAKE_BINARY_DIR}/test-output/bench)
+set_tests_properties(tools.bench-quick-output PROPERTIES LABELS "tools;bench" FIXTURES_REQUIRED bench-output)

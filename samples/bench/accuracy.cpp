@@ -1,0 +1,313 @@
+// The run-time-against-error section of facet-bench: each scene, backend, anti-aliasing mode and shading
+// variant is timed and compared with the CPU reference.
+#include "bench_options.hpp"
+#include "chart.hpp"
+#include "facet/renderer/default_scene.hpp"
+#include "facet/renderer/gltf_loader.hpp"
+#include "facet/renderer/reference_renderer.hpp"
+#include "facet/renderer/scene_renderer.hpp"
+#include "sample_support.hpp"
+#include "timing.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace facet::bench {
+namespace {
+
+using namespace facet::renderer;
+
+struct AaMode {
+    std::string name;
+    uint32_t msaa;
+    uint32_t scale; // supersampling factor per axis: rendered at scale times the size, box-filtered down
+};
+
+struct Errors {
+    double rmse = 0, psnr = 0, maxAbs = 0, edgeRmse = 0, interiorRmse = 0;
+};
+
+struct Row {
+    std::string scene, backend, aa, variant = "exact";
+    uint32_t width = 0, height = 0;
+    double cpuMedian = 0, cpuP95 = 0, gpuMedian = 0;
+    Errors mapped; // after tone mapping and sRGB encoding, channels in [0, 1]
+    Errors linear; // in linear HDR radiance
+};
+
+ImageRGBA32F boxDown(const ImageRGBA32F& big, uint32_t scale) {
+    ImageRGBA32F small{big.width / scale, big.height / scale, {}};
+    small.pixels.resize(size_t(small.width) * small.height);
+    for (uint32_t y = 0; y < small.height; ++y)
+        for (uint32_t x = 0; x < small.width; ++x) {
+            std::array<float, 4> sum{0, 0, 0, 0};
+            for (uint32_t j = 0; j < scale; ++j)
+                for (uint32_t i = 0; i < scale; ++i)
+                    for (int c = 0; c < 4; ++c)
+                        sum[size_t(c)] += big.at(x * scale + i, y * scale + j)[size_t(c)];
+            for (float& s : sum) s /= float(scale * scale);
+            small.pixels[size_t(y) * small.width + x] = sum;
+        }
+    return small;
+}
+
+// Pixels where the reference changes abruptly (any channel by more than 0.08 to a 4-neighbour) count as
+// edges.
+std::vector<bool> edgeMask(const ImageRGBA32F& truth) {
+    std::vector<bool> edge(truth.pixels.size(), false);
+    for (uint32_t y = 0; y < truth.height; ++y)
+        for (uint32_t x = 0; x < truth.width; ++x) {
+            const auto& p = truth.at(x, y);
+            const int dx[] = {1, -1, 0, 0}, dy[] = {0, 0, 1, -1};
+            for (int k = 0; k < 4; ++k) {
+                const int nx = int(x) + dx[k], ny = int(y) + dy[k];
+                if (nx < 0 || ny < 0 || nx >= int(truth.width) || ny >= int(truth.height)) continue;
+                const auto& q = truth.at(uint32_t(nx), uint32_t(ny));
+                for (int c = 0; c < 3; ++c)
+                    if (std::fabs(p[size_t(c)] - q[size_t(c)]) > 0.08f)
+                        edge[size_t(y) * truth.width + x] = true;
+            }
+        }
+    return edge;
+}
+
+// Per colour channel; PSNR against the given peak (1 for display values, the reference's brightest channel
+// for radiance).
+Errors compare(const ImageRGBA32F& image, const ImageRGBA32F& truth, const std::vector<bool>& edge,
+               double peak) {
+    Errors e;
+    double all = 0, edges = 0, interior = 0;
+    size_t edgeCount = 0, interiorCount = 0;
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+        for (int c = 0; c < 3; ++c) {
+            const double d = double(image.pixels[i][size_t(c)]) - double(truth.pixels[i][size_t(c)]);
+            all += d * d;
+            e.maxAbs = std::max(e.maxAbs, std::fabs(d));
+            (edge[i] ? edges : interior) += d * d;
+            (edge[i] ? edgeCount : interiorCount) += 1;
+        }
+    e.rmse = std::sqrt(all / double(image.pixels.size() * 3));
+    e.psnr = e.rmse > 0 ? 20 * std::log10(peak / e.rmse) : 99.0;
+    e.edgeRmse = edgeCount ? std::sqrt(edges / double(edgeCount)) : 0;
+    e.interiorRmse = interiorCount ? std::sqrt(interior / double(interiorCount)) : 0;
+    return e;
+}
+
+double brightestChannel(const ImageRGBA32F& image) {
+    double peak = 0;
+    for (const auto& p : image.pixels) peak = std::max({peak, double(p[0]), double(p[1]), double(p[2])});
+    return peak;
+}
+
+// results.csv and results-linear.csv share the header; only the space of the error columns differs.
+void writeCsv(const std::filesystem::path& path, const std::vector<Row>& rows, Errors Row::*space) {
+    std::ofstream csv(path);
+    csv << "scene,backend,aa,variant,width,height,cpu_ms_median,cpu_ms_p95,gpu_ms_median,rmse,psnr_db,"
+           "max_abs_err,edge_rmse,interior_rmse\n";
+    for (const Row& r : rows) {
+        const Errors& e = r.*space;
+        char line[512];
+        std::snprintf(line, sizeof line, "%s,%s,%s,%s,%u,%u,%.4f,%.4f,%.4f,%.6f,%.3f,%.6f,%.6f,%.6f\n",
+                      r.scene.c_str(), r.backend.c_str(), r.aa.c_str(), r.variant.c_str(), r.width, r.height,
+                      r.cpuMedian, r.cpuP95, r.gpuMedian, e.rmse, e.psnr, e.maxAbs, e.edgeRmse,
+                      e.interiorRmse);
+        csv << line;
+    }
+}
+
+nlohmann::json toJson(const Errors& e) {
+    return {{"rmse", e.rmse},
+            {"psnr_db", e.psnr},
+            {"max_abs_err", e.maxAbs},
+            {"edge_rmse", e.edgeRmse},
+            {"interior_rmse", e.interiorRmse}};
+}
+
+Scene manySpheres() {
+    Scene s;
+    Primitive sphere = makeSphere(0.2f, 24, 12);
+    for (int i = 0; i < 20; ++i)
+        for (int j = 0; j < 20; ++j) {
+            Material m;
+            m.baseColorFactor = glm::vec4(0.3f + 0.035f * float(i), 0.5f, 0.9f - 0.035f * float(j), 1.0f);
+            m.metallicFactor = float((i + j) % 2);
+            m.roughnessFactor = 0.1f + 0.04f * float(j);
+            s.materials.push_back(m);
+            sphere.material = int(s.materials.size() - 1);
+            s.meshes.push_back({"sphere", {sphere}});
+            Node n;
+            n.mesh = int(s.meshes.size() - 1);
+            n.translation = {float(i) - 9.5f, float(j) - 9.5f, 0.0f};
+            s.nodes.push_back(n);
+            s.roots.push_back(int(s.nodes.size() - 1));
+        }
+    s.touch();
+    return s;
+}
+
+} // namespace
+
+void runAccuracy(const Options& o) {
+    const uint32_t width = o.quick ? 128 : 320, height = o.quick ? 72 : 180;
+    const uint32_t frames = o.quick ? 3 : 20, spp = o.quick ? 16 : 64;
+    std::vector<std::pair<std::string, Scene>> scenes;
+    scenes.emplace_back("default", makeDefaultScene());
+    if (!o.quick) {
+        scenes.emplace_back("spheres-400", manySpheres());
+        if (!o.assets.empty())
+            for (const char* model :
+                 {"MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.gltf", "Cube/Cube.gltf",
+                  "NormalTangentMirrorTest/NormalTangentMirrorTest.gltf",
+                  "CesiumMilkTruck/CesiumMilkTruck.gltf"})
+                scenes.emplace_back(std::filesystem::path(model).stem().string(),
+                                    loadGltf(o.assets / "gltf" / model).scene);
+    }
+    struct Config {
+        AaMode mode;
+        std::string variant;
+        std::vector<ShaderDefine> shading;
+    };
+    // Every anti-aliasing mode with the exact shading; the shading variants at MSAA 4x.
+    std::vector<Config> configs;
+    for (const AaMode& m :
+         std::vector<AaMode>{{"msaa1", 1, 1}, {"msaa4", 4, 1}, {"ssaa2x2", 1, 2}, {"ssaa2x2+msaa4", 4, 2}})
+        configs.push_back({m, "exact", {}});
+    const AaMode msaa4{"msaa4", 4, 1};
+    configs.push_back({msaa4, "fast-visibility", {{"FAST_VISIBILITY"}}});
+    if (!o.quick) {
+        configs.push_back({msaa4, "fresnel-pow", {{"FRESNEL_POW"}}});
+        configs.push_back({msaa4, "specular-aa", {{"SPECULAR_AA"}}});
+    }
+    configs.push_back({msaa4, "fp16", {{"HALF_PRECISION"}}});
+    std::filesystem::create_directories(o.out / "images");
+    std::vector<Row> rows;
+    std::vector<ChartPoint> points;
+    nlohmann::json devices = nlohmann::json::object();
+
+    for (const auto& [name, scene] : scenes) {
+        const View view = frameBounds(scene.worldBounds(), float(width) / float(height), 0.3f, 0.3f, 0.75f);
+        ReferenceSettings rs;
+        rs.width = width;
+        rs.height = height;
+        rs.samplesPerPixel = spp;
+        const auto refStart = std::chrono::steady_clock::now();
+        const ImageRGBA32F hdrTruth = renderReference(scene, view, rs);
+        const ImageRGBA32F truth = toneMap(hdrTruth, ToneMapper::KhronosNeutral, 1.0f);
+        std::printf("facet-bench: %s: reference at %u spp in %.1f s\n", name.c_str(), spp,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - refStart).count());
+        writePng(o.out / "images" / (name + "-reference.png"), truth);
+        const std::vector<bool> edges = edgeMask(truth);
+        const double radiancePeak = brightestChannel(hdrTruth);
+        for (Backend backend : o.backends) {
+            DeviceDesc desc;
+            desc.backend = backend;
+            desc.validation = false; // timing the renderer, not the validation layer
+            Device device = Device::create(desc);
+            devices[toString(backend)] = {
+                {"api", device.capabilities().apiName + " " + device.capabilities().apiVersion},
+                {"device", device.capabilities().deviceName},
+                {"driver", device.capabilities().driver}};
+            SceneRenderer renderer(device, samples::shaderDir());
+            renderer.setScene(scene);
+            for (const Config& config : configs) {
+                const AaMode& mode = config.mode;
+                if (!device.capabilities().supportsSampleCount(Format::RGBA32_FLOAT, mode.msaa)) continue;
+                if (config.variant == "fp16" && !device.capabilities().shaderFloat16) {
+                    std::printf(
+                        "facet-bench: %s: no fp16 shader arithmetic on %s; the fp16 variant is skipped\n",
+                        toString(backend), device.capabilities().deviceName.c_str());
+                    continue;
+                }
+                Texture output =
+                    device.createTexture({.format = Format::RGBA8_SRGB,
+                                          .width = width * mode.scale,
+                                          .height = height * mode.scale,
+                                          .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                          .name = "bench output"});
+                RenderSettings settings;
+                settings.msaa = mode.msaa;
+                settings.hdrFormat = Format::RGBA32_FLOAT;
+                settings.shading = config.shading;
+                GpuTimer timer = device.createGpuTimer("frame");
+                CommandList commands = device.createCommandList("frame");
+                std::vector<double> cpu, gpu;
+                for (uint32_t f = 0; f < frames + 2; ++f) { // two warm-up frames compile and cache everything
+                    const auto t = std::chrono::steady_clock::now();
+                    if (f) commands.reset();
+                    commands.beginTimer(timer);
+                    renderer.render(commands, output, view, settings);
+                    commands.endTimer(timer);
+                    device.submit(commands);
+                    device.waitIdle();
+                    if (f < 2) continue;
+                    cpu.push_back(
+                        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t)
+                            .count());
+                    gpu.push_back(timer.elapsedMilliseconds());
+                }
+                const ImageRGBA32F hdr = boxDown(toRGBA32F(renderer.hdrImage().read()), mode.scale);
+                const ImageRGBA32F mapped = toneMap(hdr, ToneMapper::KhronosNeutral, 1.0f);
+                Row row{name,
+                        toString(backend),
+                        mode.name,
+                        config.variant,
+                        width,
+                        height,
+                        percentile(cpu, 0.5),
+                        percentile(cpu, 0.95),
+                        percentile(gpu, 0.5),
+                        compare(mapped, truth, edges, 1.0),
+                        compare(hdr, hdrTruth, edges, radiancePeak)};
+                writePng(o.out / "images" /
+                             (name + "-" + row.backend + "-" + mode.name + "-" + row.variant + ".png"),
+                         mapped);
+                std::printf(
+                    "facet-bench: %-12s %-7s %-14s %-16s cpu %8.2f ms (p95 %8.2f)  gpu %8.2f ms  PSNR "
+                    "%6.2f dB  rmse %.5f\n",
+                    name.c_str(), row.backend.c_str(), mode.name.c_str(), row.variant.c_str(), row.cpuMedian,
+                    row.cpuP95, row.gpuMedian, row.mapped.psnr, row.mapped.rmse);
+                const std::string label =
+                    row.backend + " " + mode.name + (row.variant == "exact" ? "" : " " + row.variant);
+                points.push_back({name, label, row.gpuMedian, row.mapped.rmse});
+                rows.push_back(row);
+            }
+        }
+    }
+
+    writeCsv(o.out / "results.csv", rows, &Row::mapped);
+    writeCsv(o.out / "results-linear.csv", rows, &Row::linear);
+    nlohmann::json results = nlohmann::json::array();
+    for (const Row& r : rows)
+        results.push_back({{"scene", r.scene},
+                           {"backend", r.backend},
+                           {"aa", r.aa},
+                           {"variant", r.variant},
+                           {"width", r.width},
+                           {"height", r.height},
+                           {"cpu_ms_median", r.cpuMedian},
+                           {"cpu_ms_p95", r.cpuP95},
+                           {"gpu_ms_median", r.gpuMedian},
+                           {"tone_mapped", toJson(r.mapped)},
+                           {"linear", toJson(r.linear)}});
+    const nlohmann::json document = {
+        {"quick", o.quick},
+        {"reference_samples_per_pixel", spp},
+        {"frames", frames},
+        {"errors", "tone_mapped: after Khronos PBR Neutral tone mapping and sRGB encoding (PSNR peak 1); "
+                   "linear: in linear HDR radiance (PSNR peak: the reference's brightest channel)"},
+        {"devices", devices},
+        {"results", results}};
+    std::ofstream(o.out / "results.json") << document.dump(2) << "\n";
+    writeChart(o.out / "chart.png", points);
+    std::printf(
+        "facet-bench: wrote %s/results.csv, results-linear.csv, results.json, chart.png and images/\n",
+        o.out.c_str());
+}
+
+} // namespace facet::bench

@@ -1,0 +1,25 @@
+// What facet-bench was asked to do, shared by its sections.
+#pragma once
+
+#include "facet/facet.hpp"
+
+#include <filesystem>
+#include <vector>
+
+namespace facet::bench {
+
+struct Options {
+    bool quick = false;
+    std::filesystem::path out = "bench";
+    std::vector<Backend> backends{Backend::OpenGL, Backend::Vulkan};
+    std::filesystem::path assets;
+    // The sections to run; none named on the command line runs every one.
+    bool accuracy = false, overhead = false;
+};
+
+// Run time against error: DIR/results.csv, results-linear.csv, results.json, chart.png and images/.
+void runAccuracy(const Options& options);
+// Facet against the raw APIs on the drawstress workload: DIR/overhead.csv and overhead.json.
+void runOverhead(const Options& options);
+
+} // namespace facet::bench

@@ -1,0 +1,507 @@
+// The drawstress workload written directly against Vulkan 1.3 (dynamic rendering, synchronization2), as an
+// application without Facet would: the Vulkan baseline of the RHI-overhead figures. Like raw_gl.cpp, this
+// file talks to a graphics API on purpose.
+#include "drawstress.hpp"
+
+#include <chrono>
+#include <cstring>
+#include <string>
+#include <vulkan/vulkan.h>
+
+namespace facet::bench {
+namespace {
+
+void check(VkResult result, const char* what) {
+    if (result != VK_SUCCESS)
+        fail(ErrorCode::DeviceFailure,
+             std::string("raw Vulkan: ") + what + " failed (VkResult " + std::to_string(int(result)) + ")");
+}
+
+// Facet's device rule (discrete > integrated > virtual > CPU), so both sides of the ratio run on one device.
+int devicePreference(VkPhysicalDeviceType type) {
+    switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+        return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+        return 3;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+        return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+struct Allocation {
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    void* mapped = nullptr;
+};
+
+// Every object of the baseline, destroyed in reverse order of creation by the destructor.
+class RawVulkan {
+public:
+    VkInstance instance = VK_NULL_HANDLE;
+    VkPhysicalDevice physical = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    VkQueue queue = VK_NULL_HANDLE;
+    uint32_t queueFamily = 0;
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+    std::vector<VkBuffer> buffers;
+    std::vector<VkImage> images;
+    std::vector<VkImageView> views;
+    std::vector<Allocation> allocations;
+    VkSampler sampler = VK_NULL_HANDLE;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
+    VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
+    std::vector<VkShaderModule> modules;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+
+    RawVulkan() {
+        VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+        app.pApplicationName = "facet-bench raw Vulkan";
+        app.apiVersion = VK_API_VERSION_1_3;
+        VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+        ici.pApplicationInfo = &app;
+        check(vkCreateInstance(&ici, nullptr, &instance), "vkCreateInstance");
+        uint32_t count = 0;
+        vkEnumeratePhysicalDevices(instance, &count, nullptr);
+        std::vector<VkPhysicalDevice> candidates(count);
+        vkEnumeratePhysicalDevices(instance, &count, candidates.data());
+        int best = 0;
+        for (VkPhysicalDevice candidate : candidates) {
+            VkPhysicalDeviceProperties props;
+            vkGetPhysicalDeviceProperties(candidate, &props);
+            const int preference = devicePreference(props.deviceType);
+            if (props.apiVersion >= VK_API_VERSION_1_3 && preference > best) {
+                best = preference;
+                physical = candidate;
+            }
+        }
+        if (!physical) fail(ErrorCode::BackendUnavailable, "raw Vulkan: no Vulkan 1.3 device");
+        vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, nullptr);
+        std::vector<VkQueueFamilyProperties> families(count);
+        vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, families.data());
+        while (queueFamily < count && !(families[queueFamily].queueFlags & VK_QUEUE_GRAPHICS_BIT))
+            ++queueFamily;
+        if (queueFamily == count) fail(ErrorCode::BackendUnavailable, "raw Vulkan: no graphics queue");
+        const float priority = 1.0f;
+        VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+        qci.queueFamilyIndex = queueFamily;
+        qci.queueCount = 1;
+        qci.pQueuePriorities = &priority;
+        VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+        features13.dynamicRendering = VK_TRUE;
+        features13.synchronization2 = VK_TRUE;
+        VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+        dci.pNext = &features13;
+        dci.queueCreateInfoCount = 1;
+        dci.pQueueCreateInfos = &qci;
+        check(vkCreateDevice(physical, &dci, nullptr, &device), "vkCreateDevice");
+        vkGetDeviceQueue(device, queueFamily, 0, &queue);
+        VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+        pci.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+        pci.queueFamilyIndex = queueFamily;
+        check(vkCreateCommandPool(device, &pci, nullptr, &pool), "vkCreateCommandPool");
+        VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        cai.commandPool = pool;
+        cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        cai.commandBufferCount = 1;
+        check(vkAllocateCommandBuffers(device, &cai, &cmd), "vkAllocateCommandBuffers");
+        VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        check(vkCreateFence(device, &fci, nullptr, &fence), "vkCreateFence");
+    }
+    RawVulkan(const RawVulkan&) = delete;
+    RawVulkan& operator=(const RawVulkan&) = delete;
+    ~RawVulkan() {
+        if (device) {
+            vkDeviceWaitIdle(device);
+            vkDestroyPipeline(device, pipeline, nullptr);
+            for (VkShaderModule m : modules) vkDestroyShaderModule(device, m, nullptr);
+            vkDestroyPipelineLayout(device, pipelineLayout, nullptr);
+            vkDestroyDescriptorPool(device, descriptorPool, nullptr);
+            vkDestroyDescriptorSetLayout(device, setLayout, nullptr);
+            vkDestroySampler(device, sampler, nullptr);
+            for (VkImageView v : views) vkDestroyImageView(device, v, nullptr);
+            for (VkImage i : images) vkDestroyImage(device, i, nullptr);
+            for (VkBuffer b : buffers) vkDestroyBuffer(device, b, nullptr);
+            for (const Allocation& a : allocations) vkFreeMemory(device, a.memory, nullptr);
+            vkDestroyFence(device, fence, nullptr);
+            vkDestroyCommandPool(device, pool, nullptr);
+            vkDestroyDevice(device, nullptr);
+        }
+        vkDestroyInstance(instance, nullptr);
+    }
+
+    Allocation& allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags flags) {
+        VkPhysicalDeviceMemoryProperties props;
+        vkGetPhysicalDeviceMemoryProperties(physical, &props);
+        uint32_t type = 0;
+        while (type < props.memoryTypeCount && !((req.memoryTypeBits & (1u << type)) &&
+                                                 (props.memoryTypes[type].propertyFlags & flags) == flags))
+            ++type;
+        if (type == props.memoryTypeCount)
+            fail(ErrorCode::DeviceFailure, "raw Vulkan: no suitable memory type");
+        VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        mai.allocationSize = req.size;
+        mai.memoryTypeIndex = type;
+        Allocation& a = allocations.emplace_back();
+        check(vkAllocateMemory(device, &mai, nullptr, &a.memory), "vkAllocateMemory");
+        if (flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
+            check(vkMapMemory(device, a.memory, 0, VK_WHOLE_SIZE, 0, &a.mapped), "vkMapMemory");
+        return a;
+    }
+
+    // A host-visible, coherent buffer, mapped for the lifetime of the baseline.
+    std::pair<VkBuffer, void*> createBuffer(VkDeviceSize size, VkBufferUsageFlags usage, const void* data) {
+        VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+        bci.size = size;
+        bci.usage = usage;
+        VkBuffer& buffer = buffers.emplace_back();
+        check(vkCreateBuffer(device, &bci, nullptr, &buffer), "vkCreateBuffer");
+        VkMemoryRequirements req;
+        vkGetBufferMemoryRequirements(device, buffer, &req);
+        Allocation& a =
+            allocate(req, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+        check(vkBindBufferMemory(device, buffer, a.memory, 0), "vkBindBufferMemory");
+        if (data) std::memcpy(a.mapped, data, size);
+        return {buffer, a.mapped};
+    }
+
+    std::pair<VkImage, VkImageView> createImage(VkFormat format, uint32_t width, uint32_t height,
+                                                VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+        VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+        ici.imageType = VK_IMAGE_TYPE_2D;
+        ici.format = format;
+        ici.extent = {width, height, 1};
+        ici.mipLevels = 1;
+        ici.arrayLayers = 1;
+        ici.samples = VK_SAMPLE_COUNT_1_BIT;
+        ici.tiling = VK_IMAGE_TILING_OPTIMAL;
+        ici.usage = usage;
+        VkImage& image = images.emplace_back();
+        check(vkCreateImage(device, &ici, nullptr, &image), "vkCreateImage");
+        VkMemoryRequirements req;
+        vkGetImageMemoryRequirements(device, image, &req);
+        check(vkBindImageMemory(device, image, allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT).memory, 0),
+              "vkBindImageMemory");
+        VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        vci.image = image;
+        vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        vci.format = format;
+        vci.subresourceRange = {aspect, 0, 1, 0, 1};
+        VkImageView& view = views.emplace_back();
+        check(vkCreateImageView(device, &vci, nullptr, &view), "vkCreateImageView");
+        return {image, view};
+    }
+
+    VkShaderModule createModule(const std::vector<uint32_t>& spirv) {
+        VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+        smci.codeSize = spirv.size() * 4;
+        smci.pCode = spirv.data();
+        VkShaderModule& module = modules.emplace_back();
+        check(vkCreateShaderModule(device, &smci, nullptr, &module), "vkCreateShaderModule");
+        return module;
+    }
+
+    void begin() {
+        check(vkResetCommandPool(device, pool, 0), "vkResetCommandPool");
+        VkCommandBufferBeginInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        cbi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+        check(vkBeginCommandBuffer(cmd, &cbi), "vkBeginCommandBuffer");
+    }
+
+    void submitAndWait() {
+        check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
+        VkCommandBufferSubmitInfo cbsi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        cbsi.commandBuffer = cmd;
+        VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        si.commandBufferInfoCount = 1;
+        si.pCommandBufferInfos = &cbsi;
+        check(vkQueueSubmit2(queue, 1, &si, fence), "vkQueueSubmit2");
+        check(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+        check(vkResetFences(device, 1, &fence), "vkResetFences");
+    }
+};
+
+void barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
+             VkImageLayout to, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+             VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    b.srcStageMask = srcStage;
+    b.srcAccessMask = srcAccess;
+    b.dstStageMask = dstStage;
+    b.dstAccessMask = dstAccess;
+    b.oldLayout = from;
+    b.newLayout = to;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {aspect, 0, 1, 0, 1};
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.imageMemoryBarrierCount = 1;
+    dep.pImageMemoryBarriers = &b;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+VkShaderStageFlags vulkanStages(ShaderStageBits stages) {
+    VkShaderStageFlags flags = 0;
+    if ((uint32_t(stages) & uint32_t(ShaderStageBits::Vertex)) != 0) flags |= VK_SHADER_STAGE_VERTEX_BIT;
+    if ((uint32_t(stages) & uint32_t(ShaderStageBits::Fragment)) != 0) flags |= VK_SHADER_STAGE_FRAGMENT_BIT;
+    return flags;
+}
+
+} // namespace
+
+DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
+                                        const CompiledShader& shader) {
+    constexpr uint32_t width = DrawstressWorkload::kWidth, height = DrawstressWorkload::kHeight;
+    RawVulkan vk;
+    const UniformBlock& cameraBlock = shader.reflection.uniformBlocks.at(0);
+    const SampledImage& imageBinding = shader.reflection.sampledImages.at(0);
+    const PushConstantBlock& perDraw = shader.reflection.pushConstants.value();
+
+    const VkBuffer vertices =
+        vk.createBuffer(w.vertices.size() * 4, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, w.vertices.data()).first;
+    const VkBuffer indices =
+        vk.createBuffer(w.indices.size() * 2, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, w.indices.data()).first;
+    const auto [camera, cameraMapped] = vk.createBuffer(64, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, nullptr);
+    const auto [readback, readbackMapped] =
+        vk.createBuffer(VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, nullptr);
+    const auto [color, colorView] = vk.createImage(
+        VK_FORMAT_R8G8B8A8_UNORM, width, height,
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+    const auto [depth, depthView] =
+        vk.createImage(VK_FORMAT_D32_SFLOAT, width, height, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                       VK_IMAGE_ASPECT_DEPTH_BIT);
+
+    // The three textures, uploaded once through a staging buffer.
+    std::vector<uint8_t> texels;
+    for (const auto& t : w.textures) texels.insert(texels.end(), t.begin(), t.end());
+    const VkBuffer staging =
+        vk.createBuffer(texels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, texels.data()).first;
+    std::array<VkImageView, 3> textureViews{};
+    vk.begin();
+    for (size_t t = 0; t < 3; ++t) {
+        const auto [image, view] = vk.createImage(
+            VK_FORMAT_R8G8B8A8_UNORM, 8, 8, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+            VK_IMAGE_ASPECT_COLOR_BIT);
+        textureViews[t] = view;
+        barrier(vk.cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        VkBufferImageCopy region{};
+        region.bufferOffset = t * 256;
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {8, 8, 1};
+        vkCmdCopyBufferToImage(vk.cmd, staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        barrier(vk.cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    }
+    vk.submitAndWait();
+
+    VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    sci.magFilter = sci.minFilter = VK_FILTER_NEAREST;
+    sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    sci.maxLod = 0.0f;
+    check(vkCreateSampler(vk.device, &sci, nullptr, &vk.sampler), "vkCreateSampler");
+
+    // One descriptor set per texture, written once: the camera and one of the three textures.
+    const VkDescriptorSetLayoutBinding bindings[2] = {{cameraBlock.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                                       1, vulkanStages(cameraBlock.stages), nullptr},
+                                                      {imageBinding.binding,
+                                                       VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                                       vulkanStages(imageBinding.stages), nullptr}};
+    VkDescriptorSetLayoutCreateInfo dslci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    dslci.bindingCount = 2;
+    dslci.pBindings = bindings;
+    check(vkCreateDescriptorSetLayout(vk.device, &dslci, nullptr, &vk.setLayout),
+          "vkCreateDescriptorSetLayout");
+    const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 3},
+                                               {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3}};
+    VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    dpci.maxSets = 3;
+    dpci.poolSizeCount = 2;
+    dpci.pPoolSizes = poolSizes;
+    check(vkCreateDescriptorPool(vk.device, &dpci, nullptr, &vk.descriptorPool), "vkCreateDescriptorPool");
+    const VkDescriptorSetLayout layouts[3] = {vk.setLayout, vk.setLayout, vk.setLayout};
+    VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    dsai.descriptorPool = vk.descriptorPool;
+    dsai.descriptorSetCount = 3;
+    dsai.pSetLayouts = layouts;
+    std::array<VkDescriptorSet, 3> sets{};
+    check(vkAllocateDescriptorSets(vk.device, &dsai, sets.data()), "vkAllocateDescriptorSets");
+    for (size_t t = 0; t < 3; ++t) {
+        const VkDescriptorBufferInfo bufferInfo{camera, 0, 64};
+        const VkDescriptorImageInfo imageInfo{vk.sampler, textureViews[t],
+                                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        VkWriteDescriptorSet writes[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                          {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
+        writes[0].dstSet = writes[1].dstSet = sets[t];
+        writes[0].dstBinding = cameraBlock.binding;
+        writes[0].descriptorCount = 1;
+        writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        writes[0].pBufferInfo = &bufferInfo;
+        writes[1].dstBinding = imageBinding.binding;
+        writes[1].descriptorCount = 1;
+        writes[1].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        writes[1].pImageInfo = &imageInfo;
+        vkUpdateDescriptorSets(vk.device, 2, writes, 0, nullptr);
+    }
+
+    const VkPushConstantRange pushRange{vulkanStages(perDraw.stages), 0, perDraw.size};
+    VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    plci.setLayoutCount = 1;
+    plci.pSetLayouts = &vk.setLayout;
+    plci.pushConstantRangeCount = 1;
+    plci.pPushConstantRanges = &pushRange;
+    check(vkCreatePipelineLayout(vk.device, &plci, nullptr, &vk.pipelineLayout), "vkCreatePipelineLayout");
+
+    std::vector<VkPipelineShaderStageCreateInfo> stages;
+    for (const ShaderStageCode& stage : shader.stages) {
+        VkPipelineShaderStageCreateInfo s{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+        s.stage =
+            stage.stage == ShaderStage::Vertex ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
+        s.module = vk.createModule(stage.spirv);
+        s.pName = "main";
+        stages.push_back(s);
+    }
+    const VkVertexInputBindingDescription vertexBinding{0, 24, VK_VERTEX_INPUT_RATE_VERTEX};
+    const VkVertexInputAttributeDescription attributes[3] = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                                                             {1, 0, VK_FORMAT_R32G32_SFLOAT, 12},
+                                                             {2, 0, VK_FORMAT_R32_SFLOAT, 20}};
+    VkPipelineVertexInputStateCreateInfo vertexInput{
+        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    vertexInput.vertexBindingDescriptionCount = 1;
+    vertexInput.pVertexBindingDescriptions = &vertexBinding;
+    vertexInput.vertexAttributeDescriptionCount = 3;
+    vertexInput.pVertexAttributeDescriptions = attributes;
+    VkPipelineInputAssemblyStateCreateInfo assembly{
+        VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewportState{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewportState.viewportCount = viewportState.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = VK_CULL_MODE_BACK_BIT;
+    raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo multisample{
+        VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo depthState{
+        VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    depthState.depthTestEnable = depthState.depthWriteEnable = VK_TRUE;
+    depthState.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    VkPipelineColorBlendAttachmentState blendAttachment{};
+    blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                     VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blend.attachmentCount = 1;
+    blend.pAttachments = &blendAttachment;
+    const VkDynamicState dynamicStates[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamicStates;
+    const VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachmentFormats = &colorFormat;
+    rendering.depthAttachmentFormat = VK_FORMAT_D32_SFLOAT;
+    VkGraphicsPipelineCreateInfo gpci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    gpci.pNext = &rendering;
+    gpci.stageCount = uint32_t(stages.size());
+    gpci.pStages = stages.data();
+    gpci.pVertexInputState = &vertexInput;
+    gpci.pInputAssemblyState = &assembly;
+    gpci.pViewportState = &viewportState;
+    gpci.pRasterizationState = &raster;
+    gpci.pMultisampleState = &multisample;
+    gpci.pDepthStencilState = &depthState;
+    gpci.pColorBlendState = &blend;
+    gpci.pDynamicState = &dynamic;
+    gpci.layout = vk.pipelineLayout;
+    check(vkCreateGraphicsPipelines(vk.device, VK_NULL_HANDLE, 1, &gpci, nullptr, &vk.pipeline),
+          "vkCreateGraphicsPipelines");
+
+    // Facet's conventions, so that both sides draw the same pixels: a y-flipped viewport, clockwise fronts.
+    const VkViewport viewport{0, float(height), float(width), -float(height), 0, 1};
+    const VkRect2D scissor{{0, 0}, {width, height}};
+    VkRenderingAttachmentInfo colorAttachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    colorAttachment.imageView = colorView;
+    colorAttachment.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    colorAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    colorAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    colorAttachment.clearValue.color = {{0.1f, 0.1f, 0.1f, 1.0f}};
+    VkRenderingAttachmentInfo depthAttachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depthAttachment.imageView = depthView;
+    depthAttachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depthAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depthAttachment.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo renderingInfo{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    renderingInfo.renderArea = scissor;
+    renderingInfo.layerCount = 1;
+    renderingInfo.colorAttachmentCount = 1;
+    renderingInfo.pColorAttachments = &colorAttachment;
+    renderingInfo.pDepthAttachment = &depthAttachment;
+
+    std::vector<double> times;
+    auto last = std::chrono::steady_clock::now();
+    for (uint32_t frame = 0; frame <= warmup + frames; ++frame) {
+        const auto start = std::chrono::steady_clock::now();
+        if (frame > warmup) times.push_back(std::chrono::duration<double, std::milli>(start - last).count());
+        last = start;
+        if (frame == warmup + frames) break;
+        const glm::mat4 vp = drawstressCamera(frame);
+        std::memcpy(cameraMapped, &vp, sizeof vp); // the previous frame has finished: its fence was waited on
+        vk.begin();
+        barrier(vk.cmd, color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+        barrier(vk.cmd, depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                VK_ACCESS_2_NONE,
+                VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+        vkCmdBeginRendering(vk.cmd, &renderingInfo);
+        vkCmdBindPipeline(vk.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, vk.pipeline);
+        vkCmdSetViewport(vk.cmd, 0, 1, &viewport);
+        vkCmdSetScissor(vk.cmd, 0, 1, &scissor);
+        const VkDeviceSize zero = 0;
+        vkCmdBindVertexBuffers(vk.cmd, 0, 1, &vertices, &zero);
+        vkCmdBindIndexBuffer(vk.cmd, indices, 0, VK_INDEX_TYPE_UINT16);
+        for (uint32_t i = 0; i < w.draws; ++i) {
+            if (i % 1000 == 0)
+                vkCmdBindDescriptorSets(vk.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, vk.pipelineLayout, 0, 1,
+                                        &sets[(i / 1000) % 3], 0, nullptr);
+            vkCmdPushConstants(vk.cmd, vk.pipelineLayout, pushRange.stageFlags, 0, 16, &w.perDraw[i]);
+            vkCmdDrawIndexed(vk.cmd, 36, 1, 0, 0, 0);
+        }
+        vkCmdEndRendering(vk.cmd);
+        vk.submitAndWait();
+    }
+    // The final image, read back after the timed frames, so that the caller can check both sides drew alike.
+    vk.begin();
+    barrier(vk.cmd, color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+            VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+            VK_ACCESS_2_TRANSFER_READ_BIT);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {width, height, 1};
+    vkCmdCopyImageToBuffer(vk.cmd, color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback, 1, &region);
+    vk.submitAndWait();
+    DrawstressResult result{summarize(times), std::vector<uint8_t>(size_t(width) * height * 4)};
+    std::memcpy(result.image.data(), readbackMapped, result.image.size());
+    return result;
+}
+
+} // namespace facet::bench

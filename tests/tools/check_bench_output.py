@@ -1,0 +1,46 @@
+#!/usr/bin/env python3
+"""Checks what `facet-bench --quick --out DIR` wrote: exact CSV headers, rows for every backend, the JSON, the
+chart and the images. Usage: check_bench_output.py DIR"""
+import csv
+import json
+import pathlib
+import sys
+
+RESULTS_HEADER = ("scene,backend,aa,variant,width,height,cpu_ms_median,cpu_ms_p95,gpu_ms_median,rmse,psnr_db,"
+                  "max_abs_err,edge_rmse,interior_rmse")
+OVERHEAD_HEADER = "backend,draws,facet_ms,raw_ms,ratio"
+
+
+def rows(path, header):
+    lines = path.read_text().splitlines()
+    if not lines or lines[0] != header:
+        sys.exit(f"{path}: the header is {lines[:1]}, expected {header!r}")
+    return list(csv.DictReader(lines))
+
+
+def main():
+    out = pathlib.Path(sys.argv[1])
+    mapped = rows(out / "results.csv", RESULTS_HEADER)
+    linear = rows(out / "results-linear.csv", RESULTS_HEADER)
+    if not mapped or len(mapped) != len(linear):
+        sys.exit(f"results.csv has {len(mapped)} rows, results-linear.csv {len(linear)}")
+    overhead = rows(out / "overhead.csv", OVERHEAD_HEADER)
+    backends = {r["backend"] for r in overhead}
+    if backends != {"opengl", "vulkan"}:
+        sys.exit(f"overhead.csv has rows for {sorted(backends)}, expected opengl and vulkan")
+    for r in overhead:
+        if float(r["raw_ms"]) <= 0 or abs(float(r["facet_ms"]) / float(r["raw_ms"]) - float(r["ratio"])) > 0.01:
+            sys.exit(f"overhead.csv: inconsistent row {r}")
+    document = json.loads((out / "results.json").read_text())
+    for r in document["results"]:
+        if "tone_mapped" not in r or "linear" not in r:
+            sys.exit("results.json: a row lacks its tone-mapped or linear errors")
+    if not (out / "chart.png").read_bytes().startswith(b"\x89PNG"):
+        sys.exit("chart.png is not a PNG")
+    if len(list((out / "images").glob("*.png"))) < len(mapped) + 1:
+        sys.exit("images/ lacks an image per row plus the reference")
+    print(f"facet-bench output: {len(mapped)} result rows, {len(overhead)} overhead rows, chart and images")
+
+
+if __name__ == "__main__":
+    main()
