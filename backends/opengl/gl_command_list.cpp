@@ -140,6 +140,7 @@ void GLCommandList::bindPipeline(const detail::PipelineObject& pipeline) {
     if (&p == pipeline_) return;
     pipeline_ = &p;
     p.applyState();
+    ++issued.pipelines;
     vertexBuffersDirty_ = ~0u;
     indexBufferDirty_ = true;
     resourcesDirty_ = true;
@@ -178,26 +179,41 @@ void GLCommandList::pushConstants(const void* data, uint32_t size, uint32_t offs
 void GLCommandList::flushBindings(uint32_t firstInstance) {
     const GraphicsPipelineDesc& d = pipeline_->desc();
     const GLuint vao = pipeline_->vertexArray();
+    GLBindingCache& cache = device_.bindings();
+    GLPipeline::VertexArrayState& vaoState = pipeline_->vertexArrayState();
+    if (vaoState.deletions != cache.deletions()) vaoState = {.deletions = cache.deletions()};
     for (uint32_t slots = vertexBuffersDirty_ & pipeline_->requiredVertexSlots(); slots; slots &= slots - 1) {
         const auto slot = static_cast<uint32_t>(std::countr_zero(slots));
         const BoundBuffer& b = vertexBuffers_[slot];
+        if (vaoState.buffers[slot] == std::make_pair(b.buffer, b.offset)) continue;
+        vaoState.buffers[slot] = {b.buffer, b.offset};
         glVertexArrayVertexBuffer(vao, slot, b.buffer, b.offset,
                                   static_cast<GLsizei>(d.vertexLayout.buffers[slot].stride));
+        ++issued.vertexBuffers;
     }
     vertexBuffersDirty_ = 0;
-    if (indexBufferDirty_ && indexBuffer_.buffer) glVertexArrayElementBuffer(vao, indexBuffer_.buffer);
+    if (indexBufferDirty_ && indexBuffer_.buffer && vaoState.elements != indexBuffer_.buffer) {
+        glVertexArrayElementBuffer(vao, indexBuffer_.buffer);
+        vaoState.elements = indexBuffer_.buffer;
+        ++issued.indexBuffers;
+    }
     indexBufferDirty_ = false;
 
     const ShaderReflection& reflection = pipeline_->reflection();
     if (resourcesDirty_) {
         for (const UniformBlock& block : reflection.uniformBlocks) {
             const BoundBuffer& b = uniformBuffers_[block.set][block.binding];
+            if (!cache.uniformBuffer(block.glBinding, b.buffer, b.offset, b.size)) continue;
             glBindBufferRange(GL_UNIFORM_BUFFER, block.glBinding, b.buffer, b.offset, b.size);
+            ++issued.uniformBuffers;
         }
         for (const SampledImage& image : reflection.sampledImages) {
             const BoundTexture& t = textures_[image.set][image.binding];
-            glBindTextureUnit(image.glBinding, t.texture);
-            glBindSampler(image.glBinding, t.sampler);
+            const bool texture = cache.texture(image.glBinding, t.texture);
+            const bool sampler = cache.sampler(image.glBinding, t.sampler);
+            if (texture) glBindTextureUnit(image.glBinding, t.texture);
+            if (sampler) glBindSampler(image.glBinding, t.sampler);
+            if (texture || sampler) ++issued.textures;
         }
         resourcesDirty_ = false;
     }
@@ -206,8 +222,7 @@ void GLCommandList::flushBindings(uint32_t firstInstance) {
                                   reflection.pushConstants->size);
         pushDirty_ = false;
     }
-    if (const GLint location = pipeline_->glShader().baseInstanceLocation(); location >= 0)
-        glProgramUniform1i(pipeline_->glShader().program(), location, static_cast<GLint>(firstInstance));
+    pipeline_->glShader().setBaseInstance(static_cast<GLint>(firstInstance));
 }
 
 void GLCommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,

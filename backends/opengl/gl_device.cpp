@@ -297,6 +297,8 @@ void GLDevice::bindPushConstants(GLuint binding, const void* data, uint32_t size
         }
     }
     std::memcpy(ring_.mapped + offset, data, size);
+    countUpload(size);
+    bindings_.uniformBuffer(binding, ring_.buffer, offset, GLsizeiptr(size)); // a new range: always issued
     glBindBufferRange(GL_UNIFORM_BUFFER, binding, ring_.buffer, offset, size);
     ring_.offset = offset + size;
 }

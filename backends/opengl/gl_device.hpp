@@ -2,6 +2,7 @@
 #pragma once
 
 #include "facet/detail/backend_interface.hpp"
+#include "gl_binding_cache.hpp"
 #include "gl_context.hpp"
 
 #include <glad/gl.h>
@@ -55,6 +56,7 @@ public:
 
     // Copies push-constant data into the ring and binds that range at `binding`.
     void bindPushConstants(GLuint binding, const void* data, uint32_t size);
+    GLBindingCache& bindings() noexcept { return bindings_; }
 
     void label(GLenum identifier, GLuint name, const std::string& text) const;
     void onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity, const char* message);
@@ -66,6 +68,7 @@ private:
     Capabilities capabilities_;
     bool validation_;
     std::map<FramebufferKey, GLuint> framebuffers_;
+    GLBindingCache bindings_;
     const detail::CommandListObject* passOwner_ = nullptr;
 
     struct PushRing {

@@ -52,6 +52,7 @@ GLBuffer::GLBuffer(GLDevice& device, const BufferDesc& desc, const void* initial
 }
 
 void GLBuffer::releaseApiObject() noexcept {
+    static_cast<GLDevice&>(device()).bindings().objectDeleted();
     glDeleteBuffers(1, &buffer_);
 }
 
@@ -89,6 +90,7 @@ GLTexture::GLTexture(GLDevice& device, const TextureDesc& desc)
 
 void GLTexture::releaseApiObject() noexcept {
     glDevice_.forgetTexture(texture_);
+    glDevice_.bindings().objectDeleted();
     glDeleteTextures(1, &texture_);
 }
 
@@ -146,6 +148,7 @@ GLSampler::GLSampler(GLDevice& device, const SamplerDesc& desc) : SamplerObject(
 }
 
 void GLSampler::releaseApiObject() noexcept {
+    static_cast<GLDevice&>(device()).bindings().objectDeleted();
     glDeleteSamplers(1, &sampler_);
 }
 

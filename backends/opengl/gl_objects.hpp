@@ -59,11 +59,18 @@ public:
     // SPIRV-Cross turns gl_InstanceIndex into gl_InstanceID + this uniform; -1 when the shader doesn't use
     // it.
     GLint baseInstanceLocation() const noexcept { return baseInstanceLocation_; }
+    // Sets that uniform unless the program already holds the value (program state outlives command lists).
+    void setBaseInstance(GLint value) const {
+        if (baseInstanceLocation_ < 0 || value == baseInstance_) return;
+        glProgramUniform1i(program_, baseInstanceLocation_, value);
+        baseInstance_ = value;
+    }
 
 private:
     void releaseApiObject() noexcept override;
     GLuint program_ = 0;
     GLint baseInstanceLocation_ = -1;
+    mutable GLint baseInstance_ = 0; // a new program's uniforms start at 0
 };
 
 class GLPipeline final : public detail::PipelineObject {
@@ -72,6 +79,14 @@ public:
     ~GLPipeline() override { releaseOnce(); }
     const GLShader& glShader() const noexcept { return shader_; }
     GLuint vertexArray() const noexcept { return vertexArray_; }
+    // What the vertex array holds, for skipping binds that change nothing; valid while no GL object has
+    // been deleted since `deletions` (GLBindingCache::deletions).
+    struct VertexArrayState {
+        std::array<std::pair<GLuint, GLintptr>, 16> buffers{};
+        GLuint elements = 0;
+        unsigned long long deletions = ~0ull;
+    };
+    VertexArrayState& vertexArrayState() const noexcept { return vertexArrayState_; }
     GLenum topology() const noexcept { return topology_; }
     // Applies every piece of fixed-function state this pipeline defines.
     void applyState() const;
@@ -80,6 +95,7 @@ private:
     void releaseApiObject() noexcept override;
     const GLShader& shader_;
     GLuint vertexArray_ = 0;
+    mutable VertexArrayState vertexArrayState_;
     GLenum topology_ = GL_TRIANGLES;
 };
 

@@ -67,10 +67,14 @@ void VKCommandList::begin() {
     recording_ = true;
     device_.commandListOpened();
     pipeline_ = nullptr;
+    setsShader_ = nullptr;
     vertexBuffersDirty_ = 0;
-    indexBuffer_ = VK_NULL_HANDLE;
+    boundVertexBuffers_ = {};
+    indexBuffer_ = boundIndexBuffer_ = VK_NULL_HANDLE;
     indexDirty_ = pushDirty_ = false;
     setDirty_ = {};
+    offsetsDirty_ = {};
+    boundSets_ = {};
     uniformBuffers_ = {};
     textures_ = {};
 }
@@ -99,10 +103,11 @@ VkDescriptorSet VKCommandList::allocateSet(VkDescriptorSetLayout layout) {
     while (true) {
         if (currentPool_ == pools_.size()) {
             const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1024},
+                                                  {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1024},
                                                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1024}};
             VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
             info.maxSets = 512;
-            info.poolSizeCount = 2;
+            info.poolSizeCount = 3;
             info.pPoolSizes = sizes;
             VkDescriptorPool pool = VK_NULL_HANDLE;
             check(vkCreateDescriptorPool(device_.handle(), &info, nullptr, &pool), "vkCreateDescriptorPool");
@@ -208,14 +213,22 @@ void VKCommandList::bindIndexBuffer(const detail::BufferObject& buffer, IndexTyp
 
 void VKCommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const detail::BufferObject& buffer,
                                       uint64_t offset, uint64_t size) {
-    uniformBuffers_[set][binding] = {vkBuffer(buffer).handle(), offset, size};
-    setDirty_[set] = true;
+    VkDescriptorBufferInfo& bound = uniformBuffers_[set][binding];
+    const VkDescriptorBufferInfo next{vkBuffer(buffer).handle(), offset, size};
+    if (bound.buffer != next.buffer || bound.range != next.range)
+        setDirty_[set] = true;
+    else if (bound.offset != next.offset)
+        offsetsDirty_[set] = true;
+    bound = next;
 }
 
 void VKCommandList::bindTexture(uint32_t set, uint32_t binding, const detail::TextureObject& texture,
                                 const detail::SamplerObject& sampler) {
-    textures_[set][binding] = {static_cast<const VKSampler&>(sampler).handle(),
-                               vkTexture(texture).sampledView(), VK_IMAGE_LAYOUT_GENERAL};
+    VkDescriptorImageInfo& bound = textures_[set][binding];
+    const VkDescriptorImageInfo next{static_cast<const VKSampler&>(sampler).handle(),
+                                     vkTexture(texture).sampledView(), VK_IMAGE_LAYOUT_GENERAL};
+    if (bound.sampler == next.sampler && bound.imageView == next.imageView) return;
+    bound = next;
     setDirty_[set] = true;
 }
 
@@ -228,41 +241,64 @@ void VKCommandList::flushBindings() {
     const VKShader& shader = pipeline_->vkShader();
     if (pipelineDirty_) {
         vkCmdBindPipeline(commands_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_->handle());
-        // A new layout may disturb what was bound under the old one: bind everything again.
-        setDirty_.fill(true);
+        ++issued.pipelines;
+        // Sets bound under an incompatible layout are disturbed; those under a compatible one stay valid.
+        for (uint32_t set = 0; set < VKShader::kMaxSets; ++set)
+            if (!setsShader_ || setsShader_->layoutPrefix(set) != shader.layoutPrefix(set))
+                setDirty_[set] = true;
+        setsShader_ = &shader;
         pushDirty_ = true;
         pipelineDirty_ = false;
     }
     const ShaderReflection& reflection = pipeline_->reflection();
+    const bool dynamic = shader.dynamicUniforms();
     for (uint32_t set = 0; set < shader.setCount(); ++set) {
-        if (!setDirty_[set]) continue;
-        const VkDescriptorSet descriptors = allocateSet(shader.setLayout(set));
-        std::vector<VkWriteDescriptorSet> writes;
-        for (const UniformBlock& b : reflection.uniformBlocks) {
-            if (b.set != set) continue;
-            VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-            w.dstSet = descriptors;
-            w.dstBinding = b.binding;
-            w.descriptorCount = 1;
-            w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-            w.pBufferInfo = &uniformBuffers_[set][b.binding];
-            writes.push_back(w);
+        const bool newSet = setDirty_[set] || (offsetsDirty_[set] && !dynamic) || !boundSets_[set];
+        if (!newSet && !offsetsDirty_[set]) continue;
+        std::array<uint32_t, 64> offsets{};
+        uint32_t offsetCount = 0;
+        if (dynamic)
+            for (const UniformBlock& b : reflection.uniformBlocks)
+                if (b.set == set) offsets[offsetCount++] = uint32_t(uniformBuffers_[set][b.binding].offset);
+        if (newSet) {
+            boundSets_[set] = allocateSet(shader.setLayout(set));
+            std::array<VkDescriptorBufferInfo, 64> buffers{};
+            std::vector<VkWriteDescriptorSet> writes;
+            for (const UniformBlock& b : reflection.uniformBlocks) {
+                if (b.set != set) continue;
+                VkDescriptorBufferInfo& info = buffers[writes.size()];
+                info = uniformBuffers_[set][b.binding];
+                if (dynamic) info.offset = 0;
+                VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+                w.dstSet = boundSets_[set];
+                w.dstBinding = b.binding;
+                w.descriptorCount = 1;
+                w.descriptorType =
+                    dynamic ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+                w.pBufferInfo = &info;
+                writes.push_back(w);
+                ++issued.uniformBuffers;
+            }
+            for (const SampledImage& s : reflection.sampledImages) {
+                if (s.set != set) continue;
+                VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+                w.dstSet = boundSets_[set];
+                w.dstBinding = s.binding;
+                w.descriptorCount = 1;
+                w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+                w.pImageInfo = &textures_[set][s.binding];
+                writes.push_back(w);
+                ++issued.textures;
+            }
+            vkUpdateDescriptorSets(device_.handle(), static_cast<uint32_t>(writes.size()), writes.data(), 0,
+                                   nullptr);
+        } else {
+            issued.uniformBuffers += offsetCount; // the same set, new dynamic offsets
         }
-        for (const SampledImage& s : reflection.sampledImages) {
-            if (s.set != set) continue;
-            VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-            w.dstSet = descriptors;
-            w.dstBinding = s.binding;
-            w.descriptorCount = 1;
-            w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            w.pImageInfo = &textures_[set][s.binding];
-            writes.push_back(w);
-        }
-        vkUpdateDescriptorSets(device_.handle(), static_cast<uint32_t>(writes.size()), writes.data(), 0,
-                               nullptr);
         vkCmdBindDescriptorSets(commands_, VK_PIPELINE_BIND_POINT_GRAPHICS, shader.layout(), set, 1,
-                                &descriptors, 0, nullptr);
-        setDirty_[set] = false;
+                                &boundSets_[set], offsetCount, offsets.data());
+        ++issued.descriptorSets;
+        setDirty_[set] = offsetsDirty_[set] = false;
     }
     if (pushDirty_ && reflection.pushConstants) {
         vkCmdPushConstants(commands_, shader.layout(), shader.pushConstantStages(), 0,
@@ -271,10 +307,19 @@ void VKCommandList::flushBindings() {
     }
     for (uint32_t slots = vertexBuffersDirty_; slots; slots &= slots - 1) {
         const auto slot = static_cast<uint32_t>(std::countr_zero(slots));
+        if (boundVertexBuffers_[slot] == vertexBuffers_[slot]) continue;
+        boundVertexBuffers_[slot] = vertexBuffers_[slot];
         vkCmdBindVertexBuffers(commands_, slot, 1, &vertexBuffers_[slot].first, &vertexBuffers_[slot].second);
+        ++issued.vertexBuffers;
     }
     vertexBuffersDirty_ = 0;
-    if (indexDirty_ && indexBuffer_) vkCmdBindIndexBuffer(commands_, indexBuffer_, indexOffset_, indexType_);
+    if (indexDirty_ && indexBuffer_ &&
+        (indexBuffer_ != boundIndexBuffer_ || indexOffset_ != boundIndexOffset_ ||
+         indexType_ != boundIndexType_)) {
+        vkCmdBindIndexBuffer(commands_, indexBuffer_, indexOffset_, indexType_);
+        boundIndexBuffer_ = indexBuffer_, boundIndexOffset_ = indexOffset_, boundIndexType_ = indexType_;
+        ++issued.indexBuffers;
+    }
     indexDirty_ = false;
 }
 

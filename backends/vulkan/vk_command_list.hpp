@@ -12,6 +12,7 @@ namespace facet::vk {
 
 class VKDevice;
 class VKPipeline;
+class VKShader;
 
 class VKCommandList final : public detail::CommandListObject {
 public:
@@ -63,15 +64,26 @@ private:
 
     const VKPipeline* pipeline_ = nullptr;
     bool pipelineDirty_ = false;
+    // The shader whose layout the bound descriptor sets were made for: sets survive a pipeline change to a
+    // compatible layout.
+    const VKShader* setsShader_ = nullptr;
     std::array<std::pair<VkBuffer, VkDeviceSize>, 16> vertexBuffers_{};
+    std::array<std::pair<VkBuffer, VkDeviceSize>, 16> boundVertexBuffers_{}; // in the command buffer
     uint32_t vertexBuffersDirty_ = 0;
     VkBuffer indexBuffer_ = VK_NULL_HANDLE;
     VkDeviceSize indexOffset_ = 0;
     VkIndexType indexType_ = VK_INDEX_TYPE_UINT16;
     bool indexDirty_ = false;
+    VkBuffer boundIndexBuffer_ = VK_NULL_HANDLE;
+    VkDeviceSize boundIndexOffset_ = 0;
+    VkIndexType boundIndexType_ = VK_INDEX_TYPE_UINT16;
+    // Uniform buffers as bound: offset and range. A dynamic descriptor holds offset 0 and the range; the
+    // offset is given when its set is bound, so a new offset costs a bind but no new set.
     std::array<std::array<VkDescriptorBufferInfo, 64>, 4> uniformBuffers_{};
     std::array<std::array<VkDescriptorImageInfo, 64>, 4> textures_{};
-    std::array<bool, 4> setDirty_{};
+    std::array<bool, 4> setDirty_{};     // needs a new descriptor set
+    std::array<bool, 4> offsetsDirty_{}; // needs the bound set again with new dynamic offsets
+    std::array<VkDescriptorSet, 4> boundSets_{};
     std::array<std::byte, kMaxPushConstantBytes> pushData_{};
     bool pushDirty_ = false;
     uint32_t passWidth_ = 0, passHeight_ = 0;

@@ -322,6 +322,7 @@ void VKDevice::queryCapabilities() {
     vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
     std::vector<VkQueueFamilyProperties> families(familyCount);
     vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, families.data());
+    maxDynamicUniformBuffers_ = l.maxDescriptorSetUniformBuffersDynamic;
     c.shaderFloat16 = shaderFloat16_;
     c.timestamps = l.timestampComputeAndGraphics && l.timestampPeriod > 0 &&
                    families[queueFamily_].timestampValidBits > 0;

@@ -23,6 +23,7 @@ public:
 
     Backend backend() const override { return Backend::Vulkan; }
     const Capabilities& capabilities() const override { return capabilities_; }
+    uint32_t maxDynamicUniformBuffers() const noexcept { return maxDynamicUniformBuffers_; }
 
     std::unique_ptr<detail::BufferObject> createBuffer(const BufferDesc& desc,
                                                        const void* initialData) override;
@@ -91,6 +92,7 @@ private:
     bool debugUtils_ = false;
     bool anisotropy_ = false;
     bool shaderFloat16_ = false;
+    uint32_t maxDynamicUniformBuffers_ = 0;
     float timestampPeriod_ = 1.0f;
     Capabilities capabilities_;
     std::unique_ptr<MemoryAllocator> memory_;

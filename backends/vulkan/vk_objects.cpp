@@ -4,6 +4,7 @@
 #include "vk_common.hpp"
 #include "vk_device.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace facet::vk {
@@ -292,13 +293,15 @@ VKShader::VKShader(VKDevice& device, const CompiledShader& compiled)
             modules_.emplace_back(bit, module);
         }
         const ShaderReflection& r = reflection();
+        dynamicUniforms_ = r.uniformBlocks.size() <= device.maxDynamicUniformBuffers();
+        const VkDescriptorType uniformType =
+            dynamicUniforms_ ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
         std::array<std::vector<VkDescriptorSetLayoutBinding>, kMaxSets> bindings;
         for (const UniformBlock& b : r.uniformBlocks) {
             if (b.set >= kMaxSets)
                 fail(ErrorCode::Unsupported,
                      name() + ": descriptor set " + std::to_string(b.set) + " is beyond 3");
-            bindings[b.set].push_back(
-                {b.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stageFlags(b.stages), nullptr});
+            bindings[b.set].push_back({b.binding, uniformType, 1, stageFlags(b.stages), nullptr});
             setCount_ = std::max(setCount_, b.set + 1);
         }
         for (const SampledImage& s : r.sampledImages) {
@@ -320,6 +323,18 @@ VKShader::VKShader(VKDevice& device, const CompiledShader& compiled)
         if (r.pushConstants) {
             pushStages_ = stageFlags(r.pushConstants->stages);
             range = {pushStages_, 0, r.pushConstants->size};
+        }
+        // FNV-1a over the push-constant range, then each set's bindings in order.
+        uint64_t hash = 14695981039346656037ull;
+        auto mix = [&hash](uint64_t v) { hash = (hash ^ v) * 1099511628211ull; };
+        mix(range.stageFlags), mix(range.size);
+        for (uint32_t set = 0; set < kMaxSets; ++set) {
+            std::sort(bindings[set].begin(), bindings[set].end(),
+                      [](const auto& a, const auto& b) { return a.binding < b.binding; });
+            mix(0x5e7u + set);
+            for (const VkDescriptorSetLayoutBinding& b : bindings[set])
+                mix(b.binding), mix(uint64_t(b.descriptorType)), mix(b.stageFlags);
+            layoutPrefix_[set] = hash;
         }
         VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
         info.setLayoutCount = setCount_;

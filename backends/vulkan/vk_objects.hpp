@@ -77,10 +77,18 @@ public:
     VkDescriptorSetLayout setLayout(uint32_t set) const noexcept { return setLayouts_[set]; }
     uint32_t setCount() const noexcept { return setCount_; }
     VkShaderStageFlags pushConstantStages() const noexcept { return pushStages_; }
+    // Uniform buffers are dynamic descriptors (their offsets given when the set is bound) unless the shader
+    // has more than the device allows.
+    bool dynamicUniforms() const noexcept { return dynamicUniforms_; }
+    // Equal for two shaders whose pipeline layouts are compatible for sets 0..set (identically defined set
+    // layouts and push-constant range): a set bound under one stays valid under the other.
+    uint64_t layoutPrefix(uint32_t set) const noexcept { return layoutPrefix_[set]; }
 
 private:
     void releaseApiObject() noexcept override;
     VKDevice& vkDevice_;
+    bool dynamicUniforms_ = false;
+    std::array<uint64_t, kMaxSets> layoutPrefix_{};
     std::vector<std::pair<VkShaderStageFlagBits, VkShaderModule>> modules_;
     std::array<VkDescriptorSetLayout, kMaxSets> setLayouts_{};
     uint32_t setCount_ = 0;

@@ -90,9 +90,16 @@ void CommandList::markBound(uint32_t set, uint32_t binding) {
     boundResources_[set] |= 1ull << binding;
 }
 
+CommandStats CommandList::stats() const {
+    return {draws_, requested_, object().issued};
+}
+
 void CommandList::reset() {
     object().device();
     object_->reset();
+    object_->issued = {};
+    requested_ = {};
+    draws_ = 0;
     state_ = State::Recording;
     inPass_ = false;
     pipeline_ = nullptr;
@@ -202,6 +209,7 @@ void CommandList::bindPipeline(const GraphicsPipeline& pipeline) {
                                           std::to_string(passSamples_) + " sample(s))");
     }
     pipeline_ = &p;
+    ++requested_.pipelines;
     object_->bindPipeline(p);
 }
 
@@ -217,6 +225,7 @@ void CommandList::bindVertexBuffer(uint32_t slot, const Buffer& buffer, uint64_t
     if (offset >= b.desc().size)
         fail(ErrorCode::InvalidArgument, "vertex buffer offset is beyond buffer " + quoted(b.name()));
     boundVertexSlots_ |= 1u << slot;
+    ++requested_.vertexBuffers;
     object_->bindVertexBuffer(slot, b, offset);
 }
 
@@ -230,6 +239,7 @@ void CommandList::bindIndexBuffer(const Buffer& buffer, IndexType type, uint64_t
     if (offset % (type == IndexType::UInt16 ? 2 : 4))
         fail(ErrorCode::InvalidArgument, "index buffer offset must be a multiple of the index size");
     indexBufferBound_ = true;
+    ++requested_.indexBuffers;
     object_->bindIndexBuffer(b, type, offset);
 }
 
@@ -263,6 +273,7 @@ void CommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const Buffer
     if (size > b.desc().size - offset)
         fail(ErrorCode::InvalidArgument, "uniform buffer range overruns buffer " + quoted(b.name()));
     markBound(set, binding);
+    ++requested_.uniformBuffers;
     object_->bindUniformBuffer(set, binding, b, offset, size);
 }
 
@@ -287,6 +298,7 @@ void CommandList::bindTexture(uint32_t set, uint32_t binding, const Texture& tex
         fail(ErrorCode::InvalidUsage,
              "texture " + quoted(t.name()) + " is bound for sampling but lacks TextureUsage::Sampled");
     markBound(set, binding);
+    ++requested_.textures;
     object_->bindTexture(set, binding, t, s);
 }
 
@@ -308,6 +320,7 @@ void CommandList::pushConstants(const void* data, uint32_t size, uint32_t offset
 void CommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,
                        uint32_t firstInstance) {
     requireDrawable("draw");
+    ++draws_;
     object_->draw(vertexCount, instanceCount, firstVertex, firstInstance);
 }
 
@@ -315,6 +328,7 @@ void CommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint3
                               int32_t vertexOffset, uint32_t firstInstance) {
     requireDrawable("drawIndexed");
     if (!indexBufferBound_) fail(ErrorCode::InvalidUsage, "drawIndexed without a bound index buffer");
+    ++draws_;
     object_->drawIndexed(indexCount, instanceCount, firstIndex, vertexOffset, firstInstance);
 }
 

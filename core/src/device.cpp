@@ -172,7 +172,9 @@ Buffer Device::createBuffer(const BufferDesc& desc, const void* initialData) {
     if (desc.size == 0) fail(ErrorCode::InvalidArgument, "buffer '" + desc.name + "' has size 0");
     if (desc.usage == BufferUsage::None)
         fail(ErrorCode::InvalidArgument, "buffer '" + desc.name + "' has no usage");
-    return Buffer(impl().createBuffer(desc, initialData));
+    Buffer buffer(impl().createBuffer(desc, initialData));
+    if (initialData) impl().countUpload(desc.size);
+    return buffer;
 }
 
 Texture Device::createTexture(const TextureDesc& desc) {

@@ -60,6 +60,7 @@ void Buffer::upload(const void* data, uint64_t size, uint64_t offset) {
     if (size == 0) return;
     if (!data) fail(ErrorCode::InvalidArgument, "upload to buffer '" + buffer.name() + "' with null data");
     buffer.upload(offset, data, size);
+    buffer.device().countUpload(size);
 }
 
 std::vector<std::byte> Buffer::read(uint64_t offset, uint64_t size) const {
@@ -124,6 +125,7 @@ void Texture::upload(const void* data, uint64_t size, uint32_t mip, uint32_t lay
                                              std::string(toString(d.format)) + " level of that size holds " +
                                              std::to_string(expected));
     texture.upload(mip, layer, data, size);
+    texture.device().countUpload(size);
 }
 
 TextureData Texture::read(uint32_t mip, uint32_t layer) const {

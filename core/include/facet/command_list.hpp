@@ -18,6 +18,27 @@ class CommandListObject;
 
 enum class IndexType : uint8_t { UInt16, UInt32 };
 
+// State changes by kind. A command list counts the binds it was asked for and the binds its backend issued to
+// the API after dropping those that change nothing (already bound, or bound again with the same values).
+struct BindCounts {
+    uint32_t pipelines = 0;
+    uint32_t vertexBuffers = 0;
+    uint32_t indexBuffers = 0;
+    uint32_t uniformBuffers = 0; // Vulkan: descriptors written or dynamic offsets changed
+    uint32_t textures = 0;       // Vulkan: descriptors written
+    uint32_t descriptorSets =
+        0; // Vulkan: vkCmdBindDescriptorSets calls; always 0 when requested, and on OpenGL
+    uint32_t total() const {
+        return pipelines + vertexBuffers + indexBuffers + uniformBuffers + textures + descriptorSets;
+    }
+};
+
+struct CommandStats {
+    uint32_t draws = 0;
+    BindCounts requested;
+    BindCounts issued;
+};
+
 class CommandList {
 public:
     CommandList() noexcept;
@@ -28,8 +49,10 @@ public:
 
     bool valid() const noexcept { return object_ != nullptr; }
     bool submitted() const noexcept { return state_ == State::Submitted; }
-    // Makes a submitted list recordable again.
+    // Makes a submitted list recordable again, and zeroes stats().
     void reset();
+    // Since creation or the last reset.
+    CommandStats stats() const;
 
     void beginRenderPass(const RenderPassDesc& pass);
     void endRenderPass();
@@ -98,6 +121,8 @@ private:
     uint32_t boundVertexSlots_ = 0; // bit per slot
     bool indexBufferBound_ = false;
     std::array<uint64_t, 4> boundResources_{}; // bit per (set, binding)
+    BindCounts requested_;
+    uint32_t draws_ = 0;
 };
 
 } // namespace facet

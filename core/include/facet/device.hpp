@@ -43,6 +43,9 @@ struct DeviceStats {
     std::array<uint32_t, static_cast<size_t>(ObjectKind::Count)> live{};
     uint64_t validationErrors = 0;   // error-severity validation or debug messages since creation
     uint64_t validationWarnings = 0; // warning-severity ones
+    // Host data written into GPU resources since creation: initial contents, Buffer::upload, Texture::upload
+    // and the backend's own (OpenGL's push-constant buffer). Read-backs and GPU-side copies do not count.
+    uint64_t bytesUploaded = 0;
 
     uint32_t liveObjects(ObjectKind kind) const { return live[static_cast<size_t>(kind)]; }
     uint32_t totalLiveObjects() const;

@@ -109,6 +109,8 @@ public:
 class CommandListObject : public Object {
 public:
     CommandListObject(DeviceBackend& device, const std::string& name);
+    // The API calls made for the binds received since creation or the last reset; the backend counts them.
+    BindCounts issued;
 
     virtual void reset() = 0;
     virtual void beginRenderPass(const RenderPassDesc& pass) = 0;
@@ -167,6 +169,8 @@ public:
     DeviceStats stats() const;
     // Backends report each validation or debug message here after logging it.
     void countValidationMessage(bool isError) noexcept;
+    // Every transfer of application data from the host into a GPU resource, backend-internal ones included.
+    void countUpload(uint64_t bytes) noexcept { stats_.bytesUploaded += bytes; }
 
 protected:
     // The derived destructor calls this first, while the API is still usable: it reports and releases every

@@ -1,0 +1,54 @@
+// What the GL context has bound to its uniform-buffer points and texture units, so that command lists issue
+// only the binds that change something. Bindings belong to the context, not to a command list, so the device
+// owns the one cache. GL reuses the names of deleted objects, and a deleted object is unbound from the
+// context: every deletion therefore empties the cache rather than letting a reused name look bound.
+#pragma once
+
+#include <array>
+#include <glad/gl.h>
+
+namespace facet::gl {
+
+class GLBindingCache {
+public:
+    static constexpr GLuint kPoints = 96; // beyond this, binds are always issued
+
+    // True when the bind must be issued; the cache then records it as done.
+    bool uniformBuffer(GLuint point, GLuint buffer, GLintptr offset, GLsizeiptr size) {
+        if (point >= kPoints) return true;
+        Range& r = uniformBuffers_[point];
+        if (r.buffer == buffer && r.offset == offset && r.size == size) return false;
+        r = {buffer, offset, size};
+        return true;
+    }
+    bool texture(GLuint unit, GLuint texture) { return exchange(textures_, unit, texture); }
+    bool sampler(GLuint unit, GLuint sampler) { return exchange(samplers_, unit, sampler); }
+
+    void objectDeleted() {
+        uniformBuffers_.fill({});
+        textures_.fill(0);
+        samplers_.fill(0);
+        ++deletions_;
+    }
+    // Changes with every deletion: vertex-array caches compare it to know their recorded names still hold.
+    unsigned long long deletions() const { return deletions_; }
+
+private:
+    struct Range {
+        GLuint buffer = 0;
+        GLintptr offset = 0;
+        GLsizeiptr size = 0;
+    };
+    static bool exchange(std::array<GLuint, kPoints>& slots, GLuint index, GLuint name) {
+        if (index >= kPoints) return true;
+        if (slots[index] == name) return false;
+        slots[index] = name;
+        return true;
+    }
+    std::array<Range, kPoints> uniformBuffers_{};
+    std::array<GLuint, kPoints> textures_{};
+    std::array<GLuint, kPoints> samplers_{};
+    unsigned long long deletions_ = 0;
+};
+
+} // namespace facet::gl
