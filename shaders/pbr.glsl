@@ -17,7 +17,7 @@
 #define HAS_TEXTURES 1
 #endif
 
-#include "scene_interface.glsl"
+#include "scene_lighting.glsl"
 
 #shader vert
 layout(location = 0) in vec3 inPosition;
@@ -42,11 +42,11 @@ layout(location = 3) out vec4 vUV;
 layout(location = 4) out vec4 vColor;
 
 void main() {
-    vec4 world = draw.model * vec4(inPosition, 1.0);
+    vec4 world = object.model * vec4(inPosition, 1.0);
     vWorldPosition = world.xyz;
-    vNormal = mat3(draw.normalMatrix) * inNormal;
+    vNormal = mat3(object.normalMatrix) * inNormal;
 #ifdef HAS_TANGENTS
-    vTangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w);
+    vTangent = vec4(mat3(object.model) * inTangent.xyz, inTangent.w);
 #else
     vTangent = vec4(0.0);
 #endif
@@ -62,7 +62,7 @@ void main() {
 #else
     vColor = vec4(1.0);
 #endif
-    gl_Position = frame.viewProjection * world;
+    gl_Position = camera.viewProjection * world;
 }
 
 #shader frag
@@ -119,7 +119,7 @@ void main() {
 #endif
     metallic = clamp(metallic, 0.0, 1.0);
 
-    vec3 V = safeNormalize(frame.cameraPosition.xyz - vWorldPosition, vec3(0.0, 0.0, 1.0));
+    vec3 V = safeNormalize(camera.cameraPosition.xyz - vWorldPosition, vec3(0.0, 0.0, 1.0));
     vec3 N = safeNormalize(vNormal, V);
     if (!gl_FrontFacing) N = -N;  // double-sided materials light their back faces with the flipped normal
 #ifdef HAS_NORMAL_MAP
@@ -156,8 +156,8 @@ void main() {
     roughness = sqrt(sqrt(clamp(r * r * r * r + min(2.0 * variance, 0.18), 0.0, 1.0)));
 #endif
     vec3 color = vec3(0.0);
-    for (int i = 0; i < frame.lightCount.x; ++i) {
-        LightData light = frame.lights[i];
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
+        LightData light = lighting.lights[i];
         int type = int(light.directionType.w);
         vec3 L;
         float attenuation = 1.0;
@@ -190,7 +190,7 @@ void main() {
     occlusion = 1.0 + material.factors.w * (texture(occlusionMap, uvFor(3, material.texCoordSets.w)).r - 1.0);
 #endif
     // Occlusion applies to indirect light only, here the uniform ambient term.
-    color += frame.ambient.rgb * baseColor.rgb * occlusion;
+    color += lighting.ambient.rgb * baseColor.rgb * occlusion;
     vec3 emissive = material.emissive.rgb;
 #ifdef HAS_EMISSIVE_MAP
     emissive *= texture(emissiveMap, uvFor(4, material.texCoordSets2.x)).rgb;

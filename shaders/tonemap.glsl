@@ -11,9 +11,10 @@ void main() {
 
 #shader frag
 layout(set = 0, binding = 0) uniform sampler2D hdrImage;
-layout(push_constant) uniform Settings {
-    float exposure;
-} settings;
+// A uniform block rather than a push constant: uploaded only when the exposure changes.
+layout(set = 0, binding = 1) uniform Display {
+    vec4 exposure; // x
+} display;
 layout(location = 0) out vec4 outColor;
 
 // Khronos PBR Neutral tone mapping.
@@ -44,7 +45,7 @@ vec3 encodeSrgb(vec3 linear) {
 }
 
 void main() {
-    vec3 hdr = texelFetch(hdrImage, ivec2(gl_FragCoord.xy), 0).rgb * settings.exposure;
+    vec3 hdr = texelFetch(hdrImage, ivec2(gl_FragCoord.xy), 0).rgb * display.exposure.x;
 #if defined(TONEMAP_NEUTRAL)
     vec3 mapped = neutral(hdr);
 #elif defined(TONEMAP_ACES)

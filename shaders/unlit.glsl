@@ -35,7 +35,7 @@ void main() {
 #else
     vColor = vec4(1.0);
 #endif
-    gl_Position = frame.viewProjection * (draw.model * vec4(inPosition, 1.0));
+    gl_Position = camera.viewProjection * (object.model * vec4(inPosition, 1.0));
 }
 
 #shader frag

@@ -46,7 +46,8 @@ std::map<std::string, MaterialType>& registry() {
          {"pbr",
           "pbr.glsl",
           pbrFeatures,
-          {"FAST_VISIBILITY", "FRESNEL_POW", "SPECULAR_AA", "HALF_PRECISION"}}},
+          {"FAST_VISIBILITY", "FRESNEL_POW", "SPECULAR_AA", "HALF_PRECISION"},
+          true}},
         {"unlit", {"unlit", "unlit.glsl", unlitFeatures}},
     };
     return types;
@@ -71,12 +72,12 @@ std::string MaterialVariant::key() const {
     std::string k = type ? type->name : "?";
     k += blend ? "|blend" : "|opaque";
     k += doubleSided ? "|two-sided" : "|one-sided";
-    for (const ShaderDefine& d : defines) k += "|" + d.name;
+    for (const ShaderDefine& d : defines) k += "|" + d.name + (d.value == "1" ? "" : "=" + d.value);
     return k;
 }
 
 MaterialVariant selectVariant(const Material& m, const PrimitiveTraits& primitive,
-                              const std::vector<ShaderDefine>& shading) {
+                              const std::vector<ShaderDefine>& shading, uint32_t lightCount) {
     MaterialVariant v;
     v.type = &materialType(m.type);
     v.defines = v.type->features(m, primitive);
@@ -84,6 +85,7 @@ MaterialVariant selectVariant(const Material& m, const PrimitiveTraits& primitiv
         if (std::find(v.type->shadingOptions.begin(), v.type->shadingOptions.end(), option.name) !=
             v.type->shadingOptions.end())
             v.defines.push_back(option);
+    if (v.type->lit) v.defines.push_back({"LIGHT_COUNT", std::to_string(lightCount)});
     v.blend = m.alphaMode == AlphaMode::Blend;
     v.doubleSided = m.doubleSided;
     std::sort(v.defines.begin(), v.defines.end(),

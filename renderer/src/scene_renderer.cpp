@@ -21,12 +21,16 @@ struct LightData {
     glm::vec4 colorIntensity;
     glm::vec4 cone;
 };
-struct FrameData {
+struct CameraData {
     glm::mat4 viewProjection;
     glm::vec4 cameraPosition;
+};
+struct LightingData {
     glm::vec4 ambient;
-    glm::ivec4 lightCount;
     LightData lights[kMaxLights];
+};
+struct DisplayData {
+    glm::vec4 exposure;
 };
 struct MaterialData {
     glm::vec4 baseColorFactor;
@@ -37,11 +41,44 @@ struct MaterialData {
     glm::ivec4 texCoordSets2;
     glm::mat4 uvTransforms[5];
 };
-struct DrawData {
+struct ObjectData {
     glm::mat4 model;
     glm::mat4 normalMatrix;
 };
-static_assert(sizeof(DrawData) == 128, "the push-constant block holds two matrices");
+
+// A uniform buffer that writes to the GPU only when its contents change.
+template <class T>
+struct ChangedUniform {
+    Buffer buffer;
+    T last{};
+    bool written = false;
+    void create(Device& device, const char* name) {
+        buffer = device.createBuffer({sizeof(T), BufferUsage::Uniform, name});
+    }
+    void write(const T& value) {
+        if (written && std::memcmp(&value, &last, sizeof(T)) == 0) return;
+        buffer.upload(&value, sizeof(T));
+        last = value;
+        written = true;
+    }
+};
+
+// The six planes of a Vulkan-convention (depth 0..1) view-projection, as (n, d) with n.p + d >= 0 inside.
+std::array<glm::vec4, 6> frustumPlanes(const glm::mat4& m) {
+    const glm::vec4 r0{m[0][0], m[1][0], m[2][0], m[3][0]}, r1{m[0][1], m[1][1], m[2][1], m[3][1]},
+        r2{m[0][2], m[1][2], m[2][2], m[3][2]}, r3{m[0][3], m[1][3], m[2][3], m[3][3]};
+    return {r3 + r0, r3 - r0, r3 + r1, r3 - r1, r2, r3 - r2};
+}
+
+// False only when the box lies wholly outside one plane: partly visible boxes are kept.
+bool intersects(const std::array<glm::vec4, 6>& planes, const Bounds& b) {
+    for (const glm::vec4& p : planes) {
+        const glm::vec3 far{p.x >= 0 ? b.max.x : b.min.x, p.y >= 0 ? b.max.y : b.min.y,
+                            p.z >= 0 ? b.max.z : b.min.z};
+        if (glm::dot(glm::vec3(p), far) + p.w < 0) return false;
+    }
+    return true;
+}
 
 enum Stream { Position, Normal, Tangent, UV0, UV1, Color, StreamCount };
 
@@ -128,7 +165,31 @@ struct SceneRenderer::Impl {
 
     std::map<std::string, Shader> shaders;
     std::map<std::string, GraphicsPipeline> pipelines;
-    Buffer frameUniforms;
+    uint64_t pipelineGeneration = 0; // counts clears of `pipelines`, which invalidate DrawRecord::pipeline
+    ChangedUniform<CameraData> cameraUniforms;
+    ChangedUniform<LightingData> lightingUniforms;
+    ChangedUniform<DisplayData> displayUniforms;
+
+    // One draw per (mesh instance, primitive), rebuilt when the scene's revision changes. Its pipeline is
+    // chosen once per set of shading options, light count and targets, not per frame.
+    struct DrawRecord {
+        const GpuPrimitive* prim;
+        int material; // -1: the default material
+        uint32_t objectSlot;
+        Bounds worldBounds;
+        int pass; // 0 opaque, 1 mask, 2 blend
+        const GraphicsPipeline* pipeline = nullptr;
+        uint32_t pipelineOrder = 0; // first-use order of the pipeline, the primary sort key
+    };
+    std::vector<DrawRecord> records;
+    uint64_t sceneRevision = 0;
+    std::string recordsVariantKey;
+    // Per-object transforms, one slot per mesh instance at the uniform-buffer offset alignment; written when
+    // a slot's contents change.
+    Buffer objectUniforms;
+    uint64_t objectStride = 0;
+    std::vector<ObjectData> objectShadow;
+    std::vector<MaterialData> materialShadow;
 
     // Targets, made once per size and sample count.
     uint32_t width = 0, height = 0, samples = 0;
@@ -138,7 +199,12 @@ struct SceneRenderer::Impl {
     bool warnedLights = false;
 
     Impl(Device& d, std::filesystem::path dir) : device(d), shaderDir(std::move(dir)) {
-        frameUniforms = device.createBuffer({sizeof(FrameData), BufferUsage::Uniform, "frame uniforms"});
+        cameraUniforms.create(device, "camera uniforms");
+        lightingUniforms.create(device, "lighting uniforms");
+        displayUniforms.create(device, "display uniforms");
+        const uint64_t alignment =
+            std::max<uint64_t>(device.capabilities().limits.uniformBufferOffsetAlignment, 1);
+        objectStride = (sizeof(ObjectData) + alignment - 1) / alignment * alignment;
         nearest = device.createSampler({.minFilter = Filter::Nearest,
                                         .magFilter = Filter::Nearest,
                                         .mipFilter = MipFilter::None,
@@ -176,7 +242,7 @@ struct SceneRenderer::Impl {
         return textures.emplace(std::make_pair(index, srgb), std::move(tex)).first->second;
     }
 
-    GpuMaterial makeMaterial(const Material& m, const std::string& name) {
+    static MaterialData materialData(const Material& m) {
         MaterialData data{};
         data.baseColorFactor = m.baseColorFactor;
         data.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, 0.0f);
@@ -184,7 +250,6 @@ struct SceneRenderer::Impl {
         data.alpha = {m.alphaCutoff, 0, 0, 0};
         const TextureRef* refs[5] = {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion,
                                      &m.emissive};
-        GpuMaterial g;
         for (int i = 0; i < 5; ++i) {
             data.uvTransforms[i] = asMat4(refs[i]->transform.matrix());
             const int set = int(refs[i]->texCoord);
@@ -192,11 +257,60 @@ struct SceneRenderer::Impl {
                 data.texCoordSets[i] = set;
             else
                 data.texCoordSets2.x = set;
-            g.textures[size_t(i)] = refs[i]->texture;
         }
+        return data;
+    }
+
+    GpuMaterial makeMaterial(const Material& m, const std::string& name) {
+        const MaterialData data = materialData(m);
+        GpuMaterial g;
+        const TextureRef* refs[5] = {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion,
+                                     &m.emissive};
+        for (int i = 0; i < 5; ++i) g.textures[size_t(i)] = refs[i]->texture;
         g.uniforms =
             device.createBuffer({sizeof(MaterialData), BufferUsage::Uniform, "material " + name}, &data);
         return g;
+    }
+
+    // After Scene::touch(): the draw records again, and only the object and material data that changed.
+    void refreshScene() {
+        if (scene->revision() == sceneRevision && !records.empty()) return;
+        sceneRevision = scene->revision();
+        records.clear();
+        recordsVariantKey.clear();
+        std::vector<ObjectData> objects;
+        for (size_t n = 0; n < scene->nodes.size(); ++n) {
+            const int mesh = scene->nodes[n].mesh;
+            if (mesh < 0) continue;
+            const glm::mat4& world = scene->world(int(n));
+            const auto slot = uint32_t(objects.size());
+            objects.push_back({world, asMat4(glm::inverseTranspose(glm::mat3(world)))});
+            for (const GpuPrimitive& p : meshes[size_t(mesh)]) {
+                const AlphaMode alpha =
+                    p.material >= 0 ? scene->materials[size_t(p.material)].alphaMode : AlphaMode::Opaque;
+                const int pass = alpha == AlphaMode::Opaque ? 0 : alpha == AlphaMode::Mask ? 1 : 2;
+                records.push_back({&p, p.material, slot, p.bounds.transformed(world), pass});
+            }
+        }
+        const uint64_t needed = std::max<uint64_t>(objects.size(), 1) * objectStride;
+        if (!objectUniforms.valid() || objectUniforms.size() < needed) {
+            objectUniforms = device.createBuffer({needed, BufferUsage::Uniform, "object uniforms"});
+            objectShadow.clear();
+        }
+        for (size_t i = 0; i < objects.size(); ++i) {
+            if (i < objectShadow.size() &&
+                std::memcmp(&objects[i], &objectShadow[i], sizeof(ObjectData)) == 0)
+                continue;
+            objectUniforms.upload(&objects[i], sizeof(ObjectData), i * objectStride);
+        }
+        objectShadow = std::move(objects);
+        for (size_t i = 0; i < scene->materials.size() && i < materials.size(); ++i) {
+            const MaterialData data = materialData(scene->materials[i]);
+            if (i < materialShadow.size() && std::memcmp(&data, &materialShadow[i], sizeof data) == 0)
+                continue;
+            materials[i].uniforms.upload(&data, sizeof data);
+            if (i < materialShadow.size()) materialShadow[i] = data;
+        }
     }
 
     void upload(const Scene& s) {
@@ -205,8 +319,12 @@ struct SceneRenderer::Impl {
         materials.clear();
         textures.clear();
         samplers.clear(); // indexed by the scene's textures, like `textures`
-        for (size_t i = 0; i < s.materials.size(); ++i)
+        materialShadow.clear();
+        for (size_t i = 0; i < s.materials.size(); ++i) {
             materials.push_back(makeMaterial(s.materials[i], s.materials[i].name));
+            materialShadow.push_back(materialData(s.materials[i]));
+        }
+        records.clear();
         defaultMaterial = makeMaterial(Material{}, "default");
         for (const Mesh& mesh : s.meshes) {
             std::vector<GpuPrimitive> prims;
@@ -271,6 +389,7 @@ struct SceneRenderer::Impl {
                                                        .name = "hdr resolved"})
                                : Texture();
         pipelines.clear();
+        ++pipelineGeneration;
     }
 
     const GraphicsPipeline& materialPipeline(const MaterialVariant& variant) {
@@ -318,10 +437,9 @@ struct SceneRenderer::Impl {
     }
 
     uint32_t writeFrame(const View& view, const RenderSettings& settings) {
-        FrameData f{};
-        f.viewProjection = view.projection * view.view;
-        f.cameraPosition = glm::vec4(view.position, 1.0f);
-        f.ambient = glm::vec4(settings.ambient, 0.0f);
+        cameraUniforms.write({view.projection * view.view, glm::vec4(view.position, 1.0f)});
+        LightingData l{};
+        l.ambient = glm::vec4(settings.ambient, 0.0f);
         const FrameLights frameLights = collectLights(*scene, view.view, settings.defaultLight, kMaxLights);
         if (frameLights.dropped && !warnedLights) {
             log(LogLevel::Warning,
@@ -335,15 +453,33 @@ struct SceneRenderer::Impl {
             const float type = w.type == Light::Type::Directional ? 0.0f
                                : w.type == Light::Type::Point     ? 1.0f
                                                                   : 2.0f;
-            f.lights[i] = {glm::vec4(w.position, w.range), glm::vec4(w.direction, type),
+            l.lights[i] = {glm::vec4(w.position, w.range), glm::vec4(w.direction, type),
                            glm::vec4(w.radiantColor, 1.0f), glm::vec4(w.coneScale, w.coneOffset, 0, 0)};
         }
-        f.lightCount = glm::ivec4(int(count), 0, 0, 0);
-        frameUniforms.upload(&f, sizeof f);
+        lightingUniforms.write(l);
         return uint32_t(count);
     }
 
+    // Each record's pipeline for these options; recomputed only when they, the light count or the targets
+    // change.
+    void choosePipelines(const RenderSettings& settings, uint32_t lightCount) {
+        std::string key = std::to_string(lightCount) + "|" + std::to_string(pipelineGeneration);
+        for (const ShaderDefine& d : settings.shading) key += "|" + d.name + "=" + d.value;
+        if (key == recordsVariantKey) return;
+        static const Material kDefault;
+        std::map<const GraphicsPipeline*, uint32_t> order;
+        for (DrawRecord& r : records) {
+            const Material& m = r.material >= 0 ? scene->materials[size_t(r.material)] : kDefault;
+            const PrimitiveTraits traits{r.prim->streams[Tangent].valid(), r.prim->streams[Color].valid(),
+                                         r.prim->streams[UV1].valid()};
+            r.pipeline = &materialPipeline(selectVariant(m, traits, settings.shading, lightCount));
+            r.pipelineOrder = order.emplace(r.pipeline, uint32_t(order.size())).first->second;
+        }
+        recordsVariantKey = key;
+    }
+
     FrameStats render(CommandList& cmd, Texture& output, const View& view, const RenderSettings& settings) {
+        CommandList& commands = cmd;
         if (!scene) fail(ErrorCode::InvalidUsage, "SceneRenderer::render before setScene");
         for (const ShaderDefine& option : settings.shading)
             if (option.name == "HALF_PRECISION" && !device.capabilities().shaderFloat16)
@@ -351,39 +487,37 @@ struct SceneRenderer::Impl {
                      "HALF_PRECISION shading needs 16-bit float arithmetic in shaders, which " +
                          device.capabilities().deviceName + " lacks (Capabilities::shaderFloat16)");
         ensureTargets(output.width(), output.height(), settings.msaa, settings.hdrFormat);
+        const uint64_t uploadedBefore = device.stats().bytesUploaded;
+        const CommandStats commandsBefore = commands.stats();
+        refreshScene();
         FrameStats stats;
         stats.lights = writeFrame(view, settings);
+        choosePipelines(settings, stats.lights);
 
         struct Item {
-            const GpuPrimitive* prim;
-            const Material* material;
-            const GpuMaterial* gpu;
-            glm::mat4 world;
+            const DrawRecord* record;
             float depth;
-            int pass; // 0 opaque, 1 mask, 2 blend
         };
-        static const Material kDefault;
         std::vector<Item> items;
-        for (size_t n = 0; n < scene->nodes.size(); ++n) {
-            const int mesh = scene->nodes[n].mesh;
-            if (mesh < 0) continue;
-            const glm::mat4& world = scene->world(int(n));
-            for (const GpuPrimitive& p : meshes[size_t(mesh)]) {
-                const bool hasMaterial = p.material >= 0;
-                const Material& m = hasMaterial ? scene->materials[size_t(p.material)] : kDefault;
-                const glm::vec3 center = glm::vec3(world * glm::vec4(p.bounds.center(), 1.0f));
-                const float d = -(view.view * glm::vec4(center, 1.0f)).z;
-                const int pass = m.alphaMode == AlphaMode::Opaque ? 0
-                                 : m.alphaMode == AlphaMode::Mask ? 1
-                                                                  : 2;
-                items.push_back({&p, &m, hasMaterial ? &materials[size_t(p.material)] : &defaultMaterial,
-                                 world, d, pass});
+        items.reserve(records.size());
+        const std::array<glm::vec4, 6> planes = frustumPlanes(view.projection * view.view);
+        for (const DrawRecord& r : records) {
+            ++stats.submitted;
+            if (settings.frustumCulling && !intersects(planes, r.worldBounds)) {
+                ++stats.culled;
+                continue;
             }
+            items.push_back({&r, -(view.view * glm::vec4(r.worldBounds.center(), 1.0f)).z});
         }
-        std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-            if (a.pass != b.pass) return a.pass < b.pass;
-            return a.pass == 2 ? a.depth > b.depth
-                               : a.depth < b.depth; // blended back to front, others front to back
+        // Opaque and masked draws by pipeline, then material, then front to back (fewer state changes, early
+        // depth rejection); blended ones back to front, as compositing needs.
+        std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+            const DrawRecord &ra = *a.record, &rb = *b.record;
+            if (ra.pass != rb.pass) return ra.pass < rb.pass;
+            if (ra.pass == 2) return a.depth > b.depth;
+            if (ra.pipelineOrder != rb.pipelineOrder) return ra.pipelineOrder < rb.pipelineOrder;
+            if (ra.material != rb.material) return ra.material < rb.material;
+            return a.depth < b.depth;
         });
 
         RenderPassDesc pass;
@@ -394,18 +528,20 @@ struct SceneRenderer::Impl {
         pass.depth = {.texture = &depth, .store = StoreOp::DontCare};
         pass.label = "forward";
         cmd.beginRenderPass(pass);
+        static const char* names[5] = {"baseColorMap", "metallicRoughnessMap", "normalMap", "occlusionMap",
+                                       "emissiveMap"};
+        // Every draw states all it needs; the RHI drops the binds that change nothing (CommandList::stats).
         for (const Item& item : items) {
-            const PrimitiveTraits traits{item.prim->streams[Tangent].valid(),
-                                         item.prim->streams[Color].valid(), item.prim->streams[UV1].valid()};
-            const MaterialVariant variant = selectVariant(*item.material, traits, settings.shading);
-            const GraphicsPipeline& pipeline = materialPipeline(variant);
+            const DrawRecord& r = *item.record;
+            const GraphicsPipeline& pipeline = *r.pipeline;
+            const GpuMaterial& gpu = r.material >= 0 ? materials[size_t(r.material)] : defaultMaterial;
             cmd.bindPipeline(pipeline);
-            cmd.bindUniformBuffer("Frame", frameUniforms);
-            cmd.bindUniformBuffer("MaterialParams", item.gpu->uniforms);
-            static const char* names[5] = {"baseColorMap", "metallicRoughnessMap", "normalMap",
-                                           "occlusionMap", "emissiveMap"};
+            cmd.bindUniformBuffer("Camera", cameraUniforms.buffer);
+            if (pipeline.reflection().findUniformBlock("Lighting"))
+                cmd.bindUniformBuffer("Lighting", lightingUniforms.buffer);
+            cmd.bindUniformBuffer("MaterialParams", gpu.uniforms);
             for (int i = 0; i < 5; ++i) {
-                const int t = item.gpu->textures[size_t(i)];
+                const int t = gpu.textures[size_t(i)];
                 if (t < 0 || !pipeline.reflection().findSampledImage(names[i])) continue;
                 const bool srgb = i == 0 || i == 4;
                 const SceneTexture& st = scene->textures[size_t(t)];
@@ -414,16 +550,15 @@ struct SceneRenderer::Impl {
                 cmd.bindTexture(names[i], textureFor(t, srgb), samplers[size_t(t)]);
             }
             for (const VertexInput& input : pipeline.reflection().vertexInputs) {
-                const Buffer& b = item.prim->streams[input.location];
+                const Buffer& b = r.prim->streams[input.location];
                 if (!b.valid())
                     fail(ErrorCode::InvalidArgument,
                          "a primitive lacks the vertex stream at location " + std::to_string(input.location));
                 cmd.bindVertexBuffer(input.location, b);
             }
-            cmd.bindIndexBuffer(item.prim->indices, IndexType::UInt32);
-            const DrawData draw{item.world, asMat4(glm::inverseTranspose(glm::mat3(item.world)))};
-            cmd.pushConstants(draw);
-            cmd.drawIndexed(item.prim->indexCount);
+            cmd.bindIndexBuffer(r.prim->indices, IndexType::UInt32);
+            cmd.bindUniformBuffer("Object", objectUniforms, r.objectSlot * objectStride, sizeof(ObjectData));
+            cmd.drawIndexed(r.prim->indexCount);
             ++stats.draws;
         }
         cmd.endRenderPass();
@@ -434,9 +569,14 @@ struct SceneRenderer::Impl {
         cmd.beginRenderPass(tonemap);
         cmd.bindPipeline(tonemapPipeline(settings.toneMapper, output.format()));
         cmd.bindTexture("hdrImage", samples > 1 ? hdrResolved : hdr, nearest);
-        cmd.pushConstants(settings.exposure);
+        displayUniforms.write({glm::vec4(settings.exposure)});
+        cmd.bindUniformBuffer("Display", displayUniforms.buffer);
         cmd.draw(3);
         cmd.endRenderPass();
+        const CommandStats commandsAfter = cmd.stats();
+        stats.bindsRequested = commandsAfter.requested.total() - commandsBefore.requested.total();
+        stats.bindsIssued = commandsAfter.issued.total() - commandsBefore.issued.total();
+        stats.bytesUploaded = device.stats().bytesUploaded - uploadedBefore;
         return stats;
     }
 };

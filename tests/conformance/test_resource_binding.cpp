@@ -154,3 +154,57 @@ CONFORMANCE_CASE("push constants change per draw", "[binding][push-constants]") 
     requireImage(
         target.read(), [&](uint32_t x, uint32_t) { return colors[x / 4]; }, 0.0f);
 }
+
+CONFORMANCE_CASE("binds that change nothing are counted but not issued", "[binding][redundant-state]") {
+    UniformScene scene(ctx);
+    Texture target = ctx.renderTarget(Format::RGBA32_FLOAT, 4, 4);
+    CommandStats stats;
+    ctx.run([&](CommandList& cmd) {
+        cmd.beginRenderPass(colorPass(target));
+        for (int i = 0; i < 10; ++i) {
+            cmd.bindPipeline(scene.pipeline);
+            cmd.bindVertexBuffer(0, scene.quad);
+            cmd.bindUniformBuffer("Material", scene.uniforms, scene.materialOffset, 96);
+            cmd.bindUniformBuffer("frame", scene.uniforms, scene.frameOffset, 16);
+            cmd.draw(6);
+        }
+        cmd.endRenderPass();
+        stats = cmd.stats();
+    });
+    requireImage(target.read(), everywhere(kUniformResult), 1e-6f);
+    CHECK(stats.draws == 10);
+    CHECK(stats.requested.pipelines == 10);
+    CHECK(stats.requested.vertexBuffers == 10);
+    CHECK(stats.requested.uniformBuffers == 20);
+    CHECK(stats.issued.pipelines == 1);
+    CHECK(stats.issued.vertexBuffers <= 1);
+    CHECK(stats.issued.uniformBuffers <= 2);
+    CHECK(stats.issued.descriptorSets <= 2); // Vulkan: one per set, OpenGL: none
+}
+
+// OpenGL hands a deleted buffer's name to the next buffer made; a cache that remembered the name as bound
+// would skip binding the new buffer, and the draw would read nothing.
+CONFORMANCE_CASE("a buffer made in place of a destroyed one is bound afresh", "[binding][redundant-state]") {
+    UniformScene scene(ctx);
+    Texture target = ctx.renderTarget(Format::RGBA32_FLOAT, 4, 4);
+    auto drawWith = [&](const Buffer& uniforms) {
+        ctx.run([&](CommandList& cmd) {
+            cmd.beginRenderPass(colorPass(target));
+            cmd.bindPipeline(scene.pipeline);
+            cmd.bindVertexBuffer(0, scene.quad);
+            cmd.bindUniformBuffer("Material", uniforms, scene.materialOffset, 96);
+            cmd.bindUniformBuffer("frame", uniforms, scene.frameOffset, 16);
+            cmd.draw(6);
+            cmd.endRenderPass();
+        });
+    };
+    drawWith(scene.uniforms);
+    requireImage(target.read(), everywhere(kUniformResult), 1e-6f);
+    std::vector<std::byte> data = scene.uniforms.read();
+    std::memset(&data[scene.frameOffset], 0, 16); // Frame.add = 0
+    scene.uniforms = Buffer();
+    Buffer replacement =
+        ctx.device.createBuffer({data.size(), BufferUsage::Uniform, "replacement"}, data.data());
+    drawWith(replacement);
+    requireImage(target.read(), everywhere(rgba(0.1f + 0.05f, 0.2f + 0.1f, 0.3f + 0.2f, 1)), 1e-6f);
+}

@@ -21,8 +21,13 @@ bool has(const MaterialVariant& v, const std::string& name) {
 TEST_CASE("a material's variant carries only the features it uses", "[materials]") {
     Material plain;
     const MaterialVariant none = selectVariant(plain, {true, false, false});
-    CHECK(none.defines.empty());
+    // A lit type's only define without features is its light count, here none: the light loop is compiled out.
+    REQUIRE(none.defines.size() == 1);
+    CHECK(none.defines[0].name == "LIGHT_COUNT");
+    CHECK(none.defines[0].value == "0");
     CHECK_FALSE(none.blend);
+    const MaterialVariant twoLights = selectVariant(plain, {true, false, false}, {}, 2);
+    CHECK(twoLights.key() != none.key());
 
     Material mapped;
     mapped.baseColor.texture = 0;

@@ -27,6 +27,8 @@ struct MaterialType {
     std::function<std::vector<ShaderDefine>(const Material&, const PrimitiveTraits&)> features;
     // Renderer-wide shading options (RenderSettings::shading) this type's shader accepts.
     std::vector<std::string> shadingOptions;
+    // Lit shaders include scene_lighting.glsl: their variants are compiled for the scene's light count.
+    bool lit = false;
 };
 
 // The built-in types: "pbr" (shaders/pbr.glsl, glTF metallic-roughness) and "unlit" (shaders/unlit.glsl,
@@ -42,8 +44,9 @@ struct MaterialVariant {
     std::string key() const; // identifies the shader variant and its pipeline state
 };
 
-// `shading` are renderer-wide options; the ones the material's type accepts join its defines.
+// `shading` are renderer-wide options; the ones the material's type accepts join its defines. Lit types get
+// LIGHT_COUNT = lightCount.
 MaterialVariant selectVariant(const Material& material, const PrimitiveTraits& primitive,
-                              const std::vector<ShaderDefine>& shading = {});
+                              const std::vector<ShaderDefine>& shading = {}, uint32_t lightCount = 0);
 
 } // namespace facet::renderer

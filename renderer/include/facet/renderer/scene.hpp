@@ -130,8 +130,13 @@ public:
     std::vector<Camera> cameras;
     std::vector<Light> lights;
 
-    // Marks transforms stale after nodes or roots changed.
-    void touch() { dirty_ = true; }
+    // Call after changing nodes, roots or materials: transforms are recomputed, and renderers upload what
+    // changed. Without it a renderer treats the scene as static and uploads nothing for it.
+    void touch() {
+        dirty_ = true;
+        ++revision_;
+    }
+    uint64_t revision() const { return revision_; }
     const glm::mat4& world(int node) const;
     Bounds worldBounds() const; // of every mesh instance
     uint64_t transformUpdates() const { return updates_; }
@@ -142,6 +147,7 @@ private:
     mutable Bounds bounds_;
     mutable bool dirty_ = true;
     mutable uint64_t updates_ = 0;
+    uint64_t revision_ = 0;
 };
 
 } // namespace facet::renderer

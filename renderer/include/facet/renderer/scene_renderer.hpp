@@ -28,6 +28,7 @@ struct RenderSettings {
     // Shading variants for the materials that accept them: FAST_VISIBILITY, FRESNEL_POW, SPECULAR_AA and
     // HALF_PRECISION (pbr_brdf.glsl; the last needs Capabilities::shaderFloat16, else render() refuses it).
     std::vector<ShaderDefine> shading;
+    bool frustumCulling = true; // skip primitives whose world bounds lie outside the view
 };
 
 struct View {
@@ -43,8 +44,13 @@ View frameBounds(const Bounds& bounds, float aspect, float yaw = 0.6f, float pit
 View sceneCameraView(const Scene& scene, int index, float aspect);
 
 struct FrameStats {
-    uint32_t draws = 0;
+    uint32_t submitted = 0; // draws the scene holds (one per mesh instance and primitive)
+    uint32_t culled = 0;    // of those, wholly outside the view frustum
+    uint32_t draws = 0;     // recorded
     uint32_t lights = 0;
+    uint32_t bindsRequested = 0; // state binds the frame asked the RHI for
+    uint32_t bindsIssued = 0;    // of those, the ones that changed something and reached the API
+    uint64_t bytesUploaded = 0;  // host data written into GPU resources while recording the frame
 };
 
 class SceneRenderer {
