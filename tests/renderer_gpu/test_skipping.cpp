@@ -1,0 +1,203 @@
+// What the renderer leaves out, on both backends: primitives outside the view, binds that change nothing,
+// uploads of unchanged data, and shader bindings a material does not use.
+#include "facet/facet.hpp"
+#include "facet/renderer/default_scene.hpp"
+#include "facet/renderer/material_variant.hpp"
+#include "facet/renderer/scene_renderer.hpp"
+#include "test_context.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
+#include <set>
+
+using namespace facet;
+using namespace facet::renderer;
+
+namespace {
+
+// Quads of side 1 centred at the given x positions, each with its own material.
+Scene quadRow(const std::vector<float>& xs) {
+    Scene s;
+    for (size_t i = 0; i < xs.size(); ++i) {
+        Material m;
+        m.baseColorFactor = glm::vec4(0.2f + 0.2f * float(i), 0.5f, 0.7f, 1.0f);
+        s.materials.push_back(m);
+        Primitive quad;
+        quad.positions = {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {-0.5f, 0.5f, 0}};
+        quad.normals.assign(4, {0, 0, 1});
+        quad.indices = {0, 1, 2, 0, 2, 3};
+        quad.material = int(i);
+        for (const glm::vec3& p : quad.positions) quad.bounds.add(p);
+        s.meshes.push_back({"quad", {quad}});
+        Node n;
+        n.mesh = int(i);
+        n.translation = {xs[i], 0, 0};
+        s.nodes.push_back(n);
+        s.roots.push_back(int(i));
+    }
+    s.touch();
+    return s;
+}
+
+View orthographic(float x = 0) {
+    View v;
+    v.position = {x, 0, 2};
+    v.view = glm::lookAt(v.position, glm::vec3(x, 0, 0), glm::vec3(0, 1, 0));
+    v.projection = glm::orthoRH_ZO(-1.0f, 1.0f, -1.0f, 1.0f, 0.1f, 10.0f);
+    return v;
+}
+
+struct Harness {
+    Device device;
+    SceneRenderer renderer;
+    Texture output;
+    explicit Harness(Backend backend)
+        : device(Device::create([&] {
+              DeviceDesc d = test::testDeviceDesc();
+              d.backend = backend;
+              return d;
+          }())),
+          renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders") {
+        output = device.createTexture({.format = Format::RGBA8_SRGB,
+                                       .width = 32,
+                                       .height = 32,
+                                       .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                       .name = "output"});
+    }
+    FrameStats frame(const View& view, const RenderSettings& settings = {}) {
+        CommandList commands = device.createCommandList("frame");
+        const FrameStats stats = renderer.render(commands, output, view, settings);
+        device.submit(commands);
+        device.waitIdle();
+        return stats;
+    }
+};
+
+} // namespace
+
+TEST_CASE("primitives wholly outside the view are culled; partly visible ones are drawn",
+          "[renderer-gpu][skip]") {
+    // In view, straddling the right edge, far to the right.
+    const Scene scene = quadRow({0.0f, 1.2f, 50.0f});
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        Harness h(backend);
+        h.renderer.setScene(scene);
+        RenderSettings culling;
+        const FrameStats with = h.frame(orthographic(), culling);
+        const TextureData culledImage = h.output.read();
+        RenderSettings everything;
+        everything.frustumCulling = false;
+        const FrameStats without = h.frame(orthographic(), everything);
+        CHECK(with.submitted == 3);
+        CHECK(with.culled == 1);
+        CHECK(with.draws == 2);
+        CHECK(without.culled == 0);
+        CHECK(without.draws == 3);
+        CHECK(culledImage.bytes == h.output.read().bytes); // what was culled could not have been seen
+        CHECK(h.device.stats().validationErrors + h.device.stats().validationWarnings == 0);
+    }
+}
+
+TEST_CASE("a static scene uploads nothing but a moved camera, and a touched node only its own slot",
+          "[renderer-gpu][skip]") {
+    Scene scene = quadRow({-0.5f, 0.5f});
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        scene.nodes[1].translation.y = 0.0f;
+        scene.touch();
+        Harness h(backend);
+        h.renderer.setScene(scene);
+        h.frame(orthographic());
+        const FrameStats still = h.frame(orthographic());
+        const FrameStats moved = h.frame(orthographic(0.1f));
+        scene.nodes[1].translation.y = 0.25f;
+        scene.touch();
+        const FrameStats touched = h.frame(orthographic(0.1f));
+        std::printf("%s: bytes uploaded per frame: static %llu, camera moved %llu, one node moved %llu\n",
+                    toString(backend), (unsigned long long)still.bytesUploaded,
+                    (unsigned long long)moved.bytesUploaded, (unsigned long long)touched.bytesUploaded);
+        CHECK(still.bytesUploaded == 0);
+        CHECK(moved.bytesUploaded == sizeof(glm::mat4) + sizeof(glm::vec4)); // the camera block
+        CHECK(touched.bytesUploaded == 2 * sizeof(glm::mat4));               // one object slot
+        CHECK(h.device.stats().validationErrors + h.device.stats().validationWarnings == 0);
+    }
+}
+
+TEST_CASE("binds that change nothing are dropped before they reach the API", "[renderer-gpu][skip]") {
+    // Twenty instances of one mesh and one material: after the first draw only the object slot changes.
+    Scene shared = quadRow({0.0f});
+    for (int i = 1; i < 20; ++i) {
+        Node n = shared.nodes[0];
+        n.translation = {-0.9f + 0.09f * float(i), 0, -0.01f * float(i)};
+        shared.nodes.push_back(n);
+        shared.roots.push_back(i);
+    }
+    shared.touch();
+    const Scene grid = makeDefaultScene();
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        Harness h(backend);
+        h.renderer.setScene(shared);
+        h.frame(orthographic());
+        const FrameStats instances = h.frame(orthographic());
+        h.renderer.setScene(grid);
+        const View view = frameBounds(grid.worldBounds(), 1.0f);
+        h.frame(view);
+        const FrameStats defaults = h.frame(view);
+        std::printf(
+            "%s: binds requested / issued per frame: one mesh x 20 instances %u / %u, default scene (%u "
+            "draws, one mesh and material each) %u / %u\n",
+            toString(backend), instances.bindsRequested, instances.bindsIssued, defaults.draws,
+            defaults.bindsRequested, defaults.bindsIssued);
+        CHECK(instances.draws == 20);
+        CHECK(instances.bindsIssued * 3 < instances.bindsRequested);
+        CHECK(defaults.bindsIssued < defaults.bindsRequested);
+    }
+}
+
+TEST_CASE("a variant's shader declares only the bindings and inputs its material uses",
+          "[renderer-gpu][skip]") {
+    struct Case {
+        const char* what;
+        Material material;
+        PrimitiveTraits traits;
+        std::set<std::string> images;
+        std::set<uint32_t>
+            inputs; // vertex locations: 0 position, 1 normal, 2 tangent, 3 uv0, 4 uv1, 5 colour
+    };
+    std::vector<Case> cases;
+    cases.push_back({"plain", Material{}, {true, false, true}, {}, {0, 1}});
+    cases.push_back({"plain with vertex colours", Material{}, {false, true, false}, {}, {0, 1, 5}});
+    Material colour;
+    colour.baseColor.texture = 0;
+    cases.push_back({"base colour map", colour, {true, false, false}, {"baseColorMap"}, {0, 1, 3}});
+    Material normal;
+    normal.normal.texture = 0;
+    cases.push_back({"normal map with tangents", normal, {true, false, false}, {"normalMap"}, {0, 1, 2, 3}});
+    cases.push_back({"normal map without tangents", normal, {false, false, false}, {"normalMap"}, {0, 1, 3}});
+    Material unlit;
+    unlit.type = "unlit";
+    unlit.normal.texture = 0;
+    cases.push_back({"unlit with a normal map", unlit, {true, false, false}, {}, {0}});
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        DeviceDesc desc = test::testDeviceDesc();
+        desc.backend = backend;
+        Device device = Device::create(desc);
+        for (const Case& c : cases) {
+            INFO(toString(backend) << ": " << c.what);
+            const MaterialVariant v = selectVariant(c.material, c.traits, {}, 2);
+            const Shader shader = device.loadShader(
+                std::filesystem::path(FACET_SOURCE_DIR) / "shaders" / v.type->shader, v.defines);
+            std::set<std::string> images;
+            for (const SampledImage& s : shader.reflection().sampledImages) images.insert(s.name);
+            std::set<uint32_t> inputs;
+            for (const VertexInput& i : shader.reflection().vertexInputs) inputs.insert(i.location);
+            CHECK(images == c.images);
+            CHECK(inputs == c.inputs);
+            CHECK((shader.reflection().findUniformBlock("Lighting") != nullptr) == v.type->lit);
+            CHECK_FALSE(shader.reflection().pushConstants);
+        }
+    }
+}
