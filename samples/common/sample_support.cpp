@@ -53,6 +53,9 @@ bool Window::shouldClose() const {
 void Window::pollEvents() const {
     glfwPollEvents();
 }
+void Window::waitEvents(double timeoutSeconds) const {
+    glfwWaitEventsTimeout(timeoutSeconds);
+}
 void Window::resize(int width, int height) const {
     glfwSetWindowSize(window_, width, height);
 }

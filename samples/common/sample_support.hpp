@@ -28,6 +28,8 @@ public:
     GLFWwindow* handle() const { return window_; }
     bool shouldClose() const;
     void pollEvents() const;
+    // Sleeps until an event arrives or `timeoutSeconds` pass.
+    void waitEvents(double timeoutSeconds) const;
     void resize(int width, int height) const;
 
 private:

@@ -1,6 +1,6 @@
 // facet-viewer: glTF 2.0 models (or a built-in scene) through Facet's PBR forward renderer.
 //   facet-viewer [FILE.gltf|FILE.glb] [--backend NAME] [--msaa N] [--size WxH] [--tonemap none|neutral|aces]
-//                [--exposure E] [--camera INDEX] [--headless] [--frames N] [--out FILE.png]
+//                [--exposure E] [--camera INDEX] [--headless] [--frames N] [--seconds S] [--out FILE.png]
 // Without a display (or with --headless or --out) it renders to a PNG and prints its path.
 #include "facet/facet.hpp"
 #include "facet/renderer/default_scene.hpp"
@@ -30,6 +30,7 @@ struct Options {
     int camera = -1;
     bool headless = false;
     int frames = 0;
+    double seconds = 0; // windowed: quit after this long (0: when the window closes)
     std::string out = "facet-viewer.png";
 };
 
@@ -64,6 +65,8 @@ Options parse(int argc, char** argv) {
             o.headless = true;
         else if (arg == "--frames")
             o.frames = std::stoi(value());
+        else if (arg == "--seconds")
+            o.seconds = std::stod(value());
         else if (arg == "--out")
             o.out = value(), o.headless = true;
         else if (arg == "--help" || arg == "-h") {
@@ -71,7 +74,7 @@ Options parse(int argc, char** argv) {
                 "usage: facet-viewer [FILE.gltf|FILE.glb] [--backend opengl|vulkan] [--msaa N] [--size WxH]\n"
                 "                    [--tonemap none|neutral|aces] [--exposure E] [--camera INDEX] "
                 "[--headless]\n"
-                "                    [--frames N] [--out FILE.png]\n");
+                "                    [--frames N] [--seconds S] [--out FILE.png]\n");
             std::exit(0);
         } else if (!arg.empty() && arg[0] == '-')
             facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
@@ -93,6 +96,14 @@ facet::renderer::View viewFor(const facet::renderer::Scene& scene, const Options
                               float pitch, float zoom) {
     if (o.camera >= 0) return facet::renderer::sceneCameraView(scene, o.camera, aspect);
     return facet::renderer::frameBounds(scene.worldBounds(), aspect, yaw, pitch, zoom);
+}
+
+// What the renderer skipped, in the last frame.
+void printCounters(const facet::renderer::FrameStats& s) {
+    std::printf("facet-viewer: %u of %u primitives drawn (%u culled), %u of %u binds issued, %llu bytes "
+                "uploaded\n",
+                s.draws, s.submitted, s.culled, s.bindsIssued, s.bindsRequested,
+                static_cast<unsigned long long>(s.bytesUploaded));
 }
 
 int runHeadless(const Options& o) {
@@ -123,9 +134,10 @@ int runHeadless(const Options& o) {
         frameMs = msSince(t);
     }
     facet::writePng(o.out, target.read());
-    std::printf("facet-viewer: %s, %s, %ux%u, MSAA %ux: load %.1f ms, frame %.2f ms, %u draws, %u lights\n",
+    std::printf("facet-viewer: %s, %s, %ux%u, MSAA %ux: load %.1f ms, frame %.2f ms, %u lights\n",
                 o.file.empty() ? "default scene" : o.file.c_str(), facet::toString(o.backend), o.width,
-                o.height, o.settings.msaa, loadMs, frameMs, stats.draws, stats.lights);
+                o.height, o.settings.msaa, loadMs, frameMs, stats.lights);
+    printCounters(stats);
     std::printf("facet-viewer: wrote %s\n", std::filesystem::absolute(o.out).c_str());
     return 0;
 }
@@ -135,6 +147,7 @@ struct OrbitInput {
     glm::vec2 pan{0.0f}; // in view space, as a fraction of the framing distance
     double lastX = 0, lastY = 0;
     bool dragging = false;
+    bool redraw = true; // the view or the window changed since the last frame
 };
 
 int runWindowed(const Options& o) {
@@ -155,12 +168,27 @@ int runWindowed(const Options& o) {
     glfwSetScrollCallback(window.handle(), [](GLFWwindow* w, double, double dy) {
         auto* in = static_cast<OrbitInput*>(glfwGetWindowUserPointer(w));
         in->zoom = std::clamp(in->zoom * float(std::pow(0.9, dy)), 0.05f, 20.0f);
+        in->redraw = true;
+    });
+    glfwSetFramebufferSizeCallback(window.handle(), [](GLFWwindow* w, int, int) {
+        static_cast<OrbitInput*>(glfwGetWindowUserPointer(w))->redraw = true;
+    });
+    glfwSetWindowRefreshCallback(window.handle(), [](GLFWwindow* w) {
+        static_cast<OrbitInput*>(glfwGetWindowUserPointer(w))->redraw = true;
     });
     facet::CommandList commands = device.createCommandList("frame");
     int frames = 0;
-    auto reportAt = Clock::now();
+    auto reportAt = Clock::now(), lastDraw = Clock::now();
+    // On demand: with nothing changed the loop sleeps in the event queue and draws nothing. --frames N draws
+    // N frames back to back instead, and --seconds S quits after S seconds.
+    const auto launched = Clock::now();
+    int idleReported = 0;
     while (!window.shouldClose() && (o.frames == 0 || frames < o.frames)) {
-        window.pollEvents();
+        if (o.seconds > 0 && msSince(launched) > o.seconds * 1000.0) break;
+        if (o.frames == 0 && !input.redraw)
+            window.waitEvents(0.25);
+        else
+            window.pollEvents();
         double x, y;
         glfwGetCursorPos(window.handle(), &x, &y);
         const bool orbit = glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
@@ -172,8 +200,18 @@ int runWindowed(const Options& o) {
         }
         if (pan && input.dragging)
             input.pan += glm::vec2(float(x - input.lastX), float(input.lastY - y)) * 0.002f * input.zoom;
+        if ((orbit || pan) && input.dragging && (x != input.lastX || y != input.lastY)) input.redraw = true;
         input.dragging = orbit || pan;
         input.lastX = x, input.lastY = y;
+        if (o.frames == 0 && !input.redraw) {
+            if (frames != idleReported && msSince(lastDraw) > 1000) {
+                std::printf("facet-viewer: idle after %d frames: nothing changed, nothing drawn\n", frames);
+                std::fflush(stdout);
+                idleReported = frames;
+            }
+            continue;
+        }
+        input.redraw = false;
         const auto t = Clock::now();
         facet::Texture& target = device.acquireSwapchainTexture();
         if (frames) commands.reset();
@@ -187,11 +225,15 @@ int runWindowed(const Options& o) {
         device.submit(commands);
         device.present();
         ++frames;
-        if (msSince(reportAt) > 2000) {
-            std::printf("facet-viewer: frame %.2f ms, %u draws\n", msSince(t), stats.draws);
+        if (msSince(reportAt) > 2000 || frames == 1) {
+            std::printf("facet-viewer: frame %.2f ms\n", msSince(t));
+            printCounters(stats);
+            std::fflush(stdout);
             reportAt = Clock::now();
         }
+        lastDraw = Clock::now();
     }
+    std::printf("facet-viewer: drew %d frames in %.1f s\n", frames, msSince(launched) / 1000.0);
     return 0;
 }
 

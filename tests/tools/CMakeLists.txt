@@ -28,6 +28,14 @@ foreach(backend opengl vulkan)
     ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
 endforeach()
 
+# The windowed viewer draws on demand: no input, no frames.
+foreach(backend opengl vulkan)
+  add_test(NAME tools.viewer-idle-${backend}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_idle.py $<TARGET_FILE:facet-viewer> ${backend})
+  set_tests_properties(tools.viewer-idle-${backend} PROPERTIES LABELS "tools;window" TIMEOUT 120
+    ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
+endforeach()
+
 add_test(NAME tools.info-describes-every-backend COMMAND $<TARGET_FILE:facet-info>)
 set_tests_properties(tools.info-describes-every-backend PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "opengl\n  device: .*\nvulkan\n  device: "

@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""The windowed viewer renders on demand: under Xvfb, with no input, it draws its first frame and then
+nothing, and its CPU time stays low. Prints the frames drawn and the CPU share over the idle seconds.
+
+usage: viewer_idle.py FACET_VIEWER BACKEND
+"""
+import os
+import re
+import resource
+import subprocess
+import sys
+import time
+
+IDLE_SECONDS = 5.0
+
+
+def free_display():
+    for n in range(200, 300):
+        if not os.path.exists(f"/tmp/.X11-unix/X{n}") and not os.path.exists(f"/tmp/.X{n}-lock"):
+            return n
+    sys.exit("viewer_idle: no free X display number")
+
+
+def main():
+    viewer, backend = sys.argv[1], sys.argv[2]
+    number = free_display()
+    display = f":{number}"
+    xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        for _ in range(100):
+            if os.path.exists(f"/tmp/.X11-unix/X{number}"):
+                break
+            time.sleep(0.05)
+        env = dict(os.environ, DISPLAY=display)
+        # Startup (device, shaders, the first frame) is not idle time: measure from the idle report on.
+        app = subprocess.Popen([viewer, "--backend", backend, "--size", "320x180", "--seconds", "60"], env=env,
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        output = []
+        for line in app.stdout:
+            output.append(line)
+            if "idle after" in line:
+                break
+        else:
+            sys.exit("viewer_idle: the viewer never went idle:\n" + "".join(output))
+        with open(f"/proc/{app.pid}/stat") as f:
+            before = f.read().rsplit(")", 1)[1].split()
+        time.sleep(IDLE_SECONDS)
+        with open(f"/proc/{app.pid}/stat") as f:
+            after = f.read().rsplit(")", 1)[1].split()
+        ticks = os.sysconf("SC_CLK_TCK")
+        # utime and stime are fields 14 and 15 of /proc/PID/stat (12 and 13 after the command name).
+        cpu = (int(after[11]) + int(after[12]) - int(before[11]) - int(before[12])) / ticks
+        app.terminate()
+        rest, _ = app.communicate(timeout=30)
+        output.append(rest)
+        text = "".join(output)
+        drawn = [int(m) for m in re.findall(r"idle after (\d+) frames", text)]
+        final = re.search(r"drew (\d+) frames", text)
+        print(text, end="")
+        print(f"viewer_idle: {backend}: {cpu:.3f} s of CPU in {IDLE_SECONDS:.0f} idle seconds "
+              f"({100 * cpu / IDLE_SECONDS:.1f}% of one core)")
+        frames = int(final.group(1)) if final else drawn[-1]
+        if frames != drawn[0]:
+            sys.exit(f"viewer_idle: {frames - drawn[0]} frames drawn while nothing changed")
+        print(f"viewer_idle: {backend}: {drawn[0]} frame(s) drawn at startup, none while idle")
+    finally:
+        xvfb.terminate()
+        xvfb.wait()
+
+
+if __name__ == "__main__":
+    main()
