@@ -297,11 +297,20 @@ struct SceneRenderer::Impl {
             objectUniforms = device.createBuffer({needed, BufferUsage::Uniform, "object uniforms"});
             objectShadow.clear();
         }
-        for (size_t i = 0; i < objects.size(); ++i) {
-            if (i < objectShadow.size() &&
-                std::memcmp(&objects[i], &objectShadow[i], sizeof(ObjectData)) == 0)
-                continue;
-            objectUniforms.upload(&objects[i], sizeof(ObjectData), i * objectStride);
+        // One upload of the span between the first and the last changed slot: uploads cost per call (Vulkan
+        // stages each one), bytes are cheap.
+        size_t first = objects.size(), last = 0;
+        for (size_t i = 0; i < objects.size(); ++i)
+            if (i >= objectShadow.size() ||
+                std::memcmp(&objects[i], &objectShadow[i], sizeof(ObjectData)) != 0) {
+                first = std::min(first, i);
+                last = i;
+            }
+        if (first < objects.size()) {
+            std::vector<std::byte> span((last - first) * objectStride + sizeof(ObjectData));
+            for (size_t i = first; i <= last; ++i)
+                std::memcpy(&span[(i - first) * objectStride], &objects[i], sizeof(ObjectData));
+            objectUniforms.upload(span.data(), span.size(), first * objectStride);
         }
         objectShadow = std::move(objects);
         for (size_t i = 0; i < scene->materials.size() && i < materials.size(); ++i) {

@@ -14,12 +14,14 @@ struct Options {
     std::vector<Backend> backends{Backend::OpenGL, Backend::Vulkan};
     std::filesystem::path assets;
     // The sections to run; none named on the command line runs every one.
-    bool accuracy = false, overhead = false;
+    bool accuracy = false, overhead = false, skip = false;
 };
 
 // Run time against error: DIR/results.csv, results-linear.csv, results.json, chart.png and images/.
 void runAccuracy(const Options& options);
 // Facet against the raw APIs on the drawstress workload: DIR/overhead.csv and overhead.json.
 void runOverhead(const Options& options);
+// What skipping unneeded work saves (culling, lean variants, unchanged data): DIR/skip.csv and skip.json.
+void runSkip(const Options& options);
 
 } // namespace facet::bench

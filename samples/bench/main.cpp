@@ -1,6 +1,7 @@
 // facet-bench: run time against error, the RHI's overhead against the raw APIs, and (with --skip) what
 // skipping unneeded work saves. docs/benchmarks.md describes every section and holds a full run.
 //   facet-bench [--quick] [--out DIR] [--backend opengl|vulkan] [--assets DIR] [--accuracy] [--overhead]
+//   [--skip]
 #include "bench_options.hpp"
 
 #include <cstdio>
@@ -28,15 +29,19 @@ int main(int argc, char** argv) {
                 o.accuracy = true;
             else if (arg == "--overhead")
                 o.overhead = true;
+            else if (arg == "--skip")
+                o.skip = true;
             else
                 fail(ErrorCode::InvalidArgument,
                      "unknown option '" + arg +
                          "' (facet-bench [--quick] [--out DIR] [--backend NAME] [--assets DIR] [--accuracy] "
-                         "[--overhead])");
+                         "[--overhead] [--skip])");
         }
-        if (!o.accuracy && !o.overhead) o.accuracy = o.overhead = true;
+        // No section named: the accuracy and overhead sections; --skip runs only when asked for.
+        if (!o.accuracy && !o.overhead && !o.skip) o.accuracy = o.overhead = true;
         if (o.accuracy) bench::runAccuracy(o);
         if (o.overhead) bench::runOverhead(o);
+        if (o.skip) bench::runSkip(o);
         return 0;
     } catch (const Error& e) {
         std::fprintf(stderr, "facet-bench: %s\n", e.what());

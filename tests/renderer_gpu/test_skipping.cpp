@@ -76,7 +76,7 @@ struct Harness {
 
 } // namespace
 
-TEST_CASE("primitives wholly outside the view are culled; partly visible ones are drawn",
+TEST_CASE("primitives wholly outside the view are culled, partly visible ones drawn",
           "[renderer-gpu][skip]") {
     // In view, straddling the right edge, far to the right.
     const Scene scene = quadRow({0.0f, 1.2f, 50.0f});
