@@ -10,6 +10,8 @@
 #feature ALPHA_MASK
 #feature SPECULAR_AA
 
+// [[dont_unroll]] on the light loop: see there.
+#extension GL_EXT_control_flow_attributes : require
 #include "pbr_brdf.glsl"
 
 #if defined(HAS_BASE_COLOR_MAP) || defined(HAS_METALLIC_ROUGHNESS_MAP) || defined(HAS_NORMAL_MAP) || \
@@ -42,6 +44,7 @@ layout(location = 3) out vec4 vUV;
 layout(location = 4) out vec4 vColor;
 
 void main() {
+    ObjectData object = objectChunk.objects[gl_InstanceIndex];
     vec4 world = object.model * vec4(inPosition, 1.0);
     vWorldPosition = world.xyz;
     vNormal = mat3(object.normalMatrix) * inNormal;
@@ -156,7 +159,9 @@ void main() {
     roughness = sqrt(sqrt(clamp(r * r * r * r + min(2.0 * variance, 0.18), 0.0, 1.0)));
 #endif
     vec3 color = vec3(0.0);
-    for (int i = 0; i < LIGHT_COUNT; ++i) {
+    // A fixed trip count, but not unrolled: unrolled, every light's fields become constant-offset uniform reads,
+    // which lavapipe specialises the shader on (a JIT compile per draw, 15x slower on the default scene).
+    [[dont_unroll]] for (int i = 0; i < LIGHT_COUNT; ++i) {
         LightData light = lighting.lights[i];
         int type = int(light.directionType.w);
         vec3 L;

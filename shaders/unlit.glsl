@@ -35,6 +35,7 @@ void main() {
 #else
     vColor = vec4(1.0);
 #endif
+    ObjectData object = objectChunk.objects[gl_InstanceIndex];
     gl_Position = camera.viewProjection * (object.model * vec4(inPosition, 1.0));
 }
 

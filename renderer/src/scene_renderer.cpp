@@ -45,6 +45,7 @@ struct ObjectData {
     glm::mat4 model;
     glm::mat4 normalMatrix;
 };
+constexpr size_t kObjectsPerChunk = 128; // 16 KiB: the smallest uniform block range every device allows
 
 // A uniform buffer that writes to the GPU only when its contents change.
 template <class T>
@@ -184,10 +185,11 @@ struct SceneRenderer::Impl {
     std::vector<DrawRecord> records;
     uint64_t sceneRevision = 0;
     std::string recordsVariantKey;
-    // Per-object transforms, one slot per mesh instance at the uniform-buffer offset alignment; written when
-    // a slot's contents change.
-    Buffer objectUniforms;
-    uint64_t objectStride = 0;
+    // Per-object transforms, one slot per mesh instance, in buffers of kObjectsPerChunk
+    // (scene_interface.glsl); a chunk is written where its slots changed. Separate small buffers rather than
+    // offsets into one large one: a draw then names its slot by first instance and binds nothing while the
+    // chunk stays the same.
+    std::vector<Buffer> objectChunks;
     std::vector<ObjectData> objectShadow;
     std::vector<MaterialData> materialShadow;
 
@@ -202,9 +204,6 @@ struct SceneRenderer::Impl {
         cameraUniforms.create(device, "camera uniforms");
         lightingUniforms.create(device, "lighting uniforms");
         displayUniforms.create(device, "display uniforms");
-        const uint64_t alignment =
-            std::max<uint64_t>(device.capabilities().limits.uniformBufferOffsetAlignment, 1);
-        objectStride = (sizeof(ObjectData) + alignment - 1) / alignment * alignment;
         nearest = device.createSampler({.minFilter = Filter::Nearest,
                                         .magFilter = Filter::Nearest,
                                         .mipFilter = MipFilter::None,
@@ -292,25 +291,27 @@ struct SceneRenderer::Impl {
                 records.push_back({&p, p.material, slot, p.bounds.transformed(world), pass});
             }
         }
-        const uint64_t needed = std::max<uint64_t>(objects.size(), 1) * objectStride;
-        if (!objectUniforms.valid() || objectUniforms.size() < needed) {
-            objectUniforms = device.createBuffer({needed, BufferUsage::Uniform, "object uniforms"});
-            objectShadow.clear();
-        }
-        // One upload of the span between the first and the last changed slot: uploads cost per call (Vulkan
-        // stages each one), bytes are cheap.
-        size_t first = objects.size(), last = 0;
-        for (size_t i = 0; i < objects.size(); ++i)
-            if (i >= objectShadow.size() ||
-                std::memcmp(&objects[i], &objectShadow[i], sizeof(ObjectData)) != 0) {
-                first = std::min(first, i);
-                last = i;
-            }
-        if (first < objects.size()) {
-            std::vector<std::byte> span((last - first) * objectStride + sizeof(ObjectData));
-            for (size_t i = first; i <= last; ++i)
-                std::memcpy(&span[(i - first) * objectStride], &objects[i], sizeof(ObjectData));
-            objectUniforms.upload(span.data(), span.size(), first * objectStride);
+        const size_t chunks = (objects.size() + kObjectsPerChunk - 1) / kObjectsPerChunk;
+        if (objectChunks.size() != chunks) objectShadow.clear();
+        while (objectChunks.size() < chunks)
+            objectChunks.push_back(device.createBuffer(
+                {kObjectsPerChunk * sizeof(ObjectData), BufferUsage::Uniform, "object uniforms"}));
+        objectChunks.resize(chunks);
+        // Per chunk, one upload of the span between its first and last changed slot: uploads cost per call
+        // (Vulkan stages each one), bytes are cheap.
+        for (size_t chunk = 0; chunk < chunks; ++chunk) {
+            const size_t begin = chunk * kObjectsPerChunk,
+                         end = std::min(objects.size(), begin + kObjectsPerChunk);
+            size_t first = end, last = begin;
+            for (size_t i = begin; i < end; ++i)
+                if (i >= objectShadow.size() ||
+                    std::memcmp(&objects[i], &objectShadow[i], sizeof(ObjectData)) != 0) {
+                    first = std::min(first, i);
+                    last = i;
+                }
+            if (first < end)
+                objectChunks[chunk].upload(&objects[first], (last - first + 1) * sizeof(ObjectData),
+                                           (first - begin) * sizeof(ObjectData));
         }
         objectShadow = std::move(objects);
         for (size_t i = 0; i < scene->materials.size() && i < materials.size(); ++i) {
@@ -518,14 +519,16 @@ struct SceneRenderer::Impl {
             }
             items.push_back({&r, -(view.view * glm::vec4(r.worldBounds.center(), 1.0f)).z});
         }
-        // Opaque and masked draws by pipeline, then material, then front to back (fewer state changes, early
-        // depth rejection); blended ones back to front, as compositing needs.
+        // Opaque and masked draws by pipeline, then material, then chunk of objects, then front to back
+        // (fewer state changes, early depth rejection); blended ones back to front, as compositing needs.
         std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
             const DrawRecord &ra = *a.record, &rb = *b.record;
             if (ra.pass != rb.pass) return ra.pass < rb.pass;
             if (ra.pass == 2) return a.depth > b.depth;
             if (ra.pipelineOrder != rb.pipelineOrder) return ra.pipelineOrder < rb.pipelineOrder;
             if (ra.material != rb.material) return ra.material < rb.material;
+            if (ra.objectSlot / kObjectsPerChunk != rb.objectSlot / kObjectsPerChunk)
+                return ra.objectSlot < rb.objectSlot;
             return a.depth < b.depth;
         });
 
@@ -566,8 +569,8 @@ struct SceneRenderer::Impl {
                 cmd.bindVertexBuffer(input.location, b);
             }
             cmd.bindIndexBuffer(r.prim->indices, IndexType::UInt32);
-            cmd.bindUniformBuffer("Object", objectUniforms, r.objectSlot * objectStride, sizeof(ObjectData));
-            cmd.drawIndexed(r.prim->indexCount);
+            cmd.bindUniformBuffer("Objects", objectChunks[r.objectSlot / kObjectsPerChunk]);
+            cmd.drawIndexed(r.prim->indexCount, 1, 0, 0, uint32_t(r.objectSlot % kObjectsPerChunk));
             ++stats.draws;
         }
         cmd.endRenderPass();

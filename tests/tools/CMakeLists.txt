@@ -104,6 +104,14 @@ add_test(NAME tools.bench-overhead-validated
 set_tests_properties(tools.bench-overhead-validated PROPERTIES LABELS "tools;bench;vulkan" TIMEOUT 120
   PASS_REGULAR_EXPRESSION "wrote .*bench-overhead/overhead.csv and overhead.json"
   FAIL_REGULAR_EXPRESSION "Validation Error|Validation Warning|drew different images")
+add_test(NAME tools.bench-skip-quick
+  COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
+          $<TARGET_FILE:facet-bench> --quick --skip --out ${CMAKE_BINARY_DIR}/test-output/bench-skip)
+set_tests_properties(tools.bench-skip-quick PROPERTIES LABELS "tools;bench" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "wrote .*bench-skip/skip.csv and skip.json" FIXTURES_SETUP bench-skip-output)
+add_test(NAME tools.bench-skip-quick-output
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.py --skip ${CMAKE_BINARY_DIR}/test-output/bench-skip)
+set_tests_properties(tools.bench-skip-quick-output PROPERTIES LABELS "tools;bench" FIXTURES_REQUIRED bench-skip-output)
 add_test(NAME tools.bench-quick-output
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.py ${CMAKE_BINARY_DIR}/test-output/bench)
 set_tests_properties(tools.bench-quick-output PROPERTIES LABELS "tools;bench" FIXTURES_REQUIRED bench-output)

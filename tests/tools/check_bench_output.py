@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Checks what `facet-bench --quick --out DIR` wrote: exact CSV headers, rows for every backend, the JSON, the
-chart and the images. Usage: check_bench_output.py DIR"""
+chart and the images; with --skip, what `facet-bench --quick --skip` wrote: skip.csv's header, every case on
+every backend, and the static scene uploading nothing. Usage: check_bench_output.py [--skip] DIR"""
 import csv
 import json
 import pathlib
@@ -9,6 +10,8 @@ import sys
 RESULTS_HEADER = ("scene,backend,aa,variant,width,height,cpu_ms_median,cpu_ms_p95,gpu_ms_median,rmse,psnr_db,"
                   "max_abs_err,edge_rmse,interior_rmse")
 OVERHEAD_HEADER = "backend,draws,facet_ms,raw_ms,ratio"
+SKIP_HEADER = "case,backend,p,frame_ms,limit_ms,ratio,binds_per_frame,bytes_uploaded_per_frame"
+SKIP_CASES = {"cull", "nocull", "minimal_variant", "full_variant", "static_upload"}
 
 
 def rows(path, header):
@@ -18,7 +21,23 @@ def rows(path, header):
     return list(csv.DictReader(lines))
 
 
+def check_skip(out):
+    skip = rows(out / "skip.csv", SKIP_HEADER)
+    for backend in ("opengl", "vulkan"):
+        cases = {r["case"] for r in skip if r["backend"] == backend}
+        if cases != SKIP_CASES:
+            sys.exit(f"skip.csv: {backend} has cases {sorted(cases)}, expected {sorted(SKIP_CASES)}")
+    for r in skip:
+        if r["case"] == "static_upload" and int(r["bytes_uploaded_per_frame"]) != 0:
+            sys.exit(f"skip.csv: a static scene uploaded {r['bytes_uploaded_per_frame']} bytes per frame")
+        if r["case"] == "cull" and int(r["binds_per_frame"]) <= 0:
+            sys.exit(f"skip.csv: no binds counted in {r}")
+    print(f"facet-bench --skip output: {len(skip)} rows")
+
+
 def main():
+    if sys.argv[1] == "--skip":
+        return check_skip(pathlib.Path(sys.argv[2]))
     out = pathlib.Path(sys.argv[1])
     mapped = rows(out / "results.csv", RESULTS_HEADER)
     linear = rows(out / "results-linear.csv", RESULTS_HEADER)
