@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 namespace facet::bench {
@@ -69,36 +70,57 @@ struct Measurement {
     FrameStats stats; // of the last frame
 };
 
-Measurement measure(Device& device, const Scene& scene, const View& view, const RenderSettings& settings,
-                    uint32_t frames) {
-    SceneRenderer renderer(device, samples::shaderDir());
-    renderer.setScene(scene);
+struct Config {
+    const Scene* scene;
+    View view;
+    RenderSettings settings;
+};
+
+// Renders the configurations in turn, frame after frame, so that drift on a shared machine (other processes,
+// clock changes) falls on all of them alike; the median of each.
+std::vector<Measurement> measure(Device& device, const std::vector<Config>& configs, uint32_t frames) {
+    struct Run {
+        std::unique_ptr<SceneRenderer> renderer;
+        CommandList commands;
+        std::vector<double> times;
+        Measurement m;
+    };
     Texture output = device.createTexture({.format = Format::RGBA8_SRGB,
                                            .width = 320,
                                            .height = 180,
                                            .usage = TextureUsage::RenderTarget,
                                            .name = "skip output"});
-    CommandList commands = device.createCommandList("frame");
-    std::vector<double> times;
-    Measurement m;
-    for (uint32_t f = 0; f < frames + 2; ++f) { // two warm-up frames upload and compile
-        const auto start = std::chrono::steady_clock::now();
-        if (f) commands.reset();
-        m.stats = renderer.render(commands, output, view, settings);
-        device.submit(commands);
-        device.waitIdle();
-        if (f >= 2)
-            times.push_back(
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    std::vector<Run> runs(configs.size());
+    for (size_t i = 0; i < configs.size(); ++i) {
+        runs[i].renderer = std::make_unique<SceneRenderer>(device, samples::shaderDir());
+        runs[i].renderer->setScene(*configs[i].scene);
+        runs[i].commands = device.createCommandList("frame");
     }
-    m.frameMs = percentile(times, 0.5);
-    return m;
+    for (uint32_t f = 0; f < frames + 2; ++f) // two warm-up frames upload and compile
+        for (size_t i = 0; i < configs.size(); ++i) {
+            Run& r = runs[i];
+            const auto start = std::chrono::steady_clock::now();
+            if (f) r.commands.reset();
+            r.m.stats = r.renderer->render(r.commands, output, configs[i].view, configs[i].settings);
+            device.submit(r.commands);
+            device.waitIdle();
+            if (f >= 2)
+                r.times.push_back(
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                        .count());
+        }
+    std::vector<Measurement> out;
+    for (Run& r : runs) {
+        r.m.frameMs = percentile(r.times, 0.5);
+        out.push_back(r.m);
+    }
+    return out;
 }
 
 } // namespace
 
 void runSkip(const Options& o) {
-    const uint32_t frames = o.quick ? 3 : 20;
+    const uint32_t frames = o.quick ? 3 : 30;
     const std::vector<double> fractions =
         o.quick ? std::vector<double>{0.5} : std::vector<double>{0.1, 0.5, 1.0};
     std::filesystem::create_directories(o.out);
@@ -140,18 +162,23 @@ void runSkip(const Options& o) {
         for (double p : fractions) {
             const auto columns = uint32_t(p * kGrid + 0.5);
             const View view = latticeView(columns);
-            const Measurement limit = measure(device, lattice(columns, false), view, culling, frames);
-            row("cull", backend, p, measure(device, everything, view, culling, frames), limit.frameMs);
-            row("nocull", backend, p, measure(device, everything, view, noCulling, frames), limit.frameMs);
+            const Scene visible = lattice(columns, false);
+            const std::vector<Measurement> m = measure(
+                device,
+                {{&visible, view, culling}, {&everything, view, culling}, {&everything, view, noCulling}},
+                frames);
+            row("cull", backend, p, m[1], m[0].frameMs);
+            row("nocull", backend, p, m[2], m[0].frameMs);
         }
         // The same geometry with the leanest and the fullest material variant; the static scene's uploads.
         const uint32_t columns = o.quick ? 10 : 20;
         const View view = latticeView(columns);
-        const Measurement minimal = measure(device, lattice(columns, false), view, culling, frames);
-        row("minimal_variant", backend, 1.0, minimal, minimal.frameMs);
-        row("full_variant", backend, 1.0, measure(device, lattice(columns, true), view, culling, frames),
-            minimal.frameMs);
-        row("static_upload", backend, 1.0, minimal, minimal.frameMs);
+        const Scene minimal = lattice(columns, false), full = lattice(columns, true);
+        const std::vector<Measurement> m =
+            measure(device, {{&minimal, view, culling}, {&full, view, culling}}, frames);
+        row("minimal_variant", backend, 1.0, m[0], m[0].frameMs);
+        row("full_variant", backend, 1.0, m[1], m[0].frameMs);
+        row("static_upload", backend, 1.0, m[0], m[0].frameMs);
     }
     std::ofstream(o.out / "skip.json") << rows.dump(2) << "\n";
     std::printf("facet-bench: wrote %s/skip.csv and skip.json\n", o.out.c_str());
