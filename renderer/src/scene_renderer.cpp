@@ -196,6 +196,7 @@ struct SceneRenderer::Impl {
     // Targets, made once per size and sample count.
     uint32_t width = 0, height = 0, samples = 0;
     Format hdrFormat = Format::Undefined;
+    bool linearOutput = false;
     Texture hdr, hdrResolved, depth;
     Sampler nearest;
     bool warnedLights = false;
@@ -364,8 +365,11 @@ struct SceneRenderer::Impl {
         // Textures are made on first use, so that unused images cost nothing.
     }
 
-    void ensureTargets(uint32_t w, uint32_t h, uint32_t msaa, Format format) {
-        if (w == width && h == height && msaa == samples && format == hdrFormat) return;
+    // With linear output the forward pass writes (or resolves) straight into the output: no HDR colour target
+    // of its own when single-sampled, no resolve target when multisampled.
+    void ensureTargets(uint32_t w, uint32_t h, uint32_t msaa, Format format, bool linear) {
+        if (w == width && h == height && msaa == samples && format == hdrFormat && linear == linearOutput)
+            return;
         if (format != Format::RGBA16_FLOAT && format != Format::RGBA32_FLOAT)
             fail(ErrorCode::InvalidArgument,
                  "the HDR target must be RGBA16_FLOAT or RGBA32_FLOAT, not " + std::string(toString(format)));
@@ -378,26 +382,28 @@ struct SceneRenderer::Impl {
             fail(ErrorCode::Unsupported,
                  "MSAA " + std::to_string(msaa) + "x is not supported by this device; supported: " + list);
         }
-        width = w, height = h, samples = msaa, hdrFormat = format;
+        width = w, height = h, samples = msaa, hdrFormat = format, linearOutput = linear;
         const TextureUsage target = TextureUsage::RenderTarget | TextureUsage::TransferSrc;
-        hdr = device.createTexture({.format = format,
-                                    .width = w,
-                                    .height = h,
-                                    .samples = msaa,
-                                    .usage = msaa > 1 ? target : target | TextureUsage::Sampled,
-                                    .name = "hdr colour"});
+        hdr = linear && msaa == 1
+                  ? Texture()
+                  : device.createTexture({.format = format,
+                                          .width = w,
+                                          .height = h,
+                                          .samples = msaa,
+                                          .usage = msaa > 1 ? target : target | TextureUsage::Sampled,
+                                          .name = "hdr colour"});
         depth = device.createTexture({.format = Format::D32_FLOAT,
                                       .width = w,
                                       .height = h,
                                       .samples = msaa,
                                       .usage = TextureUsage::RenderTarget,
                                       .name = "depth"});
-        hdrResolved = msaa > 1 ? device.createTexture({.format = format,
-                                                       .width = w,
-                                                       .height = h,
-                                                       .usage = target | TextureUsage::Sampled,
-                                                       .name = "hdr resolved"})
-                               : Texture();
+        hdrResolved = msaa > 1 && !linear ? device.createTexture({.format = format,
+                                                                  .width = w,
+                                                                  .height = h,
+                                                                  .usage = target | TextureUsage::Sampled,
+                                                                  .name = "hdr resolved"})
+                                          : Texture();
         pipelines.clear();
         ++pipelineGeneration;
     }
@@ -496,7 +502,10 @@ struct SceneRenderer::Impl {
                 fail(ErrorCode::Unsupported,
                      "HALF_PRECISION shading needs 16-bit float arithmetic in shaders, which " +
                          device.capabilities().deviceName + " lacks (Capabilities::shaderFloat16)");
-        ensureTargets(output.width(), output.height(), settings.msaa, settings.hdrFormat);
+        // Linear output asks for the HDR image as it is: the tone-mapping pass would only copy it.
+        const bool linear = settings.toneMapper == ToneMapper::None && settings.exposure == 1.0f &&
+                            output.format() == settings.hdrFormat;
+        ensureTargets(output.width(), output.height(), settings.msaa, settings.hdrFormat, linear);
         const uint64_t uploadedBefore = device.stats().bytesUploaded;
         const CommandStats commandsBefore = commands.stats();
         refreshScene();
@@ -533,10 +542,10 @@ struct SceneRenderer::Impl {
         });
 
         RenderPassDesc pass;
-        pass.colors.push_back({.texture = &hdr,
+        pass.colors.push_back({.texture = linear && samples == 1 ? &output : &hdr,
                                .store = samples > 1 ? StoreOp::DontCare : StoreOp::Store,
                                .clearColor = {0.02f, 0.02f, 0.025f, 1.0f},
-                               .resolveTarget = samples > 1 ? &hdrResolved : nullptr});
+                               .resolveTarget = samples > 1 ? (linear ? &output : &hdrResolved) : nullptr});
         pass.depth = {.texture = &depth, .store = StoreOp::DontCare};
         pass.label = "forward";
         cmd.beginRenderPass(pass);
@@ -574,17 +583,21 @@ struct SceneRenderer::Impl {
             ++stats.draws;
         }
         cmd.endRenderPass();
+        stats.passes = 1;
 
-        RenderPassDesc tonemap;
-        tonemap.colors.push_back({.texture = &output, .load = LoadOp::DontCare});
-        tonemap.label = "tone mapping";
-        cmd.beginRenderPass(tonemap);
-        cmd.bindPipeline(tonemapPipeline(settings.toneMapper, output.format()));
-        cmd.bindTexture("hdrImage", samples > 1 ? hdrResolved : hdr, nearest);
-        displayUniforms.write({glm::vec4(settings.exposure)});
-        cmd.bindUniformBuffer("Display", displayUniforms.buffer);
-        cmd.draw(3);
-        cmd.endRenderPass();
+        if (!linear) {
+            RenderPassDesc tonemap;
+            tonemap.colors.push_back({.texture = &output, .load = LoadOp::DontCare});
+            tonemap.label = "tone mapping";
+            cmd.beginRenderPass(tonemap);
+            cmd.bindPipeline(tonemapPipeline(settings.toneMapper, output.format()));
+            cmd.bindTexture("hdrImage", samples > 1 ? hdrResolved : hdr, nearest);
+            displayUniforms.write({glm::vec4(settings.exposure)});
+            cmd.bindUniformBuffer("Display", displayUniforms.buffer);
+            cmd.draw(3);
+            cmd.endRenderPass();
+            ++stats.passes;
+        }
         const CommandStats commandsAfter = cmd.stats();
         stats.bindsRequested = commandsAfter.requested.total() - commandsBefore.requested.total();
         stats.bindsIssued = commandsAfter.issued.total() - commandsBefore.issued.total();
@@ -604,6 +617,10 @@ FrameStats SceneRenderer::render(CommandList& commands, Texture& output, const V
     return impl_->render(commands, output, view, settings);
 }
 const Texture& SceneRenderer::hdrImage() const {
+    if (impl_->linearOutput)
+        fail(ErrorCode::InvalidUsage,
+             "the last frame was rendered with linear output: its HDR image is the output "
+             "texture itself");
     return impl_->samples > 1 ? impl_->hdrResolved : impl_->hdr;
 }
 

@@ -30,15 +30,29 @@ void runOverhead(const Options& o) {
         const std::vector<ShaderDefine> defines =
             c.noFragments ? std::vector<ShaderDefine>{{"NO_FRAGMENTS"}} : std::vector<ShaderDefine>{};
         for (Backend backend : o.backends) {
-            const DrawstressResult facet =
-                runDrawstressFacet(backend, workload, warmup, measured, samples::shaderDir());
             const std::filesystem::path source = samples::shaderDir() / "drawstress.glsl";
-            const DrawstressResult raw =
-                backend == Backend::OpenGL
-                    ? runDrawstressRawGl(workload, warmup, measured,
-                                         compiler.compile(source, defines, ShaderTarget::OpenGL))
-                    : runDrawstressRawVulkan(workload, warmup, measured,
-                                             compiler.compile(source, defines, ShaderTarget::Vulkan));
+            const CompiledShader shader = compiler.compile(
+                source, defines, backend == Backend::OpenGL ? ShaderTarget::OpenGL : ShaderTarget::Vulkan);
+            auto runFacet = [&] {
+                return runDrawstressFacet(backend, workload, warmup, measured, samples::shaderDir());
+            };
+            auto runRaw = [&] {
+                return backend == Backend::OpenGL
+                           ? runDrawstressRawGl(workload, warmup, measured, shader)
+                           : runDrawstressRawVulkan(workload, warmup, measured, shader);
+            };
+            // Facet, raw, raw, Facet: a drift of the shared machine over the four runs falls on both sides
+            // alike. The figures are the means of each side's two medians (and spreads).
+            DrawstressResult facet = runFacet();
+            DrawstressResult raw = runRaw();
+            const DrawstressResult raw2 = runRaw(), facet2 = runFacet();
+            auto combine = [](FrameTimes& a, const FrameTimes& b) {
+                a = {(a.median + b.median) / 2, (a.p10 + b.p10) / 2, (a.p90 + b.p90) / 2};
+            };
+            const double facetFirst = facet.times.median, facetSecond = facet2.times.median,
+                         rawFirst = raw.times.median, rawSecond = raw2.times.median;
+            combine(facet.times, facet2.times);
+            combine(raw.times, raw2.times);
             // A baseline that drew something else would make the ratio meaningless.
             const double mismatch = imageMismatch(facet.image, raw.image);
             if (mismatch > 1e-3)
@@ -70,6 +84,10 @@ void runOverhead(const Options& o) {
                             {"raw_p10", raw.times.p10},
                             {"raw_p90", raw.times.p90},
                             {"ratio", ratio},
+                            {"facet_first_run_ms", facetFirst},
+                            {"facet_second_run_ms", facetSecond},
+                            {"raw_first_run_ms", rawFirst},
+                            {"raw_second_run_ms", rawSecond},
                             {"image_mismatch", mismatch}});
         }
     }

@@ -201,3 +201,34 @@ TEST_CASE("a variant's shader declares only the bindings and inputs its material
         }
     }
 }
+
+TEST_CASE("linear output skips the tone-mapping pass and holds the same HDR image", "[renderer-gpu][skip]") {
+    const Scene scene = quadRow({-0.5f, 0.5f});
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan})
+        for (uint32_t msaa : {1u, 4u}) {
+            INFO(toString(backend) << ", MSAA " << msaa);
+            Harness h(backend);
+            if (!h.device.capabilities().supportsSampleCount(Format::RGBA32_FLOAT, msaa)) continue;
+            h.renderer.setScene(scene);
+            RenderSettings settings;
+            settings.msaa = msaa;
+            settings.hdrFormat = Format::RGBA32_FLOAT;
+            settings.toneMapper = ToneMapper::None;
+            const FrameStats mapped = h.frame(orthographic(), settings);
+            const std::vector<std::byte> hdr = h.renderer.hdrImage().read().bytes;
+            Texture linear =
+                h.device.createTexture({.format = Format::RGBA32_FLOAT,
+                                        .width = 32,
+                                        .height = 32,
+                                        .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                        .name = "linear output"});
+            CommandList commands = h.device.createCommandList("linear frame");
+            const FrameStats direct = h.renderer.render(commands, linear, orthographic(), settings);
+            h.device.submit(commands);
+            CHECK(mapped.passes == 2);
+            CHECK(direct.passes == 1);
+            CHECK(linear.read().bytes == hdr);
+            REQUIRE_THROWS_WITH(h.renderer.hdrImage(), Catch::Contains("linear output"));
+            CHECK(h.device.stats().validationErrors + h.device.stats().validationWarnings == 0);
+        }
+}

@@ -51,6 +51,7 @@ struct FrameStats {
     uint32_t bindsRequested = 0; // state binds the frame asked the RHI for
     uint32_t bindsIssued = 0;    // of those, the ones that changed something and reached the API
     uint64_t bytesUploaded = 0;  // host data written into GPU resources while recording the frame
+    uint32_t passes = 0;         // render passes: 2, or 1 when the tone mapping was skipped
 };
 
 class SceneRenderer {
@@ -62,10 +63,12 @@ public:
 
     void setScene(const Scene& scene);
     // Records the frame into `commands`; `output` is RGBA8_SRGB, RGBA8_UNORM or BGRA8_UNORM (encoded by
-    // hand).
+    // hand), or, for linear output, the HDR format itself: with ToneMapper::None and exposure 1 the frame is
+    // then rendered (or resolved) straight into `output`, and the tone-mapping pass is skipped.
     FrameStats render(CommandList& commands, Texture& output, const View& view,
                       const RenderSettings& settings);
-    // The resolved HDR image of the last frame (RenderSettings::hdrFormat).
+    // The resolved HDR image of the last frame (RenderSettings::hdrFormat); an InvalidUsage error after a
+    // frame with linear output, whose HDR image is the output.
     const Texture& hdrImage() const;
 
 private:
