@@ -42,7 +42,9 @@ void runOverhead(const Options& o) {
                            : runDrawstressRawVulkan(workload, warmup, measured, shader);
             };
             // Facet, raw, raw, Facet: a drift of the shared machine over the four runs falls on both sides
-            // alike. The figures are the means of each side's two medians (and spreads).
+            // alike. The figures are the means of each side's two medians (and spreads). The first run of a
+            // case was measured slower whichever side took it, so an untimed one comes before.
+            runDrawstressFacet(backend, workload, warmup, measured / 10, samples::shaderDir());
             DrawstressResult facet = runFacet();
             DrawstressResult raw = runRaw();
             const DrawstressResult raw2 = runRaw(), facet2 = runFacet();
