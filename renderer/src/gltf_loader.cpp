@@ -24,6 +24,22 @@ const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_
                                                     "KHR_materials_unlit", "KHR_texture_transform",
                                                     "KHR_mesh_quantization"};
 
+// The parser quotes the bytes it choked on; a corrupt file must not put invalid UTF-8 or control characters
+// into a message that terminals and logs print. Everything outside printable ASCII becomes \xNN.
+std::string printable(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte >= 0x20 && byte < 0x7f) {
+            out += c;
+        } else {
+            static const char* hex = "0123456789abcdef";
+            out += {'\\', 'x', hex[byte >> 4], hex[byte & 15]};
+        }
+    }
+    return out;
+}
+
 class Loader {
 public:
     Loader(const std::filesystem::path& file, const tinygltf::Model& model,
@@ -607,10 +623,10 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
     if (!ok) {
         while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
         fail(ErrorCode::InvalidArgument,
-             file.string() + ": " + (err.empty() ? std::string("not a valid glTF file") : err));
+             file.string() + ": " + (err.empty() ? std::string("not a valid glTF file") : printable(err)));
     }
     GltfLoadResult result;
-    if (!warn.empty()) result.warnings.push_back(file.string() + ": " + warn);
+    if (!warn.empty()) result.warnings.push_back(file.string() + ": " + printable(warn));
     Loader loader(file, model, result.warnings);
     try {
         result.scene = loader.build();

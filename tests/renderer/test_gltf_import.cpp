@@ -2,6 +2,7 @@
 #include "facet/error.hpp"
 #include "facet/renderer/gltf_loader.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstring>
 #include <filesystem>
@@ -247,6 +248,12 @@ TEST_CASE("malformed files are errors that name the file and the problem", "[glt
     CHECK_THAT(errorOf(variant("cycle", R"("nodes": [{"mesh": 0}])",
                                R"("nodes": [{"mesh": 0, "children": [1]}, {"children": [0]}])")),
                Catch::Matchers::Contains("the node hierarchy has a cycle"));
+    // Bytes the parser quotes from a corrupt file come back escaped, never as raw invalid UTF-8.
+    std::ofstream(dir.path / "bytes.gltf", std::ios::binary) << "{\"asset\": {\"ver\xfe\x01sion\": \"2.0\"}}";
+    const std::string quoted = errorOf(dir.path / "bytes.gltf");
+    CHECK_THAT(quoted, Catch::Matchers::Contains("bytes.gltf: ") && Catch::Matchers::Contains("\\xfe"));
+    CHECK(std::none_of(quoted.begin(), quoted.end(),
+                       [](char c) { return (unsigned char)c >= 0x80 || c == 1; }));
     // A primitive without positions is valid glTF and is skipped, with a warning.
     const GltfLoadResult noPositions = loadGltf(variant("nostream", R"("POSITION": 0, )", ""));
     CHECK(noPositions.scene.meshes.at(0).primitives.empty());
