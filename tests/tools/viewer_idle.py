@@ -6,32 +6,18 @@ usage: viewer_idle.py FACET_VIEWER BACKEND
 """
 import os
 import re
-import resource
 import subprocess
 import sys
 import time
 
+from xvfb import virtual_display
+
 IDLE_SECONDS = 5.0
-
-
-def free_display():
-    for n in range(200, 300):
-        if not os.path.exists(f"/tmp/.X11-unix/X{n}") and not os.path.exists(f"/tmp/.X{n}-lock"):
-            return n
-    sys.exit("viewer_idle: no free X display number")
 
 
 def main():
     viewer, backend = sys.argv[1], sys.argv[2]
-    number = free_display()
-    display = f":{number}"
-    xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    try:
-        for _ in range(100):
-            if os.path.exists(f"/tmp/.X11-unix/X{number}"):
-                break
-            time.sleep(0.05)
+    with virtual_display() as display:
         env = dict(os.environ, DISPLAY=display)
         # Startup (device, shaders, the first frame) is not idle time: measure from the idle report on.
         app = subprocess.Popen([viewer, "--backend", backend, "--size", "320x180", "--seconds", "60"], env=env,
@@ -64,9 +50,6 @@ def main():
         if frames != drawn[0]:
             sys.exit(f"viewer_idle: {frames - drawn[0]} frames drawn while nothing changed")
         print(f"viewer_idle: {backend}: {drawn[0]} frame(s) drawn at startup, none while idle")
-    finally:
-        xvfb.terminate()
-        xvfb.wait()
 
 
 if __name__ == "__main__":

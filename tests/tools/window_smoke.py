@@ -10,14 +10,9 @@ import subprocess
 import sys
 import time
 
+from xvfb import virtual_display
+
 BACKGROUND = (20, 20, 26)  # facet-triangle's clear colour (0.08, 0.08, 0.1) in 8 bits
-
-
-def free_display():
-    for n in range(90, 200):
-        if not os.path.exists(f"/tmp/.X11-unix/X{n}") and not os.path.exists(f"/tmp/.X{n}-lock"):
-            return n
-    sys.exit("window_smoke: no free X display number")
 
 
 def screenshot(display):
@@ -44,15 +39,7 @@ def screenshot(display):
 
 def main():
     triangle, backend = sys.argv[1], sys.argv[2]
-    number = free_display()
-    display = f":{number}"
-    xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    try:
-        for _ in range(100):
-            if os.path.exists(f"/tmp/.X11-unix/X{number}"):
-                break
-            time.sleep(0.05)
+    with virtual_display() as display:
         env = dict(os.environ, DISPLAY=display)
         # 640x480 at first, 800x600 after frame 30: the screenshot is taken well after the resize.
         app = subprocess.Popen([triangle, "--backend", backend, "--seconds", "6", "--resize-at", "30"], env=env,
@@ -78,9 +65,6 @@ def main():
         if not (apex[0] > 150 and apex[1] < 80 and apex[2] < 80):
             sys.exit(f"window_smoke: below the apex the triangle should be red, not {apex}: wrong orientation or size")
         print(f"window_smoke: {backend} presented {frames} frames, survived a resize, and the screen shows the triangle")
-    finally:
-        xvfb.terminate()
-        xvfb.wait()
 
 
 if __name__ == "__main__":
