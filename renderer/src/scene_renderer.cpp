@@ -495,7 +495,6 @@ struct SceneRenderer::Impl {
     }
 
     FrameStats render(CommandList& cmd, Texture& output, const View& view, const RenderSettings& settings) {
-        CommandList& commands = cmd;
         if (!scene) fail(ErrorCode::InvalidUsage, "SceneRenderer::render before setScene");
         for (const ShaderDefine& option : settings.shading)
             if (option.name == "HALF_PRECISION" && !device.capabilities().shaderFloat16)
@@ -507,7 +506,7 @@ struct SceneRenderer::Impl {
                             output.format() == settings.hdrFormat;
         ensureTargets(output.width(), output.height(), settings.msaa, settings.hdrFormat, linear);
         const uint64_t uploadedBefore = device.stats().bytesUploaded;
-        const CommandStats commandsBefore = commands.stats();
+        const CommandStats commandsBefore = cmd.stats();
         refreshScene();
         FrameStats stats;
         stats.lights = writeFrame(view, settings);

@@ -1,7 +1,6 @@
 #include "drawstress.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
@@ -66,7 +65,7 @@ DrawstressResult runDrawstressFacet(Backend backend, const DrawstressWorkload& w
     desc.backend = backend;
     desc.validation = false;
     Device device = Device::create(desc);
-    std::vector<double> times;
+    FrameClock clock(warmup, frames);
     std::vector<uint8_t> image;
     {
         const std::vector<ShaderDefine> defines =
@@ -108,13 +107,8 @@ DrawstressResult runDrawstressFacet(Backend backend, const DrawstressWorkload& w
                                               .usage = target,
                                               .name = "depth"});
         CommandList cmd = device.createCommandList("drawstress");
-        auto last = std::chrono::steady_clock::now();
-        for (uint32_t frame = 0; frame <= warmup + frames; ++frame) {
-            const auto start = std::chrono::steady_clock::now();
-            if (frame > warmup)
-                times.push_back(std::chrono::duration<double, std::milli>(start - last).count());
-            last = start;
-            if (frame == warmup + frames) break;
+        while (clock.nextFrame()) {
+            const uint32_t frame = clock.frame();
             const glm::mat4 vp = drawstressCamera(frame);
             camera.upload(&vp, sizeof vp);
             if (frame) cmd.reset();
@@ -139,7 +133,7 @@ DrawstressResult runDrawstressFacet(Backend backend, const DrawstressWorkload& w
         image.resize(finalFrame.bytes.size());
         std::memcpy(image.data(), finalFrame.bytes.data(), image.size());
     }
-    return {summarize(times), std::move(image)};
+    return {clock.times(), std::move(image)};
 }
 
 double imageMismatch(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {

@@ -3,7 +3,6 @@
 // purpose.
 #include "drawstress.hpp"
 
-#include <chrono>
 #include <cstring>
 #include <glad/egl.h>
 #include <glad/gl.h>
@@ -118,15 +117,11 @@ DrawstressResult runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup
     glBindVertexArray(vao);
     glBindBufferBase(GL_UNIFORM_BUFFER, cameraBlock.glBinding, buffers[2]);
     glBindSampler(textureUnit, sampler);
-    std::vector<double> times;
-    auto last = std::chrono::steady_clock::now();
+    FrameClock clock(warmup, frames);
     const float clear[4] = {0.1f, 0.1f, 0.1f, 1.0f};
     const float one = 1.0f;
-    for (uint32_t frame = 0; frame <= warmup + frames; ++frame) {
-        const auto start = std::chrono::steady_clock::now();
-        if (frame > warmup) times.push_back(std::chrono::duration<double, std::milli>(start - last).count());
-        last = start;
-        if (frame == warmup + frames) break;
+    while (clock.nextFrame()) {
+        const uint32_t frame = clock.frame();
         const glm::mat4 vp = drawstressCamera(frame);
         glNamedBufferSubData(buffers[2], 0, 64, &vp);
         glClearNamedFramebufferfv(fbo, GL_COLOR, 0, clear);
@@ -138,8 +133,8 @@ DrawstressResult runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup
         }
         glFinish();
     }
-    DrawstressResult result{summarize(times), std::vector<uint8_t>(size_t(DrawstressWorkload::kWidth) *
-                                                                   DrawstressWorkload::kHeight * 4)};
+    DrawstressResult result{clock.times(), std::vector<uint8_t>(size_t(DrawstressWorkload::kWidth) *
+                                                                DrawstressWorkload::kHeight * 4)};
     glGetTextureImage(attachments[0], 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(result.image.size()),
                       result.image.data());
     if (const GLenum error = glGetError(); error != GL_NO_ERROR)

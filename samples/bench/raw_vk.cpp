@@ -3,7 +3,6 @@
 // file talks to a graphics API on purpose.
 #include "drawstress.hpp"
 
-#include <chrono>
 #include <cstring>
 #include <string>
 #include <vulkan/vulkan.h>
@@ -450,13 +449,9 @@ DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t wa
     renderingInfo.pColorAttachments = &colorAttachment;
     renderingInfo.pDepthAttachment = &depthAttachment;
 
-    std::vector<double> times;
-    auto last = std::chrono::steady_clock::now();
-    for (uint32_t frame = 0; frame <= warmup + frames; ++frame) {
-        const auto start = std::chrono::steady_clock::now();
-        if (frame > warmup) times.push_back(std::chrono::duration<double, std::milli>(start - last).count());
-        last = start;
-        if (frame == warmup + frames) break;
+    FrameClock clock(warmup, frames);
+    while (clock.nextFrame()) {
+        const uint32_t frame = clock.frame();
         const glm::mat4 vp = drawstressCamera(frame);
         std::memcpy(cameraMapped, &vp, sizeof vp); // the previous frame has finished: its fence was waited on
         vk.begin();
@@ -499,7 +494,7 @@ DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t wa
     region.imageExtent = {width, height, 1};
     vkCmdCopyImageToBuffer(vk.cmd, color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback, 1, &region);
     vk.submitAndWait();
-    DrawstressResult result{summarize(times), std::vector<uint8_t>(size_t(width) * height * 4)};
+    DrawstressResult result{clock.times(), std::vector<uint8_t>(size_t(width) * height * 4)};
     std::memcpy(result.image.data(), readbackMapped, result.image.size());
     return result;
 }

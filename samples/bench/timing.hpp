@@ -2,6 +2,8 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
+#include <cstdint>
 #include <vector>
 
 namespace facet::bench {
@@ -20,5 +22,32 @@ struct FrameTimes {
 inline FrameTimes summarize(const std::vector<double>& ms) {
     return {percentile(ms, 0.5), percentile(ms, 0.1), percentile(ms, 0.9)};
 }
+
+// The drawstress timing rule (shared/notes/bench-workloads.md): wall clock between consecutive frame starts,
+// after `warmup` untimed frames, for `frames` frames. Drive a loop with it:
+//   FrameClock clock(warmup, frames);
+//   while (clock.nextFrame()) { draw frame clock.frame() }
+class FrameClock {
+public:
+    FrameClock(uint32_t warmup, uint32_t frames) : warmup_(warmup), frames_(frames) {}
+    // Marks the start of the next frame (the end of the previous one); false once the last measured frame has
+    // ended.
+    bool nextFrame() {
+        const auto now = std::chrono::steady_clock::now();
+        if (started_ && ++frame_ > warmup_)
+            ms_.push_back(std::chrono::duration<double, std::milli>(now - last_).count());
+        started_ = true;
+        last_ = now;
+        return frame_ < warmup_ + frames_;
+    }
+    uint32_t frame() const { return frame_; }
+    FrameTimes times() const { return summarize(ms_); }
+
+private:
+    uint32_t warmup_, frames_, frame_ = 0;
+    bool started_ = false;
+    std::chrono::steady_clock::time_point last_;
+    std::vector<double> ms_;
+};
 
 } // namespace facet::bench
