@@ -1,25 +1,18 @@
 // glTF import features, on small files each test writes itself.
 #include "facet/error.hpp"
 #include "facet/renderer/gltf_loader.hpp"
+#include "temp_dir.hpp"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 using namespace facet;
 using namespace facet::renderer;
 
 namespace {
-
-struct TempDir {
-    std::filesystem::path path =
-        std::filesystem::temp_directory_path() / ("facet-gltf-test-" + std::to_string(::getpid()));
-    TempDir() { std::filesystem::create_directories(path); }
-    ~TempDir() { std::filesystem::remove_all(path); }
-};
 
 // A little-endian byte buffer built field by field.
 struct Bytes {
@@ -32,7 +25,7 @@ struct Bytes {
     }
 };
 
-std::filesystem::path write(const TempDir& dir, const std::string& name, const std::string& json,
+std::filesystem::path write(const test::TempDir& dir, const std::string& name, const std::string& json,
                             const Bytes& bin = {}) {
     if (!bin.data.empty()) {
         std::ofstream out(dir.path / (name + ".bin"), std::ios::binary);
@@ -98,7 +91,7 @@ std::string triangleJson(const std::string& name) {
 } // namespace
 
 TEST_CASE("interleaved, normalised and small-integer accessors decode as the spec says", "[gltf]") {
-    TempDir dir;
+    test::TempDir dir("gltf-test");
     const GltfLoadResult r = loadGltf(write(dir, "triangle", triangleJson("triangle"), triangleBytes()));
     REQUIRE(r.scene.meshes.size() == 1);
     const Primitive& p = r.scene.meshes[0].primitives.at(0);
@@ -114,7 +107,7 @@ TEST_CASE("interleaved, normalised and small-integer accessors decode as the spe
 }
 
 TEST_CASE("a data URI buffer loads like an external one", "[gltf]") {
-    TempDir dir;
+    test::TempDir dir("gltf-test");
     const Bytes bin = triangleBytes();
     static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string base64;
@@ -137,7 +130,7 @@ TEST_CASE("a data URI buffer loads like an external one", "[gltf]") {
 }
 
 TEST_CASE("sparse accessors replace the listed elements", "[gltf]") {
-    TempDir dir;
+    test::TempDir dir("gltf-test");
     Bytes b;
     for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) b.put(v); // 36 bytes of base positions
     b.put(uint16_t(2)).put(uint16_t(0));                                    // sparse index 2, padding
@@ -157,7 +150,7 @@ TEST_CASE("sparse accessors replace the listed elements", "[gltf]") {
 
 TEST_CASE("node hierarchies compose TRS and matrices, and cameras, lights and material extensions are read",
           "[gltf]") {
-    TempDir dir;
+    test::TempDir dir("gltf-test");
     const std::string json = R"({"asset": {"version": "2.0"},
       "extensionsUsed": ["KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_unlit",
                          "KHR_texture_transform", "EXT_made_up"],
@@ -223,7 +216,7 @@ TEST_CASE("node hierarchies compose TRS and matrices, and cameras, lights and ma
 }
 
 TEST_CASE("malformed files are errors that name the file and the problem", "[gltf][errors]") {
-    TempDir dir;
+    test::TempDir dir("gltf-test");
     auto variant = [&](const std::string& name, const std::string& from, const std::string& to) {
         std::string json = triangleJson(name);
         const auto at = json.find(from);
@@ -268,7 +261,7 @@ TEST_CASE("malformed files are errors that name the file and the problem", "[glt
 }
 
 TEST_CASE("byte, short and unsigned-int accessors (KHR_mesh_quantization style) decode", "[gltf]") {
-    TempDir dir;
+    test::TempDir dir("gltf-test");
     Bytes b;
     // Positions as normalised shorts (x, y, z, pad), normals as normalised bytes (x, y, z, pad), UINT
     // indices.

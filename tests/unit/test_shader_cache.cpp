@@ -1,24 +1,14 @@
 // The shader cache: memory and disk hits, misses on any change of input, and corrupt entries recompiled.
 #include "facet/shader_compiler.hpp"
+#include "temp_dir.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 using namespace facet;
 
 namespace {
-
-struct TempDir {
-    std::filesystem::path path;
-    TempDir() {
-        path = std::filesystem::temp_directory_path() /
-               ("facet-cache-test-" + std::to_string(Catch::rngSeed()) + "-" + std::to_string(::getpid()));
-        std::filesystem::remove_all(path);
-    }
-    ~TempDir() { std::filesystem::remove_all(path); }
-};
 
 ShaderCompiler compilerWithCache(const std::filesystem::path& dir) {
     ShaderCompilerOptions options;
@@ -39,7 +29,7 @@ std::vector<std::filesystem::path> entries(const std::filesystem::path& dir) {
 } // namespace
 
 TEST_CASE("a second compile hits memory, a second launch hits the disk", "[cache]") {
-    TempDir dir;
+    test::TempDir dir("cache-test");
     CompiledShader first;
     {
         ShaderCompiler compiler = compilerWithCache(dir.path);
@@ -58,7 +48,7 @@ TEST_CASE("a second compile hits memory, a second launch hits the disk", "[cache
 }
 
 TEST_CASE("changing target, defines or source misses the cache", "[cache]") {
-    TempDir dir;
+    test::TempDir dir("cache-test");
     ShaderCompiler compiler = compilerWithCache(dir.path);
     compiler.compile(kTextured, {}, ShaderTarget::OpenGL);
     compiler.compile(kTextured, {}, ShaderTarget::Vulkan);
@@ -76,7 +66,7 @@ TEST_CASE("changing target, defines or source misses the cache", "[cache]") {
 }
 
 TEST_CASE("corrupt or truncated disk entries are detected and recompiled", "[cache]") {
-    TempDir dir;
+    test::TempDir dir("cache-test");
     CompiledShader original;
     {
         ShaderCompiler compiler = compilerWithCache(dir.path);

@@ -1,23 +1,16 @@
 // What only the Vulkan backend has: the persisted pipeline cache and device selection.
 #include "facet/facet.hpp"
 #include "test_context.hpp"
+#include "temp_dir.hpp"
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 using namespace facet;
 
 namespace {
-
-struct TempDir {
-    std::filesystem::path path =
-        std::filesystem::temp_directory_path() / ("facet-vulkan-test-" + std::to_string(::getpid()));
-    TempDir() { std::filesystem::remove_all(path); }
-    ~TempDir() { std::filesystem::remove_all(path); }
-};
 
 std::filesystem::path pipelineCacheFile(const std::filesystem::path& dir) {
     for (const auto& e : std::filesystem::directory_iterator(dir))
@@ -46,7 +39,7 @@ void makePipeline(const std::filesystem::path& cacheDir, test::LogCapture& log) 
 
 TEST_CASE("the pipeline cache persists beside the shader cache and a corrupt file is discarded",
           "[vulkan][cache]") {
-    TempDir dir;
+    test::TempDir dir("vulkan-test");
     test::LogCapture log;
     makePipeline(dir.path, log);
     const std::filesystem::path file = pipelineCacheFile(dir.path);
