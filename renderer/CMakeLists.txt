@@ -3,6 +3,7 @@ find_package(glm CONFIG REQUIRED)
 add_library(facet_renderer STATIC
   src/default_scene.cpp
   src/gltf_loader.cpp
+  src/gltf_prechecks.cpp
   src/material_variant.cpp
   src/scene.cpp
   src/scene_lights.cpp

@@ -5,12 +5,15 @@ include(Catch)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-runtime)
 file(CHMOD ${CMAKE_BINARY_DIR}/test-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
-add_library(facet_test_support STATIC support/test_context.cpp support/image_compare.cpp support/test_environment.cpp)
+add_library(facet_test_support STATIC
+  support/encoded_images.cpp support/image_compare.cpp support/test_context.cpp support/test_environment.cpp)
 target_include_directories(facet_test_support PUBLIC support)
+# stb's encoder is third-party code: its warnings are not ours to fix.
+set_source_files_properties(support/encoded_images.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-error")
 target_compile_definitions(facet_test_support
   PUBLIC FACET_TEST_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/conformance/shaders"
   PRIVATE FACET_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}")
-target_link_libraries(facet_test_support PUBLIC facet Catch2::Catch2)
+target_link_libraries(facet_test_support PUBLIC facet Catch2::Catch2 PRIVATE PkgConfig::STB)
 
 # Rendering whole scenes, for the tests of the renderer.
 add_library(facet_test_rendering STATIC support/scene_rendering.cpp)

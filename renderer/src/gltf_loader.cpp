@@ -9,8 +9,10 @@
 // The image decoder comes from Debian's libstb, linked as a library.
 #include "facet/error.hpp"
 #include "facet/renderer/gltf_loader.hpp"
+#include "gltf_prechecks.hpp"
 
 #include <fstream>
+#include <limits>
 #include <glm/gtc/type_ptr.hpp>
 #include <set>
 #include <sstream>
@@ -20,6 +22,7 @@ namespace facet::renderer {
 namespace {
 
 constexpr uint32_t kMaxImageExtent = 16384;
+constexpr size_t kMaxElementsWithoutData = size_t(1) << 24;
 const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
                                                     "KHR_materials_unlit", "KHR_texture_transform",
                                                     "KHR_mesh_quantization"};
@@ -38,6 +41,12 @@ std::string printable(const std::string& text) {
         }
     }
     return out;
+}
+
+// How messages name an image: by its URI, or by the bufferView that holds it.
+std::string imageLabel(const tinygltf::Image& image, int index) {
+    return "image " + std::to_string(index) + " (" +
+           (image.uri.empty() ? "bufferView " + std::to_string(image.bufferView) : "'" + image.uri + "'") + ")";
 }
 
 class Loader {
@@ -152,8 +161,14 @@ void Loader::readElements(const tinygltf::Accessor& a, int components, std::vect
     if (csize == 0) error(what + ": unknown component type " + std::to_string(a.componentType));
     if (componentCount(a.type) != components)
         error(what + ": expected " + std::to_string(components) + " components per element");
-    out.assign(a.count * size_t(components), 0.0f);
-    if (a.bufferView < 0) return; // all zeros (a sparse accessor may fill it)
+    if (a.bufferView < 0) {
+        // All zeros, which a sparse accessor may fill: nothing in the file bounds the count, so Facet does.
+        if (a.count > kMaxElementsWithoutData)
+            error(what + ": accessor without a bufferView declares " + std::to_string(a.count) +
+                  " elements; Facet allows " + std::to_string(kMaxElementsWithoutData));
+        out.assign(a.count * size_t(components), 0.0f);
+        return;
+    }
     const tinygltf::BufferView& view = at(m_.bufferViews, a.bufferView, "bufferView");
     const tinygltf::Buffer& buffer = at(m_.buffers, view.buffer, "buffer");
     const size_t element = csize * size_t(components);
@@ -163,12 +178,16 @@ void Loader::readElements(const tinygltf::Accessor& a, int components, std::vect
               std::to_string(view.byteStride));
     if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
         error(what + ": bufferView " + std::to_string(a.bufferView) + " reaches beyond its buffer");
-    if (a.count == 0) return;
+    if (a.count == 0) {
+        out.clear();
+        return;
+    }
     const uint64_t last = uint64_t(a.byteOffset) + uint64_t(stride) * (a.count - 1) + element;
     if (last > view.byteLength)
         error(what + ": accessor of " + std::to_string(a.count) + " elements reaches beyond bufferView " +
               std::to_string(a.bufferView) + " (" + std::to_string(last) + " > " +
               std::to_string(view.byteLength) + " bytes)");
+    out.assign(a.count * size_t(components), 0.0f);
     const unsigned char* base = buffer.data.data() + view.byteOffset + a.byteOffset;
     for (size_t i = 0; i < a.count; ++i)
         for (int c = 0; c < components; ++c)
@@ -462,7 +481,11 @@ Scene Loader::build() {
         const tinygltf::Texture& t = m_.textures[i];
         SceneTexture out;
         out.image = t.source;
-        if (t.source >= 0) at(m_.images, t.source, "image");
+        // tinygltf only warns when an image is missing or of a type it skips: a texture without its pixels
+        // would draw a wrong picture. Images no texture uses cost nothing (the renderer never uploads them).
+        if (t.source >= 0 && at(m_.images, t.source, "image").image.empty())
+            error(imageLabel(m_.images[size_t(t.source)], t.source) + " could not be read (texture " +
+                  std::to_string(i) + " uses it)");
         if (t.sampler >= 0)
             out.sampler = samplerDesc(at(m_.samplers, t.sampler, "sampler"));
         else
@@ -547,12 +570,20 @@ Scene Loader::build() {
                 error("node " + std::to_string(c) + " has more than one parent or is its own child");
             child.parent = static_cast<int>(i);
         }
-    for (size_t i = 0; i < scene.nodes.size(); ++i) {
-        size_t steps = 0;
-        for (int p = scene.nodes[i].parent; p >= 0; p = scene.nodes[static_cast<size_t>(p)].parent)
-            if (++steps > scene.nodes.size())
-                error("the node hierarchy has a cycle through node " + std::to_string(i));
+    // With one parent each, a node is in a cycle exactly when no walk down from the parentless nodes
+    // reaches it. Iterative, so that a hierarchy 100,000 deep costs no stack.
+    std::vector<bool> reached(scene.nodes.size(), false);
+    std::vector<int> pending;
+    for (size_t i = 0; i < scene.nodes.size(); ++i)
+        if (scene.nodes[i].parent < 0) pending.push_back(static_cast<int>(i));
+    while (!pending.empty()) {
+        const int n = pending.back();
+        pending.pop_back();
+        reached[static_cast<size_t>(n)] = true;
+        for (int c : scene.nodes[static_cast<size_t>(n)].children) pending.push_back(c);
     }
+    for (size_t i = 0; i < scene.nodes.size(); ++i)
+        if (!reached[i]) error("the node hierarchy has a cycle through node " + std::to_string(i));
     const int sceneIndex = m_.defaultScene >= 0 ? m_.defaultScene : (m_.scenes.empty() ? -1 : 0);
     if (sceneIndex >= 0) {
         for (int r : at(m_.scenes, sceneIndex, "scene").nodes) {
@@ -569,24 +600,37 @@ Scene Loader::build() {
     return scene;
 }
 
+// stb refuses PNGs too large to decode with a generic reason; their header says what is wrong.
+bool pngExtent(const unsigned char* bytes, int size, int& width, int& height) {
+    static const unsigned char signature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (size < 24 || std::memcmp(bytes, signature, 8) != 0 || std::memcmp(bytes + 12, "IHDR", 4) != 0)
+        return false;
+    auto big = [&](int at) {
+        return uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 | uint32_t(bytes[at + 2]) << 8 |
+               uint32_t(bytes[at + 3]);
+    };
+    width = int(std::min<uint32_t>(big(16), uint32_t(std::numeric_limits<int>::max())));
+    height = int(std::min<uint32_t>(big(20), uint32_t(std::numeric_limits<int>::max())));
+    return true;
+}
+
 // tinygltf's image callback: decode with stb_image into 8-bit RGBA, with bounds on the size.
 bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
                  const unsigned char* bytes, int size, void*) {
     int w = 0, h = 0, channels = 0;
-    if (!stbi_info_from_memory(bytes, size, &w, &h, &channels)) {
-        *err = "image " + std::to_string(index) + " ('" + image->uri +
-               "') cannot be decoded: " + stbi_failure_reason();
+    const bool known = stbi_info_from_memory(bytes, size, &w, &h, &channels) != 0;
+    if (!known && !pngExtent(bytes, size, w, h)) {
+        *err = imageLabel(*image, index) + " cannot be decoded: " + stbi_failure_reason();
         return false;
     }
     if (w <= 0 || h <= 0 || uint32_t(w) > kMaxImageExtent || uint32_t(h) > kMaxImageExtent) {
-        *err = "image " + std::to_string(index) + " is " + std::to_string(w) + "x" + std::to_string(h) +
+        *err = imageLabel(*image, index) + " is " + std::to_string(w) + "x" + std::to_string(h) +
                "; Facet loads images of 1 to " + std::to_string(kMaxImageExtent) + " pixels a side";
         return false;
     }
-    stbi_uc* pixels = stbi_load_from_memory(bytes, size, &w, &h, &channels, 4);
+    stbi_uc* pixels = known ? stbi_load_from_memory(bytes, size, &w, &h, &channels, 4) : nullptr;
     if (!pixels) {
-        *err = "image " + std::to_string(index) + " ('" + image->uri +
-               "') cannot be decoded: " + stbi_failure_reason();
+        *err = imageLabel(*image, index) + " cannot be decoded: " + stbi_failure_reason();
         return false;
     }
     image->width = w;
@@ -605,16 +649,43 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
         fail(ErrorCode::Io, file.string() + ": cannot open the file");
+    std::vector<uint8_t> bytes;
+    {
+        std::ifstream in(file, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        if (in.bad()) fail(ErrorCode::Io, file.string() + ": cannot read the file");
+    }
+    auto malformed = [&](const std::string& problem) {
+        fail(ErrorCode::InvalidArgument, file.string() + ": " + problem);
+    };
+    if (bytes.empty()) malformed("is empty");
+    if (bytes.size() > std::numeric_limits<uint32_t>::max()) malformed("is 4 GiB or larger, beyond glTF's limit");
+    const bool binary = file.extension() == ".glb" || file.extension() == ".GLB";
+    GltfLoadResult result;
+    if (binary) {
+        if (const std::string problem = detail::glbContainerProblem(bytes); !problem.empty()) malformed(problem);
+        if (const size_t length = detail::glbLength(bytes); length < bytes.size()) {
+            result.warnings.push_back(file.string() + ": " + std::to_string(bytes.size() - length) +
+                                      " bytes after the GLB's declared length are ignored");
+            bytes.resize(length);
+        }
+    }
+    const std::string_view json = binary ? detail::glbJson(bytes)
+                                         : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    if (const std::string problem = detail::jsonNestingProblem(json); !problem.empty()) malformed(problem);
+
     tinygltf::TinyGLTF parser;
     parser.SetImageLoader(decodeImage, nullptr);
     parser.SetStoreOriginalJSONForExtrasAndExtensions(false);
     tinygltf::Model model;
     std::string err, warn;
-    const bool binary = file.extension() == ".glb" || file.extension() == ".GLB";
+    const std::string baseDir = std::filesystem::absolute(file, ec).parent_path().string();
     bool ok = false;
     try {
-        ok = binary ? parser.LoadBinaryFromFile(&model, &err, &warn, file.string())
-                    : parser.LoadASCIIFromFile(&model, &err, &warn, file.string());
+        ok = binary ? parser.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
+                                                  static_cast<unsigned int>(bytes.size()), baseDir)
+                    : parser.LoadASCIIFromString(&model, &err, &warn, json.data(),
+                                                 static_cast<unsigned int>(json.size()), baseDir);
     } catch (const std::exception& e) {
         // tinygltf or its JSON parser may throw (allocation of a huge declared length, say): same report.
         ok = false;
@@ -622,10 +693,8 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
     }
     if (!ok) {
         while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
-        fail(ErrorCode::InvalidArgument,
-             file.string() + ": " + (err.empty() ? std::string("not a valid glTF file") : printable(err)));
+        malformed(err.empty() ? std::string("not a valid glTF file") : printable(err));
     }
-    GltfLoadResult result;
     if (!warn.empty()) result.warnings.push_back(file.string() + ": " + printable(warn));
     Loader loader(file, model, result.warnings);
     try {
