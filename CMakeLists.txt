@@ -9,6 +9,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(FACET_BUILD_TESTS "Build the unit and conformance tests" ON)
 option(FACET_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(FACET_SANITIZED "Built with sanitizers: also build the library the asan suite preloads" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

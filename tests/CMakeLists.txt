@@ -20,6 +20,14 @@ add_library(facet_test_rendering STATIC support/scene_rendering.cpp)
 target_compile_definitions(facet_test_rendering PRIVATE FACET_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(facet_test_rendering PUBLIC facet_test_support facet_renderer)
 
+if(FACET_SANITIZED)
+  # The asan test preset preloads this into every test process; keep_loaded.c says why.
+  add_library(facet-keep-loaded SHARED sanitizers/keep_loaded.c)
+  target_compile_options(facet-keep-loaded PRIVATE -fno-sanitize=all)
+  target_link_libraries(facet-keep-loaded PRIVATE ${CMAKE_DL_LIBS})
+  set_target_properties(facet-keep-loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+endif()
+
 add_subdirectory(unit)
 add_subdirectory(conformance)
 add_subdirectory(vulkan)
