@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <string>
 
 namespace facet::gl {
@@ -83,6 +84,8 @@ void GLDevice::queryCapabilities() {
         return static_cast<uint32_t>(std::max(v, 0));
     };
     c.limits.maxTextureSize2D = integer(GL_MAX_TEXTURE_SIZE);
+    // OpenGL has no such query: GLsizeiptr bounds the size, and the driver reports GL_OUT_OF_MEMORY.
+    c.limits.maxBufferSize = uint64_t(std::numeric_limits<GLsizeiptr>::max());
     c.limits.maxTextureArrayLayers = integer(GL_MAX_ARRAY_TEXTURE_LAYERS);
     c.limits.maxColorAttachments = std::min(integer(GL_MAX_COLOR_ATTACHMENTS), kMaxColorAttachments);
     c.limits.maxVertexAttributes = integer(GL_MAX_VERTEX_ATTRIBS);
@@ -125,7 +128,28 @@ void GLDevice::label(GLenum identifier, GLuint name, const std::string& text) co
         glObjectLabel(identifier, name, static_cast<GLsizei>(text.size()), text.c_str());
 }
 
+void GLDevice::allocateStorage(const std::string& what, const std::function<void()>& allocate,
+                               const std::function<void()>& release) {
+    allocating_ = true;
+    allocationMessage_.clear();
+    allocate();
+    allocating_ = false;
+    const GLenum error = glGetError();
+    if (error == GL_NO_ERROR) return;
+    release();
+    const std::string driver = allocationMessage_.empty() ? "" : " (driver: " + allocationMessage_ + ")";
+    if (error == GL_OUT_OF_MEMORY)
+        fail(ErrorCode::OutOfMemory, "OpenGL: out of memory for " + what + driver);
+    fail(ErrorCode::DeviceFailure, "OpenGL: allocating " + what + " failed with error 0x" +
+                                       std::to_string(error) + driver);
+}
+
 void GLDevice::onDebugMessage(GLenum, GLenum type, GLuint id, GLenum severity, const char* message) {
+    if (allocating_ && type == GL_DEBUG_TYPE_ERROR) {
+        allocationMessage_ = message; // reported by allocateStorage's error
+        log(LogLevel::Debug, std::string("OpenGL debug message during allocation: ") + message);
+        return;
+    }
     const bool isError = type == GL_DEBUG_TYPE_ERROR || type == GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR;
     const bool isWarning =
         !isError && (type == GL_DEBUG_TYPE_DEPRECATED_BEHAVIOR || type == GL_DEBUG_TYPE_PORTABILITY ||

@@ -6,6 +6,7 @@
 #include "gl_context.hpp"
 
 #include <glad/gl.h>
+#include <functional>
 #include <map>
 #include <memory>
 #include <vector>
@@ -60,12 +61,19 @@ public:
 
     void label(GLenum identifier, GLuint name, const std::string& text) const;
     void onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity, const char* message);
+    // Runs `allocate` (a storage call) and turns GL_OUT_OF_MEMORY into Error(OutOfMemory) naming `what`;
+    // the driver's debug message for it is part of that error rather than a validation failure.
+    // On an error, `release` deletes the half-made object first.
+    void allocateStorage(const std::string& what, const std::function<void()>& allocate,
+                         const std::function<void()>& release);
 
 private:
     void queryCapabilities();
 
     std::unique_ptr<GLContext> context_;
     Capabilities capabilities_;
+    bool allocating_ = false;
+    std::string allocationMessage_;
     bool validation_;
     std::map<FramebufferKey, GLuint> framebuffers_;
     GLBindingCache bindings_;

@@ -47,7 +47,12 @@ GLenum stageType(ShaderStage stage) {
 GLBuffer::GLBuffer(GLDevice& device, const BufferDesc& desc, const void* initialData)
     : BufferObject(device, desc) {
     glCreateBuffers(1, &buffer_);
-    glNamedBufferStorage(buffer_, static_cast<GLsizeiptr>(desc.size), initialData, GL_DYNAMIC_STORAGE_BIT);
+    device.allocateStorage(
+        "buffer '" + name() + "' of " + std::to_string(desc.size) + " bytes",
+        [&] {
+            glNamedBufferStorage(buffer_, static_cast<GLsizeiptr>(desc.size), initialData, GL_DYNAMIC_STORAGE_BIT);
+        },
+        [&] { glDeleteBuffers(1, &buffer_); });
     device.label(GL_BUFFER, buffer_, this->name());
 }
 
@@ -70,21 +75,24 @@ GLTexture::GLTexture(GLDevice& device, const TextureDesc& desc)
     : TextureObject(device, desc), glDevice_(device) {
     const GLFormat& f = glFormat(desc.format);
     const auto width = static_cast<GLsizei>(desc.width), height = static_cast<GLsizei>(desc.height);
-    if (desc.samples > 1) {
-        target_ = GL_TEXTURE_2D_MULTISAMPLE;
-        glCreateTextures(target_, 1, &texture_);
-        glTextureStorage2DMultisample(texture_, static_cast<GLsizei>(desc.samples), f.internalFormat, width,
-                                      height, GL_TRUE);
-    } else if (desc.type == TextureType::Texture2DArray) {
-        target_ = GL_TEXTURE_2D_ARRAY;
-        glCreateTextures(target_, 1, &texture_);
-        glTextureStorage3D(texture_, static_cast<GLsizei>(desc.mipLevels), f.internalFormat, width, height,
-                           static_cast<GLsizei>(desc.layers));
-    } else {
-        target_ = GL_TEXTURE_2D;
-        glCreateTextures(target_, 1, &texture_);
-        glTextureStorage2D(texture_, static_cast<GLsizei>(desc.mipLevels), f.internalFormat, width, height);
-    }
+    target_ = desc.samples > 1                             ? GL_TEXTURE_2D_MULTISAMPLE
+              : desc.type == TextureType::Texture2DArray ? GL_TEXTURE_2D_ARRAY
+                                                         : GL_TEXTURE_2D;
+    glCreateTextures(target_, 1, &texture_);
+    device.allocateStorage(
+        "texture '" + name() + "' of " + std::to_string(desc.width) + "x" + std::to_string(desc.height),
+        [&] {
+            if (target_ == GL_TEXTURE_2D_MULTISAMPLE)
+                glTextureStorage2DMultisample(texture_, static_cast<GLsizei>(desc.samples), f.internalFormat,
+                                              width, height, GL_TRUE);
+            else if (target_ == GL_TEXTURE_2D_ARRAY)
+                glTextureStorage3D(texture_, static_cast<GLsizei>(desc.mipLevels), f.internalFormat, width,
+                                   height, static_cast<GLsizei>(desc.layers));
+            else
+                glTextureStorage2D(texture_, static_cast<GLsizei>(desc.mipLevels), f.internalFormat, width,
+                                   height);
+        },
+        [&] { glDeleteTextures(1, &texture_); });
     device.label(GL_TEXTURE, texture_, this->name());
 }
 

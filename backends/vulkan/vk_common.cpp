@@ -55,7 +55,8 @@ void vkFailure(VkResult result, const char* what) {
     const std::string message = std::string("Vulkan: ") + what + " failed with " + resultName(result) + " (" +
                                 std::to_string(static_cast<int>(result)) + ")";
     if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
-        fail(ErrorCode::Unsupported, message);
+        fail(ErrorCode::OutOfMemory, message);
+    if (result == VK_ERROR_DEVICE_LOST) fail(ErrorCode::DeviceLost, message);
     fail(ErrorCode::DeviceFailure, message);
 }
 

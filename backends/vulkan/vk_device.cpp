@@ -299,8 +299,12 @@ void VKDevice::createDevice(bool needsSwapchain) {
 
 void VKDevice::queryCapabilities() {
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceMaintenance3Properties maintenance3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+    VkPhysicalDeviceMaintenance4Properties maintenance4{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES};
     VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
     props2.pNext = &driver;
+    driver.pNext = &maintenance3;
+    maintenance3.pNext = &maintenance4;
     vkGetPhysicalDeviceProperties2(physical_, &props2);
     const VkPhysicalDeviceProperties& p = props2.properties;
     const VkPhysicalDeviceLimits& l = p.limits;
@@ -310,6 +314,13 @@ void VKDevice::queryCapabilities() {
     c.driver = std::string(driver.driverName) + " " + driver.driverInfo;
     c.deviceName = p.deviceName;
     c.limits.maxTextureSize2D = l.maxImageDimension2D;
+    // A buffer gets one allocation of its own when large: it must fit one allocation and one heap.
+    VkPhysicalDeviceMemoryProperties memory{};
+    vkGetPhysicalDeviceMemoryProperties(physical_, &memory);
+    VkDeviceSize largestHeap = 0;
+    for (uint32_t i = 0; i < memory.memoryHeapCount; ++i) largestHeap = std::max(largestHeap, memory.memoryHeaps[i].size);
+    c.limits.maxBufferSize =
+        std::min({maintenance4.maxBufferSize, maintenance3.maxMemoryAllocationSize, largestHeap});
     c.limits.maxTextureArrayLayers = l.maxImageArrayLayers;
     c.limits.maxColorAttachments = std::min(l.maxColorAttachments, kMaxColorAttachments);
     c.limits.maxVertexAttributes = l.maxVertexInputAttributes;

@@ -172,6 +172,10 @@ Buffer Device::createBuffer(const BufferDesc& desc, const void* initialData) {
     if (desc.size == 0) fail(ErrorCode::InvalidArgument, "buffer '" + desc.name + "' has size 0");
     if (desc.usage == BufferUsage::None)
         fail(ErrorCode::InvalidArgument, "buffer '" + desc.name + "' has no usage");
+    if (const uint64_t limit = capabilities().limits.maxBufferSize; desc.size > limit)
+        fail(ErrorCode::OutOfMemory, "buffer '" + desc.name + "' of " + std::to_string(desc.size) +
+                                         " bytes is larger than the device allows (" + std::to_string(limit) +
+                                         " bytes)");
     Buffer buffer(impl().createBuffer(desc, initialData));
     if (initialData) impl().countUpload(desc.size);
     return buffer;

@@ -18,6 +18,10 @@ const char* toString(ErrorCode code) {
         return "i/o";
     case ErrorCode::DeviceFailure:
         return "device failure";
+    case ErrorCode::OutOfMemory:
+        return "out of memory";
+    case ErrorCode::DeviceLost:
+        return "device lost";
     }
     return "unknown";
 }

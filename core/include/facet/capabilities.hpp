@@ -12,6 +12,9 @@ namespace facet {
 
 struct Limits {
     uint32_t maxTextureSize2D = 0;
+    // The largest buffer the API accepts (Vulkan: also the largest memory heap). A smaller one can still
+    // fail with ErrorCode::OutOfMemory when memory runs out.
+    uint64_t maxBufferSize = 0;
     uint32_t maxTextureArrayLayers = 0;
     uint32_t maxColorAttachments = 0;
     uint32_t maxVertexAttributes = 0;

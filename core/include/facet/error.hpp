@@ -14,6 +14,8 @@ enum class ErrorCode {
     ShaderCompilation,  // preprocessing, compiling or linking a shader failed
     Io,                 // reading or writing a file failed
     DeviceFailure,      // the graphics API reported an error it cannot recover from
+    OutOfMemory,        // the device or the host could not allocate a resource; others may still fit
+    DeviceLost,         // the device was lost (driver reset, hang): destroy it and create a new one
 };
 
 const char* toString(ErrorCode code);
