@@ -63,11 +63,16 @@ DeviceBackend::~DeviceBackend() = default;
 
 void DeviceBackend::track(Object& object) {
     live_.insert(&object);
+    object.serial_ = nextSerial_++;
+    liveSerials_.insert(object.serial_);
     ++stats_.live[static_cast<size_t>(object.kind())];
 }
 
 void DeviceBackend::untrack(Object& object) noexcept {
-    if (live_.erase(&object)) --stats_.live[static_cast<size_t>(object.kind())];
+    if (!live_.erase(&object)) return;
+    liveSerials_.erase(object.serial_);
+    ++destructions_;
+    --stats_.live[static_cast<size_t>(object.kind())];
 }
 
 DeviceStats DeviceBackend::stats() const {

@@ -41,6 +41,13 @@ detail::CommandListObject& CommandList::object() const {
     return *object_;
 }
 
+void CommandList::requireSameDevice(const detail::Object& resource) const {
+    if (&resource.device() != &object().device())
+        fail(ErrorCode::InvalidUsage, std::string(toString(resource.kind())) + " '" + resource.name() +
+                                          "' belongs to another device than command list " +
+                                          quoted(object_->name()));
+}
+
 void CommandList::requireRecording(const char* what) const {
     object().device();
     if (state_ == State::Submitted)
@@ -58,9 +65,40 @@ void CommandList::requireOutsidePass(const char* what) const {
     if (inPass_) fail(ErrorCode::InvalidUsage, std::string(what) + " inside a render pass");
 }
 
+void CommandList::requireBoundAlive(const char* what) const {
+    const detail::DeviceBackend& device = object().device();
+    if (device.destructions() == checkedDestructions_) return;
+    auto destroyed = [&](const std::string& binding) {
+        fail(ErrorCode::InvalidUsage,
+             std::string(what) + ": the " + binding + " was destroyed after it was bound; bind it again");
+    };
+    if (pipeline_ && !device.isLive(pipelineSerial_)) destroyed("pipeline");
+    for (uint32_t slot = 0; slot < vertexSerials_.size(); ++slot)
+        if ((boundVertexSlots_ >> slot & 1) && !device.isLive(vertexSerials_[slot]))
+            destroyed("buffer at vertex slot " + std::to_string(slot));
+    if (indexBufferBound_ && !device.isLive(indexSerial_)) destroyed("index buffer");
+    for (uint32_t set = 0; set < boundResources_.size(); ++set)
+        for (uint64_t bits = boundResources_[set]; bits; bits &= bits - 1) {
+            const auto binding = static_cast<uint32_t>(std::countr_zero(bits));
+            const uint64_t sampler = samplerSerials_[set][binding];
+            if (!device.isLive(resourceSerials_[set][binding]) || (sampler && !device.isLive(sampler)))
+                destroyed("resource at (set " + std::to_string(set) + ", binding " + std::to_string(binding) + ")");
+        }
+    checkedDestructions_ = device.destructions();
+}
+
+const detail::PipelineObject& CommandList::boundPipeline(const char* what) const {
+    if (!pipeline_) fail(ErrorCode::InvalidUsage, std::string(what) + " without a bound pipeline");
+    if (!object().device().isLive(pipelineSerial_))
+        fail(ErrorCode::InvalidUsage,
+             std::string(what) + ": the pipeline was destroyed after it was bound; bind it again");
+    return *pipeline_;
+}
+
 void CommandList::requireDrawable(const char* what) const {
     requireInPass(what);
-    if (!pipeline_) fail(ErrorCode::InvalidUsage, std::string(what) + " without a bound pipeline");
+    boundPipeline(what);
+    requireBoundAlive(what);
     const uint32_t missingSlots = pipeline_->requiredVertexSlots() & ~boundVertexSlots_;
     if (missingSlots)
         fail(ErrorCode::InvalidUsage, std::string(what) + " with pipeline " + quoted(pipeline_->name()) +
@@ -82,12 +120,15 @@ void CommandList::requireDrawable(const char* what) const {
     }
 }
 
-void CommandList::markBound(uint32_t set, uint32_t binding) {
+void CommandList::markBound(uint32_t set, uint32_t binding, const detail::Object& resource,
+                            const detail::Object* sampler) {
     if (set >= boundResources_.size() || binding >= 64)
         fail(ErrorCode::InvalidArgument, "binding (set " + std::to_string(set) + ", binding " +
                                              std::to_string(binding) +
                                              ") is beyond Facet's 4 sets of 64 bindings");
     boundResources_[set] |= 1ull << binding;
+    resourceSerials_[set][binding] = resource.serial();
+    samplerSerials_[set][binding] = sampler ? sampler->serial() : 0;
 }
 
 CommandStats CommandList::stats() const {
@@ -193,7 +234,7 @@ void CommandList::setScissor(const Rect& scissor) {
 void CommandList::bindPipeline(const GraphicsPipeline& pipeline) {
     requireInPass("bindPipeline");
     const detail::PipelineObject& p = pipeline.object();
-    p.device();
+    requireSameDevice(p);
     const GraphicsPipelineDesc& d = p.desc();
     bool matches = d.colorFormats.size() == passColorCount_ && d.depthFormat == passDepthFormat_ &&
                    d.samples == passSamples_;
@@ -209,6 +250,7 @@ void CommandList::bindPipeline(const GraphicsPipeline& pipeline) {
                                           std::to_string(passSamples_) + " sample(s))");
     }
     pipeline_ = &p;
+    pipelineSerial_ = p.serial();
     ++requested_.pipelines;
     object_->bindPipeline(p);
 }
@@ -216,7 +258,7 @@ void CommandList::bindPipeline(const GraphicsPipeline& pipeline) {
 void CommandList::bindVertexBuffer(uint32_t slot, const Buffer& buffer, uint64_t offset) {
     requireInPass("bindVertexBuffer");
     const detail::BufferObject& b = buffer.object();
-    b.device();
+    requireSameDevice(b);
     if (!hasAny(b.desc().usage, BufferUsage::Vertex))
         fail(ErrorCode::InvalidUsage,
              "buffer " + quoted(b.name()) + " bound as a vertex buffer lacks BufferUsage::Vertex");
@@ -225,6 +267,7 @@ void CommandList::bindVertexBuffer(uint32_t slot, const Buffer& buffer, uint64_t
     if (offset >= b.desc().size)
         fail(ErrorCode::InvalidArgument, "vertex buffer offset is beyond buffer " + quoted(b.name()));
     boundVertexSlots_ |= 1u << slot;
+    vertexSerials_[slot] = b.serial();
     ++requested_.vertexBuffers;
     object_->bindVertexBuffer(slot, b, offset);
 }
@@ -232,13 +275,14 @@ void CommandList::bindVertexBuffer(uint32_t slot, const Buffer& buffer, uint64_t
 void CommandList::bindIndexBuffer(const Buffer& buffer, IndexType type, uint64_t offset) {
     requireInPass("bindIndexBuffer");
     const detail::BufferObject& b = buffer.object();
-    b.device();
+    requireSameDevice(b);
     if (!hasAny(b.desc().usage, BufferUsage::Index))
         fail(ErrorCode::InvalidUsage,
              "buffer " + quoted(b.name()) + " bound as an index buffer lacks BufferUsage::Index");
     if (offset % (type == IndexType::UInt16 ? 2 : 4))
         fail(ErrorCode::InvalidArgument, "index buffer offset must be a multiple of the index size");
     indexBufferBound_ = true;
+    indexSerial_ = b.serial();
     ++requested_.indexBuffers;
     object_->bindIndexBuffer(b, type, offset);
 }
@@ -246,10 +290,10 @@ void CommandList::bindIndexBuffer(const Buffer& buffer, IndexType type, uint64_t
 void CommandList::bindUniformBuffer(std::string_view name, const Buffer& buffer, uint64_t offset,
                                     uint64_t size) {
     requireInPass("bindUniformBuffer");
-    if (!pipeline_) fail(ErrorCode::InvalidUsage, "bindUniformBuffer by name before a pipeline is bound");
-    const UniformBlock* block = pipeline_->reflection().findUniformBlock(name);
+    const detail::PipelineObject& pipeline = boundPipeline("bindUniformBuffer by name");
+    const UniformBlock* block = pipeline.reflection().findUniformBlock(name);
     if (!block)
-        fail(ErrorCode::InvalidArgument, "pipeline " + quoted(pipeline_->name()) +
+        fail(ErrorCode::InvalidArgument, "pipeline " + quoted(pipeline.name()) +
                                              " has no uniform block named '" + std::string(name) + "'");
     bindUniformBuffer(block->set, block->binding, buffer, offset, size);
 }
@@ -258,7 +302,7 @@ void CommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const Buffer
                                     uint64_t size) {
     requireInPass("bindUniformBuffer");
     const detail::BufferObject& b = buffer.object();
-    b.device();
+    requireSameDevice(b);
     if (!hasAny(b.desc().usage, BufferUsage::Uniform))
         fail(ErrorCode::InvalidUsage,
              "buffer " + quoted(b.name()) + " bound as a uniform buffer lacks BufferUsage::Uniform");
@@ -272,18 +316,18 @@ void CommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const Buffer
     if (size == 0) size = b.desc().size - offset;
     if (size > b.desc().size - offset)
         fail(ErrorCode::InvalidArgument, "uniform buffer range overruns buffer " + quoted(b.name()));
-    markBound(set, binding);
+    markBound(set, binding, b);
     ++requested_.uniformBuffers;
     object_->bindUniformBuffer(set, binding, b, offset, size);
 }
 
 void CommandList::bindTexture(std::string_view name, const Texture& texture, const Sampler& sampler) {
     requireInPass("bindTexture");
-    if (!pipeline_) fail(ErrorCode::InvalidUsage, "bindTexture by name before a pipeline is bound");
-    const SampledImage* image = pipeline_->reflection().findSampledImage(name);
+    const detail::PipelineObject& pipeline = boundPipeline("bindTexture by name");
+    const SampledImage* image = pipeline.reflection().findSampledImage(name);
     if (!image)
         fail(ErrorCode::InvalidArgument,
-             "pipeline " + quoted(pipeline_->name()) + " has no texture named '" + std::string(name) + "'");
+             "pipeline " + quoted(pipeline.name()) + " has no texture named '" + std::string(name) + "'");
     bindTexture(image->set, image->binding, texture, sampler);
 }
 
@@ -292,28 +336,27 @@ void CommandList::bindTexture(uint32_t set, uint32_t binding, const Texture& tex
     requireInPass("bindTexture");
     const detail::TextureObject& t = texture.object();
     const detail::SamplerObject& s = sampler.object();
-    t.device();
-    s.device();
+    requireSameDevice(t);
+    requireSameDevice(s);
     if (!hasAny(t.desc().usage, TextureUsage::Sampled))
         fail(ErrorCode::InvalidUsage,
              "texture " + quoted(t.name()) + " is bound for sampling but lacks TextureUsage::Sampled");
-    markBound(set, binding);
+    markBound(set, binding, t, &s);
     ++requested_.textures;
     object_->bindTexture(set, binding, t, s);
 }
 
 void CommandList::pushConstants(const void* data, uint32_t size, uint32_t offset) {
     requireInPass("pushConstants");
-    if (!pipeline_) fail(ErrorCode::InvalidUsage, "pushConstants before a pipeline is bound");
-    const auto& block = pipeline_->reflection().pushConstants;
+    const detail::PipelineObject& pipeline = boundPipeline("pushConstants");
+    const auto& block = pipeline.reflection().pushConstants;
     if (!block)
-        fail(ErrorCode::InvalidUsage,
-             "pipeline " + quoted(pipeline_->name()) + " has no push-constant block");
+        fail(ErrorCode::InvalidUsage, "pipeline " + quoted(pipeline.name()) + " has no push-constant block");
     if (!data || offset + uint64_t(size) > block->size)
         fail(ErrorCode::InvalidArgument, "pushConstants of " + std::to_string(size) + " bytes at offset " +
                                              std::to_string(offset) + " overruns the " +
                                              std::to_string(block->size) + "-byte block of pipeline " +
-                                             quoted(pipeline_->name()));
+                                             quoted(pipeline.name()));
     object_->pushConstants(data, size, offset);
 }
 
@@ -337,8 +380,8 @@ void CommandList::copyBuffer(const Buffer& src, uint64_t srcOffset, Buffer& dst,
     requireOutsidePass("copyBuffer");
     const detail::BufferObject& s = src.object();
     detail::BufferObject& d = dst.object();
-    s.device();
-    d.device();
+    requireSameDevice(s);
+    requireSameDevice(d);
     if (srcOffset > s.desc().size || size > s.desc().size - srcOffset || dstOffset > d.desc().size ||
         size > d.desc().size - dstOffset)
         fail(ErrorCode::InvalidArgument, "copyBuffer of " + std::to_string(size) + " bytes overruns " +
@@ -368,8 +411,8 @@ void CommandList::copyBufferToTexture(const Buffer& src, uint64_t srcOffset, Tex
     requireOutsidePass("copyBufferToTexture");
     const detail::BufferObject& s = src.object();
     detail::TextureObject& d = dst.object();
-    s.device();
-    d.device();
+    requireSameDevice(s);
+    requireSameDevice(d);
     checkCopyable(d.desc(), mip, layer, "copyBufferToTexture");
     if (d.desc().samples > 1 || isDepthFormat(d.desc().format))
         fail(ErrorCode::Unsupported, "copyBufferToTexture into " + quoted(d.name()) +
@@ -387,8 +430,8 @@ void CommandList::copyTextureToBuffer(const Texture& src, uint32_t mip, uint32_t
     requireOutsidePass("copyTextureToBuffer");
     const detail::TextureObject& s = src.object();
     detail::BufferObject& d = dst.object();
-    s.device();
-    d.device();
+    requireSameDevice(s);
+    requireSameDevice(d);
     checkCopyable(s.desc(), mip, layer, "copyTextureToBuffer");
     if (s.desc().samples > 1 || isDepthFormat(s.desc().format))
         fail(ErrorCode::Unsupported, "copyTextureToBuffer from " + quoted(s.name()) +
@@ -406,8 +449,8 @@ void CommandList::copyTexture(const Texture& src, uint32_t srcMip, uint32_t srcL
     requireOutsidePass("copyTexture");
     const detail::TextureObject& s = src.object();
     detail::TextureObject& d = dst.object();
-    s.device();
-    d.device();
+    requireSameDevice(s);
+    requireSameDevice(d);
     checkCopyable(s.desc(), srcMip, srcLayer, "copyTexture source");
     checkCopyable(d.desc(), dstMip, dstLayer, "copyTexture destination");
     if (s.desc().format != d.desc().format || s.desc().samples != d.desc().samples ||
@@ -424,7 +467,7 @@ void CommandList::copyTexture(const Texture& src, uint32_t srcMip, uint32_t srcL
 void CommandList::generateMips(Texture& texture) {
     requireOutsidePass("generateMips");
     detail::TextureObject& t = texture.object();
-    t.device();
+    requireSameDevice(t);
     if (t.desc().samples > 1 || isDepthFormat(t.desc().format))
         fail(ErrorCode::Unsupported,
              "generateMips on " + quoted(t.name()) + ": needs a single-sampled colour texture");
@@ -433,13 +476,13 @@ void CommandList::generateMips(Texture& texture) {
 
 void CommandList::beginTimer(GpuTimer& timer) {
     requireRecording("beginTimer");
-    timer.object().device();
+    requireSameDevice(timer.object());
     object_->beginTimer(timer.object());
 }
 
 void CommandList::endTimer(GpuTimer& timer) {
     requireRecording("endTimer");
-    timer.object().device();
+    requireSameDevice(timer.object());
     object_->endTimer(timer.object());
 }
 

@@ -10,7 +10,8 @@ add_executable(facet-conformance
   test_msaa.cpp
   test_transfers.cpp
   test_handles.cpp
-  test_device.cpp)
+  test_device.cpp
+  test_misuse.cpp)
 target_link_libraries(facet-conformance PRIVATE facet_test_support)
 
 foreach(backend opengl vulkan)

@@ -14,7 +14,9 @@ namespace facet {
 
 namespace detail {
 class CommandListObject;
-}
+class Object;
+class PipelineObject;
+} // namespace detail
 
 enum class IndexType : uint8_t { UInt16, UInt32 };
 
@@ -104,10 +106,14 @@ private:
     enum class State : uint8_t { Recording, Submitted };
 
     void requireRecording(const char* what) const;
+    void requireSameDevice(const detail::Object& resource) const;
     void requireInPass(const char* what) const;
     void requireOutsidePass(const char* what) const;
     void requireDrawable(const char* what) const;
-    void markBound(uint32_t set, uint32_t binding);
+    void requireBoundAlive(const char* what) const;
+    const detail::PipelineObject& boundPipeline(const char* what) const;
+    void markBound(uint32_t set, uint32_t binding, const detail::Object& resource,
+                   const detail::Object* sampler = nullptr);
 
     std::unique_ptr<detail::CommandListObject> object_;
     State state_ = State::Recording;
@@ -121,6 +127,12 @@ private:
     uint32_t boundVertexSlots_ = 0; // bit per slot
     bool indexBufferBound_ = false;
     std::array<uint64_t, 4> boundResources_{}; // bit per (set, binding)
+    // The serials of what is bound, so that a draw can tell a resource destroyed after it was bound.
+    // Checked only when the device destroyed something since the last check.
+    uint64_t pipelineSerial_ = 0, indexSerial_ = 0;
+    std::array<uint64_t, 16> vertexSerials_{};
+    std::array<std::array<uint64_t, 64>, 4> resourceSerials_{}, samplerSerials_{};
+    mutable uint64_t checkedDestructions_ = 0;
     BindCounts requested_;
     uint32_t draws_ = 0;
 };

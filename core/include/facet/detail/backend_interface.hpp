@@ -25,6 +25,8 @@ public:
     const std::string& name() const noexcept { return name_; }
     ObjectKind kind() const noexcept { return kind_; }
     bool deviceAlive() const noexcept { return device_ != nullptr; }
+    // Unique among every object its device ever made: a later object at the same address has another.
+    uint64_t serial() const noexcept { return serial_; }
     // Throws Error(InvalidUsage) when the device was destroyed before this object.
     DeviceBackend& device() const;
 
@@ -37,6 +39,7 @@ protected:
 private:
     friend class DeviceBackend;
     DeviceBackend* device_;
+    uint64_t serial_ = 0;
     ObjectKind kind_;
     bool released_ = false;
     std::string name_;
@@ -171,6 +174,9 @@ public:
     void countValidationMessage(bool isError) noexcept;
     // Every transfer of application data from the host into a GPU resource, backend-internal ones included.
     void countUpload(uint64_t bytes) noexcept { stats_.bytesUploaded += bytes; }
+    bool isLive(uint64_t serial) const { return liveSerials_.count(serial) != 0; }
+    // How many objects were destroyed so far: while it stays the same, whatever was alive still is.
+    uint64_t destructions() const noexcept { return destructions_; }
 
 protected:
     // The derived destructor calls this first, while the API is still usable: it reports and releases every
@@ -183,6 +189,9 @@ private:
     void untrack(Object& object) noexcept;
 
     std::unordered_set<Object*> live_;
+    std::unordered_set<uint64_t> liveSerials_;
+    uint64_t nextSerial_ = 1;
+    uint64_t destructions_ = 0;
     DeviceStats stats_;
 };
 
