@@ -160,3 +160,32 @@ TEST_CASE("preprocessor errors name the file and line", "[preprocessor][errors]"
                    Catch::Matchers::Contains("absent.glsl: error: cannot read shader source"));
     }
 }
+
+TEST_CASE("includes that multiply are stopped at a bounded size", "[preprocessor][errors]") {
+    Files files;
+    auto hundredTimes = [](const std::string& name) {
+        std::string text;
+        for (int i = 0; i < 100; ++i) text += "#include \"" + name + "\"\n";
+        return text;
+    };
+    files.contents["main.glsl"] = "#shader vert\n#include \"a.glsl\"\n";
+    files.contents["a.glsl"] = hundredTimes("b.glsl");
+    files.contents["b.glsl"] = hundredTimes("c.glsl");
+    files.contents["c.glsl"] = hundredTimes("d.glsl");
+    files.contents["d.glsl"] = "float x;\n";
+    const ShaderPreprocessor pre({}, files.reader());
+    CHECK_THAT(errorOf([&] { pre.preprocess("main.glsl", {}); }),
+               Catch::Matchers::Contains("d.glsl:1: error: the stage expands to more than 262144 lines"));
+}
+
+TEST_CASE("includes that reach the same file by ever longer paths are stopped", "[preprocessor][errors]") {
+    // As through a symbolic link to the including folder: sub/a.glsl, sub/sub/a.glsl, ... are one file.
+    const FileReader reader = [](const std::filesystem::path& p) -> std::optional<std::string> {
+        if (p.filename() == "main.glsl") return "#shader vert\n#include \"sub/a.glsl\"\n";
+        if (p.filename() == "a.glsl") return "\n#include \"sub/a.glsl\"\n";
+        return std::nullopt;
+    };
+    const ShaderPreprocessor pre({}, reader);
+    CHECK_THAT(errorOf([&] { pre.preprocess("main.glsl", {}); }),
+               Catch::Matchers::Contains("a.glsl:2: error: includes nested deeper than 64 files"));
+}

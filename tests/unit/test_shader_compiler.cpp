@@ -131,3 +131,23 @@ TEST_CASE("shaders Facet cannot bind are rejected with reasons", "[compiler][err
     CHECK_THAT(compileError("#shader vert\nvoid main() { gl_Position = vec4(0) }\n"),
                Catch::Matchers::StartsWith("inline.glsl:2: error:"));
 }
+
+TEST_CASE("fragment inputs the vertex stage does not write, or writes with another type, are errors",
+          "[compiler][errors]") {
+    const std::string vertex = "#shader vert\nlayout(location = 0) out vec3 vColor;\n"
+                               "void main() { vColor = vec3(1); gl_Position = vec4(0); }\n#shader frag\n";
+    CHECK_THAT(compileError(vertex + "layout(location = 0) out vec4 c;\nlayout(location = 0) in vec4 vColor;\n"
+                                     "void main() { c = vColor; }\n"),
+               Catch::Matchers::StartsWith("inline.glsl:6: error: linking the stages failed") &&
+                   Catch::Matchers::Contains("vertex stage: \" vec3 vColor\"") &&
+                   Catch::Matchers::Contains("fragment stage: \" vec4 vColor\""));
+    // Under another name, the linker says nothing: Facet's own check compares the locations.
+    CHECK_THAT(compileError(vertex + "layout(location = 0) out vec4 c;\nlayout(location = 0) in vec4 tint;\n"
+                                     "void main() { c = tint; }\n"),
+               Catch::Matchers::StartsWith(
+                   "inline.glsl:6: error: fragment input 'tint' (location 0) is vec4 but the vertex stage writes vec3"));
+    CHECK_THAT(compileError(vertex + "layout(location = 0) in vec3 vColor;\nlayout(location = 1) in vec2 vUv;\n"
+                                     "layout(location = 0) out vec4 c;\nvoid main() { c = vec4(vColor, vUv.x); }\n"),
+               Catch::Matchers::StartsWith(
+                   "inline.glsl:6: error: fragment input 'vUv' (location 1) is not written by the vertex stage"));
+}

@@ -4,6 +4,7 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
+#include <algorithm>
 #include <memory>
 #include <mutex>
 #include <regex>
@@ -79,7 +80,15 @@ std::vector<std::vector<uint32_t>> compileToSpirv(const PreprocessedShader& shad
     if (!program.link(messages)) {
         std::string log = program.getInfoLog();
         while (!log.empty() && (log.back() == '\n' || log.back() == '\r')) log.pop_back();
-        fail(ErrorCode::ShaderCompilation, name + ":1: error: linking the stages failed: " + log);
+        // The linker names a mismatched variable but not its line: find its declaration in the fragment stage.
+        std::string site = name + ":1";
+        static const std::regex mismatch(R"re(fragment stage: " ?[\w\[\] ]*?\b(\w+)")re");
+        std::smatch m;
+        for (const PreprocessedStage& stage : shader.stages)
+            if (stage.stage == ShaderStage::Fragment && std::regex_search(log, m, mismatch))
+                site = inputDeclarationSite(stage, m[1], name);
+        std::replace(log.begin(), log.end(), '\n', ' ');
+        fail(ErrorCode::ShaderCompilation, site + ": error: linking the stages failed: " + log);
     }
 
     std::vector<std::vector<uint32_t>> spirv;

@@ -62,6 +62,13 @@ std::optional<std::string> readFromDisk(const std::filesystem::path& path) {
     return text.str();
 }
 
+// Includes without #pragma once can multiply: three files each including the next 100 times expand to
+// a million copies. Real stages have a few thousand lines.
+constexpr size_t kMaxStageLines = size_t(1) << 18;
+// Cycles are found by path, but a path can differ at each level and still name the same file again
+// (through a symbolic link to a parent folder, say).
+constexpr size_t kMaxIncludeDepth = 64;
+
 struct Section {
     std::optional<ShaderStage> stage; // nullopt: the shared part before the first marker
     std::vector<SourceLine> lines;
@@ -96,6 +103,9 @@ public:
                     errorAt(line.location, "Facet compiles GLSL 450; '#version " + std::string(*version) +
                                                "' is not supported");
             } else {
+                if (out.size() >= kMaxStageLines)
+                    errorAt(line.location, "the stage expands to more than " + std::to_string(kMaxStageLines) +
+                                               " lines (a file included many times without #pragma once?)");
                 out.push_back(line);
             }
         }
@@ -120,6 +130,8 @@ private:
                 errorAt(at, "include cycle: " + chain + path.string());
             }
             if (once.count(path)) return;
+            if (stack_.size() >= kMaxIncludeDepth)
+                errorAt(at, "includes nested deeper than " + std::to_string(kMaxIncludeDepth) + " files");
             if (std::find(dependencies_.begin(), dependencies_.end(), path.string()) == dependencies_.end())
                 dependencies_.push_back(path.string());
             expand(splitLines(*text, path.string()), path, out, once);

@@ -2,6 +2,7 @@
 #include "shader_stages.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <spirv_cross/spirv_cross.hpp>
 
@@ -65,10 +66,79 @@ void mergeInto(std::vector<Resource>& all, Resource r, const std::string& name, 
     all.push_back(std::move(r));
 }
 
+std::string glslTypeName(const ShaderType& t) {
+    const char* prefix = t.base == ShaderBaseType::Int ? "i" : t.base == ShaderBaseType::UInt ? "u" : "";
+    std::string name = t.columns > 1 ? "mat" + std::to_string(t.columns)
+                       : t.vecSize > 1 ? std::string(prefix) + "vec" + std::to_string(t.vecSize)
+                       : t.base == ShaderBaseType::Int ? "int"
+                       : t.base == ShaderBaseType::UInt ? "uint"
+                                                        : "float";
+    if (t.arraySize > 1) name += "[" + std::to_string(t.arraySize) + "]";
+    return name;
+}
+
+// glslang links each stage on its own terms; a fragment input the vertex stage does not write, or writes
+// with another type, would fail only at pipeline creation (or read garbage).
+void checkStageInterface(const std::vector<PreprocessedStage>& stages,
+                         const std::vector<std::vector<uint32_t>>& spirv, const std::string& name) {
+    std::map<uint32_t, ShaderType> written;
+    const PreprocessedStage* fragment = nullptr;
+    const std::vector<uint32_t>* fragmentSpirv = nullptr;
+    for (size_t s = 0; s < stages.size(); ++s) {
+        if (stages[s].stage == ShaderStage::Fragment) {
+            fragment = &stages[s];
+            fragmentSpirv = &spirv[s];
+        }
+        if (stages[s].stage != ShaderStage::Vertex) continue;
+        const spirv_cross::Compiler compiler(spirv[s]);
+        for (const auto& output : compiler.get_shader_resources().stage_outputs)
+            if (!compiler.has_decoration(output.id, spv::DecorationBuiltIn))
+                written[compiler.get_decoration(output.id, spv::DecorationLocation)] =
+                    typeOf(compiler.get_type(output.type_id));
+    }
+    if (!fragment) return;
+    const spirv_cross::Compiler compiler(*fragmentSpirv);
+    for (const auto& input : compiler.get_shader_resources().stage_inputs) {
+        if (compiler.has_decoration(input.id, spv::DecorationBuiltIn)) continue;
+        const uint32_t location = compiler.get_decoration(input.id, spv::DecorationLocation);
+        const ShaderType type = typeOf(compiler.get_type(input.type_id));
+        const std::string site = inputDeclarationSite(*fragment, input.name, name);
+        const auto it = written.find(location);
+        if (it == written.end())
+            fail(ErrorCode::ShaderCompilation, site + ": error: fragment input '" + input.name + "' (location " +
+                                                   std::to_string(location) + ") is not written by the vertex stage");
+        const ShaderType& out = it->second;
+        if (out.base != type.base || out.vecSize != type.vecSize || out.columns != type.columns ||
+            out.arraySize != type.arraySize)
+            fail(ErrorCode::ShaderCompilation,
+                 site + ": error: fragment input '" + input.name + "' (location " + std::to_string(location) +
+                     ") is " + glslTypeName(type) + " but the vertex stage writes " + glslTypeName(out));
+    }
+}
+
 } // namespace
+
+std::string inputDeclarationSite(const PreprocessedStage& stage, const std::string& name, const std::string& shader) {
+    size_t lineStart = 0;
+    for (uint32_t line = 1; lineStart < stage.text.size(); ++line) {
+        const size_t lineEnd = std::min(stage.text.find('\n', lineStart), stage.text.size());
+        const std::string_view text(stage.text.data() + lineStart, lineEnd - lineStart);
+        const size_t at = text.find(name);
+        const auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+        if (at != std::string_view::npos && text.find(" in ") != std::string_view::npos &&
+            (at == 0 || !isWordChar(text[at - 1])) &&
+            (at + name.size() == text.size() || !isWordChar(text[at + name.size()]))) {
+            const SourceLocation where = stage.locate(line);
+            return where.file + ":" + std::to_string(where.line);
+        }
+        lineStart = lineEnd + 1;
+    }
+    return shader + ":1";
+}
 
 ShaderReflection reflect(const std::vector<PreprocessedStage>& stages,
                          const std::vector<std::vector<uint32_t>>& spirv, const std::string& name) {
+    checkStageInterface(stages, spirv, name);
     ShaderReflection reflection;
     for (size_t s = 0; s < stages.size(); ++s) {
         const spirv_cross::Compiler compiler(spirv[s]);

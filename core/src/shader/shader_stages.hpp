@@ -15,6 +15,10 @@ namespace facet::shader {
 // files and lines. Throws Error(ShaderCompilation).
 std::vector<std::vector<uint32_t>> compileToSpirv(const PreprocessedShader& shader, const std::string& name);
 
+// "FILE:LINE" of the original source where `stage` declares the input `name` (a line with the name and
+// " in "), else "SHADER:1": for diagnostics that come after preprocessing.
+std::string inputDeclarationSite(const PreprocessedStage& stage, const std::string& name, const std::string& shader);
+
 // SPIRV-Cross: reflection of all stages merged, with flat GL binding points assigned.
 ShaderReflection reflect(const std::vector<PreprocessedStage>& stages,
                          const std::vector<std::vector<uint32_t>>& spirv, const std::string& name);
