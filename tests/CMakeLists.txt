@@ -24,6 +24,7 @@ if(FACET_SANITIZED)
   # The asan test preset preloads this into every test process; keep_loaded.c says why.
   add_library(facet-keep-loaded SHARED sanitizers/keep_loaded.c)
   target_compile_options(facet-keep-loaded PRIVATE -fno-sanitize=all)
+  target_link_options(facet-keep-loaded PRIVATE -fno-sanitize=all)
   target_link_libraries(facet-keep-loaded PRIVATE ${CMAKE_DL_LIBS})
   set_target_properties(facet-keep-loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 endif()

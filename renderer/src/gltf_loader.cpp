@@ -472,9 +472,11 @@ Scene Loader::build() {
         const tinygltf::Image& img = m_.images[i];
         Image out;
         out.name = img.name.empty() ? img.uri : img.name;
-        out.width = static_cast<uint32_t>(img.width);
-        out.height = static_cast<uint32_t>(img.height);
-        out.rgba = img.image;
+        if (!img.image.empty()) {
+            out.width = static_cast<uint32_t>(img.width);
+            out.height = static_cast<uint32_t>(img.height);
+            out.rgba = img.image;
+        }
         scene.images.push_back(std::move(out));
     }
     for (size_t i = 0; i < m_.textures.size(); ++i) {
@@ -492,6 +494,10 @@ Scene Loader::build() {
             out.sampler.maxAnisotropy = 8.0f;
         scene.textures.push_back(out);
     }
+    for (size_t i = 0; i < m_.images.size(); ++i)
+        if (scene.images[i].rgba.empty())
+            warnings_.push_back(file_ + ": " + imageLabel(m_.images[i], int(i)) +
+                                " could not be read; no texture uses it");
     for (size_t i = 0; i < m_.materials.size(); ++i)
         scene.materials.push_back(buildMaterial(m_.materials[i], i));
     for (size_t i = 0; i < m_.meshes.size(); ++i) {

@@ -4,10 +4,10 @@
 #include "encoded_images.hpp"
 #include "facet/error.hpp"
 #include "facet/renderer/gltf_loader.hpp"
+#include "scene_invariants.hpp"
 #include "temp_dir.hpp"
 
 #include <catch2/catch.hpp>
-#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -125,18 +125,6 @@ struct Triangle {
 
 std::vector<uint8_t> bytesOf(const std::string& text) { return {text.begin(), text.end()}; }
 
-// A loaded scene must be safe to hand to the renderer: indices in range, finite positions, whole images.
-void requireUploadable(const Scene& scene) {
-    for (const Mesh& mesh : scene.meshes)
-        for (const Primitive& p : mesh.primitives) {
-            for (uint32_t i : p.indices) REQUIRE(i < p.positions.size());
-            for (const glm::vec3& v : p.positions)
-                REQUIRE((std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)));
-        }
-    for (const Image& image : scene.images)
-        REQUIRE(image.rgba.size() == size_t(image.width) * image.height * 4);
-}
-
 struct Tally {
     size_t rejected = 0, loaded = 0;
 };
@@ -157,7 +145,7 @@ Tally loadAll(const std::vector<Corruption>& corruptions) {
             const GltfLoadResult result = loadGltf(file);
             INFO("it loaded");
             REQUIRE(c.expect == Expect::RejectedOrLoaded);
-            requireUploadable(result.scene);
+            REQUIRE(test::sceneInvariantViolation(result.scene).empty());
             ++tally.loaded;
         } catch (const Error& e) {
             const std::string message = e.what();
