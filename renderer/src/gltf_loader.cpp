@@ -622,7 +622,19 @@ bool pngExtent(const unsigned char* bytes, int size, int& width, int& height) {
 
 // tinygltf's image callback: decode with stb_image into 8-bit RGBA, with bounds on the size.
 bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
-                 const unsigned char* bytes, int size, void*) {
+                 const unsigned char* bytes, int size, void* user) {
+    if (image->bufferView >= 0) {
+        // tinygltf hands over a bufferView's range without checking it against its buffer.
+        const auto& model = *static_cast<const tinygltf::Model*>(user);
+        const tinygltf::BufferView& view = model.bufferViews.at(size_t(image->bufferView));
+        const size_t available = model.buffers.at(size_t(view.buffer)).data.size();
+        if (view.byteOffset > available || view.byteLength > available - view.byteOffset) {
+            *err = imageLabel(*image, index) + " reaches beyond its buffer (" +
+                   std::to_string(view.byteOffset + view.byteLength) + " > " + std::to_string(available) +
+                   " bytes)";
+            return false;
+        }
+    }
     int w = 0, h = 0, channels = 0;
     const bool known = stbi_info_from_memory(bytes, size, &w, &h, &channels) != 0;
     if (!known && !pngExtent(bytes, size, w, h)) {
@@ -681,9 +693,9 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
     if (const std::string problem = detail::jsonNestingProblem(json); !problem.empty()) malformed(problem);
 
     tinygltf::TinyGLTF parser;
-    parser.SetImageLoader(decodeImage, nullptr);
-    parser.SetStoreOriginalJSONForExtrasAndExtensions(false);
     tinygltf::Model model;
+    parser.SetImageLoader(decodeImage, &model);
+    parser.SetStoreOriginalJSONForExtrasAndExtensions(false);
     std::string err, warn;
     const std::string baseDir = std::filesystem::absolute(file, ec).parent_path().string();
     bool ok = false;

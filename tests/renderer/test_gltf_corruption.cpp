@@ -255,6 +255,8 @@ TEST_CASE("accessors, views and indices beyond their data, and NaN or infinite p
          Expect::Rejected, "reaches beyond bufferView 0"},
         {"view length past its buffer", t.withJson(R"("byteLength":96})", R"("byteLength":96000})"),
          Expect::Rejected},
+        {"image view past its buffer", t.withJson(R"("byteOffset":104,"byteLength":)", R"("byteOffset":104000,"byteLength":)"),
+         Expect::Rejected, "image 0 (bufferView 2) reaches beyond its buffer"},
         {"view offset 2^32", t.withJson(R"("byteOffset":96,)", R"("byteOffset":4294967296,)"), Expect::Rejected},
         {"buffer length 10^12", t.withJson(R"("buffers":[{"byteLength":)", R"("buffers":[{"byteLength":1000000000000,"x":)"),
          Expect::Rejected},
