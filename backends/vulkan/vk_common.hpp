@@ -8,7 +8,7 @@
 namespace facet::vk {
 
 const char* resultName(VkResult result);
-// Throws Error: out-of-memory results as Unsupported, device loss and the rest as DeviceFailure.
+// Throws Error: out-of-memory results as OutOfMemory, device loss as DeviceLost, the rest as DeviceFailure.
 [[noreturn]] void vkFailure(VkResult result, const char* what);
 inline void check(VkResult result, const char* what) {
     if (result != VK_SUCCESS) vkFailure(result, what);

@@ -1,5 +1,6 @@
 // What only the Vulkan backend has: the persisted pipeline cache and device selection.
 #include "facet/facet.hpp"
+#include "vk_common.hpp"
 #include "test_context.hpp"
 #include "temp_dir.hpp"
 
@@ -90,4 +91,22 @@ TEST_CASE("FACET_VK_DEVICE picks a device by index or name, and a wrong one list
         CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("0: " + firstName));
     }
     unsetenv("FACET_VK_DEVICE");
+}
+
+TEST_CASE("out-of-memory and device-lost results are errors the application can tell apart", "[vulkan][errors]") {
+    // lavapipe cannot be made to lose its device, so the mapping every Vulkan call goes through is tested.
+    auto codeOf = [](VkResult result) {
+        try {
+            vk::check(result, "vkQueueSubmit");
+        } catch (const Error& e) {
+            CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("vkQueueSubmit failed with VK_ERROR_"));
+            return e.code();
+        }
+        FAIL("no error");
+        return ErrorCode::InvalidArgument;
+    };
+    CHECK(codeOf(VK_ERROR_OUT_OF_DEVICE_MEMORY) == ErrorCode::OutOfMemory);
+    CHECK(codeOf(VK_ERROR_OUT_OF_HOST_MEMORY) == ErrorCode::OutOfMemory);
+    CHECK(codeOf(VK_ERROR_DEVICE_LOST) == ErrorCode::DeviceLost);
+    CHECK(codeOf(VK_ERROR_INITIALIZATION_FAILED) == ErrorCode::DeviceFailure);
 }
