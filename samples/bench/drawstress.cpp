@@ -45,7 +45,7 @@ DrawstressWorkload makeDrawstress(uint32_t draws, bool noFragments) {
         for (int p = 0; p < 64; ++p)
             for (int c = 0; c < 4; ++c)
                 w.textures[size_t(t)].push_back(
-                    c == 3 ? 255 : uint8_t(((p + p / 8) % 2) ? 255 : 60 + 60 * ((c + t) % 3)));
+                    uint8_t(c == 3 || (p + p / 8) % 2 ? 255 : 60 + 60 * ((c + t) % 3)));
     return w;
 }
 
