@@ -77,42 +77,32 @@ std::string glslTypeName(const ShaderType& t) {
     return name;
 }
 
+// A stage's non-built-in inputs or outputs, with their locations and types.
+std::vector<VertexInput> locatedVariables(const spirv_cross::Compiler& compiler,
+                                          const spirv_cross::SmallVector<spirv_cross::Resource>& variables) {
+    std::vector<VertexInput> out;
+    for (const auto& v : variables)
+        if (!compiler.has_decoration(v.id, spv::DecorationBuiltIn))
+            out.push_back({v.name, compiler.get_decoration(v.id, spv::DecorationLocation),
+                           typeOf(compiler.get_type(v.type_id))});
+    return out;
+}
+
 // glslang links each stage on its own terms; a fragment input the vertex stage does not write, or writes
 // with another type, would fail only at pipeline creation (or read garbage).
-void checkStageInterface(const std::vector<PreprocessedStage>& stages,
-                         const std::vector<std::vector<uint32_t>>& spirv, const std::string& name) {
-    std::map<uint32_t, ShaderType> written;
-    const PreprocessedStage* fragment = nullptr;
-    const std::vector<uint32_t>* fragmentSpirv = nullptr;
-    for (size_t s = 0; s < stages.size(); ++s) {
-        if (stages[s].stage == ShaderStage::Fragment) {
-            fragment = &stages[s];
-            fragmentSpirv = &spirv[s];
-        }
-        if (stages[s].stage != ShaderStage::Vertex) continue;
-        const spirv_cross::Compiler compiler(spirv[s]);
-        for (const auto& output : compiler.get_shader_resources().stage_outputs)
-            if (!compiler.has_decoration(output.id, spv::DecorationBuiltIn))
-                written[compiler.get_decoration(output.id, spv::DecorationLocation)] =
-                    typeOf(compiler.get_type(output.type_id));
-    }
-    if (!fragment) return;
-    const spirv_cross::Compiler compiler(*fragmentSpirv);
-    for (const auto& input : compiler.get_shader_resources().stage_inputs) {
-        if (compiler.has_decoration(input.id, spv::DecorationBuiltIn)) continue;
-        const uint32_t location = compiler.get_decoration(input.id, spv::DecorationLocation);
-        const ShaderType type = typeOf(compiler.get_type(input.type_id));
-        const std::string site = inputDeclarationSite(*fragment, input.name, name);
-        const auto it = written.find(location);
-        if (it == written.end())
-            fail(ErrorCode::ShaderCompilation, site + ": error: fragment input '" + input.name + "' (location " +
-                                                   std::to_string(location) + ") is not written by the vertex stage");
-        const ShaderType& out = it->second;
-        if (out.base != type.base || out.vecSize != type.vecSize || out.columns != type.columns ||
-            out.arraySize != type.arraySize)
-            fail(ErrorCode::ShaderCompilation,
-                 site + ": error: fragment input '" + input.name + "' (location " + std::to_string(location) +
-                     ") is " + glslTypeName(type) + " but the vertex stage writes " + glslTypeName(out));
+void checkStageInterface(const std::vector<VertexInput>& written, const std::vector<VertexInput>& read,
+                         const PreprocessedStage& fragment, const std::string& name) {
+    for (const VertexInput& input : read) {
+        const auto it = std::find_if(written.begin(), written.end(),
+                                     [&](const VertexInput& out) { return out.location == input.location; });
+        if (it != written.end() && it->type == input.type) continue;
+        const std::string problem =
+            it == written.end() ? "is not written by the vertex stage"
+                                : "is " + glslTypeName(input.type) + " but the vertex stage writes " +
+                                      glslTypeName(it->type);
+        fail(ErrorCode::ShaderCompilation, inputDeclarationSite(fragment, input.name, name) +
+                                               ": error: fragment input '" + input.name + "' (location " +
+                                               std::to_string(input.location) + ") " + problem);
     }
 }
 
@@ -138,22 +128,21 @@ std::string inputDeclarationSite(const PreprocessedStage& stage, const std::stri
 
 ShaderReflection reflect(const std::vector<PreprocessedStage>& stages,
                          const std::vector<std::vector<uint32_t>>& spirv, const std::string& name) {
-    checkStageInterface(stages, spirv, name);
     ShaderReflection reflection;
+    std::vector<VertexInput> vertexOutputs, fragmentInputs;
+    const PreprocessedStage* fragment = nullptr;
     for (size_t s = 0; s < stages.size(); ++s) {
         const spirv_cross::Compiler compiler(spirv[s]);
         const spirv_cross::ShaderResources resources = compiler.get_shader_resources();
         const ShaderStageBits bit = stageBit(stages[s].stage);
 
         if (stages[s].stage == ShaderStage::Vertex) {
-            for (const auto& input : resources.stage_inputs) {
-                if (compiler.has_decoration(input.id, spv::DecorationBuiltIn)) continue;
-                reflection.vertexInputs.push_back({input.name,
-                                                   compiler.get_decoration(input.id, spv::DecorationLocation),
-                                                   typeOf(compiler.get_type(input.type_id))});
-            }
+            reflection.vertexInputs = locatedVariables(compiler, resources.stage_inputs);
+            vertexOutputs = locatedVariables(compiler, resources.stage_outputs);
         }
         if (stages[s].stage == ShaderStage::Fragment) {
+            fragment = &stages[s];
+            fragmentInputs = locatedVariables(compiler, resources.stage_inputs);
             for (const auto& output : resources.stage_outputs) {
                 const uint32_t location = compiler.get_decoration(output.id, spv::DecorationLocation);
                 reflection.colorOutputs = std::max(reflection.colorOutputs, location + 1);
@@ -206,6 +195,7 @@ ShaderReflection reflect(const std::vector<PreprocessedStage>& stages,
             }
         }
     }
+    if (fragment) checkStageInterface(vertexOutputs, fragmentInputs, *fragment, name);
 
     auto bySetBinding = [](const auto& a, const auto& b) {
         return std::tie(a.set, a.binding) < std::tie(b.set, b.binding);
