@@ -72,7 +72,6 @@ void CommandList::requireBoundAlive(const char* what) const {
         fail(ErrorCode::InvalidUsage,
              std::string(what) + ": the " + binding + " was destroyed after it was bound; bind it again");
     };
-    if (pipeline_ && !device.isLive(pipelineSerial_)) destroyed("pipeline");
     for (uint32_t slot = 0; slot < vertexSerials_.size(); ++slot)
         if ((boundVertexSlots_ >> slot & 1) && !device.isLive(vertexSerials_[slot]))
             destroyed("buffer at vertex slot " + std::to_string(slot));
@@ -89,7 +88,9 @@ void CommandList::requireBoundAlive(const char* what) const {
 
 const detail::PipelineObject& CommandList::boundPipeline(const char* what) const {
     if (!pipeline_) fail(ErrorCode::InvalidUsage, std::string(what) + " without a bound pipeline");
-    if (!object().device().isLive(pipelineSerial_))
+    // Pushes and binds by name come once per draw: look the pipeline up only when something was destroyed.
+    const detail::DeviceBackend& device = object().device();
+    if (device.destructions() != checkedDestructions_ && !device.isLive(pipelineSerial_))
         fail(ErrorCode::InvalidUsage,
              std::string(what) + ": the pipeline was destroyed after it was bound; bind it again");
     return *pipeline_;
