@@ -48,6 +48,15 @@ struct UniformScene {
         write(*frame, frameOffset, "add", {0.25f, 0.125f, 0.0625f, 0});
         uniforms = ctx.device.createBuffer({data.size(), BufferUsage::Uniform, "uniforms"}, data.data());
     }
+
+    // Binds everything the pipeline reads, Material and Frame from `blocks`, and draws the quad.
+    void draw(CommandList& cmd, const Buffer& blocks) const {
+        cmd.bindPipeline(pipeline);
+        cmd.bindVertexBuffer(0, quad);
+        cmd.bindUniformBuffer("Material", blocks, materialOffset, 96);
+        cmd.bindUniformBuffer("frame", blocks, frameOffset, 16);
+        cmd.draw(6);
+    }
 };
 
 const Pixel kUniformResult = rgba(0.1f + 0.05f + 0.25f, 0.2f + 0.1f + 0.125f, 0.3f + 0.2f + 0.0625f, 1);
@@ -77,11 +86,7 @@ CONFORMANCE_CASE("uniform buffers bound at aligned offsets feed the shader", "[b
     Texture target = ctx.renderTarget(Format::RGBA32_FLOAT, 4, 4);
     ctx.run([&](CommandList& cmd) {
         cmd.beginRenderPass(colorPass(target));
-        cmd.bindPipeline(scene.pipeline);
-        cmd.bindVertexBuffer(0, scene.quad);
-        cmd.bindUniformBuffer("Material", scene.uniforms, scene.materialOffset, 96);
-        cmd.bindUniformBuffer("frame", scene.uniforms, scene.frameOffset, 16);
-        cmd.draw(6);
+        scene.draw(cmd, scene.uniforms);
         cmd.endRenderPass();
     });
     requireImage(target.read(), everywhere(kUniformResult), 1e-6f);
@@ -161,13 +166,7 @@ CONFORMANCE_CASE("binds that change nothing are counted but not issued", "[bindi
     CommandStats stats;
     ctx.run([&](CommandList& cmd) {
         cmd.beginRenderPass(colorPass(target));
-        for (int i = 0; i < 10; ++i) {
-            cmd.bindPipeline(scene.pipeline);
-            cmd.bindVertexBuffer(0, scene.quad);
-            cmd.bindUniformBuffer("Material", scene.uniforms, scene.materialOffset, 96);
-            cmd.bindUniformBuffer("frame", scene.uniforms, scene.frameOffset, 16);
-            cmd.draw(6);
-        }
+        for (int i = 0; i < 10; ++i) scene.draw(cmd, scene.uniforms);
         cmd.endRenderPass();
         stats = cmd.stats();
     });
@@ -190,11 +189,7 @@ CONFORMANCE_CASE("a buffer made in place of a destroyed one is bound afresh", "[
     auto drawWith = [&](const Buffer& uniforms) {
         ctx.run([&](CommandList& cmd) {
             cmd.beginRenderPass(colorPass(target));
-            cmd.bindPipeline(scene.pipeline);
-            cmd.bindVertexBuffer(0, scene.quad);
-            cmd.bindUniformBuffer("Material", uniforms, scene.materialOffset, 96);
-            cmd.bindUniformBuffer("frame", uniforms, scene.frameOffset, 16);
-            cmd.draw(6);
+            scene.draw(cmd, uniforms);
             cmd.endRenderPass();
         });
     };

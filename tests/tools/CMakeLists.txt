@@ -1,5 +1,6 @@
 # The command-line tools, run the way a user runs them.
 set(shaderc $<TARGET_FILE:facet-shaderc>)
+set(tool_environment "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
 
 add_test(NAME tools.shaderc-compiles-every-shader
   COMMAND ${shaderc} --no-cache -I ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/shaders
@@ -17,23 +18,18 @@ add_test(NAME tools.triangle-rejects-unknown-backend
           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 set_tests_properties(tools.shaderc-compiles-every-shader tools.shaderc-reports-the-original-file-and-line
   tools.triangle-opengl-headless tools.triangle-rejects-unknown-backend
-  PROPERTIES LABELS tools ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
+  PROPERTIES LABELS tools ENVIRONMENT "${tool_environment}")
 
-# A real window under Xvfb on each backend: 60+ frames, a resize, and a screenshot from the X server.
+# Real windows under Xvfb on each backend. window-smoke: 60+ frames, a resize, and a screenshot from the X
+# server. viewer-idle: the viewer draws on demand, so with no input it draws no frames.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(backend opengl vulkan)
   add_test(NAME tools.window-smoke-${backend}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/window_smoke.py $<TARGET_FILE:facet-triangle> ${backend})
-  set_tests_properties(tools.window-smoke-${backend} PROPERTIES LABELS "tools;window" TIMEOUT 120
-    ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
-endforeach()
-
-# The windowed viewer draws on demand: no input, no frames.
-foreach(backend opengl vulkan)
   add_test(NAME tools.viewer-idle-${backend}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_idle.py $<TARGET_FILE:facet-viewer> ${backend})
-  set_tests_properties(tools.viewer-idle-${backend} PROPERTIES LABELS "tools;window" TIMEOUT 120
-    ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
+  set_tests_properties(tools.window-smoke-${backend} tools.viewer-idle-${backend}
+    PROPERTIES LABELS "tools;window" TIMEOUT 120 ENVIRONMENT "${tool_environment}")
 endforeach()
 
 add_test(NAME tools.info-describes-every-backend COMMAND $<TARGET_FILE:facet-info>)
@@ -54,7 +50,7 @@ add_test(NAME tools.triangle-vulkan-headless
   COMMAND $<TARGET_FILE:facet-triangle> --backend vulkan --headless --out ${triangle_out}/triangle-vulkan.png)
 set_tests_properties(tools.triangle-vulkan-headless PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "rendered 640x480 to .*triangle-vulkan.png"
-  ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
+  ENVIRONMENT "${tool_environment}")
 set_tests_properties(tools.triangle-opengl-headless tools.triangle-vulkan-headless PROPERTIES FIXTURES_SETUP triangle-images)
 add_test(NAME tools.triangle-images-match
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py ${triangle_out}/triangle-opengl.png
@@ -70,7 +66,7 @@ foreach(backend opengl vulkan)
             --out ${CMAKE_BINARY_DIR}/test-output/default_scene-${backend}.png)
   set_tests_properties(tools.viewer-default-scene-${backend} PROPERTIES LABELS "tools;golden"
     FIXTURES_SETUP default-scene-${backend} PASS_REGULAR_EXPRESSION "wrote .*default_scene-${backend}.png"
-    ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
+    ENVIRONMENT "${tool_environment}")
   add_test(NAME tools.default-scene-matches-golden-${backend}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py ${PROJECT_SOURCE_DIR}/tests/golden/default_scene.png
             ${CMAKE_BINARY_DIR}/test-output/default_scene-${backend}.png 2 0.001 45)
@@ -82,7 +78,7 @@ add_test(NAME tools.viewer-rejects-an-unsupported-sample-count
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-viewer>;--headless;--msaa;3;--size;64x64;--out;${CMAKE_BINARY_DIR}/test-output/msaa3.png"
           "-DEXPECT=MSAA 3x is not supported by this device; supported: 1" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 set_tests_properties(tools.viewer-rejects-an-unsupported-sample-count PROPERTIES LABELS tools
-  ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
+  ENVIRONMENT "${tool_environment}")
 
 add_test(NAME tools.reference-writes-pfm-and-png
   COMMAND $<TARGET_FILE:facet-reference> --size 64x36 --spp 4 --out ${CMAKE_BINARY_DIR}/test-output/reference-tool)

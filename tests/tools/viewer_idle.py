@@ -15,6 +15,13 @@ from xvfb import virtual_display
 IDLE_SECONDS = 5.0
 
 
+def cpu_seconds(pid):
+    """User plus system time of a process: fields 14 and 15 of /proc/PID/stat (12 and 13 after its name)."""
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def main():
     viewer, backend = sys.argv[1], sys.argv[2]
     with virtual_display() as display:
@@ -29,14 +36,9 @@ def main():
                 break
         else:
             sys.exit("viewer_idle: the viewer never went idle:\n" + "".join(output))
-        with open(f"/proc/{app.pid}/stat") as f:
-            before = f.read().rsplit(")", 1)[1].split()
+        before = cpu_seconds(app.pid)
         time.sleep(IDLE_SECONDS)
-        with open(f"/proc/{app.pid}/stat") as f:
-            after = f.read().rsplit(")", 1)[1].split()
-        ticks = os.sysconf("SC_CLK_TCK")
-        # utime and stime are fields 14 and 15 of /proc/PID/stat (12 and 13 after the command name).
-        cpu = (int(after[11]) + int(after[12]) - int(before[11]) - int(before[12])) / ticks
+        cpu = cpu_seconds(app.pid) - before
         app.terminate()
         rest, _ = app.communicate(timeout=30)
         output.append(rest)
