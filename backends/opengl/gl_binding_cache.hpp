@@ -15,17 +15,22 @@ public:
 
     // True when the bind must be issued; the cache then records it as done.
     bool uniformBuffer(GLuint point, GLuint buffer, GLintptr offset, GLsizeiptr size) {
-        if (point >= kPoints) return true;
-        Range& r = uniformBuffers_[point];
-        if (r.buffer == buffer && r.offset == offset && r.size == size) return false;
-        r = {buffer, offset, size};
-        return true;
+        return exchange(uniformBuffers_, point, {buffer, offset, size});
+    }
+    bool storageBuffer(GLuint point, GLuint buffer, GLintptr offset, GLsizeiptr size) {
+        return exchange(storageBuffers_, point, {buffer, offset, size});
     }
     bool texture(GLuint unit, GLuint texture) { return exchange(textures_, unit, texture); }
     bool sampler(GLuint unit, GLuint sampler) { return exchange(samplers_, unit, sampler); }
+    // An image unit holds a texture's mip level; the level is part of what is bound.
+    bool image(GLuint unit, GLuint texture, GLint mip) {
+        return exchange(images_, unit, {texture, GLintptr(mip), 0});
+    }
 
     void objectDeleted() {
         uniformBuffers_.fill({});
+        storageBuffers_.fill({});
+        images_.fill({});
         textures_.fill(0);
         samplers_.fill(0);
         ++deletions_;
@@ -38,14 +43,18 @@ private:
         GLuint buffer = 0;
         GLintptr offset = 0;
         GLsizeiptr size = 0;
+        bool operator==(const Range&) const = default;
     };
-    static bool exchange(std::array<GLuint, kPoints>& slots, GLuint index, GLuint name) {
+    template <class Value>
+    static bool exchange(std::array<Value, kPoints>& slots, GLuint index, const Value& value) {
         if (index >= kPoints) return true;
-        if (slots[index] == name) return false;
-        slots[index] = name;
+        if (slots[index] == value) return false;
+        slots[index] = value;
         return true;
     }
     std::array<Range, kPoints> uniformBuffers_{};
+    std::array<Range, kPoints> storageBuffers_{};
+    std::array<Range, kPoints> images_{}; // texture, mip
     std::array<GLuint, kPoints> textures_{};
     std::array<GLuint, kPoints> samplers_{};
     unsigned long long deletions_ = 0;

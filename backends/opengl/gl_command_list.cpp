@@ -18,6 +18,27 @@ const GLTexture& glTexture(const detail::TextureObject& t) {
     return static_cast<const GLTexture&>(t);
 }
 
+// What must be made visible after incoherent (storage) writes, for the accesses that follow.
+GLbitfield memoryBarrierBits(detail::Accesses access) {
+    using detail::Accesses;
+    GLbitfield bits = 0;
+    if (any(access, Accesses::IndirectRead)) bits |= GL_COMMAND_BARRIER_BIT;
+    if (any(access, Accesses::IndexRead)) bits |= GL_ELEMENT_ARRAY_BARRIER_BIT;
+    if (any(access, Accesses::VertexRead)) bits |= GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT;
+    if (any(access, Accesses::UniformRead)) bits |= GL_UNIFORM_BARRIER_BIT;
+    if (any(access, Accesses::SampledRead)) bits |= GL_TEXTURE_FETCH_BARRIER_BIT;
+    if (any(access, Accesses::StorageRead | Accesses::StorageWrite))
+        bits |= GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                GL_ATOMIC_COUNTER_BARRIER_BIT;
+    if (any(access, Accesses::TransferRead | Accesses::TransferWrite))
+        bits |= GL_BUFFER_UPDATE_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT;
+    if (any(access, Accesses::AttachmentRead | Accesses::AttachmentWrite)) bits |= GL_FRAMEBUFFER_BARRIER_BIT;
+    return bits;
+}
+
+constexpr detail::Stages kShaderStages =
+    detail::Stages::VertexShader | detail::Stages::FragmentShader | detail::Stages::ComputeShader;
+
 } // namespace
 
 GLCommandList::GLCommandList(GLDevice& device, const std::string& name)
@@ -30,9 +51,13 @@ void GLCommandList::releaseApiObject() noexcept {
 void GLCommandList::reset() {
     device_.leaveRenderPass(*this);
     pipeline_ = nullptr;
+    computePipeline_ = nullptr;
+    wroteStorage_ = false;
     vertexBuffers_ = {};
     uniformBuffers_ = {};
+    storageBuffers_ = {};
     textures_ = {};
+    storageImages_ = {};
     indexBuffer_ = {};
     vertexBuffersDirty_ = 0;
     indexBufferDirty_ = resourcesDirty_ = pushDirty_ = false;
@@ -165,10 +190,27 @@ void GLCommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const deta
     resourcesDirty_ = true;
 }
 
+void GLCommandList::bindStorageBuffer(uint32_t set, uint32_t binding, const detail::BufferObject& buffer,
+                                      uint64_t offset, uint64_t size) {
+    storageBuffers_[set][binding] = {glBuffer(buffer).handle(), static_cast<GLintptr>(offset),
+                                     static_cast<GLsizeiptr>(size)};
+    resourcesDirty_ = true;
+}
+
 void GLCommandList::bindTexture(uint32_t set, uint32_t binding, const detail::TextureObject& texture,
                                 const detail::SamplerObject& sampler) {
     textures_[set][binding] = {glTexture(texture).handle(), static_cast<const GLSampler&>(sampler).handle()};
     resourcesDirty_ = true;
+}
+
+void GLCommandList::bindStorageTexture(uint32_t set, uint32_t binding, const detail::TextureObject& texture,
+                                       uint32_t mip) {
+    storageImages_[set][binding] = {glTexture(texture).handle(), static_cast<GLint>(mip)};
+    resourcesDirty_ = true;
+}
+
+void GLCommandList::bindComputePipeline(const detail::ComputePipelineObject& pipeline) {
+    computePipeline_ = &static_cast<const GLComputePipeline&>(pipeline);
 }
 
 void GLCommandList::pushConstants(const void* data, uint32_t size, uint32_t offset) {
@@ -201,20 +243,7 @@ void GLCommandList::flushBindings(uint32_t firstInstance) {
 
     const ShaderReflection& reflection = pipeline_->reflection();
     if (resourcesDirty_) {
-        for (const UniformBlock& block : reflection.uniformBlocks) {
-            const BoundBuffer& b = uniformBuffers_[block.set][block.binding];
-            if (!cache.uniformBuffer(block.glBinding, b.buffer, b.offset, b.size)) continue;
-            glBindBufferRange(GL_UNIFORM_BUFFER, block.glBinding, b.buffer, b.offset, b.size);
-            ++issued.uniformBuffers;
-        }
-        for (const SampledImage& image : reflection.sampledImages) {
-            const BoundTexture& t = textures_[image.set][image.binding];
-            const bool texture = cache.texture(image.glBinding, t.texture);
-            const bool sampler = cache.sampler(image.glBinding, t.sampler);
-            if (texture) glBindTextureUnit(image.glBinding, t.texture);
-            if (sampler) glBindSampler(image.glBinding, t.sampler);
-            if (texture || sampler) ++issued.textures;
-        }
+        flushResources(reflection);
         resourcesDirty_ = false;
     }
     if (pushDirty_ && reflection.pushConstants) {
@@ -223,6 +252,112 @@ void GLCommandList::flushBindings(uint32_t firstInstance) {
         pushDirty_ = false;
     }
     pipeline_->glShader().setBaseInstance(static_cast<GLint>(firstInstance));
+    wroteStorage_ = wroteStorage_ || pipeline_->bindings().writesStorage();
+}
+
+void GLCommandList::flushResources(const ShaderReflection& reflection) {
+    GLBindingCache& cache = device_.bindings();
+    for (const UniformBlock& block : reflection.uniformBlocks) {
+        const BoundBuffer& b = uniformBuffers_[block.set][block.binding];
+        if (!cache.uniformBuffer(block.glBinding, b.buffer, b.offset, b.size)) continue;
+        glBindBufferRange(GL_UNIFORM_BUFFER, block.glBinding, b.buffer, b.offset, b.size);
+        ++issued.uniformBuffers;
+    }
+    for (const StorageBlock& block : reflection.storageBlocks) {
+        const BoundBuffer& b = storageBuffers_[block.set][block.binding];
+        if (!cache.storageBuffer(block.glBinding, b.buffer, b.offset, b.size)) continue;
+        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, block.glBinding, b.buffer, b.offset, b.size);
+        ++issued.storageBuffers;
+    }
+    for (const SampledImage& image : reflection.sampledImages) {
+        const BoundTexture& t = textures_[image.set][image.binding];
+        const bool texture = cache.texture(image.glBinding, t.texture);
+        const bool sampler = cache.sampler(image.glBinding, t.sampler);
+        if (texture) glBindTextureUnit(image.glBinding, t.texture);
+        if (sampler) glBindSampler(image.glBinding, t.sampler);
+        if (texture || sampler) ++issued.textures;
+    }
+    for (const StorageImage& image : reflection.storageImages) {
+        const BoundImage& t = storageImages_[image.set][image.binding];
+        if (!cache.image(image.glBinding, t.texture, t.mip)) continue;
+        // Every layer of an array; the shader's qualifiers, not the unit, restrict the access.
+        const GLboolean layered = image.dimension == ImageDimension::Texture2D ? GL_FALSE : GL_TRUE;
+        glBindImageTexture(image.glBinding, t.texture, t.mip, layered, 0, GL_READ_WRITE,
+                           glFormat(image.format).internalFormat);
+        ++issued.storageTextures;
+    }
+}
+
+void GLCommandList::flushCompute() {
+    glUseProgram(computePipeline_->program());
+    flushResources(computePipeline_->reflection());
+    const auto& push = computePipeline_->reflection().pushConstants;
+    if (push) device_.bindPushConstants(push->glBinding, pushData_.data(), push->size);
+    // The graphics program and its bindings are restored by the next draw.
+    resourcesDirty_ = pushDirty_ = true;
+    wroteStorage_ = wroteStorage_ || computePipeline_->bindings().writesStorage();
+}
+
+void GLCommandList::dispatch(uint32_t x, uint32_t y, uint32_t z) {
+    flushCompute();
+    glDispatchCompute(x, y, z);
+}
+
+void GLCommandList::dispatchIndirect(const detail::BufferObject& arguments, uint64_t offset) {
+    flushCompute();
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, glBuffer(arguments).handle());
+    glDispatchComputeIndirect(static_cast<GLintptr>(offset));
+}
+
+void GLCommandList::drawIndirect(const detail::IndirectDraw& d) {
+    if (pipeline_->glShader().baseInstanceLocation() >= 0)
+        fail(ErrorCode::Unsupported,
+             "pipeline '" + pipeline_->name() +
+                 "' reads gl_InstanceIndex, which indirect draws on this OpenGL driver "
+                 "cannot offset (it lacks GL_ARB_shader_draw_parameters)");
+    flushBindings(0);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, glBuffer(*d.arguments).handle());
+    const auto* offset = reinterpret_cast<const void*>(static_cast<uintptr_t>(d.offset));
+    const auto count = static_cast<GLsizei>(d.drawCount), stride = static_cast<GLsizei>(d.stride);
+    if (d.count) {
+        glBindBuffer(GL_PARAMETER_BUFFER_ARB, glBuffer(*d.count).handle());
+        const auto countOffset = static_cast<GLintptr>(d.countOffset);
+        if (d.indexed)
+            glMultiDrawElementsIndirectCountARB(pipeline_->topology(), indexType_, offset, countOffset, count,
+                                                stride);
+        else
+            glMultiDrawArraysIndirectCountARB(pipeline_->topology(), offset, countOffset, count, stride);
+    } else if (d.indexed) {
+        glMultiDrawElementsIndirect(pipeline_->topology(), indexType_, offset, count, stride);
+    } else {
+        glMultiDrawArraysIndirect(pipeline_->topology(), offset, count, stride);
+    }
+}
+
+void GLCommandList::barrier(const detail::Barrier& b) {
+    // OpenGL orders everything but shader storage and image writes by itself; reads that such writes must
+    // wait for get a barrier too, as nothing else orders them.
+    const bool incoherentWrite = any(b.srcAccess, detail::Accesses::StorageWrite);
+    const bool shaderReads = b.srcAccess == detail::Accesses::None && any(b.srcStages, kShaderStages);
+    if (!incoherentWrite && !shaderReads) return;
+    const GLbitfield bits = memoryBarrierBits(b.dstAccess);
+    if (bits) glMemoryBarrier(bits);
+}
+
+void GLCommandList::fillBuffer(detail::BufferObject& buffer, uint64_t offset, uint64_t size, uint32_t value) {
+    glClearNamedBufferSubData(glBuffer(buffer).handle(), GL_R32UI, static_cast<GLintptr>(offset),
+                              static_cast<GLsizeiptr>(size), GL_RED_INTEGER, GL_UNSIGNED_INT, &value);
+}
+
+void GLCommandList::pushDebugGroup(const std::string& label) {
+    glPushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, static_cast<GLsizei>(label.size()), label.c_str());
+}
+void GLCommandList::popDebugGroup() {
+    glPopDebugGroup();
+}
+void GLCommandList::insertDebugLabel(const std::string& label) {
+    glDebugMessageInsert(GL_DEBUG_SOURCE_APPLICATION, GL_DEBUG_TYPE_MARKER, 0, GL_DEBUG_SEVERITY_NOTIFICATION,
+                         static_cast<GLsizei>(label.size()), label.c_str());
 }
 
 void GLCommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,

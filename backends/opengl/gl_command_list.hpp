@@ -9,6 +9,7 @@
 
 namespace facet::gl {
 
+class GLComputePipeline;
 class GLDevice;
 class GLPipeline;
 
@@ -17,39 +18,21 @@ public:
     GLCommandList(GLDevice& device, const std::string& name);
     ~GLCommandList() override { releaseOnce(); }
 
-    void reset() override;
-    void beginRenderPass(const RenderPassDesc& pass) override;
-    void endRenderPass() override;
-    void setViewport(const Viewport& viewport) override;
-    void setScissor(const Rect& scissor) override;
-    void bindPipeline(const detail::PipelineObject& pipeline) override;
-    void bindVertexBuffer(uint32_t slot, const detail::BufferObject& buffer, uint64_t offset) override;
-    void bindIndexBuffer(const detail::BufferObject& buffer, IndexType type, uint64_t offset) override;
-    void bindUniformBuffer(uint32_t set, uint32_t binding, const detail::BufferObject& buffer,
-                           uint64_t offset, uint64_t size) override;
-    void bindTexture(uint32_t set, uint32_t binding, const detail::TextureObject& texture,
-                     const detail::SamplerObject& sampler) override;
-    void pushConstants(const void* data, uint32_t size, uint32_t offset) override;
-    void draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,
-              uint32_t firstInstance) override;
-    void drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex, int32_t vertexOffset,
-                     uint32_t firstInstance) override;
-    void copyBuffer(const detail::BufferObject& src, uint64_t srcOffset, detail::BufferObject& dst,
-                    uint64_t dstOffset, uint64_t size) override;
-    void copyBufferToTexture(const detail::BufferObject& src, uint64_t srcOffset, detail::TextureObject& dst,
-                             uint32_t mip, uint32_t layer) override;
-    void copyTextureToBuffer(const detail::TextureObject& src, uint32_t mip, uint32_t layer,
-                             detail::BufferObject& dst, uint64_t dstOffset) override;
-    void copyTexture(const detail::TextureObject& src, uint32_t srcMip, uint32_t srcLayer,
-                     detail::TextureObject& dst, uint32_t dstMip, uint32_t dstLayer) override;
-    void generateMips(detail::TextureObject& texture) override;
-    void beginTimer(detail::GpuTimerObject& timer) override;
-    void endTimer(detail::GpuTimerObject& timer) override;
+#define FACET_COMMAND(name, parameters) void name parameters override;
+#include "facet/detail/commands.inc"
+
+    // Whether a command since the last reset wrote through storage: those writes are incoherent in OpenGL,
+    // so the device places a barrier for everything after the list when it is submitted.
+    bool wroteStorage() const noexcept {
+        return wroteStorage_;
+    }
 
 private:
     void releaseApiObject() noexcept override;
     void openRenderPass(const RenderPassDesc& pass);
     void flushBindings(uint32_t firstInstance);
+    void flushResources(const ShaderReflection& reflection);
+    void flushCompute();
 
     struct BoundBuffer {
         GLuint buffer = 0;
@@ -66,15 +49,25 @@ private:
 
     GLDevice& device_;
     const GLPipeline* pipeline_ = nullptr;
+    const GLComputePipeline* computePipeline_ = nullptr;
+    bool wroteStorage_ = false;
 
-    std::array<BoundBuffer, 16> vertexBuffers_{};
+    std::array<BoundBuffer, kMaxVertexBufferSlots> vertexBuffers_{};
     uint32_t vertexBuffersDirty_ = 0;
     BoundBuffer indexBuffer_;
     GLenum indexType_ = GL_UNSIGNED_SHORT;
     bool indexBufferDirty_ = false;
 
-    std::array<std::array<BoundBuffer, 64>, 4> uniformBuffers_{};
-    std::array<std::array<BoundTexture, 64>, 4> textures_{};
+    template <class T>
+    using PerBinding = std::array<std::array<T, kMaxBindingsPerSet>, kMaxBindingSets>;
+    PerBinding<BoundBuffer> uniformBuffers_{};
+    PerBinding<BoundBuffer> storageBuffers_{};
+    PerBinding<BoundTexture> textures_{};
+    struct BoundImage {
+        GLuint texture = 0;
+        GLint mip = 0;
+    };
+    PerBinding<BoundImage> storageImages_{};
     bool resourcesDirty_ = false;
 
     std::array<std::byte, kMaxPushConstantBytes> pushData_{};

@@ -92,6 +92,25 @@ void GLDevice::queryCapabilities() {
     c.limits.maxUniformBufferRange = integer(GL_MAX_UNIFORM_BLOCK_SIZE);
     c.limits.uniformBufferOffsetAlignment = std::max(integer(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT), 1u);
     c.limits.maxPushConstantBytes = kMaxPushConstantBytes;
+    c.limits.maxStorageBufferRange = integer(GL_MAX_SHADER_STORAGE_BLOCK_SIZE);
+    c.limits.storageBufferOffsetAlignment = std::max(integer(GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT), 1u);
+    for (GLuint axis = 0; axis < 3; ++axis) {
+        GLint count = 0, size = 0;
+        glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, axis, &count);
+        glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_SIZE, axis, &size);
+        c.limits.maxComputeWorkGroupCount[axis] = static_cast<uint32_t>(std::max(count, 0));
+        c.limits.maxComputeWorkGroupSize[axis] = static_cast<uint32_t>(std::max(size, 0));
+    }
+    c.limits.maxComputeWorkGroupInvocations = integer(GL_MAX_COMPUTE_WORK_GROUP_INVOCATIONS);
+    c.limits.maxComputeSharedMemoryBytes = integer(GL_MAX_COMPUTE_SHARED_MEMORY_SIZE);
+    // Core since 4.3; the draw count is a GLsizei.
+    c.multiDrawIndirect = true;
+    c.limits.maxDrawIndirectCount = uint32_t(std::numeric_limits<GLsizei>::max());
+    c.drawIndirectCount = GLAD_GL_ARB_indirect_parameters != 0;
+    // OpenGL 4.5 requires image load/store for these formats.
+    for (Format f : {Format::RGBA8_UNORM, Format::RGBA16_FLOAT, Format::RGBA32_FLOAT, Format::R32_FLOAT,
+                     Format::R32_UINT})
+        c.storageFormatMask |= 1u << static_cast<uint32_t>(f);
     if (GLAD_GL_ARB_texture_filter_anisotropic || GLAD_GL_EXT_texture_filter_anisotropic) {
         GLfloat a = 1.0f;
         glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &a);
@@ -138,10 +157,9 @@ void GLDevice::allocateStorage(const std::string& what, const std::function<void
     if (error == GL_NO_ERROR) return;
     release();
     const std::string driver = allocationMessage_.empty() ? "" : " (driver: " + allocationMessage_ + ")";
-    if (error == GL_OUT_OF_MEMORY)
-        fail(ErrorCode::OutOfMemory, "OpenGL: out of memory for " + what + driver);
-    fail(ErrorCode::DeviceFailure, "OpenGL: allocating " + what + " failed with error 0x" +
-                                       std::to_string(error) + driver);
+    if (error == GL_OUT_OF_MEMORY) fail(ErrorCode::OutOfMemory, "OpenGL: out of memory for " + what + driver);
+    fail(ErrorCode::DeviceFailure,
+         "OpenGL: allocating " + what + " failed with error 0x" + std::to_string(error) + driver);
 }
 
 void GLDevice::onDebugMessage(GLenum, GLenum type, GLuint id, GLenum severity, const char* message) {
@@ -202,14 +220,23 @@ std::shared_ptr<const detail::ShaderObject> GLDevice::createShader(const Compile
     return std::make_shared<GLShader>(*this, compiled);
 }
 
+void GLDevice::checkShaderOwner(const Shader* shader, const std::string& pipeline) const {
+    if (dynamic_cast<const GLShader*>(&shader->object()) == nullptr)
+        fail(ErrorCode::InvalidArgument,
+             "pipeline '" + pipeline + "': its shader belongs to another backend");
+    if (&shader->object().device() != this)
+        fail(ErrorCode::InvalidArgument, "pipeline '" + pipeline + "': its shader belongs to another device");
+}
+
 std::shared_ptr<const detail::PipelineObject> GLDevice::createPipeline(const GraphicsPipelineDesc& desc) {
-    if (dynamic_cast<const GLShader*>(&desc.shader->object()) == nullptr)
-        fail(ErrorCode::InvalidArgument,
-             "pipeline '" + desc.name + "': its shader belongs to another backend");
-    if (&desc.shader->object().device() != this)
-        fail(ErrorCode::InvalidArgument,
-             "pipeline '" + desc.name + "': its shader belongs to another device");
+    checkShaderOwner(desc.shader, desc.name);
     return std::make_shared<GLPipeline>(*this, desc);
+}
+
+std::shared_ptr<const detail::ComputePipelineObject>
+GLDevice::createComputePipeline(const ComputePipelineDesc& desc) {
+    checkShaderOwner(desc.shader, desc.name);
+    return std::make_shared<GLComputePipeline>(*this, desc);
 }
 
 std::unique_ptr<detail::CommandListObject> GLDevice::createCommandList(const std::string& name) {
@@ -220,7 +247,10 @@ std::unique_ptr<detail::GpuTimerObject> GLDevice::createGpuTimer(const std::stri
     return std::make_unique<GLTimer>(*this, name);
 }
 
-void GLDevice::submit(detail::CommandListObject&) {
+void GLDevice::submit(detail::CommandListObject& commands) {
+    // Storage writes are incoherent: make them visible to whatever comes after the list (later lists and
+    // host reads), as the end of a Vulkan submission does.
+    if (static_cast<const GLCommandList&>(commands).wroteStorage()) glMemoryBarrier(GL_ALL_BARRIER_BITS);
     // OpenGL ran each command as it was recorded; submitting hands the batch to the driver.
     glFlush();
 }

@@ -5,8 +5,8 @@
 #include "gl_binding_cache.hpp"
 #include "gl_context.hpp"
 
-#include <glad/gl.h>
 #include <functional>
+#include <glad/gl.h>
 #include <map>
 #include <memory>
 #include <vector>
@@ -37,6 +37,8 @@ public:
     std::shared_ptr<const detail::SamplerObject> createSampler(const SamplerDesc& desc) override;
     std::shared_ptr<const detail::ShaderObject> createShader(const CompiledShader& compiled) override;
     std::shared_ptr<const detail::PipelineObject> createPipeline(const GraphicsPipelineDesc& desc) override;
+    std::shared_ptr<const detail::ComputePipelineObject>
+    createComputePipeline(const ComputePipelineDesc& desc) override;
     std::unique_ptr<detail::CommandListObject> createCommandList(const std::string& name) override;
     std::unique_ptr<detail::GpuTimerObject> createGpuTimer(const std::string& name) override;
 
@@ -69,6 +71,7 @@ public:
 
 private:
     void queryCapabilities();
+    void checkShaderOwner(const Shader* shader, const std::string& pipeline) const;
 
     std::unique_ptr<GLContext> context_;
     Capabilities capabilities_;

@@ -5,7 +5,7 @@
 namespace facet::gl {
 
 const GLFormat& glFormat(Format format) {
-    static const std::array<GLFormat, 11> table = {{
+    static const std::array<GLFormat, 12> table = {{
         {GL_NONE, GL_NONE, GL_NONE},
         {GL_R8, GL_RED, GL_UNSIGNED_BYTE},
         {GL_RG8, GL_RG, GL_UNSIGNED_BYTE},
@@ -17,6 +17,7 @@ const GLFormat& glFormat(Format format) {
         {GL_RGBA32F, GL_RGBA, GL_FLOAT},
         {GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT},
         {GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8},
+        {GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT},
     }};
     return table[static_cast<size_t>(format)];
 }

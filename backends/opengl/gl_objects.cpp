@@ -50,7 +50,8 @@ GLBuffer::GLBuffer(GLDevice& device, const BufferDesc& desc, const void* initial
     device.allocateStorage(
         "buffer '" + name() + "' of " + std::to_string(desc.size) + " bytes",
         [&] {
-            glNamedBufferStorage(buffer_, static_cast<GLsizeiptr>(desc.size), initialData, GL_DYNAMIC_STORAGE_BIT);
+            glNamedBufferStorage(buffer_, static_cast<GLsizeiptr>(desc.size), initialData,
+                                 GL_DYNAMIC_STORAGE_BIT);
         },
         [&] { glDeleteBuffers(1, &buffer_); });
     device.label(GL_BUFFER, buffer_, this->name());
@@ -75,7 +76,7 @@ GLTexture::GLTexture(GLDevice& device, const TextureDesc& desc)
     : TextureObject(device, desc), glDevice_(device) {
     const GLFormat& f = glFormat(desc.format);
     const auto width = static_cast<GLsizei>(desc.width), height = static_cast<GLsizei>(desc.height);
-    target_ = desc.samples > 1                             ? GL_TEXTURE_2D_MULTISAMPLE
+    target_ = desc.samples > 1                           ? GL_TEXTURE_2D_MULTISAMPLE
               : desc.type == TextureType::Texture2DArray ? GL_TEXTURE_2D_ARRAY
                                                          : GL_TEXTURE_2D;
     glCreateTextures(target_, 1, &texture_);
@@ -266,6 +267,12 @@ void GLPipeline::applyState() const {
                      hasAny(b.writeMask, ColorMask::B), hasAny(b.writeMask, ColorMask::A));
     }
 }
+
+// ---- GLComputePipeline
+
+GLComputePipeline::GLComputePipeline(GLDevice& device, const ComputePipelineDesc& desc)
+    : ComputePipelineObject(device, desc),
+      shader_(static_cast<const GLShader&>(ComputePipelineObject::shader().object())) {}
 
 // ---- GLTimer
 

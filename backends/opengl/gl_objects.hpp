@@ -99,6 +99,17 @@ private:
     GLenum topology_ = GL_TRIANGLES;
 };
 
+class GLComputePipeline final : public detail::ComputePipelineObject {
+public:
+    GLComputePipeline(GLDevice& device, const ComputePipelineDesc& desc);
+    ~GLComputePipeline() override { releaseOnce(); }
+    GLuint program() const noexcept { return shader_.program(); }
+
+private:
+    void releaseApiObject() noexcept override {}
+    const GLShader& shader_;
+};
+
 class GLTimer final : public detail::GpuTimerObject {
 public:
     GLTimer(GLDevice& device, const std::string& name);

@@ -34,6 +34,40 @@ VkAttachmentStoreOp storeOp(StoreOp op) {
     return op == StoreOp::Store ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
 }
 
+VkPipelineStageFlags2 vkStages(detail::Stages stages) {
+    using detail::Stages;
+    VkPipelineStageFlags2 flags = 0;
+    if (any(stages, Stages::DrawIndirect)) flags |= VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT;
+    if (any(stages, Stages::VertexInput)) flags |= VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT;
+    if (any(stages, Stages::VertexShader)) flags |= VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT;
+    if (any(stages, Stages::FragmentShader)) flags |= VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+    if (any(stages, Stages::ComputeShader)) flags |= VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    if (any(stages, Stages::Transfer)) flags |= VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+    if (any(stages, Stages::Attachments))
+        flags |= VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
+                 VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    return flags;
+}
+
+VkAccessFlags2 vkAccesses(detail::Accesses access) {
+    using detail::Accesses;
+    VkAccessFlags2 flags = 0;
+    if (any(access, Accesses::IndirectRead)) flags |= VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT;
+    if (any(access, Accesses::IndexRead)) flags |= VK_ACCESS_2_INDEX_READ_BIT;
+    if (any(access, Accesses::VertexRead)) flags |= VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT;
+    if (any(access, Accesses::UniformRead)) flags |= VK_ACCESS_2_UNIFORM_READ_BIT;
+    if (any(access, Accesses::SampledRead)) flags |= VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+    if (any(access, Accesses::StorageRead)) flags |= VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+    if (any(access, Accesses::StorageWrite)) flags |= VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+    if (any(access, Accesses::TransferRead)) flags |= VK_ACCESS_2_TRANSFER_READ_BIT;
+    if (any(access, Accesses::TransferWrite)) flags |= VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    if (any(access, Accesses::AttachmentRead))
+        flags |= VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
+    if (any(access, Accesses::AttachmentWrite))
+        flags |= VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    return flags;
+}
+
 // Facet's viewport has its origin at the top-left and NDC +y up: a negative height flips Vulkan's y.
 VkViewport flipped(float x, float y, float width, float height, float minDepth, float maxDepth) {
     return VkViewport{x, y + height, width, -height, minDepth, maxDepth};
@@ -64,19 +98,26 @@ void VKCommandList::begin() {
     VkCommandBufferBeginInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     check(vkBeginCommandBuffer(commands_, &info), "vkBeginCommandBuffer");
+    // Orders this list after everything submitted before it. Within the list, transfers and render passes
+    // end with full barriers, and the hazards of everything else get the barriers Facet's tracking places.
+    fullBarrier(commands_);
     recording_ = true;
     device_.commandListOpened();
     pipeline_ = nullptr;
-    setsShader_ = nullptr;
+    computePipeline_ = nullptr;
+    setsShader_ = {};
     vertexBuffersDirty_ = 0;
     boundVertexBuffers_ = {};
     indexBuffer_ = boundIndexBuffer_ = VK_NULL_HANDLE;
-    indexDirty_ = pushDirty_ = false;
+    indexDirty_ = false;
+    pushDirty_ = {};
     setDirty_ = {};
     offsetsDirty_ = {};
     boundSets_ = {};
     uniformBuffers_ = {};
+    storageBuffers_ = {};
     textures_ = {};
+    storageImages_ = {};
 }
 
 void VKCommandList::submit() {
@@ -104,10 +145,12 @@ VkDescriptorSet VKCommandList::allocateSet(VkDescriptorSetLayout layout) {
         if (currentPool_ == pools_.size()) {
             const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1024},
                                                   {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1024},
-                                                  {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1024}};
+                                                  {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1024},
+                                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 256},
+                                                  {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 256}};
             VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
             info.maxSets = 512;
-            info.poolSizeCount = 3;
+            info.poolSizeCount = static_cast<uint32_t>(std::size(sizes));
             info.pPoolSizes = sizes;
             VkDescriptorPool pool = VK_NULL_HANDLE;
             check(vkCreateDescriptorPool(device_.handle(), &info, nullptr, &pool), "vkCreateDescriptorPool");
@@ -127,7 +170,6 @@ VkDescriptorSet VKCommandList::allocateSet(VkDescriptorSetLayout layout) {
 }
 
 void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
-    fullBarrier(commands_);
     std::vector<VkRenderingAttachmentInfo> colors;
     for (const ColorAttachment& c : pass.colors) {
         VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -211,15 +253,28 @@ void VKCommandList::bindIndexBuffer(const detail::BufferObject& buffer, IndexTyp
     indexDirty_ = true;
 }
 
+void VKCommandList::setsChanged(uint32_t set) {
+    for (auto& dirty : setDirty_) dirty[set] = true;
+}
+
 void VKCommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const detail::BufferObject& buffer,
                                       uint64_t offset, uint64_t size) {
     VkDescriptorBufferInfo& bound = uniformBuffers_[set][binding];
     const VkDescriptorBufferInfo next{vkBuffer(buffer).handle(), offset, size};
     if (bound.buffer != next.buffer || bound.range != next.range)
-        setDirty_[set] = true;
+        setsChanged(set);
     else if (bound.offset != next.offset)
-        offsetsDirty_[set] = true;
+        for (auto& dirty : offsetsDirty_) dirty[set] = true;
     bound = next;
+}
+
+void VKCommandList::bindStorageBuffer(uint32_t set, uint32_t binding, const detail::BufferObject& buffer,
+                                      uint64_t offset, uint64_t size) {
+    VkDescriptorBufferInfo& bound = storageBuffers_[set][binding];
+    const VkDescriptorBufferInfo next{vkBuffer(buffer).handle(), offset, size};
+    if (bound.buffer == next.buffer && bound.offset == next.offset && bound.range == next.range) return;
+    bound = next;
+    setsChanged(set);
 }
 
 void VKCommandList::bindTexture(uint32_t set, uint32_t binding, const detail::TextureObject& texture,
@@ -229,12 +284,103 @@ void VKCommandList::bindTexture(uint32_t set, uint32_t binding, const detail::Te
                                      vkTexture(texture).sampledView(), VK_IMAGE_LAYOUT_GENERAL};
     if (bound.sampler == next.sampler && bound.imageView == next.imageView) return;
     bound = next;
-    setDirty_[set] = true;
+    setsChanged(set);
+}
+
+void VKCommandList::bindStorageTexture(uint32_t set, uint32_t binding, const detail::TextureObject& texture,
+                                       uint32_t mip) {
+    VkDescriptorImageInfo& bound = storageImages_[set][binding];
+    const VkDescriptorImageInfo next{VK_NULL_HANDLE, vkTexture(texture).storageView(mip),
+                                     VK_IMAGE_LAYOUT_GENERAL};
+    if (bound.imageView == next.imageView) return;
+    bound = next;
+    setsChanged(set);
+}
+
+void VKCommandList::bindComputePipeline(const detail::ComputePipelineObject& pipeline) {
+    const auto& p = static_cast<const VKComputePipeline&>(pipeline);
+    if (&p == computePipeline_) return;
+    computePipeline_ = &p;
+    computePipelineDirty_ = true;
 }
 
 void VKCommandList::pushConstants(const void* data, uint32_t size, uint32_t offset) {
     std::memcpy(pushData_.data() + offset, data, size);
-    pushDirty_ = true;
+    pushDirty_ = {true, true};
+}
+
+void VKCommandList::flushSets(BindPoint point, const VKShader& shader, const ShaderReflection& reflection) {
+    const VkPipelineBindPoint bindPoint =
+        point == kGraphics ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
+    auto& setDirty = setDirty_[point];
+    auto& offsetsDirty = offsetsDirty_[point];
+    auto& boundSets = boundSets_[point];
+    const bool dynamic = shader.dynamicUniforms();
+    for (uint32_t set = 0; set < shader.setCount(); ++set) {
+        const bool newSet = setDirty[set] || (offsetsDirty[set] && !dynamic) || !boundSets[set];
+        if (!newSet && !offsetsDirty[set]) continue;
+        std::array<uint32_t, kMaxBindingsPerSet> offsets{};
+        uint32_t offsetCount = 0;
+        if (dynamic)
+            for (const UniformBlock& b : reflection.uniformBlocks)
+                if (b.set == set) offsets[offsetCount++] = uint32_t(uniformBuffers_[set][b.binding].offset);
+        if (newSet) {
+            boundSets[set] = allocateSet(shader.setLayout(set));
+            std::array<VkDescriptorBufferInfo, kMaxBindingsPerSet> buffers{};
+            std::vector<VkWriteDescriptorSet> writes;
+            auto write = [&](uint32_t binding, VkDescriptorType type) -> VkWriteDescriptorSet& {
+                VkWriteDescriptorSet& w =
+                    writes.emplace_back(VkWriteDescriptorSet{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
+                w.dstSet = boundSets[set];
+                w.dstBinding = binding;
+                w.descriptorCount = 1;
+                w.descriptorType = type;
+                return w;
+            };
+            for (const UniformBlock& b : reflection.uniformBlocks) {
+                if (b.set != set) continue;
+                VkDescriptorBufferInfo& info = buffers[writes.size()];
+                info = uniformBuffers_[set][b.binding];
+                if (dynamic) info.offset = 0;
+                write(b.binding,
+                      dynamic ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)
+                    .pBufferInfo = &info;
+                ++issued.uniformBuffers;
+            }
+            for (const StorageBlock& b : reflection.storageBlocks) {
+                if (b.set != set) continue;
+                VkDescriptorBufferInfo& info = buffers[writes.size()];
+                info = storageBuffers_[set][b.binding];
+                write(b.binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER).pBufferInfo = &info;
+                ++issued.storageBuffers;
+            }
+            for (const SampledImage& i : reflection.sampledImages) {
+                if (i.set != set) continue;
+                write(i.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER).pImageInfo =
+                    &textures_[set][i.binding];
+                ++issued.textures;
+            }
+            for (const StorageImage& i : reflection.storageImages) {
+                if (i.set != set) continue;
+                write(i.binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE).pImageInfo =
+                    &storageImages_[set][i.binding];
+                ++issued.storageTextures;
+            }
+            vkUpdateDescriptorSets(device_.handle(), static_cast<uint32_t>(writes.size()), writes.data(), 0,
+                                   nullptr);
+        } else {
+            issued.uniformBuffers += offsetCount; // the same set, new dynamic offsets
+        }
+        vkCmdBindDescriptorSets(commands_, bindPoint, shader.layout(), set, 1, &boundSets[set], offsetCount,
+                                offsets.data());
+        ++issued.descriptorSets;
+        setDirty[set] = offsetsDirty[set] = false;
+    }
+    if (pushDirty_[point] && reflection.pushConstants) {
+        vkCmdPushConstants(commands_, shader.layout(), shader.pushConstantStages(), 0,
+                           reflection.pushConstants->size, pushData_.data());
+        pushDirty_[point] = false;
+    }
 }
 
 void VKCommandList::flushBindings() {
@@ -244,67 +390,14 @@ void VKCommandList::flushBindings() {
         ++issued.pipelines;
         // Sets bound under an incompatible layout are disturbed; those under a compatible one stay valid.
         for (uint32_t set = 0; set < VKShader::kMaxSets; ++set)
-            if (!setsShader_ || setsShader_->layoutPrefix(set) != shader.layoutPrefix(set))
-                setDirty_[set] = true;
-        setsShader_ = &shader;
-        pushDirty_ = true;
+            if (!setsShader_[kGraphics] ||
+                setsShader_[kGraphics]->layoutPrefix(set) != shader.layoutPrefix(set))
+                setDirty_[kGraphics][set] = true;
+        setsShader_[kGraphics] = &shader;
+        pushDirty_[kGraphics] = true;
         pipelineDirty_ = false;
     }
-    const ShaderReflection& reflection = pipeline_->reflection();
-    const bool dynamic = shader.dynamicUniforms();
-    for (uint32_t set = 0; set < shader.setCount(); ++set) {
-        const bool newSet = setDirty_[set] || (offsetsDirty_[set] && !dynamic) || !boundSets_[set];
-        if (!newSet && !offsetsDirty_[set]) continue;
-        std::array<uint32_t, 64> offsets{};
-        uint32_t offsetCount = 0;
-        if (dynamic)
-            for (const UniformBlock& b : reflection.uniformBlocks)
-                if (b.set == set) offsets[offsetCount++] = uint32_t(uniformBuffers_[set][b.binding].offset);
-        if (newSet) {
-            boundSets_[set] = allocateSet(shader.setLayout(set));
-            std::array<VkDescriptorBufferInfo, 64> buffers{};
-            std::vector<VkWriteDescriptorSet> writes;
-            for (const UniformBlock& b : reflection.uniformBlocks) {
-                if (b.set != set) continue;
-                VkDescriptorBufferInfo& info = buffers[writes.size()];
-                info = uniformBuffers_[set][b.binding];
-                if (dynamic) info.offset = 0;
-                VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-                w.dstSet = boundSets_[set];
-                w.dstBinding = b.binding;
-                w.descriptorCount = 1;
-                w.descriptorType =
-                    dynamic ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-                w.pBufferInfo = &info;
-                writes.push_back(w);
-                ++issued.uniformBuffers;
-            }
-            for (const SampledImage& s : reflection.sampledImages) {
-                if (s.set != set) continue;
-                VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-                w.dstSet = boundSets_[set];
-                w.dstBinding = s.binding;
-                w.descriptorCount = 1;
-                w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-                w.pImageInfo = &textures_[set][s.binding];
-                writes.push_back(w);
-                ++issued.textures;
-            }
-            vkUpdateDescriptorSets(device_.handle(), static_cast<uint32_t>(writes.size()), writes.data(), 0,
-                                   nullptr);
-        } else {
-            issued.uniformBuffers += offsetCount; // the same set, new dynamic offsets
-        }
-        vkCmdBindDescriptorSets(commands_, VK_PIPELINE_BIND_POINT_GRAPHICS, shader.layout(), set, 1,
-                                &boundSets_[set], offsetCount, offsets.data());
-        ++issued.descriptorSets;
-        setDirty_[set] = offsetsDirty_[set] = false;
-    }
-    if (pushDirty_ && reflection.pushConstants) {
-        vkCmdPushConstants(commands_, shader.layout(), shader.pushConstantStages(), 0,
-                           reflection.pushConstants->size, pushData_.data());
-        pushDirty_ = false;
-    }
+    flushSets(kGraphics, shader, pipeline_->reflection());
     for (uint32_t slots = vertexBuffersDirty_; slots; slots &= slots - 1) {
         const auto slot = static_cast<uint32_t>(std::countr_zero(slots));
         if (boundVertexBuffers_[slot] == vertexBuffers_[slot]) continue;
@@ -323,6 +416,22 @@ void VKCommandList::flushBindings() {
     indexDirty_ = false;
 }
 
+void VKCommandList::flushCompute() {
+    const VKShader& shader = computePipeline_->vkShader();
+    if (computePipelineDirty_) {
+        vkCmdBindPipeline(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, computePipeline_->handle());
+        ++issued.pipelines;
+        for (uint32_t set = 0; set < VKShader::kMaxSets; ++set)
+            if (!setsShader_[kCompute] ||
+                setsShader_[kCompute]->layoutPrefix(set) != shader.layoutPrefix(set))
+                setDirty_[kCompute][set] = true;
+        setsShader_[kCompute] = &shader;
+        pushDirty_[kCompute] = true;
+        computePipelineDirty_ = false;
+    }
+    flushSets(kCompute, shader, computePipeline_->reflection());
+}
+
 void VKCommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,
                          uint32_t firstInstance) {
     flushBindings();
@@ -333,6 +442,62 @@ void VKCommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uin
                                 int32_t vertexOffset, uint32_t firstInstance) {
     flushBindings();
     vkCmdDrawIndexed(commands_, indexCount, instanceCount, firstIndex, vertexOffset, firstInstance);
+}
+
+void VKCommandList::drawIndirect(const detail::IndirectDraw& d) {
+    flushBindings();
+    const VkBuffer arguments = vkBuffer(*d.arguments).handle();
+    if (d.count) {
+        const VkBuffer count = vkBuffer(*d.count).handle();
+        if (d.indexed)
+            vkCmdDrawIndexedIndirectCount(commands_, arguments, d.offset, count, d.countOffset, d.drawCount,
+                                          d.stride);
+        else
+            vkCmdDrawIndirectCount(commands_, arguments, d.offset, count, d.countOffset, d.drawCount,
+                                   d.stride);
+    } else if (d.indexed) {
+        vkCmdDrawIndexedIndirect(commands_, arguments, d.offset, d.drawCount, d.stride);
+    } else {
+        vkCmdDrawIndirect(commands_, arguments, d.offset, d.drawCount, d.stride);
+    }
+}
+
+void VKCommandList::dispatch(uint32_t x, uint32_t y, uint32_t z) {
+    flushCompute();
+    vkCmdDispatch(commands_, x, y, z);
+}
+
+void VKCommandList::dispatchIndirect(const detail::BufferObject& arguments, uint64_t offset) {
+    flushCompute();
+    vkCmdDispatchIndirect(commands_, vkBuffer(arguments).handle(), offset);
+}
+
+void VKCommandList::barrier(const detail::Barrier& b) {
+    VkMemoryBarrier2 memory{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    memory.srcStageMask = vkStages(b.srcStages);
+    memory.srcAccessMask = vkAccesses(b.srcAccess);
+    memory.dstStageMask = vkStages(b.dstStages);
+    memory.dstAccessMask = vkAccesses(b.dstAccess);
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.memoryBarrierCount = 1;
+    dependency.pMemoryBarriers = &memory;
+    vkCmdPipelineBarrier2(commands_, &dependency);
+}
+
+void VKCommandList::fillBuffer(detail::BufferObject& buffer, uint64_t offset, uint64_t size, uint32_t value) {
+    fullBarrier(commands_);
+    vkCmdFillBuffer(commands_, vkBuffer(buffer).handle(), offset, size, value);
+    fullBarrier(commands_);
+}
+
+void VKCommandList::pushDebugGroup(const std::string& label) {
+    device_.beginLabel(commands_, label);
+}
+void VKCommandList::popDebugGroup() {
+    device_.endLabel(commands_);
+}
+void VKCommandList::insertDebugLabel(const std::string& label) {
+    device_.insertLabel(commands_, label);
 }
 
 void VKCommandList::copyBuffer(const detail::BufferObject& src, uint64_t srcOffset, detail::BufferObject& dst,

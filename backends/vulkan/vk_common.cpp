@@ -84,6 +84,8 @@ VkFormat vkFormat(Format format) {
         return VK_FORMAT_D32_SFLOAT;
     case Format::D24_UNORM_S8_UINT:
         return VK_FORMAT_D24_UNORM_S8_UINT;
+    case Format::R32_UINT:
+        return VK_FORMAT_R32_UINT;
     }
     return VK_FORMAT_UNDEFINED;
 }

@@ -185,6 +185,14 @@ void VKDevice::createInstance(const DeviceDesc& desc) {
     if (result != VK_SUCCESS)
         fail(ErrorCode::BackendUnavailable,
              std::string("Vulkan: vkCreateInstance failed with ") + resultName(result));
+    if (debugUtils_) {
+        cmdBeginLabel_ = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
+            vkGetInstanceProcAddr(instance_, "vkCmdBeginDebugUtilsLabelEXT"));
+        cmdEndLabel_ = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
+            vkGetInstanceProcAddr(instance_, "vkCmdEndDebugUtilsLabelEXT"));
+        cmdInsertLabel_ = reinterpret_cast<PFN_vkCmdInsertDebugUtilsLabelEXT>(
+            vkGetInstanceProcAddr(instance_, "vkCmdInsertDebugUtilsLabelEXT"));
+    }
     if (validation && debugUtils_) {
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
@@ -270,6 +278,12 @@ void VKDevice::createDevice(bool needsSwapchain) {
     want.pNext = &want12;
     anisotropy_ = has.features.samplerAnisotropy;
     want.features.samplerAnisotropy = has.features.samplerAnisotropy;
+    // Optional features Capabilities reports: indirect draws, and storage writes outside compute shaders.
+    want.features.multiDrawIndirect = multiDrawIndirect_ = has.features.multiDrawIndirect;
+    want.features.drawIndirectFirstInstance = has.features.drawIndirectFirstInstance;
+    want.features.fragmentStoresAndAtomics = has.features.fragmentStoresAndAtomics;
+    want.features.vertexPipelineStoresAndAtomics = has.features.vertexPipelineStoresAndAtomics;
+    want12.drawIndirectCount = drawIndirectCount_ = has12.drawIndirectCount;
     shaderFloat16_ = has12.shaderFloat16;
     want12.shaderFloat16 = has12.shaderFloat16;
 
@@ -299,8 +313,10 @@ void VKDevice::createDevice(bool needsSwapchain) {
 
 void VKDevice::queryCapabilities() {
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
-    VkPhysicalDeviceMaintenance3Properties maintenance3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
-    VkPhysicalDeviceMaintenance4Properties maintenance4{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES};
+    VkPhysicalDeviceMaintenance3Properties maintenance3{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+    VkPhysicalDeviceMaintenance4Properties maintenance4{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES};
     VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
     props2.pNext = &driver;
     driver.pNext = &maintenance3;
@@ -318,7 +334,8 @@ void VKDevice::queryCapabilities() {
     VkPhysicalDeviceMemoryProperties memory{};
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory);
     VkDeviceSize largestHeap = 0;
-    for (uint32_t i = 0; i < memory.memoryHeapCount; ++i) largestHeap = std::max(largestHeap, memory.memoryHeaps[i].size);
+    for (uint32_t i = 0; i < memory.memoryHeapCount; ++i)
+        largestHeap = std::max(largestHeap, memory.memoryHeaps[i].size);
     c.limits.maxBufferSize =
         std::min({maintenance4.maxBufferSize, maintenance3.maxMemoryAllocationSize, largestHeap});
     c.limits.maxTextureArrayLayers = l.maxImageArrayLayers;
@@ -329,6 +346,18 @@ void VKDevice::queryCapabilities() {
         static_cast<uint32_t>(std::max<VkDeviceSize>(l.minUniformBufferOffsetAlignment, 1));
     c.limits.maxPushConstantBytes = std::min(l.maxPushConstantsSize, kMaxPushConstantBytes);
     c.limits.maxSamplerAnisotropy = anisotropy_ ? l.maxSamplerAnisotropy : 1.0f;
+    c.limits.maxStorageBufferRange = l.maxStorageBufferRange;
+    c.limits.storageBufferOffsetAlignment =
+        static_cast<uint32_t>(std::max<VkDeviceSize>(l.minStorageBufferOffsetAlignment, 1));
+    for (uint32_t axis = 0; axis < 3; ++axis) {
+        c.limits.maxComputeWorkGroupCount[axis] = l.maxComputeWorkGroupCount[axis];
+        c.limits.maxComputeWorkGroupSize[axis] = l.maxComputeWorkGroupSize[axis];
+    }
+    c.limits.maxComputeWorkGroupInvocations = l.maxComputeWorkGroupInvocations;
+    c.limits.maxComputeSharedMemoryBytes = l.maxComputeSharedMemorySize;
+    c.multiDrawIndirect = multiDrawIndirect_;
+    c.drawIndirectCount = drawIndirectCount_;
+    c.limits.maxDrawIndirectCount = multiDrawIndirect_ ? l.maxDrawIndirectCount : 1;
     uint32_t familyCount = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
     std::vector<VkQueueFamilyProperties> families(familyCount);
@@ -340,6 +369,12 @@ void VKDevice::queryCapabilities() {
     timestampPeriod_ = l.timestampPeriod;
 
     for (Format format : kAllFormats) {
+        VkFormatProperties features;
+        vkGetPhysicalDeviceFormatProperties(physical_, vkFormat(format), &features);
+        VkFormatFeatureFlags storage = VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT;
+        if (formatInfo(format).isInteger) storage |= VK_FORMAT_FEATURE_STORAGE_IMAGE_ATOMIC_BIT;
+        if (!isDepthFormat(format) && (features.optimalTilingFeatures & storage) == storage)
+            c.storageFormatMask |= 1u << static_cast<uint32_t>(format);
         const bool depth = isDepthFormat(format);
         VkImageFormatProperties image{};
         const VkImageUsageFlags usage =
@@ -425,6 +460,24 @@ void VKDevice::name(VkObjectType type, uint64_t handle, const std::string& text)
     info.objectHandle = handle;
     info.pObjectName = text.c_str();
     setName(device_, &info);
+}
+
+void VKDevice::beginLabel(VkCommandBuffer commands, const std::string& label) const {
+    if (!cmdBeginLabel_) return;
+    VkDebugUtilsLabelEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
+    info.pLabelName = label.c_str();
+    cmdBeginLabel_(commands, &info);
+}
+
+void VKDevice::endLabel(VkCommandBuffer commands) const {
+    if (cmdEndLabel_) cmdEndLabel_(commands);
+}
+
+void VKDevice::insertLabel(VkCommandBuffer commands, const std::string& label) const {
+    if (!cmdInsertLabel_) return;
+    VkDebugUtilsLabelEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
+    info.pLabelName = label.c_str();
+    cmdInsertLabel_(commands, &info);
 }
 
 void VKDevice::onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -607,14 +660,23 @@ std::shared_ptr<const detail::ShaderObject> VKDevice::createShader(const Compile
     return std::make_shared<VKShader>(*this, compiled);
 }
 
+void VKDevice::checkShaderOwner(const Shader* shader, const std::string& pipeline) const {
+    if (dynamic_cast<const VKShader*>(&shader->object()) == nullptr)
+        fail(ErrorCode::InvalidArgument,
+             "pipeline '" + pipeline + "': its shader belongs to another backend");
+    if (&shader->object().device() != this)
+        fail(ErrorCode::InvalidArgument, "pipeline '" + pipeline + "': its shader belongs to another device");
+}
+
 std::shared_ptr<const detail::PipelineObject> VKDevice::createPipeline(const GraphicsPipelineDesc& desc) {
-    if (dynamic_cast<const VKShader*>(&desc.shader->object()) == nullptr)
-        fail(ErrorCode::InvalidArgument,
-             "pipeline '" + desc.name + "': its shader belongs to another backend");
-    if (&desc.shader->object().device() != this)
-        fail(ErrorCode::InvalidArgument,
-             "pipeline '" + desc.name + "': its shader belongs to another device");
+    checkShaderOwner(desc.shader, desc.name);
     return std::make_shared<VKPipeline>(*this, desc);
+}
+
+std::shared_ptr<const detail::ComputePipelineObject>
+VKDevice::createComputePipeline(const ComputePipelineDesc& desc) {
+    checkShaderOwner(desc.shader, desc.name);
+    return std::make_shared<VKComputePipeline>(*this, desc);
 }
 
 std::unique_ptr<detail::CommandListObject> VKDevice::createCommandList(const std::string& name) {

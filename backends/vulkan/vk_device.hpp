@@ -33,6 +33,8 @@ public:
     std::shared_ptr<const detail::SamplerObject> createSampler(const SamplerDesc& desc) override;
     std::shared_ptr<const detail::ShaderObject> createShader(const CompiledShader& compiled) override;
     std::shared_ptr<const detail::PipelineObject> createPipeline(const GraphicsPipelineDesc& desc) override;
+    std::shared_ptr<const detail::ComputePipelineObject>
+    createComputePipeline(const ComputePipelineDesc& desc) override;
     std::unique_ptr<detail::CommandListObject> createCommandList(const std::string& name) override;
     std::unique_ptr<detail::GpuTimerObject> createGpuTimer(const std::string& name) override;
 
@@ -67,11 +69,16 @@ public:
     void commandListClosed() noexcept { --openCommandLists_; }
 
     void name(VkObjectType type, uint64_t handle, const std::string& text) const;
+    // VK_EXT_debug_utils labels in command buffers; no-ops without the extension.
+    void beginLabel(VkCommandBuffer commands, const std::string& label) const;
+    void endLabel(VkCommandBuffer commands) const;
+    void insertLabel(VkCommandBuffer commands, const std::string& label) const;
     void onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                              VkDebugUtilsMessageTypeFlagsEXT type, const char* message);
 
 private:
     void createInstance(const DeviceDesc& desc);
+    void checkShaderOwner(const Shader* shader, const std::string& pipeline) const;
     void choosePhysicalDevice(bool needsPresent);
     void createDevice(bool needsSwapchain);
     void queryCapabilities();
@@ -90,7 +97,12 @@ private:
     VkPipelineCache pipelineCache_ = VK_NULL_HANDLE;
     std::filesystem::path pipelineCachePath_;
     bool debugUtils_ = false;
+    PFN_vkCmdBeginDebugUtilsLabelEXT cmdBeginLabel_ = nullptr;
+    PFN_vkCmdEndDebugUtilsLabelEXT cmdEndLabel_ = nullptr;
+    PFN_vkCmdInsertDebugUtilsLabelEXT cmdInsertLabel_ = nullptr;
     bool anisotropy_ = false;
+    bool multiDrawIndirect_ = false;
+    bool drawIndirectCount_ = false;
     bool shaderFloat16_ = false;
     uint32_t maxDynamicUniformBuffers_ = 0;
     float timestampPeriod_ = 1.0f;

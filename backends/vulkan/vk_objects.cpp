@@ -16,6 +16,7 @@ VkBufferUsageFlags bufferUsage(BufferUsage usage) {
     if (hasAny(usage, BufferUsage::Index)) flags |= VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
     if (hasAny(usage, BufferUsage::Uniform)) flags |= VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
     if (hasAny(usage, BufferUsage::Storage)) flags |= VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    if (hasAny(usage, BufferUsage::Indirect)) flags |= VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
     return flags;
 }
 
@@ -112,6 +113,7 @@ VKTexture::VKTexture(VKDevice& device, const TextureDesc& desc)
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     if (hasAny(desc.usage, TextureUsage::Sampled)) info.usage |= VK_IMAGE_USAGE_SAMPLED_BIT;
+    if (hasAny(desc.usage, TextureUsage::Storage)) info.usage |= VK_IMAGE_USAGE_STORAGE_BIT;
     if (hasAny(desc.usage, TextureUsage::RenderTarget))
         info.usage |= isDepthFormat(desc.format) ? VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT
                                                  : VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
@@ -173,10 +175,26 @@ VkImageView VKTexture::attachmentView(uint32_t mip, uint32_t layer) const {
     return handle;
 }
 
+VkImageView VKTexture::storageView(uint32_t mip) const {
+    auto it = storageViews_.find(mip);
+    if (it != storageViews_.end()) return it->second;
+    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    view.image = image_;
+    view.viewType =
+        desc().type == TextureType::Texture2DArray ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+    view.format = vkFormat(desc().format);
+    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 1, 0, desc().layers};
+    VkImageView handle = VK_NULL_HANDLE;
+    check(vkCreateImageView(vkDevice_.handle(), &view, nullptr, &handle), "vkCreateImageView");
+    storageViews_.emplace(mip, handle);
+    return handle;
+}
+
 void VKTexture::releaseApiObject() noexcept {
     VKDevice& device = vkDevice_;
     std::vector<VkImageView> views;
     for (const auto& [key, v] : attachmentViews_) views.push_back(v);
+    for (const auto& [key, v] : storageViews_) views.push_back(v);
     if (sampledView_) views.push_back(sampledView_);
     const VkImage image = ownsImage_ ? image_ : VK_NULL_HANDLE;
     vkDevice_.destroyLater([&device, views, image, allocation = allocation_] {
@@ -297,21 +315,16 @@ VKShader::VKShader(VKDevice& device, const CompiledShader& compiled)
         const VkDescriptorType uniformType =
             dynamicUniforms_ ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
         std::array<std::vector<VkDescriptorSetLayoutBinding>, kMaxSets> bindings;
-        for (const UniformBlock& b : r.uniformBlocks) {
-            if (b.set >= kMaxSets)
-                fail(ErrorCode::Unsupported,
-                     name() + ": descriptor set " + std::to_string(b.set) + " is beyond 3");
-            bindings[b.set].push_back({b.binding, uniformType, 1, stageFlags(b.stages), nullptr});
-            setCount_ = std::max(setCount_, b.set + 1);
-        }
-        for (const SampledImage& s : r.sampledImages) {
-            if (s.set >= kMaxSets)
-                fail(ErrorCode::Unsupported,
-                     name() + ": descriptor set " + std::to_string(s.set) + " is beyond 3");
-            bindings[s.set].push_back(
-                {s.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stageFlags(s.stages), nullptr});
-            setCount_ = std::max(setCount_, s.set + 1);
-        }
+        auto add = [&](const auto& resources, VkDescriptorType type) {
+            for (const auto& res : resources) {
+                bindings[res.set].push_back({res.binding, type, 1, stageFlags(res.stages), nullptr});
+                setCount_ = std::max(setCount_, res.set + 1);
+            }
+        };
+        add(r.uniformBlocks, uniformType);
+        add(r.sampledImages, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+        add(r.storageBlocks, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+        add(r.storageImages, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
         for (uint32_t set = 0; set < setCount_; ++set) {
             VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
             info.bindingCount = static_cast<uint32_t>(bindings[set].size());
@@ -464,6 +477,28 @@ VKPipeline::VKPipeline(VKDevice& device, const GraphicsPipelineDesc& desc)
 }
 
 void VKPipeline::releaseApiObject() noexcept {
+    VKDevice& device = vkDevice_;
+    vkDevice_.destroyLater(
+        [&device, pipeline = pipeline_] { vkDestroyPipeline(device.handle(), pipeline, nullptr); });
+}
+
+// ---- VKComputePipeline
+
+VKComputePipeline::VKComputePipeline(VKDevice& device, const ComputePipelineDesc& desc)
+    : ComputePipelineObject(device, desc), vkDevice_(device),
+      shader_(static_cast<const VKShader&>(ComputePipelineObject::shader().object())) {
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    info.stage.module = shader_.modules().front().second;
+    info.stage.pName = "main";
+    info.layout = shader_.layout();
+    check(vkCreateComputePipelines(device.handle(), device.pipelineCache(), 1, &info, nullptr, &pipeline_),
+          "vkCreateComputePipelines");
+    device.name(VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_), name());
+}
+
+void VKComputePipeline::releaseApiObject() noexcept {
     VKDevice& device = vkDevice_;
     vkDevice_.destroyLater(
         [&device, pipeline = pipeline_] { vkDestroyPipeline(device.handle(), pipeline, nullptr); });

@@ -41,6 +41,8 @@ public:
     VkImageView sampledView() const noexcept { return sampledView_; }
     // A view of one mip level of one layer, made on first use.
     VkImageView attachmentView(uint32_t mip, uint32_t layer) const;
+    // A view of one mip level with every layer, for storage access; made on first use.
+    VkImageView storageView(uint32_t mip) const;
 
 private:
     void releaseApiObject() noexcept override;
@@ -51,6 +53,7 @@ private:
     Allocation allocation_;
     VkImageView sampledView_ = VK_NULL_HANDLE;
     mutable std::map<std::pair<uint32_t, uint32_t>, VkImageView> attachmentViews_;
+    mutable std::map<uint32_t, VkImageView> storageViews_;
 };
 
 class VKSampler final : public detail::SamplerObject {
@@ -67,7 +70,7 @@ private:
 
 class VKShader final : public detail::ShaderObject {
 public:
-    static constexpr uint32_t kMaxSets = 4;
+    static constexpr uint32_t kMaxSets = kMaxBindingSets;
     VKShader(VKDevice& device, const CompiledShader& compiled);
     ~VKShader() override { releaseOnce(); }
     const std::vector<std::pair<VkShaderStageFlagBits, VkShaderModule>>& modules() const noexcept {
@@ -100,6 +103,20 @@ class VKPipeline final : public detail::PipelineObject {
 public:
     VKPipeline(VKDevice& device, const GraphicsPipelineDesc& desc);
     ~VKPipeline() override { releaseOnce(); }
+    VkPipeline handle() const noexcept { return pipeline_; }
+    const VKShader& vkShader() const noexcept { return shader_; }
+
+private:
+    void releaseApiObject() noexcept override;
+    VKDevice& vkDevice_;
+    const VKShader& shader_;
+    VkPipeline pipeline_ = VK_NULL_HANDLE;
+};
+
+class VKComputePipeline final : public detail::ComputePipelineObject {
+public:
+    VKComputePipeline(VKDevice& device, const ComputePipelineDesc& desc);
+    ~VKComputePipeline() override { releaseOnce(); }
     VkPipeline handle() const noexcept { return pipeline_; }
     const VKShader& vkShader() const noexcept { return shader_; }
 

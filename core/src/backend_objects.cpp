@@ -41,16 +41,69 @@ SamplerObject::SamplerObject(DeviceBackend& device, SamplerDesc desc)
 ShaderObject::ShaderObject(DeviceBackend& device, const CompiledShader& compiled)
     : Object(device, ObjectKind::Shader, compiled.name), reflection_(compiled.reflection) {}
 
+const char* toString(BindingKind kind) {
+    switch (kind) {
+    case BindingKind::UniformBuffer:
+        return "uniform buffer";
+    case BindingKind::Texture:
+        return "sampled texture";
+    case BindingKind::StorageBuffer:
+        return "storage buffer";
+    case BindingKind::StorageTexture:
+        return "storage texture";
+    case BindingKind::Count:
+        break;
+    }
+    return "resource";
+}
+
+namespace {
+
+Stages stagesOf(ShaderStageBits stages) {
+    Stages s = Stages::None;
+    if (hasAny(stages, ShaderStageBits::Vertex)) s |= Stages::VertexShader;
+    if (hasAny(stages, ShaderStageBits::Fragment)) s |= Stages::FragmentShader;
+    if (hasAny(stages, ShaderStageBits::Compute)) s |= Stages::ComputeShader;
+    return s;
+}
+
+Accesses storageAccess(bool readable, bool writable) {
+    return (readable ? Accesses::StorageRead : Accesses::None) |
+           (writable ? Accesses::StorageWrite : Accesses::None);
+}
+
+} // namespace
+
+PipelineBindings::PipelineBindings(const ShaderReflection& reflection) {
+    auto add = [&](uint32_t set, uint32_t binding, BindingKind kind, ShaderStageBits stages,
+                   Accesses access) {
+        required_[set] |= 1ull << binding;
+        requiredByKind_[static_cast<size_t>(kind)][set] |= 1ull << binding;
+        uses_.push_back({set, binding, kind, stagesOf(stages), access});
+        writesStorage_ = writesStorage_ || any(access, Accesses::StorageWrite);
+    };
+    for (const UniformBlock& b : reflection.uniformBlocks)
+        add(b.set, b.binding, BindingKind::UniformBuffer, b.stages, Accesses::UniformRead);
+    for (const SampledImage& i : reflection.sampledImages)
+        add(i.set, i.binding, BindingKind::Texture, i.stages, Accesses::SampledRead);
+    for (const StorageBlock& b : reflection.storageBlocks)
+        add(b.set, b.binding, BindingKind::StorageBuffer, b.stages, storageAccess(b.readable, b.writable));
+    for (const StorageImage& i : reflection.storageImages)
+        add(i.set, i.binding, BindingKind::StorageTexture, i.stages, storageAccess(i.readable, i.writable));
+}
+
 PipelineObject::PipelineObject(DeviceBackend& device, const GraphicsPipelineDesc& desc)
-    : Object(device, ObjectKind::Pipeline, desc.name), shader_(*desc.shader), desc_(desc) {
+    : Object(device, ObjectKind::Pipeline, desc.name), shader_(*desc.shader), desc_(desc),
+      bindings_(shader_.reflection()) {
     desc_.shader = &shader_;
-    const ShaderReflection& reflection = shader_.reflection();
-    for (const UniformBlock& block : reflection.uniformBlocks)
-        requiredResources_[block.set] |= 1ull << block.binding;
-    for (const SampledImage& image : reflection.sampledImages)
-        requiredResources_[image.set] |= 1ull << image.binding;
     for (const VertexAttribute& attribute : desc_.vertexLayout.attributes)
         requiredVertexSlots_ |= 1u << attribute.bufferSlot;
+}
+
+ComputePipelineObject::ComputePipelineObject(DeviceBackend& device, const ComputePipelineDesc& desc)
+    : Object(device, ObjectKind::Pipeline, desc.name), shader_(*desc.shader), desc_(desc),
+      bindings_(shader_.reflection()) {
+    desc_.shader = &shader_;
 }
 
 GpuTimerObject::GpuTimerObject(DeviceBackend& device, const std::string& name)

@@ -10,6 +10,11 @@ bool Capabilities::supportsSampleCount(Format format, uint32_t samples) const {
     return index < sampleCountMask.size() && (sampleCountMask[index] & samples) != 0;
 }
 
+bool Capabilities::supportsStorage(Format format) const {
+    const auto index = static_cast<uint32_t>(format);
+    return index < 32 && (storageFormatMask >> index & 1) != 0;
+}
+
 std::vector<uint32_t> Capabilities::sampleCounts(Format format) const {
     std::vector<uint32_t> counts;
     for (uint32_t samples = 1; samples <= 64; samples *= 2)

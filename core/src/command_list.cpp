@@ -2,6 +2,7 @@
 
 #include "facet/detail/backend_interface.hpp"
 #include "facet/error.hpp"
+#include "hazard_tracker.hpp"
 
 #include <bit>
 #include <string>
@@ -9,7 +10,7 @@
 namespace facet {
 namespace {
 
-std::string quoted(const std::string& name) {
+std::string inQuotes(const std::string& name) {
     return "'" + name + "'";
 }
 
@@ -18,10 +19,10 @@ void checkAttachment(const Texture* texture, uint32_t mip, uint32_t layer, const
         fail(ErrorCode::InvalidUsage, std::string("render pass ") + role + " is an empty texture handle");
     const TextureDesc& d = texture->desc();
     if (!hasAny(d.usage, TextureUsage::RenderTarget))
-        fail(ErrorCode::InvalidUsage, std::string("render pass ") + role + " texture " + quoted(d.name) +
+        fail(ErrorCode::InvalidUsage, std::string("render pass ") + role + " texture " + inQuotes(d.name) +
                                           " was created without TextureUsage::RenderTarget");
     if (mip >= d.mipLevels || layer >= d.layers)
-        fail(ErrorCode::InvalidArgument, std::string("render pass ") + role + " texture " + quoted(d.name) +
+        fail(ErrorCode::InvalidArgument, std::string("render pass ") + role + " texture " + inQuotes(d.name) +
                                              ": mip " + std::to_string(mip) + " layer " +
                                              std::to_string(layer) + " does not exist");
 }
@@ -29,7 +30,8 @@ void checkAttachment(const Texture* texture, uint32_t mip, uint32_t layer, const
 } // namespace
 
 CommandList::CommandList() noexcept = default;
-CommandList::CommandList(std::unique_ptr<detail::CommandListObject> object) : object_(std::move(object)) {}
+CommandList::CommandList(std::unique_ptr<detail::CommandListObject> object)
+    : object_(std::move(object)), hazards_(std::make_unique<detail::HazardTracker>()) {}
 CommandList::~CommandList() = default;
 CommandList::CommandList(CommandList&&) noexcept = default;
 CommandList& CommandList::operator=(CommandList&&) noexcept = default;
@@ -45,13 +47,13 @@ void CommandList::requireSameDevice(const detail::Object& resource) const {
     if (&resource.device() != &object().device())
         fail(ErrorCode::InvalidUsage, std::string(toString(resource.kind())) + " '" + resource.name() +
                                           "' belongs to another device than command list " +
-                                          quoted(object_->name()));
+                                          inQuotes(object_->name()));
 }
 
 void CommandList::requireRecording(const char* what) const {
     object().device();
     if (state_ == State::Submitted)
-        fail(ErrorCode::InvalidUsage, std::string(what) + ": command list " + quoted(object_->name()) +
+        fail(ErrorCode::InvalidUsage, std::string(what) + ": command list " + inQuotes(object_->name()) +
                                           " was already submitted; reset() it before recording again");
 }
 
@@ -76,12 +78,14 @@ void CommandList::requireBoundAlive(const char* what) const {
         if ((boundVertexSlots_ >> slot & 1) && !device.isLive(vertexSerials_[slot]))
             destroyed("buffer at vertex slot " + std::to_string(slot));
     if (indexBufferBound_ && !device.isLive(indexSerial_)) destroyed("index buffer");
+    if (computePipeline_ && !device.isLive(computePipelineSerial_)) destroyed("compute pipeline");
     for (uint32_t set = 0; set < boundResources_.size(); ++set)
         for (uint64_t bits = boundResources_[set]; bits; bits &= bits - 1) {
             const auto binding = static_cast<uint32_t>(std::countr_zero(bits));
             const uint64_t sampler = samplerSerials_[set][binding];
             if (!device.isLive(resourceSerials_[set][binding]) || (sampler && !device.isLive(sampler)))
-                destroyed("resource at (set " + std::to_string(set) + ", binding " + std::to_string(binding) + ")");
+                destroyed("resource at (set " + std::to_string(set) + ", binding " + std::to_string(binding) +
+                          ")");
         }
     checkedDestructions_ = device.destructions();
 }
@@ -102,38 +106,80 @@ void CommandList::requireDrawable(const char* what) const {
     requireBoundAlive(what);
     const uint32_t missingSlots = pipeline_->requiredVertexSlots() & ~boundVertexSlots_;
     if (missingSlots)
-        fail(ErrorCode::InvalidUsage, std::string(what) + " with pipeline " + quoted(pipeline_->name()) +
+        fail(ErrorCode::InvalidUsage, std::string(what) + " with pipeline " + inQuotes(pipeline_->name()) +
                                           ": vertex buffer slot " +
                                           std::to_string(std::countr_zero(missingSlots)) + " is not bound");
-    const auto& required = pipeline_->requiredResources();
-    for (uint32_t set = 0; set < required.size(); ++set) {
-        const uint64_t missing = required[set] & ~boundResources_[set];
-        if (!missing) continue;
-        const uint32_t binding = static_cast<uint32_t>(std::countr_zero(missing));
-        std::string resource = "(set " + std::to_string(set) + ", binding " + std::to_string(binding) + ")";
-        for (const UniformBlock& b : pipeline_->reflection().uniformBlocks)
-            if (b.set == set && b.binding == binding)
-                resource = "uniform block " + quoted(b.name) + " " + resource;
-        for (const SampledImage& s : pipeline_->reflection().sampledImages)
-            if (s.set == set && s.binding == binding) resource = "texture " + quoted(s.name) + " " + resource;
-        fail(ErrorCode::InvalidUsage, std::string(what) + " with pipeline " + quoted(pipeline_->name()) +
-                                          ": " + resource + " is not bound");
-    }
+    requireBindings(what, *pipeline_, pipeline_->bindings(), pipeline_->reflection());
 }
 
-void CommandList::markBound(uint32_t set, uint32_t binding, const detail::Object& resource,
-                            const detail::Object* sampler) {
-    if (set >= boundResources_.size() || binding >= 64)
+void CommandList::requireDispatchable(const char* what) const {
+    requireOutsidePass(what);
+    if (!computePipeline_)
+        fail(ErrorCode::InvalidUsage, std::string(what) + " without a bound compute pipeline");
+    requireBoundAlive(what);
+    requireBindings(what, *computePipeline_, computePipeline_->bindings(), computePipeline_->reflection());
+}
+
+namespace {
+
+// "uniform block 'Camera' (set 0, binding 1)": the shader's name for what it expects at a binding.
+std::string describeBinding(const ShaderReflection& r, uint32_t set, uint32_t binding) {
+    const std::string where = "(set " + std::to_string(set) + ", binding " + std::to_string(binding) + ")";
+    auto at = [&](const auto& list, const char* kind) -> std::string {
+        for (const auto& item : list)
+            if (item.set == set && item.binding == binding)
+                return std::string(kind) + " " + inQuotes(item.name) + " ";
+        return "";
+    };
+    return at(r.uniformBlocks, "uniform block") + at(r.sampledImages, "texture") +
+           at(r.storageBlocks, "storage block") + at(r.storageImages, "storage image") + where;
+}
+
+} // namespace
+
+void CommandList::requireBindings(const char* what, const detail::Object& pipeline,
+                                  const detail::PipelineBindings& bindings,
+                                  const ShaderReflection& reflection) const {
+    const auto& required = bindings.required();
+    for (uint32_t set = 0; set < kMaxBindingSets; ++set) {
+        const uint64_t missing = required[set] & ~boundResources_[set];
+        if (!missing) continue;
+        const auto binding = static_cast<uint32_t>(std::countr_zero(missing));
+        fail(ErrorCode::InvalidUsage, std::string(what) + " with pipeline " + inQuotes(pipeline.name()) +
+                                          ": " + describeBinding(reflection, set, binding) + " is not bound");
+    }
+    for (size_t kind = 0; kind < detail::kBindingKinds; ++kind)
+        for (uint32_t set = 0; set < kMaxBindingSets; ++set) {
+            const uint64_t wrong = bindings.requiredByKind()[kind][set] & ~boundByKind_[kind][set];
+            if (!wrong) continue;
+            const auto binding = static_cast<uint32_t>(std::countr_zero(wrong));
+            std::string bound = "resource";
+            for (size_t other = 0; other < detail::kBindingKinds; ++other)
+                if (boundByKind_[other][set] >> binding & 1)
+                    bound = detail::toString(static_cast<detail::BindingKind>(other));
+            fail(ErrorCode::InvalidUsage, std::string(what) + " with pipeline " + inQuotes(pipeline.name()) +
+                                              ": " + describeBinding(reflection, set, binding) + " needs a " +
+                                              detail::toString(static_cast<detail::BindingKind>(kind)) +
+                                              " but a " + bound + " is bound there");
+        }
+}
+
+void CommandList::markBound(uint32_t set, uint32_t binding, detail::BindingKind kind,
+                            const detail::Object& resource, const detail::Object* sampler) {
+    if (set >= kMaxBindingSets || binding >= kMaxBindingsPerSet)
         fail(ErrorCode::InvalidArgument, "binding (set " + std::to_string(set) + ", binding " +
-                                             std::to_string(binding) +
-                                             ") is beyond Facet's 4 sets of 64 bindings");
+                                             std::to_string(binding) + ") is beyond Facet's " +
+                                             std::to_string(kMaxBindingSets) + " sets of " +
+                                             std::to_string(kMaxBindingsPerSet) + " bindings");
     boundResources_[set] |= 1ull << binding;
+    for (auto& masks : boundByKind_) masks[set] &= ~(1ull << binding);
+    boundByKind_[static_cast<size_t>(kind)][set] |= 1ull << binding;
     resourceSerials_[set][binding] = resource.serial();
     samplerSerials_[set][binding] = sampler ? sampler->serial() : 0;
 }
 
 CommandStats CommandList::stats() const {
-    return {draws_, requested_, object().issued};
+    return {draws_, dispatches_, barriers_, requested_, object().issued};
 }
 
 void CommandList::reset() {
@@ -141,13 +187,17 @@ void CommandList::reset() {
     object_->reset();
     object_->issued = {};
     requested_ = {};
-    draws_ = 0;
+    draws_ = dispatches_ = barriers_ = 0;
     state_ = State::Recording;
     inPass_ = false;
+    debugDepth_ = 0;
     pipeline_ = nullptr;
+    computePipeline_ = nullptr;
     boundVertexSlots_ = 0;
     indexBufferBound_ = false;
     boundResources_ = {};
+    boundByKind_ = {};
+    hazards_->reset();
 }
 
 void CommandList::beginRenderPass(const RenderPassDesc& pass) {
@@ -155,8 +205,8 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
     if (pass.colors.empty() && !pass.depth.texture)
         fail(ErrorCode::InvalidArgument, "render pass '" + pass.label + "' has no attachments");
     if (pass.colors.size() > kMaxColorAttachments)
-        fail(ErrorCode::InvalidArgument,
-             "render pass '" + pass.label + "' has more than 8 colour attachments");
+        fail(ErrorCode::InvalidArgument, "render pass '" + pass.label + "' has more than " +
+                                             std::to_string(kMaxColorAttachments) + " colour attachments");
 
     uint32_t width = 0, height = 0, samples = 0;
     auto checkExtent = [&](const Texture& t, uint32_t mip) {
@@ -165,7 +215,7 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
             width = w, height = h, samples = s;
         } else if (w != width || h != height || s != samples) {
             fail(ErrorCode::InvalidArgument,
-                 "render pass '" + pass.label + "': attachment " + quoted(t.desc().name) + " is " +
+                 "render pass '" + pass.label + "': attachment " + inQuotes(t.desc().name) + " is " +
                      std::to_string(w) + "x" + std::to_string(h) + " with " + std::to_string(s) +
                      " sample(s), unlike the others (" + std::to_string(width) + "x" +
                      std::to_string(height) + ", " + std::to_string(samples) + ")");
@@ -176,7 +226,7 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
         checkAttachment(c.texture, c.mip, c.layer, "colour attachment");
         if (!isColorFormat(c.texture->format()))
             fail(ErrorCode::InvalidArgument, "render pass '" + pass.label + "': colour attachment " +
-                                                 quoted(c.texture->desc().name) + " has the depth format " +
+                                                 inQuotes(c.texture->desc().name) + " has the depth format " +
                                                  std::string(toString(c.texture->format())));
         checkExtent(*c.texture, c.mip);
         if (c.resolveTarget) {
@@ -187,12 +237,12 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
                      "render pass '" + pass.label +
                          "': a resolve target needs a multisampled attachment and "
                          "a single-sampled target (" +
-                         quoted(r.name) + ")");
+                         inQuotes(r.name) + ")");
             if (r.format != c.texture->format() || r.width != c.texture->width(c.mip) ||
                 r.height != c.texture->height(c.mip))
                 fail(ErrorCode::InvalidArgument, "render pass '" + pass.label + "': resolve target " +
-                                                     quoted(r.name) + " differs in format or size from " +
-                                                     quoted(c.texture->desc().name));
+                                                     inQuotes(r.name) + " differs in format or size from " +
+                                                     inQuotes(c.texture->desc().name));
         }
         passColorFormats_[passColorCount_++] = c.texture->format();
     }
@@ -201,13 +251,18 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
         checkAttachment(pass.depth.texture, 0, pass.depth.layer, "depth attachment");
         if (!isDepthFormat(pass.depth.texture->format()))
             fail(ErrorCode::InvalidArgument, "render pass '" + pass.label + "': depth attachment " +
-                                                 quoted(pass.depth.texture->desc().name) +
+                                                 inQuotes(pass.depth.texture->desc().name) +
                                                  " has the colour format " +
                                                  std::string(toString(pass.depth.texture->format())));
         checkExtent(*pass.depth.texture, 0);
         passDepthFormat_ = pass.depth.texture->format();
     }
     passSamples_ = samples;
+    if (hazards_->active())
+        if (const std::optional<detail::Barrier> barrier = hazards_->beforeRenderPass()) {
+            ++barriers_;
+            object_->barrier(*barrier);
+        }
     object_->beginRenderPass(pass);
     inPass_ = true;
     pipeline_ = nullptr;
@@ -245,7 +300,7 @@ void CommandList::bindPipeline(const GraphicsPipeline& pipeline) {
         std::string pass;
         for (uint32_t i = 0; i < passColorCount_; ++i)
             pass += std::string(toString(passColorFormats_[i])) + " ";
-        fail(ErrorCode::InvalidUsage, "pipeline " + quoted(p.name()) +
+        fail(ErrorCode::InvalidUsage, "pipeline " + inQuotes(p.name()) +
                                           " was made for other attachments than the open render pass (" +
                                           pass + "depth " + std::string(toString(passDepthFormat_)) + ", " +
                                           std::to_string(passSamples_) + " sample(s))");
@@ -262,11 +317,12 @@ void CommandList::bindVertexBuffer(uint32_t slot, const Buffer& buffer, uint64_t
     requireSameDevice(b);
     if (!hasAny(b.desc().usage, BufferUsage::Vertex))
         fail(ErrorCode::InvalidUsage,
-             "buffer " + quoted(b.name()) + " bound as a vertex buffer lacks BufferUsage::Vertex");
-    if (slot >= 16)
-        fail(ErrorCode::InvalidArgument, "vertex buffer slot " + std::to_string(slot) + " is beyond 15");
+             "buffer " + inQuotes(b.name()) + " bound as a vertex buffer lacks BufferUsage::Vertex");
+    if (slot >= kMaxVertexBufferSlots)
+        fail(ErrorCode::InvalidArgument, "vertex buffer slot " + std::to_string(slot) + " is beyond " +
+                                             std::to_string(kMaxVertexBufferSlots - 1));
     if (offset >= b.desc().size)
-        fail(ErrorCode::InvalidArgument, "vertex buffer offset is beyond buffer " + quoted(b.name()));
+        fail(ErrorCode::InvalidArgument, "vertex buffer offset is beyond buffer " + inQuotes(b.name()));
     boundVertexSlots_ |= 1u << slot;
     vertexSerials_[slot] = b.serial();
     ++requested_.vertexBuffers;
@@ -279,91 +335,249 @@ void CommandList::bindIndexBuffer(const Buffer& buffer, IndexType type, uint64_t
     requireSameDevice(b);
     if (!hasAny(b.desc().usage, BufferUsage::Index))
         fail(ErrorCode::InvalidUsage,
-             "buffer " + quoted(b.name()) + " bound as an index buffer lacks BufferUsage::Index");
+             "buffer " + inQuotes(b.name()) + " bound as an index buffer lacks BufferUsage::Index");
     if (offset % (type == IndexType::UInt16 ? 2 : 4))
         fail(ErrorCode::InvalidArgument, "index buffer offset must be a multiple of the index size");
     indexBufferBound_ = true;
+    indexOffset_ = offset;
     indexSerial_ = b.serial();
     ++requested_.indexBuffers;
     object_->bindIndexBuffer(b, type, offset);
 }
 
+const ShaderReflection& CommandList::namingReflection(const char* what, std::string& pipelineName) const {
+    requireRecording(what);
+    if (inPass_) {
+        const detail::PipelineObject& p = boundPipeline(what);
+        pipelineName = p.name();
+        return p.reflection();
+    }
+    if (!computePipeline_)
+        fail(ErrorCode::InvalidUsage,
+             std::string(what) + " by name outside a render pass without a bound compute pipeline");
+    requirePipelineAlive(what);
+    pipelineName = computePipeline_->name();
+    return computePipeline_->reflection();
+}
+
+void CommandList::requirePipelineAlive(const char* what) const {
+    const detail::DeviceBackend& device = object().device();
+    if (computePipeline_ && device.destructions() != checkedDestructions_ &&
+        !device.isLive(computePipelineSerial_))
+        fail(ErrorCode::InvalidUsage,
+             std::string(what) + ": the compute pipeline was destroyed after it was bound; bind it again");
+}
+
+namespace {
+
+// A by-name bind of one kind at a name the shader gives another kind names both.
+template <class Found>
+const Found& requireNamed(const Found* found, const ShaderReflection& r, std::string_view name,
+                          const std::string& pipeline, const char* kind) {
+    if (found) return *found;
+    std::string other;
+    if (r.findUniformBlock(name)) other = "a uniform block";
+    if (r.findStorageBlock(name)) other = "a storage block";
+    if (r.findSampledImage(name)) other = "a sampled texture";
+    if (r.findStorageImage(name)) other = "a storage image";
+    fail(ErrorCode::InvalidArgument,
+         "pipeline " + inQuotes(pipeline) + " has no " + kind + " named '" + std::string(name) + "'" +
+             (other.empty() ? "" : " ('" + std::string(name) + "' is " + other + ")"));
+}
+
+} // namespace
+
 void CommandList::bindUniformBuffer(std::string_view name, const Buffer& buffer, uint64_t offset,
                                     uint64_t size) {
-    requireInPass("bindUniformBuffer");
-    const detail::PipelineObject& pipeline = boundPipeline("bindUniformBuffer by name");
-    const UniformBlock* block = pipeline.reflection().findUniformBlock(name);
-    if (!block)
-        fail(ErrorCode::InvalidArgument, "pipeline " + quoted(pipeline.name()) +
-                                             " has no uniform block named '" + std::string(name) + "'");
-    bindUniformBuffer(block->set, block->binding, buffer, offset, size);
+    std::string pipeline;
+    const ShaderReflection& r = namingReflection("bindUniformBuffer", pipeline);
+    const UniformBlock& block = requireNamed(r.findUniformBlock(name), r, name, pipeline, "uniform block");
+    bindUniformBuffer(block.set, block.binding, buffer, offset, size);
 }
+
+namespace {
+
+// The range a buffer bind covers, checked against the buffer and the device's alignment and range limits.
+uint64_t checkedRange(const detail::BufferObject& b, uint64_t offset, uint64_t size, uint32_t alignment,
+                      uint64_t maxRange, const char* kind) {
+    if (offset % alignment)
+        fail(ErrorCode::InvalidArgument, std::string(kind) + " buffer " + inQuotes(b.name()) + ": offset " +
+                                             std::to_string(offset) + " is not a multiple of " +
+                                             std::to_string(alignment));
+    if (offset >= b.desc().size)
+        fail(ErrorCode::InvalidArgument,
+             std::string(kind) + " buffer offset is beyond buffer " + inQuotes(b.name()));
+    if (size == 0) size = b.desc().size - offset;
+    if (size > b.desc().size - offset)
+        fail(ErrorCode::InvalidArgument,
+             std::string(kind) + " buffer range overruns buffer " + inQuotes(b.name()));
+    if (size > maxRange)
+        fail(ErrorCode::Unsupported, std::string(kind) + " buffer " + inQuotes(b.name()) + ": a range of " +
+                                         std::to_string(size) + " bytes is more than the device binds (" +
+                                         std::to_string(maxRange) + ")");
+    return size;
+}
+
+} // namespace
 
 void CommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const Buffer& buffer, uint64_t offset,
                                     uint64_t size) {
-    requireInPass("bindUniformBuffer");
+    requireRecording("bindUniformBuffer");
     const detail::BufferObject& b = buffer.object();
     requireSameDevice(b);
     if (!hasAny(b.desc().usage, BufferUsage::Uniform))
         fail(ErrorCode::InvalidUsage,
-             "buffer " + quoted(b.name()) + " bound as a uniform buffer lacks BufferUsage::Uniform");
+             "buffer " + inQuotes(b.name()) + " bound as a uniform buffer lacks BufferUsage::Uniform");
     const Limits& limits = b.device().capabilities().limits;
-    if (offset % limits.uniformBufferOffsetAlignment)
-        fail(ErrorCode::InvalidArgument, "uniform buffer offset " + std::to_string(offset) +
-                                             " is not a multiple of " +
-                                             std::to_string(limits.uniformBufferOffsetAlignment));
-    if (offset >= b.desc().size)
-        fail(ErrorCode::InvalidArgument, "uniform buffer offset is beyond buffer " + quoted(b.name()));
-    if (size == 0) size = b.desc().size - offset;
-    if (size > b.desc().size - offset)
-        fail(ErrorCode::InvalidArgument, "uniform buffer range overruns buffer " + quoted(b.name()));
-    markBound(set, binding, b);
+    size = checkedRange(b, offset, size, limits.uniformBufferOffsetAlignment, ~0ull, "uniform");
+    markBound(set, binding, detail::BindingKind::UniformBuffer, b);
     ++requested_.uniformBuffers;
     object_->bindUniformBuffer(set, binding, b, offset, size);
 }
 
+void CommandList::bindStorageBuffer(std::string_view name, const Buffer& buffer, uint64_t offset,
+                                    uint64_t size) {
+    std::string pipeline;
+    const ShaderReflection& r = namingReflection("bindStorageBuffer", pipeline);
+    const StorageBlock& block = requireNamed(r.findStorageBlock(name), r, name, pipeline, "storage block");
+    bindStorageBuffer(block.set, block.binding, buffer, offset, size);
+}
+
+void CommandList::bindStorageBuffer(uint32_t set, uint32_t binding, const Buffer& buffer, uint64_t offset,
+                                    uint64_t size) {
+    requireRecording("bindStorageBuffer");
+    const detail::BufferObject& b = buffer.object();
+    requireSameDevice(b);
+    if (!hasAny(b.desc().usage, BufferUsage::Storage))
+        fail(ErrorCode::InvalidUsage,
+             "buffer " + inQuotes(b.name()) + " bound as a storage buffer lacks BufferUsage::Storage");
+    const Limits& limits = b.device().capabilities().limits;
+    size = checkedRange(b, offset, size, limits.storageBufferOffsetAlignment, limits.maxStorageBufferRange,
+                        "storage");
+    markBound(set, binding, detail::BindingKind::StorageBuffer, b);
+    ++requested_.storageBuffers;
+    object_->bindStorageBuffer(set, binding, b, offset, size);
+}
+
 void CommandList::bindTexture(std::string_view name, const Texture& texture, const Sampler& sampler) {
-    requireInPass("bindTexture");
-    const detail::PipelineObject& pipeline = boundPipeline("bindTexture by name");
-    const SampledImage* image = pipeline.reflection().findSampledImage(name);
-    if (!image)
-        fail(ErrorCode::InvalidArgument,
-             "pipeline " + quoted(pipeline.name()) + " has no texture named '" + std::string(name) + "'");
-    bindTexture(image->set, image->binding, texture, sampler);
+    std::string pipeline;
+    const ShaderReflection& r = namingReflection("bindTexture", pipeline);
+    const SampledImage& image = requireNamed(r.findSampledImage(name), r, name, pipeline, "texture");
+    bindTexture(image.set, image.binding, texture, sampler);
 }
 
 void CommandList::bindTexture(uint32_t set, uint32_t binding, const Texture& texture,
                               const Sampler& sampler) {
-    requireInPass("bindTexture");
+    requireRecording("bindTexture");
     const detail::TextureObject& t = texture.object();
     const detail::SamplerObject& s = sampler.object();
     requireSameDevice(t);
     requireSameDevice(s);
     if (!hasAny(t.desc().usage, TextureUsage::Sampled))
         fail(ErrorCode::InvalidUsage,
-             "texture " + quoted(t.name()) + " is bound for sampling but lacks TextureUsage::Sampled");
-    markBound(set, binding, t, &s);
+             "texture " + inQuotes(t.name()) + " is bound for sampling but lacks TextureUsage::Sampled");
+    markBound(set, binding, detail::BindingKind::Texture, t, &s);
     ++requested_.textures;
     object_->bindTexture(set, binding, t, s);
 }
 
+void CommandList::bindStorageTexture(std::string_view name, const Texture& texture, uint32_t mip) {
+    std::string pipeline;
+    const ShaderReflection& r = namingReflection("bindStorageTexture", pipeline);
+    const StorageImage& image = requireNamed(r.findStorageImage(name), r, name, pipeline, "storage image");
+    if (texture.valid() && texture.format() != image.format)
+        fail(ErrorCode::InvalidArgument, "storage texture " + inQuotes(texture.desc().name) + " is " +
+                                             std::string(toString(texture.format())) + " but pipeline " +
+                                             inQuotes(pipeline) + " declares '" + image.name + "' as " +
+                                             std::string(toString(image.format)));
+    bindStorageTexture(image.set, image.binding, texture, mip);
+}
+
+void CommandList::bindStorageTexture(uint32_t set, uint32_t binding, const Texture& texture, uint32_t mip) {
+    requireRecording("bindStorageTexture");
+    const detail::TextureObject& t = texture.object();
+    requireSameDevice(t);
+    if (!hasAny(t.desc().usage, TextureUsage::Storage))
+        fail(ErrorCode::InvalidUsage, "texture " + inQuotes(t.name()) +
+                                          " is bound as a storage texture but lacks TextureUsage::Storage");
+    if (mip >= t.desc().mipLevels)
+        fail(ErrorCode::InvalidArgument,
+             "bindStorageTexture: texture " + inQuotes(t.name()) + " has no mip " + std::to_string(mip));
+    markBound(set, binding, detail::BindingKind::StorageTexture, t);
+    ++requested_.storageTextures;
+    object_->bindStorageTexture(set, binding, t, mip);
+}
+
 void CommandList::pushConstants(const void* data, uint32_t size, uint32_t offset) {
-    requireInPass("pushConstants");
-    const detail::PipelineObject& pipeline = boundPipeline("pushConstants");
-    const auto& block = pipeline.reflection().pushConstants;
+    requireRecording("pushConstants");
+    const ShaderReflection* reflection = nullptr;
+    std::string pipeline;
+    if (inPass_) {
+        const detail::PipelineObject& p = boundPipeline("pushConstants");
+        reflection = &p.reflection(), pipeline = p.name();
+    } else {
+        reflection = &namingReflection("pushConstants", pipeline);
+    }
+    const auto& block = reflection->pushConstants;
     if (!block)
-        fail(ErrorCode::InvalidUsage, "pipeline " + quoted(pipeline.name()) + " has no push-constant block");
+        fail(ErrorCode::InvalidUsage, "pipeline " + inQuotes(pipeline) + " has no push-constant block");
     if (!data || offset + uint64_t(size) > block->size)
         fail(ErrorCode::InvalidArgument, "pushConstants of " + std::to_string(size) + " bytes at offset " +
                                              std::to_string(offset) + " overruns the " +
                                              std::to_string(block->size) + "-byte block of pipeline " +
-                                             quoted(pipeline.name()));
+                                             inQuotes(pipeline));
     object_->pushConstants(data, size, offset);
 }
+
+// ---- Hazards between commands
+
+void CommandList::orderAccesses(const detail::ResourceUse* uses, size_t count, bool trackReads) {
+    const std::optional<detail::Barrier> barrier = hazards_->use({uses, count}, trackReads);
+    // Inside a render pass no barrier can be placed: what draws of one pass write through storage is not
+    // ordered against later draws of the same pass (docs/architecture.md).
+    if (!barrier || inPass_) return;
+    ++barriers_;
+    object_->barrier(*barrier);
+}
+
+void CommandList::orderDrawAccesses(const Buffer* indirect, const Buffer* count) {
+    const detail::PipelineBindings& bindings = pipeline_->bindings();
+    if (!hazards_->active() && !bindings.writesStorage()) return;
+    std::array<detail::ResourceUse, kMaxVertexBufferSlots + 3 + kMaxBindingSets * kMaxBindingsPerSet> uses;
+    size_t n = 0;
+    for (uint32_t slots = pipeline_->requiredVertexSlots(); slots; slots &= slots - 1)
+        uses[n++] = {vertexSerials_[std::countr_zero(slots)], detail::Stages::VertexInput,
+                     detail::Accesses::VertexRead};
+    if (indexBufferBound_)
+        uses[n++] = {indexSerial_, detail::Stages::VertexInput, detail::Accesses::IndexRead};
+    if (indirect)
+        uses[n++] = {indirect->object().serial(), detail::Stages::DrawIndirect,
+                     detail::Accesses::IndirectRead};
+    if (count)
+        uses[n++] = {count->object().serial(), detail::Stages::DrawIndirect, detail::Accesses::IndirectRead};
+    for (const detail::BindingUse& u : bindings.uses())
+        uses[n++] = {resourceSerials_[u.set][u.binding], u.stages, u.access};
+    orderAccesses(uses.data(), n, false);
+}
+
+void CommandList::orderDispatchAccesses(const Buffer* indirect) {
+    const detail::PipelineBindings& bindings = computePipeline_->bindings();
+    std::vector<detail::ResourceUse> uses;
+    uses.reserve(bindings.uses().size() + 1);
+    if (indirect)
+        uses.push_back(
+            {indirect->object().serial(), detail::Stages::DrawIndirect, detail::Accesses::IndirectRead});
+    for (const detail::BindingUse& u : bindings.uses())
+        uses.push_back({resourceSerials_[u.set][u.binding], u.stages, u.access});
+    orderAccesses(uses.data(), uses.size(), true);
+}
+
+// ---- Draws and dispatches
 
 void CommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,
                        uint32_t firstInstance) {
     requireDrawable("draw");
+    orderDrawAccesses(nullptr, nullptr);
     ++draws_;
     object_->draw(vertexCount, instanceCount, firstVertex, firstInstance);
 }
@@ -372,8 +586,119 @@ void CommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint3
                               int32_t vertexOffset, uint32_t firstInstance) {
     requireDrawable("drawIndexed");
     if (!indexBufferBound_) fail(ErrorCode::InvalidUsage, "drawIndexed without a bound index buffer");
+    orderDrawAccesses(nullptr, nullptr);
     ++draws_;
     object_->drawIndexed(indexCount, instanceCount, firstIndex, vertexOffset, firstInstance);
+}
+
+void CommandList::requireIndirectBuffer(const Buffer& buffer, uint64_t offset, uint64_t bytes,
+                                        const char* what) const {
+    const detail::BufferObject& b = buffer.object();
+    requireSameDevice(b);
+    if (!hasAny(b.desc().usage, BufferUsage::Indirect))
+        fail(ErrorCode::InvalidUsage,
+             std::string(what) + ": buffer " + inQuotes(b.name()) + " lacks BufferUsage::Indirect");
+    if (offset % 4)
+        fail(ErrorCode::InvalidArgument, std::string(what) + ": offset " + std::to_string(offset) + " into " +
+                                             inQuotes(b.name()) + " is not a multiple of 4");
+    if (offset > b.desc().size || bytes > b.desc().size - offset)
+        fail(ErrorCode::InvalidArgument, std::string(what) + " reads " + std::to_string(bytes) +
+                                             " bytes at offset " + std::to_string(offset) + " of buffer " +
+                                             inQuotes(b.name()) + ", which has " +
+                                             std::to_string(b.desc().size));
+}
+
+void CommandList::indirectDraw(const char* what, const Buffer& arguments, uint64_t offset,
+                               const Buffer* count, uint64_t countOffset, uint32_t drawCount, uint32_t stride,
+                               bool indexed) {
+    requireDrawable(what);
+    if (indexed && !indexBufferBound_)
+        fail(ErrorCode::InvalidUsage, std::string(what) + " without a bound index buffer");
+    // OpenGL's indirect draws count firstIndex from the start of the index buffer, whatever its bind offset.
+    if (indexed && indexOffset_ != 0)
+        fail(ErrorCode::InvalidUsage, std::string(what) + ": the index buffer is bound at offset " +
+                                          std::to_string(indexOffset_) +
+                                          "; indexed indirect draws need it at 0 (give firstIndex instead)");
+    const Capabilities& caps = object().device().capabilities();
+    const uint32_t record = indexed ? sizeof(DrawIndexedIndirectCommand) : sizeof(DrawIndirectCommand);
+    if (drawCount == 0) fail(ErrorCode::InvalidArgument, std::string(what) + " of zero draws");
+    if (drawCount > 1 && (stride < record || stride % 4))
+        fail(ErrorCode::InvalidArgument, std::string(what) + ": stride " + std::to_string(stride) +
+                                             " must be a multiple of 4 and at least " +
+                                             std::to_string(record));
+    if (count && !caps.drawIndirectCount)
+        fail(ErrorCode::Unsupported, std::string(what) + ": this device cannot read draw counts from buffers "
+                                                         "(Capabilities::drawIndirectCount)");
+    if (drawCount > 1 && !count && !caps.multiDrawIndirect)
+        fail(ErrorCode::Unsupported,
+             std::string(what) + " of " + std::to_string(drawCount) +
+                 " draws: this device draws one at a time (Capabilities::multiDrawIndirect)");
+    if (drawCount > caps.limits.maxDrawIndirectCount)
+        fail(ErrorCode::Unsupported, std::string(what) + " of " + std::to_string(drawCount) +
+                                         " draws: the device allows " +
+                                         std::to_string(caps.limits.maxDrawIndirectCount));
+    requireIndirectBuffer(arguments, offset, uint64_t(drawCount - 1) * stride + record, what);
+    if (count) requireIndirectBuffer(*count, countOffset, 4, what);
+    orderDrawAccesses(&arguments, count);
+    ++draws_;
+    object_->drawIndirect({&arguments.object(), offset, count ? &count->object() : nullptr, countOffset,
+                           drawCount, drawCount > 1 || count ? stride : record, indexed});
+}
+
+void CommandList::drawIndirect(const Buffer& arguments, uint64_t offset, uint32_t drawCount,
+                               uint32_t stride) {
+    indirectDraw("drawIndirect", arguments, offset, nullptr, 0, drawCount, stride, false);
+}
+void CommandList::drawIndexedIndirect(const Buffer& arguments, uint64_t offset, uint32_t drawCount,
+                                      uint32_t stride) {
+    indirectDraw("drawIndexedIndirect", arguments, offset, nullptr, 0, drawCount, stride, true);
+}
+void CommandList::drawIndirectCount(const Buffer& arguments, uint64_t offset, const Buffer& count,
+                                    uint64_t countOffset, uint32_t maxDrawCount, uint32_t stride) {
+    indirectDraw("drawIndirectCount", arguments, offset, &count, countOffset, maxDrawCount, stride, false);
+}
+void CommandList::drawIndexedIndirectCount(const Buffer& arguments, uint64_t offset, const Buffer& count,
+                                           uint64_t countOffset, uint32_t maxDrawCount, uint32_t stride) {
+    indirectDraw("drawIndexedIndirectCount", arguments, offset, &count, countOffset, maxDrawCount, stride,
+                 true);
+}
+
+void CommandList::bindComputePipeline(const ComputePipeline& pipeline) {
+    requireOutsidePass("bindComputePipeline");
+    const detail::ComputePipelineObject& p = pipeline.object();
+    requireSameDevice(p);
+    computePipeline_ = &p;
+    computePipelineSerial_ = p.serial();
+    ++requested_.pipelines;
+    object_->bindComputePipeline(p);
+}
+
+void CommandList::dispatch(uint32_t x, uint32_t y, uint32_t z) {
+    requireDispatchable("dispatch");
+    const Limits& limits = object().device().capabilities().limits;
+    const uint32_t groups[3] = {x, y, z};
+    for (uint32_t axis = 0; axis < 3; ++axis) {
+        const std::string name(1, "xyz"[axis]);
+        if (groups[axis] == 0)
+            fail(ErrorCode::InvalidArgument, "dispatch of pipeline " + inQuotes(computePipeline_->name()) +
+                                                 ": zero workgroups along " + name);
+        if (groups[axis] > limits.maxComputeWorkGroupCount[axis])
+            fail(ErrorCode::Unsupported, "dispatch of pipeline " + inQuotes(computePipeline_->name()) + ": " +
+                                             std::to_string(groups[axis]) + " workgroups along " + name +
+                                             "; the device allows " +
+                                             std::to_string(limits.maxComputeWorkGroupCount[axis]));
+    }
+    orderDispatchAccesses(nullptr);
+    ++dispatches_;
+    object_->dispatch(x, y, z);
+}
+
+void CommandList::dispatchIndirect(const Buffer& arguments, uint64_t offset) {
+    requireDispatchable("dispatchIndirect");
+    requireIndirectBuffer(arguments, offset, sizeof(DispatchIndirectCommand), "dispatchIndirect");
+    orderDispatchAccesses(&arguments);
+    ++dispatches_;
+    object_->dispatchIndirect(arguments.object(), offset);
 }
 
 void CommandList::copyBuffer(const Buffer& src, uint64_t srcOffset, Buffer& dst, uint64_t dstOffset,
@@ -386,10 +711,11 @@ void CommandList::copyBuffer(const Buffer& src, uint64_t srcOffset, Buffer& dst,
     if (srcOffset > s.desc().size || size > s.desc().size - srcOffset || dstOffset > d.desc().size ||
         size > d.desc().size - dstOffset)
         fail(ErrorCode::InvalidArgument, "copyBuffer of " + std::to_string(size) + " bytes overruns " +
-                                             quoted(s.name()) + " or " + quoted(d.name()));
+                                             inQuotes(s.name()) + " or " + inQuotes(d.name()));
     if (&s == &d && srcOffset < dstOffset + size && dstOffset < srcOffset + size)
         fail(ErrorCode::InvalidArgument,
-             "copyBuffer within " + quoted(s.name()) + " with overlapping ranges");
+             "copyBuffer within " + inQuotes(s.name()) + " with overlapping ranges");
+    orderTransfer(s, d);
     object_->copyBuffer(s, srcOffset, d, dstOffset, size);
 }
 
@@ -416,13 +742,14 @@ void CommandList::copyBufferToTexture(const Buffer& src, uint64_t srcOffset, Tex
     requireSameDevice(d);
     checkCopyable(d.desc(), mip, layer, "copyBufferToTexture");
     if (d.desc().samples > 1 || isDepthFormat(d.desc().format))
-        fail(ErrorCode::Unsupported, "copyBufferToTexture into " + quoted(d.name()) +
+        fail(ErrorCode::Unsupported, "copyBufferToTexture into " + inQuotes(d.name()) +
                                          ": only single-sampled colour textures can be filled from buffers");
     const uint64_t bytes = levelBytes(d.desc(), mip);
     if (srcOffset > s.desc().size || bytes > s.desc().size - srcOffset)
         fail(ErrorCode::InvalidArgument, "copyBufferToTexture needs " + std::to_string(bytes) +
-                                             " bytes from buffer " + quoted(s.name()) + " at offset " +
+                                             " bytes from buffer " + inQuotes(s.name()) + " at offset " +
                                              std::to_string(srcOffset));
+    orderTransfer(s, d);
     object_->copyBufferToTexture(s, srcOffset, d, mip, layer);
 }
 
@@ -435,13 +762,14 @@ void CommandList::copyTextureToBuffer(const Texture& src, uint32_t mip, uint32_t
     requireSameDevice(d);
     checkCopyable(s.desc(), mip, layer, "copyTextureToBuffer");
     if (s.desc().samples > 1 || isDepthFormat(s.desc().format))
-        fail(ErrorCode::Unsupported, "copyTextureToBuffer from " + quoted(s.name()) +
+        fail(ErrorCode::Unsupported, "copyTextureToBuffer from " + inQuotes(s.name()) +
                                          ": only single-sampled colour textures can be copied to buffers");
     const uint64_t bytes = levelBytes(s.desc(), mip);
     if (dstOffset > d.desc().size || bytes > d.desc().size - dstOffset)
         fail(ErrorCode::InvalidArgument, "copyTextureToBuffer needs " + std::to_string(bytes) +
-                                             " bytes in buffer " + quoted(d.name()) + " at offset " +
+                                             " bytes in buffer " + inQuotes(d.name()) + " at offset " +
                                              std::to_string(dstOffset));
+    orderTransfer(s, d);
     object_->copyTextureToBuffer(s, mip, layer, d, dstOffset);
 }
 
@@ -457,11 +785,13 @@ void CommandList::copyTexture(const Texture& src, uint32_t srcMip, uint32_t srcL
     if (s.desc().format != d.desc().format || s.desc().samples != d.desc().samples ||
         mipExtent(s.desc().width, srcMip) != mipExtent(d.desc().width, dstMip) ||
         mipExtent(s.desc().height, srcMip) != mipExtent(d.desc().height, dstMip))
-        fail(ErrorCode::InvalidArgument, "copyTexture from " + quoted(s.name()) + " to " + quoted(d.name()) +
+        fail(ErrorCode::InvalidArgument, "copyTexture from " + inQuotes(s.name()) + " to " +
+                                             inQuotes(d.name()) +
                                              ": formats, sample counts and level sizes must match");
     if (&s == &d && srcMip == dstMip && srcLayer == dstLayer)
         fail(ErrorCode::InvalidArgument,
-             "copyTexture of " + quoted(s.name()) + " onto the same level and layer");
+             "copyTexture of " + inQuotes(s.name()) + " onto the same level and layer");
+    orderTransfer(s, d);
     object_->copyTexture(s, srcMip, srcLayer, d, dstMip, dstLayer);
 }
 
@@ -471,8 +801,36 @@ void CommandList::generateMips(Texture& texture) {
     requireSameDevice(t);
     if (t.desc().samples > 1 || isDepthFormat(t.desc().format))
         fail(ErrorCode::Unsupported,
-             "generateMips on " + quoted(t.name()) + ": needs a single-sampled colour texture");
-    if (t.desc().mipLevels > 1) object_->generateMips(t);
+             "generateMips on " + inQuotes(t.name()) + ": needs a single-sampled colour texture");
+    if (t.desc().mipLevels == 1) return;
+    orderTransfer(t, t);
+    object_->generateMips(t);
+}
+
+void CommandList::fillBuffer(Buffer& buffer, uint64_t offset, uint64_t size, uint32_t value) {
+    requireOutsidePass("fillBuffer");
+    detail::BufferObject& b = buffer.object();
+    requireSameDevice(b);
+    if (offset > b.desc().size)
+        fail(ErrorCode::InvalidArgument,
+             "fillBuffer: offset " + std::to_string(offset) + " is beyond buffer " + inQuotes(b.name()));
+    if (size == Buffer::kWholeSize) size = (b.desc().size - offset) & ~uint64_t(3);
+    if (offset % 4 || size % 4 || size == 0)
+        fail(ErrorCode::InvalidArgument, "fillBuffer of buffer " + inQuotes(b.name()) +
+                                             ": offset and size must be multiples of 4, and size not 0");
+    if (size > b.desc().size - offset)
+        fail(ErrorCode::InvalidArgument,
+             "fillBuffer of " + std::to_string(size) + " bytes overruns buffer " + inQuotes(b.name()));
+    const detail::ResourceUse use{b.serial(), detail::Stages::Transfer, detail::Accesses::TransferWrite};
+    orderAccesses(&use, 1, false);
+    object_->fillBuffer(b, offset, size, value);
+}
+
+void CommandList::orderTransfer(const detail::Object& src, const detail::Object& dst) {
+    const detail::ResourceUse uses[] = {
+        {src.serial(), detail::Stages::Transfer, detail::Accesses::TransferRead},
+        {dst.serial(), detail::Stages::Transfer, detail::Accesses::TransferWrite}};
+    orderAccesses(uses, 2, false);
 }
 
 void CommandList::beginTimer(GpuTimer& timer) {
@@ -485,6 +843,29 @@ void CommandList::endTimer(GpuTimer& timer) {
     requireRecording("endTimer");
     requireSameDevice(timer.object());
     object_->endTimer(timer.object());
+}
+
+void CommandList::pushDebugGroup(std::string_view label) {
+    requireRecording("pushDebugGroup");
+    if (debugDepth_ == kMaxDebugGroupDepth)
+        fail(ErrorCode::InvalidUsage, "pushDebugGroup '" + std::string(label) + "': groups nest at most " +
+                                          std::to_string(kMaxDebugGroupDepth) + " deep");
+    ++debugDepth_;
+    object_->pushDebugGroup(std::string(label));
+}
+
+void CommandList::popDebugGroup() {
+    requireRecording("popDebugGroup");
+    if (debugDepth_ == 0)
+        fail(ErrorCode::InvalidUsage,
+             "popDebugGroup on command list " + inQuotes(object_->name()) + " with no open debug group");
+    --debugDepth_;
+    object_->popDebugGroup();
+}
+
+void CommandList::insertDebugLabel(std::string_view label) {
+    requireRecording("insertDebugLabel");
+    object_->insertDebugLabel(std::string(label));
 }
 
 } // namespace facet

@@ -33,7 +33,15 @@ void validateTexture(const TextureDesc& desc, const Capabilities& caps) {
         fail(ErrorCode::InvalidArgument, name + " asks for " + std::to_string(desc.mipLevels) +
                                              " mip levels; a chain of that size has " +
                                              std::to_string(fullChain));
+    if (hasAny(desc.usage, TextureUsage::Storage) && !caps.supportsStorage(desc.format))
+        fail(ErrorCode::Unsupported, name + ": " + std::string(toString(desc.format)) +
+                                         " textures cannot be storage textures on this device");
+    if (formatInfo(desc.format).isInteger && hasAny(desc.usage, TextureUsage::RenderTarget))
+        fail(ErrorCode::Unsupported, name + ": integer formats (" + std::string(toString(desc.format)) +
+                                         ") cannot be render targets in Facet");
     if (desc.samples != 1) {
+        if (hasAny(desc.usage, TextureUsage::Storage))
+            fail(ErrorCode::InvalidArgument, name + ": multisampled textures cannot be storage textures");
         if (!caps.supportsSampleCount(desc.format, desc.samples))
             fail(ErrorCode::Unsupported, name + ": " + std::to_string(desc.samples) + " samples of " +
                                              std::string(toString(desc.format)) +
@@ -52,8 +60,12 @@ void validateTexture(const TextureDesc& desc, const Capabilities& caps) {
 void validatePipeline(const GraphicsPipelineDesc& desc, const Capabilities& caps) {
     const std::string name = "pipeline '" + desc.name + "'";
     if (!desc.shader || !desc.shader->valid()) fail(ErrorCode::InvalidArgument, name + " has no shader");
+    if (desc.shader->reflection().workgroupSize[0] != 0)
+        fail(ErrorCode::InvalidArgument,
+             name + ": shader '" + desc.shader->name() + "' is a compute shader; use createComputePipeline");
     if (desc.colorFormats.size() > kMaxColorAttachments)
-        fail(ErrorCode::InvalidArgument, name + " has more than 8 colour attachments");
+        fail(ErrorCode::InvalidArgument,
+             name + " has more than " + std::to_string(kMaxColorAttachments) + " colour attachments");
     if (desc.blend.size() > desc.colorFormats.size())
         fail(ErrorCode::InvalidArgument, name + " has more blend states than colour attachments");
     for (Format f : desc.colorFormats)
@@ -104,6 +116,38 @@ void validatePipeline(const GraphicsPipelineDesc& desc, const Capabilities& caps
              name + ": the shader writes " + std::to_string(reflection.colorOutputs) +
                  " colour outputs but the pipeline has " + std::to_string(desc.colorFormats.size()) +
                  " colour attachment(s)");
+}
+
+// A compute shader's workgroup against the device, before the driver sees it (OpenGL would fail to link).
+void validateComputeShader(const CompiledShader& shader, const Capabilities& caps) {
+    const ShaderReflection& r = shader.reflection;
+    if (r.workgroupSize[0] == 0) return;
+    const std::string name = "shader '" + shader.name + "'";
+    const Limits& l = caps.limits;
+    uint64_t invocations = 1;
+    for (uint32_t axis = 0; axis < 3; ++axis) {
+        invocations *= r.workgroupSize[axis];
+        if (r.workgroupSize[axis] > l.maxComputeWorkGroupSize[axis])
+            fail(ErrorCode::Unsupported, name + ": local_size_" + std::string(1, "xyz"[axis]) + " = " +
+                                             std::to_string(r.workgroupSize[axis]) + "; the device allows " +
+                                             std::to_string(l.maxComputeWorkGroupSize[axis]));
+    }
+    if (invocations > l.maxComputeWorkGroupInvocations)
+        fail(ErrorCode::Unsupported, name + ": a workgroup of " + std::to_string(invocations) +
+                                         " invocations; the device allows " +
+                                         std::to_string(l.maxComputeWorkGroupInvocations));
+    if (r.sharedMemoryBytes > l.maxComputeSharedMemoryBytes)
+        fail(ErrorCode::Unsupported, name + ": " + std::to_string(r.sharedMemoryBytes) +
+                                         " bytes of shared memory; the device allows " +
+                                         std::to_string(l.maxComputeSharedMemoryBytes));
+}
+
+void validateComputePipeline(const ComputePipelineDesc& desc) {
+    const std::string name = "compute pipeline '" + desc.name + "'";
+    if (!desc.shader || !desc.shader->valid()) fail(ErrorCode::InvalidArgument, name + " has no shader");
+    if (desc.shader->reflection().workgroupSize[0] == 0)
+        fail(ErrorCode::InvalidArgument,
+             name + ": shader '" + desc.shader->name() + "' has no '#shader comp' section");
 }
 
 } // namespace
@@ -201,6 +245,7 @@ Shader Device::createShader(const CompiledShader& compiled) {
         fail(ErrorCode::InvalidArgument, "shader '" + compiled.name + "' was compiled for " +
                                              toString(compiled.target) + ", not for this " +
                                              toString(backend()) + " device");
+    validateComputeShader(compiled, capabilities());
     return Shader(impl().createShader(compiled));
 }
 
@@ -211,6 +256,11 @@ Shader Device::loadShader(const std::filesystem::path& file, const std::vector<S
 GraphicsPipeline Device::createGraphicsPipeline(const GraphicsPipelineDesc& desc) {
     validatePipeline(desc, capabilities());
     return GraphicsPipeline(impl().createPipeline(desc));
+}
+
+ComputePipeline Device::createComputePipeline(const ComputePipelineDesc& desc) {
+    validateComputePipeline(desc);
+    return ComputePipeline(impl().createComputePipeline(desc));
 }
 
 CommandList Device::createCommandList(const std::string& name) {
@@ -225,6 +275,10 @@ GpuTimer Device::createGpuTimer(const std::string& name) {
 void Device::submit(CommandList& commands) {
     commands.requireRecording("submit");
     if (commands.inPass_) fail(ErrorCode::InvalidUsage, "submit of a command list with an open render pass");
+    if (commands.debugDepth_)
+        fail(ErrorCode::InvalidUsage, "submit of command list '" + commands.object().name() + "' with " +
+                                          std::to_string(commands.debugDepth_) +
+                                          " debug group(s) still open");
     if (&commands.object().device() != &impl())
         fail(ErrorCode::InvalidUsage, "submit of a command list made by another device");
     impl().submit(commands.object());

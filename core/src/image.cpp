@@ -72,6 +72,9 @@ ImageRGBA32F toRGBA32F(const TextureData& data) {
         case Format::D24_UNORM_S8_UINT:
             out[0] = float(load<uint32_t>(p) & 0xffffff) / float(0xffffff);
             break;
+        case Format::R32_UINT:
+            out[0] = float(load<uint32_t>(p));
+            break;
         case Format::Undefined:
             break;
         }

@@ -178,6 +178,20 @@ const std::string& GraphicsPipeline::name() const {
     return object().name();
 }
 
+ComputePipeline::ComputePipeline() noexcept = default;
+ComputePipeline::ComputePipeline(std::shared_ptr<const detail::ComputePipelineObject> object) noexcept
+    : object_(std::move(object)) {}
+const detail::ComputePipelineObject& ComputePipeline::object() const {
+    if (!object_) emptyHandle("ComputePipeline");
+    return *object_;
+}
+const ShaderReflection& ComputePipeline::reflection() const {
+    return object().reflection();
+}
+const std::string& ComputePipeline::name() const {
+    return object().name();
+}
+
 // ---- GpuTimer
 
 GpuTimer::GpuTimer() noexcept = default;

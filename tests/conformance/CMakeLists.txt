@@ -11,7 +11,9 @@ add_executable(facet-conformance
   test_transfers.cpp
   test_handles.cpp
   test_device.cpp
-  test_misuse.cpp)
+  test_misuse.cpp
+  test_compute.cpp
+  test_compute_misuse.cpp)
 target_link_libraries(facet-conformance PRIVATE facet_test_support)
 
 foreach(backend opengl vulkan)

@@ -66,6 +66,10 @@ public:
     std::shared_ptr<const detail::PipelineObject> createPipeline(const GraphicsPipelineDesc&) override {
         return nullptr;
     }
+    std::shared_ptr<const detail::ComputePipelineObject>
+    createComputePipeline(const ComputePipelineDesc&) override {
+        return nullptr;
+    }
     std::unique_ptr<detail::CommandListObject> createCommandList(const std::string&) override {
         return nullptr;
     }

@@ -71,7 +71,7 @@ TEST_CASE("reflection lists inputs, textures, push constants and outputs", "[com
     CHECK(r.vertexInputs[1].type.vecSize == 2);
     REQUIRE(r.sampledImages.size() == 1);
     CHECK(r.sampledImages[0].name == "image");
-    CHECK(r.sampledImages[0].arrayed);
+    CHECK(r.sampledImages[0].dimension == ImageDimension::Texture2DArray);
     CHECK(r.sampledImages[0].glBinding == 0);
     REQUIRE(r.pushConstants);
     CHECK(r.pushConstants->size == 8);
@@ -82,7 +82,7 @@ TEST_CASE("reflection lists inputs, textures, push constants and outputs", "[com
     // OpenGL reads push constants from a uniform block at the binding after every other block.
     CHECK(shader.stages[1].glsl.find("layout(binding = 0, std140) uniform Sampling") != std::string::npos);
     const CompiledShader plain = compiler.compile(kShaderDir + "/textured.glsl", {}, ShaderTarget::OpenGL);
-    CHECK_FALSE(plain.reflection.sampledImages[0].arrayed);
+    CHECK(plain.reflection.sampledImages[0].dimension == ImageDimension::Texture2D);
     CHECK(plain.name == kShaderDir + "/textured.glsl");
 }
 
@@ -136,18 +136,20 @@ TEST_CASE("fragment inputs the vertex stage does not write, or writes with anoth
           "[compiler][errors]") {
     const std::string vertex = "#shader vert\nlayout(location = 0) out vec3 vColor;\n"
                                "void main() { vColor = vec3(1); gl_Position = vec4(0); }\n#shader frag\n";
-    CHECK_THAT(compileError(vertex + "layout(location = 0) out vec4 c;\nlayout(location = 0) in vec4 vColor;\n"
-                                     "void main() { c = vColor; }\n"),
+    CHECK_THAT(compileError(vertex +
+                            "layout(location = 0) out vec4 c;\nlayout(location = 0) in vec4 vColor;\n"
+                            "void main() { c = vColor; }\n"),
                Catch::Matchers::StartsWith("inline.glsl:6: error: linking the stages failed") &&
                    Catch::Matchers::Contains("vertex stage: \" vec3 vColor\"") &&
                    Catch::Matchers::Contains("fragment stage: \" vec4 vColor\""));
     // Under another name, the linker says nothing: Facet's own check compares the locations.
     CHECK_THAT(compileError(vertex + "layout(location = 0) out vec4 c;\nlayout(location = 0) in vec4 tint;\n"
                                      "void main() { c = tint; }\n"),
-               Catch::Matchers::StartsWith(
-                   "inline.glsl:6: error: fragment input 'tint' (location 0) is vec4 but the vertex stage writes vec3"));
-    CHECK_THAT(compileError(vertex + "layout(location = 0) in vec3 vColor;\nlayout(location = 1) in vec2 vUv;\n"
-                                     "layout(location = 0) out vec4 c;\nvoid main() { c = vec4(vColor, vUv.x); }\n"),
-               Catch::Matchers::StartsWith(
-                   "inline.glsl:6: error: fragment input 'vUv' (location 1) is not written by the vertex stage"));
+               Catch::Matchers::StartsWith("inline.glsl:6: error: fragment input 'tint' (location 0) is vec4 "
+                                           "but the vertex stage writes vec3"));
+    CHECK_THAT(
+        compileError(vertex + "layout(location = 0) in vec3 vColor;\nlayout(location = 1) in vec2 vUv;\n"
+                              "layout(location = 0) out vec4 c;\nvoid main() { c = vec4(vColor, vUv.x); }\n"),
+        Catch::Matchers::StartsWith(
+            "inline.glsl:6: error: fragment input 'vUv' (location 1) is not written by the vertex stage"));
 }

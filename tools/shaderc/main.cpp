@@ -146,12 +146,32 @@ void printReflection(const facet::ShaderReflection& r) {
             std::printf("               +%-4u %s (%u bytes)\n", m.offset, m.name.c_str(), m.size);
     }
     for (const auto& s : r.sampledImages)
-        std::printf("    texture  set %u binding %u (gl unit %u)  %s%s\n", s.set, s.binding, s.glBinding,
-                    s.name.c_str(), s.arrayed ? " (array)" : "");
+        std::printf("    texture  set %u binding %u (gl unit %u)  %s (%s)\n", s.set, s.binding, s.glBinding,
+                    s.name.c_str(), facet::toString(s.dimension));
+    for (const auto& b : r.storageBlocks)
+        std::printf("    storage  set %u binding %u (gl %u)  %s, %u bytes%s%s\n", b.set, b.binding,
+                    b.glBinding, b.name.c_str(), b.size,
+                    b.runtimeArrayStride
+                        ? (" + " + std::to_string(b.runtimeArrayStride) + " per element").c_str()
+                        : "",
+                    !b.writable   ? ", readonly"
+                    : !b.readable ? ", writeonly"
+                                  : "");
+    for (const auto& i : r.storageImages)
+        std::printf("    image    set %u binding %u (gl unit %u)  %s (%s, %s)%s\n", i.set, i.binding,
+                    i.glBinding, i.name.c_str(), facet::toString(i.dimension),
+                    std::string(facet::toString(i.format)).c_str(),
+                    !i.writable   ? ", readonly"
+                    : !i.readable ? ", writeonly"
+                                  : "");
     if (r.pushConstants)
         std::printf("    push constants: %u bytes (gl binding %u)\n", r.pushConstants->size,
                     r.pushConstants->glBinding);
-    std::printf("    colour outputs: %u\n", r.colorOutputs);
+    if (r.workgroupSize[0])
+        std::printf("    workgroup: %u x %u x %u, %u bytes shared\n", r.workgroupSize[0], r.workgroupSize[1],
+                    r.workgroupSize[2], r.sharedMemoryBytes);
+    else
+        std::printf("    colour outputs: %u\n", r.colorOutputs);
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "facet/format.hpp"
+#include "facet/limits.hpp"
 
 #include <array>
 #include <cstdint>
@@ -18,6 +19,7 @@ enum class BufferUsage : uint32_t {
     Storage = 1u << 3,
     TransferSrc = 1u << 4,
     TransferDst = 1u << 5,
+    Indirect = 1u << 6, // arguments of drawIndirect / dispatchIndirect, and their counts
 };
 constexpr BufferUsage operator|(BufferUsage a, BufferUsage b) {
     return static_cast<BufferUsage>(static_cast<uint32_t>(a) | static_cast<uint32_t>(b));
@@ -40,6 +42,7 @@ enum class TextureUsage : uint32_t {
     RenderTarget = 1u << 1, // colour or depth attachment, by format
     TransferSrc = 1u << 2,
     TransferDst = 1u << 3,
+    Storage = 1u << 4, // read and written by shaders as an image (bindStorageTexture)
 };
 constexpr TextureUsage operator|(TextureUsage a, TextureUsage b) {
     return static_cast<TextureUsage>(static_cast<uint32_t>(a) | static_cast<uint32_t>(b));
@@ -177,8 +180,6 @@ struct BlendState {
     static BlendState additive(); // src + dst
 };
 
-inline constexpr uint32_t kMaxColorAttachments = 8;
-
 class Shader;
 
 struct GraphicsPipelineDesc {
@@ -193,6 +194,29 @@ struct GraphicsPipelineDesc {
     Format depthFormat = Format::Undefined;
     uint32_t samples = 1;
     std::string name;
+};
+
+struct ComputePipelineDesc {
+    const Shader* shader = nullptr; // a shader with one '#shader comp' section
+    std::string name;
+};
+
+// The argument records the indirect commands read from buffers, laid out as both APIs define them.
+struct DrawIndirectCommand {
+    uint32_t vertexCount = 0;
+    uint32_t instanceCount = 0;
+    uint32_t firstVertex = 0;
+    uint32_t firstInstance = 0;
+};
+struct DrawIndexedIndirectCommand {
+    uint32_t indexCount = 0;
+    uint32_t instanceCount = 0;
+    uint32_t firstIndex = 0;
+    int32_t vertexOffset = 0;
+    uint32_t firstInstance = 0;
+};
+struct DispatchIndirectCommand {
+    uint32_t x = 0, y = 0, z = 0;
 };
 
 enum class LoadOp : uint8_t { Load, Clear, DontCare };

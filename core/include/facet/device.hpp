@@ -72,6 +72,7 @@ public:
     // Compiles (or takes from the cache) a shader source for this device's backend.
     Shader loadShader(const std::filesystem::path& file, const std::vector<ShaderDefine>& defines = {});
     GraphicsPipeline createGraphicsPipeline(const GraphicsPipelineDesc& desc);
+    ComputePipeline createComputePipeline(const ComputePipelineDesc& desc);
     CommandList createCommandList(const std::string& name = {});
     GpuTimer createGpuTimer(const std::string& name = {});
 

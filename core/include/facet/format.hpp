@@ -18,12 +18,13 @@ enum class Format : uint8_t {
     RGBA32_FLOAT,
     D32_FLOAT,
     D24_UNORM_S8_UINT,
+    R32_UINT, // unsigned integers: storage images and their atomics; not filterable
 };
 
 inline constexpr Format kAllFormats[] = {
     Format::R8_UNORM,    Format::RG8_UNORM,         Format::RGBA8_UNORM,  Format::RGBA8_SRGB,
     Format::BGRA8_UNORM, Format::R32_FLOAT,         Format::RGBA16_FLOAT, Format::RGBA32_FLOAT,
-    Format::D32_FLOAT,   Format::D24_UNORM_S8_UINT,
+    Format::D32_FLOAT,   Format::D24_UNORM_S8_UINT, Format::R32_UINT,
 };
 
 struct FormatInfo {
@@ -34,6 +35,7 @@ struct FormatInfo {
     bool hasStencil;
     bool isSrgb;
     bool isFloat;
+    bool isInteger; // read in shaders as uint/int, not normalised
 };
 
 const FormatInfo& formatInfo(Format format);

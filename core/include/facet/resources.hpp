@@ -7,6 +7,7 @@
 #include "facet/descriptions.hpp"
 #include "facet/shader_types.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -22,6 +23,7 @@ class TextureObject;
 class SamplerObject;
 class ShaderObject;
 class PipelineObject;
+class ComputePipelineObject;
 class GpuTimerObject;
 } // namespace detail
 
@@ -132,6 +134,23 @@ public:
 
 private:
     std::shared_ptr<const detail::PipelineObject> object_;
+};
+
+// A compute shader ready to dispatch; immutable, so copies share it.
+class ComputePipeline {
+public:
+    ComputePipeline() noexcept;
+    explicit ComputePipeline(std::shared_ptr<const detail::ComputePipelineObject> object) noexcept;
+    bool valid() const noexcept { return object_ != nullptr; }
+    explicit operator bool() const noexcept { return valid(); }
+    const ShaderReflection& reflection() const;
+    const std::string& name() const;
+    // local_size_x, _y and _z of the shader: dispatch(x, y, z) runs x*y*z groups of this many invocations.
+    const std::array<uint32_t, 3>& workgroupSize() const { return reflection().workgroupSize; }
+    const detail::ComputePipelineObject& object() const;
+
+private:
+    std::shared_ptr<const detail::ComputePipelineObject> object_;
 };
 
 // Measures GPU time between CommandList::beginTimer and endTimer.

@@ -1,6 +1,10 @@
 // What the shader pipeline produces: code per stage and the reflection both backends bind by.
 #pragma once
 
+#include "facet/format.hpp"
+#include "facet/limits.hpp"
+
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -65,14 +69,48 @@ struct UniformBlock {
     bool operator==(const UniformBlock&) const = default;
 };
 
+// The shape of a texture a shader declares: sampler2D / image2D, sampler2DArray / image2DArray, ...
+enum class ImageDimension : uint8_t { Texture2D, Texture2DArray, Texture3D, Cube, CubeArray };
+const char* toString(ImageDimension dimension);
+
 struct SampledImage {
     std::string name;
     uint32_t set = 0;
     uint32_t binding = 0;
-    bool arrayed = false; // sampler2DArray
+    ImageDimension dimension = ImageDimension::Texture2D;
     ShaderStageBits stages = ShaderStageBits::None;
     uint32_t glBinding = 0; // flat GL texture unit assigned by the compiler
     bool operator==(const SampledImage&) const = default;
+};
+
+// A `buffer` block (std430). Its last member may be a runtime-sized array, whose element stride is given.
+struct StorageBlock {
+    std::string name;         // the block's type name
+    std::string instanceName; // may be empty
+    uint32_t set = 0;
+    uint32_t binding = 0;
+    uint32_t size = 0;               // bytes before a runtime-sized array, or of the whole block
+    uint32_t runtimeArrayStride = 0; // 0 when the block has no runtime-sized array
+    bool readable = true;            // false for `writeonly`
+    bool writable = true;            // false for `readonly`
+    std::vector<BlockMember> members;
+    ShaderStageBits stages = ShaderStageBits::None;
+    uint32_t glBinding = 0; // flat GL shader-storage binding point
+    bool operator==(const StorageBlock&) const = default;
+};
+
+// An `image2D` (etc.) with its layout format qualifier.
+struct StorageImage {
+    std::string name;
+    uint32_t set = 0;
+    uint32_t binding = 0;
+    ImageDimension dimension = ImageDimension::Texture2D;
+    Format format = Format::Undefined;
+    bool readable = true; // false for `writeonly`
+    bool writable = true; // false for `readonly`
+    ShaderStageBits stages = ShaderStageBits::None;
+    uint32_t glBinding = 0; // flat GL image unit
+    bool operator==(const StorageImage&) const = default;
 };
 
 struct PushConstantBlock {
@@ -83,17 +121,22 @@ struct PushConstantBlock {
     bool operator==(const PushConstantBlock&) const = default;
 };
 
-inline constexpr uint32_t kMaxPushConstantBytes = 128;
-
 struct ShaderReflection {
     std::vector<VertexInput> vertexInputs;   // sorted by location
     std::vector<UniformBlock> uniformBlocks; // sorted by (set, binding)
     std::vector<SampledImage> sampledImages; // sorted by (set, binding)
+    std::vector<StorageBlock> storageBlocks; // sorted by (set, binding)
+    std::vector<StorageImage> storageImages; // sorted by (set, binding)
     std::optional<PushConstantBlock> pushConstants;
     uint32_t colorOutputs = 0; // fragment outputs (locations 0..n-1)
+    // Compute shaders: local_size_x/y/z, and the bytes of their `shared` variables.
+    std::array<uint32_t, 3> workgroupSize{0, 0, 0};
+    uint32_t sharedMemoryBytes = 0;
 
     const UniformBlock* findUniformBlock(std::string_view name) const; // by block or instance name
     const SampledImage* findSampledImage(std::string_view name) const;
+    const StorageBlock* findStorageBlock(std::string_view name) const; // by block or instance name
+    const StorageImage* findStorageImage(std::string_view name) const;
     bool operator==(const ShaderReflection&) const = default;
 };
 

@@ -4,6 +4,26 @@
 #include <spirv_cross/spirv_glsl.hpp>
 
 namespace facet::shader {
+namespace {
+
+// OpenGL has no descriptor sets: each resource moves from its (set, binding) to the flat binding point the
+// reflection assigned for its kind.
+template <class Reflected>
+void remapToGlBindings(spirv_cross::CompilerGLSL& compiler,
+                       const spirv_cross::SmallVector<spirv_cross::Resource>& resources,
+                       const std::vector<Reflected>& reflected) {
+    for (const auto& resource : resources) {
+        const uint32_t set = compiler.get_decoration(resource.id, spv::DecorationDescriptorSet);
+        const uint32_t binding = compiler.get_decoration(resource.id, spv::DecorationBinding);
+        for (const Reflected& r : reflected)
+            if (r.set == set && r.binding == binding) {
+                compiler.set_decoration(resource.id, spv::DecorationBinding, r.glBinding);
+                compiler.unset_decoration(resource.id, spv::DecorationDescriptorSet);
+            }
+    }
+}
+
+} // namespace
 
 std::string crossCompileToGlsl(const std::vector<uint32_t>& spirv, const ShaderReflection& reflection) {
     spirv_cross::CompilerGLSL compiler(spirv);
@@ -15,22 +35,10 @@ std::string crossCompileToGlsl(const std::vector<uint32_t>& spirv, const ShaderR
     compiler.set_common_options(options);
 
     const spirv_cross::ShaderResources resources = compiler.get_shader_resources();
-    auto remap = [&](spirv_cross::ID id, uint32_t glBinding) {
-        compiler.set_decoration(id, spv::DecorationBinding, glBinding);
-        compiler.unset_decoration(id, spv::DecorationDescriptorSet);
-    };
-    for (const auto& ubo : resources.uniform_buffers) {
-        const uint32_t set = compiler.get_decoration(ubo.id, spv::DecorationDescriptorSet);
-        const uint32_t binding = compiler.get_decoration(ubo.id, spv::DecorationBinding);
-        for (const UniformBlock& b : reflection.uniformBlocks)
-            if (b.set == set && b.binding == binding) remap(ubo.id, b.glBinding);
-    }
-    for (const auto& image : resources.sampled_images) {
-        const uint32_t set = compiler.get_decoration(image.id, spv::DecorationDescriptorSet);
-        const uint32_t binding = compiler.get_decoration(image.id, spv::DecorationBinding);
-        for (const SampledImage& i : reflection.sampledImages)
-            if (i.set == set && i.binding == binding) remap(image.id, i.glBinding);
-    }
+    remapToGlBindings(compiler, resources.uniform_buffers, reflection.uniformBlocks);
+    remapToGlBindings(compiler, resources.sampled_images, reflection.sampledImages);
+    remapToGlBindings(compiler, resources.storage_buffers, reflection.storageBlocks);
+    remapToGlBindings(compiler, resources.storage_images, reflection.storageImages);
     for (const auto& pc : resources.push_constant_buffers)
         compiler.set_decoration(pc.id, spv::DecorationBinding, reflection.pushConstants->glBinding);
 

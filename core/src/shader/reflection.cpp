@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <optional>
 #include <spirv_cross/spirv_cross.hpp>
 
 namespace facet::shader {
@@ -68,9 +69,9 @@ void mergeInto(std::vector<Resource>& all, Resource r, const std::string& name, 
 
 std::string glslTypeName(const ShaderType& t) {
     const char* prefix = t.base == ShaderBaseType::Int ? "i" : t.base == ShaderBaseType::UInt ? "u" : "";
-    std::string name = t.columns > 1 ? "mat" + std::to_string(t.columns)
+    std::string name = t.columns > 1   ? "mat" + std::to_string(t.columns)
                        : t.vecSize > 1 ? std::string(prefix) + "vec" + std::to_string(t.vecSize)
-                       : t.base == ShaderBaseType::Int ? "int"
+                       : t.base == ShaderBaseType::Int  ? "int"
                        : t.base == ShaderBaseType::UInt ? "uint"
                                                         : "float";
     if (t.arraySize > 1) name += "[" + std::to_string(t.arraySize) + "]";
@@ -97,24 +98,82 @@ void checkStageInterface(const std::vector<VertexInput>& written, const std::vec
                                      [&](const VertexInput& out) { return out.location == input.location; });
         if (it != written.end() && it->type == input.type) continue;
         const std::string problem =
-            it == written.end() ? "is not written by the vertex stage"
-                                : "is " + glslTypeName(input.type) + " but the vertex stage writes " +
-                                      glslTypeName(it->type);
+            it == written.end()
+                ? "is not written by the vertex stage"
+                : "is " + glslTypeName(input.type) + " but the vertex stage writes " + glslTypeName(it->type);
         fail(ErrorCode::ShaderCompilation, inputDeclarationSite(fragment, input.name, name) +
                                                ": error: fragment input '" + input.name + "' (location " +
                                                std::to_string(input.location) + ") " + problem);
     }
 }
 
+ImageDimension dimensionOf(const spirv_cross::SPIRType::ImageType& image) {
+    switch (image.dim) {
+    case spv::Dim3D:
+        return ImageDimension::Texture3D;
+    case spv::DimCube:
+        return image.arrayed ? ImageDimension::CubeArray : ImageDimension::Cube;
+    default:
+        return image.arrayed ? ImageDimension::Texture2DArray : ImageDimension::Texture2D;
+    }
+}
+
+// The layout format qualifiers Facet's storage textures come in.
+std::optional<Format> storageFormatOf(spv::ImageFormat format) {
+    switch (format) {
+    case spv::ImageFormatRgba8:
+        return Format::RGBA8_UNORM;
+    case spv::ImageFormatRgba16f:
+        return Format::RGBA16_FLOAT;
+    case spv::ImageFormatRgba32f:
+        return Format::RGBA32_FLOAT;
+    case spv::ImageFormatR32f:
+        return Format::R32_FLOAT;
+    case spv::ImageFormatR32ui:
+        return Format::R32_UINT;
+    default:
+        return std::nullopt;
+    }
+}
+
+// Bytes of a `shared` variable: scalars, vectors, matrices, arrays of them and structs (std430-like sizes).
+uint64_t sharedBytes(const spirv_cross::Compiler& compiler, const spirv_cross::SPIRType& type) {
+    uint64_t bytes = 0;
+    if (type.basetype == spirv_cross::SPIRType::Struct) {
+        for (uint32_t member : type.member_types) bytes += sharedBytes(compiler, compiler.get_type(member));
+    } else {
+        bytes = uint64_t(type.width / 8) * type.vecsize * type.columns;
+    }
+    for (size_t i = 0; i < type.array.size(); ++i) bytes *= type.array_size_literal[i] ? type.array[i] : 1;
+    return bytes;
+}
+
+// SPIRV-Cross lists no `shared` variables: find the OpVariables in the Workgroup storage class in the words.
+uint32_t sharedMemoryOf(const spirv_cross::Compiler& compiler, const std::vector<uint32_t>& words) {
+    uint64_t bytes = 0;
+    for (size_t at = 5; at < words.size();) {
+        const uint32_t count = words[at] >> 16, opcode = words[at] & 0xffff;
+        if (count == 0) break;
+        if (opcode == spv::OpVariable && count >= 4 && at + 3 < words.size() &&
+            words[at + 3] == spv::StorageClassWorkgroup)
+            bytes += sharedBytes(compiler, compiler.get_type(words[at + 1]));
+        at += count;
+    }
+    return static_cast<uint32_t>(std::min<uint64_t>(bytes, UINT32_MAX));
+}
+
 } // namespace
 
-std::string inputDeclarationSite(const PreprocessedStage& stage, const std::string& name, const std::string& shader) {
+std::string inputDeclarationSite(const PreprocessedStage& stage, const std::string& name,
+                                 const std::string& shader) {
     size_t lineStart = 0;
     for (uint32_t line = 1; lineStart < stage.text.size(); ++line) {
         const size_t lineEnd = std::min(stage.text.find('\n', lineStart), stage.text.size());
         const std::string_view text(stage.text.data() + lineStart, lineEnd - lineStart);
         const size_t at = text.find(name);
-        const auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+        const auto isWordChar = [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+        };
         if (at != std::string_view::npos && text.find(" in ") != std::string_view::npos &&
             (at == 0 || !isWordChar(text[at - 1])) &&
             (at + name.size() == text.size() || !isWordChar(text[at + name.size()]))) {
@@ -167,9 +226,58 @@ ShaderReflection reflect(const std::vector<PreprocessedStage>& stages,
             sampled.name = image.name;
             sampled.set = compiler.get_decoration(image.id, spv::DecorationDescriptorSet);
             sampled.binding = compiler.get_decoration(image.id, spv::DecorationBinding);
-            sampled.arrayed = type.image.arrayed;
+            sampled.dimension = dimensionOf(type.image);
             sampled.stages = bit;
             mergeInto(reflection.sampledImages, std::move(sampled), name, "texture");
+        }
+        for (const auto& ssbo : resources.storage_buffers) {
+            const spirv_cross::SPIRType& type = compiler.get_type(ssbo.base_type_id);
+            StorageBlock block;
+            block.name = compiler.get_name(ssbo.base_type_id);
+            block.instanceName = compiler.get_name(ssbo.id);
+            if (block.name.empty()) block.name = ssbo.name;
+            block.set = compiler.get_decoration(ssbo.id, spv::DecorationDescriptorSet);
+            block.binding = compiler.get_decoration(ssbo.id, spv::DecorationBinding);
+            block.size = static_cast<uint32_t>(compiler.get_declared_struct_size(type));
+            if (!type.member_types.empty()) {
+                const spirv_cross::SPIRType& last = compiler.get_type(type.member_types.back());
+                if (!last.array.empty() && last.array.back() == 0 && !last.array_size_literal.empty())
+                    block.runtimeArrayStride = static_cast<uint32_t>(
+                        compiler.get_declared_struct_size_runtime_array(type, 1) - block.size);
+            }
+            const spirv_cross::Bitset flags = compiler.get_buffer_block_flags(ssbo.id);
+            block.writable = !flags.get(spv::DecorationNonWritable);
+            block.readable = !flags.get(spv::DecorationNonReadable);
+            block.members = membersOf(compiler, type);
+            block.stages = bit;
+            mergeInto(reflection.storageBlocks, std::move(block), name, "storage block");
+        }
+        for (const auto& image : resources.storage_images) {
+            const spirv_cross::SPIRType& type = compiler.get_type(image.type_id);
+            if (type.image.dim == spv::DimBuffer)
+                fail(ErrorCode::ShaderCompilation, name + ":1: error: image buffers ('" + image.name +
+                                                       "') are not supported; use a storage block");
+            const std::optional<Format> format = storageFormatOf(type.image.format);
+            if (!format)
+                fail(ErrorCode::ShaderCompilation,
+                     name + ":1: error: storage image '" + image.name +
+                         "' needs one of the layout formats rgba8, rgba16f, rgba32f, r32f or r32ui");
+            StorageImage storage;
+            storage.name = image.name;
+            storage.set = compiler.get_decoration(image.id, spv::DecorationDescriptorSet);
+            storage.binding = compiler.get_decoration(image.id, spv::DecorationBinding);
+            storage.dimension = dimensionOf(type.image);
+            storage.format = *format;
+            storage.writable = !compiler.has_decoration(image.id, spv::DecorationNonWritable);
+            storage.readable = !compiler.has_decoration(image.id, spv::DecorationNonReadable);
+            storage.stages = bit;
+            mergeInto(reflection.storageImages, std::move(storage), name, "storage image");
+        }
+        if (stages[s].stage == ShaderStage::Compute) {
+            for (uint32_t axis = 0; axis < 3; ++axis)
+                reflection.workgroupSize[axis] =
+                    compiler.get_execution_mode_argument(spv::ExecutionModeLocalSize, axis);
+            reflection.sharedMemoryBytes = sharedMemoryOf(compiler, spirv[s]);
         }
         if (!resources.separate_images.empty() || !resources.separate_samplers.empty())
             fail(ErrorCode::ShaderCompilation, name + ":1: error: separate texture and sampler objects are "
@@ -202,14 +310,34 @@ ShaderReflection reflect(const std::vector<PreprocessedStage>& stages,
     };
     std::sort(reflection.uniformBlocks.begin(), reflection.uniformBlocks.end(), bySetBinding);
     std::sort(reflection.sampledImages.begin(), reflection.sampledImages.end(), bySetBinding);
+    std::sort(reflection.storageBlocks.begin(), reflection.storageBlocks.end(), bySetBinding);
+    std::sort(reflection.storageImages.begin(), reflection.storageImages.end(), bySetBinding);
     std::sort(reflection.vertexInputs.begin(), reflection.vertexInputs.end(),
               [](const VertexInput& a, const VertexInput& b) { return a.location < b.location; });
-    for (const UniformBlock& b : reflection.uniformBlocks)
-        for (const SampledImage& i : reflection.sampledImages)
-            if (b.set == i.set && b.binding == i.binding)
-                fail(ErrorCode::ShaderCompilation, name + ":1: error: '" + b.name + "' and '" + i.name +
-                                                       "' share (set " + std::to_string(b.set) +
-                                                       ", binding " + std::to_string(b.binding) + ")");
+    // Every resource of every kind needs a (set, binding) of its own, within Facet's limits.
+    struct Slot {
+        uint32_t set, binding;
+        const std::string* name;
+    };
+    std::vector<Slot> slots;
+    for (const UniformBlock& b : reflection.uniformBlocks) slots.push_back({b.set, b.binding, &b.name});
+    for (const SampledImage& i : reflection.sampledImages) slots.push_back({i.set, i.binding, &i.name});
+    for (const StorageBlock& b : reflection.storageBlocks) slots.push_back({b.set, b.binding, &b.name});
+    for (const StorageImage& i : reflection.storageImages) slots.push_back({i.set, i.binding, &i.name});
+    for (size_t a = 0; a < slots.size(); ++a) {
+        if (slots[a].set >= kMaxBindingSets || slots[a].binding >= kMaxBindingsPerSet)
+            fail(ErrorCode::ShaderCompilation,
+                 name + ":1: error: '" + *slots[a].name + "' is at (set " + std::to_string(slots[a].set) +
+                     ", binding " + std::to_string(slots[a].binding) + "); Facet allows sets 0.." +
+                     std::to_string(kMaxBindingSets - 1) + " and bindings 0.." +
+                     std::to_string(kMaxBindingsPerSet - 1));
+        for (size_t b = a + 1; b < slots.size(); ++b)
+            if (slots[a].set == slots[b].set && slots[a].binding == slots[b].binding)
+                fail(ErrorCode::ShaderCompilation, name + ":1: error: '" + *slots[a].name + "' and '" +
+                                                       *slots[b].name + "' share (set " +
+                                                       std::to_string(slots[a].set) + ", binding " +
+                                                       std::to_string(slots[a].binding) + ")");
+    }
 
     // OpenGL has one flat namespace per resource kind: number them in (set, binding) order.
     uint32_t next = 0;
@@ -217,6 +345,10 @@ ShaderReflection reflect(const std::vector<PreprocessedStage>& stages,
     if (reflection.pushConstants) reflection.pushConstants->glBinding = next++;
     next = 0;
     for (SampledImage& i : reflection.sampledImages) i.glBinding = next++;
+    next = 0;
+    for (StorageBlock& b : reflection.storageBlocks) b.glBinding = next++;
+    next = 0;
+    for (StorageImage& i : reflection.storageImages) i.glBinding = next++;
     return reflection;
 }
 

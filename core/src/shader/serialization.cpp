@@ -92,6 +92,16 @@ public:
         }
         return ms;
     }
+    ImageDimension dimension() {
+        const uint8_t d = u8();
+        if (d > static_cast<uint8_t>(ImageDimension::CubeArray)) ok_ = false;
+        return static_cast<ImageDimension>(d);
+    }
+    Format format() {
+        const uint8_t f = u8();
+        if (f > static_cast<uint8_t>(Format::R32_UINT)) ok_ = false;
+        return static_cast<Format>(f);
+    }
     // An element count, bounded by the bytes left so that a corrupt count cannot allocate without limit.
     uint32_t count() {
         const uint32_t n = u32();
@@ -149,7 +159,33 @@ std::vector<uint8_t> serialize(const CompiledShader& shader) {
         w.str(i.name);
         w.u32(i.set);
         w.u32(i.binding);
-        w.u8(i.arrayed);
+        w.u8(static_cast<uint8_t>(i.dimension));
+        w.u32(static_cast<uint32_t>(i.stages));
+        w.u32(i.glBinding);
+    }
+    w.u32(static_cast<uint32_t>(r.storageBlocks.size()));
+    for (const StorageBlock& b : r.storageBlocks) {
+        w.str(b.name);
+        w.str(b.instanceName);
+        w.u32(b.set);
+        w.u32(b.binding);
+        w.u32(b.size);
+        w.u32(b.runtimeArrayStride);
+        w.u8(b.readable);
+        w.u8(b.writable);
+        w.members(b.members);
+        w.u32(static_cast<uint32_t>(b.stages));
+        w.u32(b.glBinding);
+    }
+    w.u32(static_cast<uint32_t>(r.storageImages.size()));
+    for (const StorageImage& i : r.storageImages) {
+        w.str(i.name);
+        w.u32(i.set);
+        w.u32(i.binding);
+        w.u8(static_cast<uint8_t>(i.dimension));
+        w.u8(static_cast<uint8_t>(i.format));
+        w.u8(i.readable);
+        w.u8(i.writable);
         w.u32(static_cast<uint32_t>(i.stages));
         w.u32(i.glBinding);
     }
@@ -161,6 +197,8 @@ std::vector<uint8_t> serialize(const CompiledShader& shader) {
         w.u32(r.pushConstants->glBinding);
     }
     w.u32(r.colorOutputs);
+    for (uint32_t size : r.workgroupSize) w.u32(size);
+    w.u32(r.sharedMemoryBytes);
     return std::move(w.bytes);
 }
 
@@ -201,7 +239,33 @@ std::optional<CompiledShader> deserialize(const std::vector<uint8_t>& bytes) {
         i.name = r.str();
         i.set = r.u32();
         i.binding = r.u32();
-        i.arrayed = r.u8() != 0;
+        i.dimension = r.dimension();
+        i.stages = static_cast<ShaderStageBits>(r.u32());
+        i.glBinding = r.u32();
+    }
+    refl.storageBlocks.resize(r.count());
+    for (StorageBlock& b : refl.storageBlocks) {
+        b.name = r.str();
+        b.instanceName = r.str();
+        b.set = r.u32();
+        b.binding = r.u32();
+        b.size = r.u32();
+        b.runtimeArrayStride = r.u32();
+        b.readable = r.u8() != 0;
+        b.writable = r.u8() != 0;
+        b.members = r.members();
+        b.stages = static_cast<ShaderStageBits>(r.u32());
+        b.glBinding = r.u32();
+    }
+    refl.storageImages.resize(r.count());
+    for (StorageImage& i : refl.storageImages) {
+        i.name = r.str();
+        i.set = r.u32();
+        i.binding = r.u32();
+        i.dimension = r.dimension();
+        i.format = r.format();
+        i.readable = r.u8() != 0;
+        i.writable = r.u8() != 0;
         i.stages = static_cast<ShaderStageBits>(r.u32());
         i.glBinding = r.u32();
     }
@@ -214,6 +278,8 @@ std::optional<CompiledShader> deserialize(const std::vector<uint8_t>& bytes) {
         refl.pushConstants = std::move(pc);
     }
     refl.colorOutputs = r.u32();
+    for (uint32_t& size : refl.workgroupSize) size = r.u32();
+    refl.sharedMemoryBytes = r.u32();
     if (!r.ok() || !r.atEnd()) return std::nullopt;
     return shader;
 }

@@ -9,7 +9,9 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <unordered_set>
+#include <vector>
 
 namespace facet::detail {
 
@@ -85,21 +87,137 @@ private:
     ShaderReflection reflection_;
 };
 
+// The kinds of resource a (set, binding) can hold.
+enum class BindingKind : uint8_t { UniformBuffer, Texture, StorageBuffer, StorageTexture, Count };
+inline constexpr size_t kBindingKinds = static_cast<size_t>(BindingKind::Count);
+const char* toString(BindingKind kind);
+// Bit per binding, per set: one mask array for all kinds, or one per kind.
+using BindingMask = std::array<uint64_t, kMaxBindingSets>;
+using BindingMasksByKind = std::array<BindingMask, kBindingKinds>;
+
+// Pipeline stages and memory accesses, as the hazard tracking between commands names them; each backend
+// translates them (Vulkan: synchronization2 stage and access flags; OpenGL: glMemoryBarrier bits).
+enum class Stages : uint32_t {
+    None = 0,
+    DrawIndirect = 1u << 0,
+    VertexInput = 1u << 1,
+    VertexShader = 1u << 2,
+    FragmentShader = 1u << 3,
+    ComputeShader = 1u << 4,
+    Transfer = 1u << 5,
+    Attachments = 1u << 6, // colour and depth/stencil attachment reads and writes
+};
+enum class Accesses : uint32_t {
+    None = 0,
+    IndirectRead = 1u << 0,
+    IndexRead = 1u << 1,
+    VertexRead = 1u << 2,
+    UniformRead = 1u << 3,
+    SampledRead = 1u << 4,
+    StorageRead = 1u << 5,
+    StorageWrite = 1u << 6,
+    TransferRead = 1u << 7,
+    TransferWrite = 1u << 8,
+    AttachmentRead = 1u << 9,
+    AttachmentWrite = 1u << 10,
+};
+template <class Bits>
+requires(std::is_same_v<Bits, Stages> || std::is_same_v<Bits, Accesses>) constexpr Bits operator|(Bits a,
+                                                                                                  Bits b) {
+    return static_cast<Bits>(static_cast<uint32_t>(a) | static_cast<uint32_t>(b));
+}
+template <class Bits>
+requires(std::is_same_v<Bits, Stages> || std::is_same_v<Bits, Accesses>) constexpr Bits& operator|=(Bits& a,
+                                                                                                    Bits b) {
+    return a = a | b;
+}
+template <class Bits>
+requires(std::is_same_v<Bits, Stages> || std::is_same_v<Bits, Accesses>) constexpr bool any(Bits set,
+                                                                                            Bits bits) {
+    return (static_cast<uint32_t>(set) & static_cast<uint32_t>(bits)) != 0;
+}
+template <class Bits>
+requires(std::is_same_v<Bits, Stages> || std::is_same_v<Bits, Accesses>) constexpr bool covers(Bits set,
+                                                                                               Bits bits) {
+    return (static_cast<uint32_t>(set) & static_cast<uint32_t>(bits)) == static_cast<uint32_t>(bits);
+}
+inline constexpr Accesses kWriteAccesses =
+    Accesses::StorageWrite | Accesses::TransferWrite | Accesses::AttachmentWrite;
+
+// A memory dependency: the src accesses in the src stages of earlier commands happen before, and are visible
+// to, the dst accesses in the dst stages of later ones. srcAccess None is an execution dependency only.
+struct Barrier {
+    Stages srcStages = Stages::None;
+    Accesses srcAccess = Accesses::None;
+    Stages dstStages = Stages::None;
+    Accesses dstAccess = Accesses::None;
+};
+
+// One resource a shader stage set touches: what a pipeline needs bound, and how it uses it.
+struct BindingUse {
+    uint32_t set = 0;
+    uint32_t binding = 0;
+    BindingKind kind = BindingKind::UniformBuffer;
+    Stages stages = Stages::None;
+    Accesses access = Accesses::None;
+};
+
+// What a pipeline's shader binds: every (set, binding) it reads or writes, by kind.
+class PipelineBindings {
+public:
+    explicit PipelineBindings(const ShaderReflection& reflection);
+    // Bit per (set, binding) of every resource the shader uses: what must be bound before a draw or dispatch.
+    const BindingMask& required() const noexcept { return required_; }
+    const BindingMasksByKind& requiredByKind() const noexcept { return requiredByKind_; }
+    const std::vector<BindingUse>& uses() const noexcept { return uses_; }
+    bool writesStorage() const noexcept { return writesStorage_; }
+
+private:
+    BindingMask required_{};
+    BindingMasksByKind requiredByKind_{};
+    std::vector<BindingUse> uses_;
+    bool writesStorage_ = false;
+};
+
 class PipelineObject : public Object {
 public:
     PipelineObject(DeviceBackend& device, const GraphicsPipelineDesc& desc);
     const GraphicsPipelineDesc& desc() const noexcept { return desc_; }
     const ShaderReflection& reflection() const noexcept { return shader_.reflection(); }
     const Shader& shader() const noexcept { return shader_; }
-    // Bit per (set, binding) of every resource the shader reads: what must be bound before a draw.
-    const std::array<uint64_t, 4>& requiredResources() const noexcept { return requiredResources_; }
+    const PipelineBindings& bindings() const noexcept { return bindings_; }
     uint32_t requiredVertexSlots() const noexcept { return requiredVertexSlots_; }
 
 private:
     Shader shader_; // keeps the shader alive for as long as the pipeline
     GraphicsPipelineDesc desc_;
-    std::array<uint64_t, 4> requiredResources_{};
+    PipelineBindings bindings_;
     uint32_t requiredVertexSlots_ = 0;
+};
+
+class ComputePipelineObject : public Object {
+public:
+    ComputePipelineObject(DeviceBackend& device, const ComputePipelineDesc& desc);
+    const ComputePipelineDesc& desc() const noexcept { return desc_; }
+    const ShaderReflection& reflection() const noexcept { return shader_.reflection(); }
+    const Shader& shader() const noexcept { return shader_; }
+    const PipelineBindings& bindings() const noexcept { return bindings_; }
+
+private:
+    Shader shader_;
+    ComputePipelineDesc desc_;
+    PipelineBindings bindings_;
+};
+
+// drawIndirect and drawIndexedIndirect, with or without a count read from a buffer.
+struct IndirectDraw {
+    const BufferObject* arguments = nullptr;
+    uint64_t offset = 0;
+    const BufferObject* count = nullptr; // null: drawCount draws
+    uint64_t countOffset = 0;
+    uint32_t drawCount = 1; // with a count buffer: the most draws it may ask for
+    uint32_t stride = 0;
+    bool indexed = false;
 };
 
 class GpuTimerObject : public Object {
@@ -115,34 +233,8 @@ public:
     // The API calls made for the binds received since creation or the last reset; the backend counts them.
     BindCounts issued;
 
-    virtual void reset() = 0;
-    virtual void beginRenderPass(const RenderPassDesc& pass) = 0;
-    virtual void endRenderPass() = 0;
-    virtual void setViewport(const Viewport& viewport) = 0;
-    virtual void setScissor(const Rect& scissor) = 0;
-    virtual void bindPipeline(const PipelineObject& pipeline) = 0;
-    virtual void bindVertexBuffer(uint32_t slot, const BufferObject& buffer, uint64_t offset) = 0;
-    virtual void bindIndexBuffer(const BufferObject& buffer, IndexType type, uint64_t offset) = 0;
-    virtual void bindUniformBuffer(uint32_t set, uint32_t binding, const BufferObject& buffer,
-                                   uint64_t offset, uint64_t size) = 0;
-    virtual void bindTexture(uint32_t set, uint32_t binding, const TextureObject& texture,
-                             const SamplerObject& sampler) = 0;
-    virtual void pushConstants(const void* data, uint32_t size, uint32_t offset) = 0;
-    virtual void draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,
-                      uint32_t firstInstance) = 0;
-    virtual void drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex,
-                             int32_t vertexOffset, uint32_t firstInstance) = 0;
-    virtual void copyBuffer(const BufferObject& src, uint64_t srcOffset, BufferObject& dst,
-                            uint64_t dstOffset, uint64_t size) = 0;
-    virtual void copyBufferToTexture(const BufferObject& src, uint64_t srcOffset, TextureObject& dst,
-                                     uint32_t mip, uint32_t layer) = 0;
-    virtual void copyTextureToBuffer(const TextureObject& src, uint32_t mip, uint32_t layer,
-                                     BufferObject& dst, uint64_t dstOffset) = 0;
-    virtual void copyTexture(const TextureObject& src, uint32_t srcMip, uint32_t srcLayer, TextureObject& dst,
-                             uint32_t dstMip, uint32_t dstLayer) = 0;
-    virtual void generateMips(TextureObject& texture) = 0;
-    virtual void beginTimer(GpuTimerObject& timer) = 0;
-    virtual void endTimer(GpuTimerObject& timer) = 0;
+#define FACET_COMMAND(name, parameters) virtual void name parameters = 0;
+#include "facet/detail/commands.inc"
 };
 
 class DeviceBackend {
@@ -159,6 +251,8 @@ public:
     virtual std::shared_ptr<const SamplerObject> createSampler(const SamplerDesc& desc) = 0;
     virtual std::shared_ptr<const ShaderObject> createShader(const CompiledShader& compiled) = 0;
     virtual std::shared_ptr<const PipelineObject> createPipeline(const GraphicsPipelineDesc& desc) = 0;
+    virtual std::shared_ptr<const ComputePipelineObject>
+    createComputePipeline(const ComputePipelineDesc& desc) = 0;
     virtual std::unique_ptr<CommandListObject> createCommandList(const std::string& name) = 0;
     virtual std::unique_ptr<GpuTimerObject> createGpuTimer(const std::string& name) = 0;
 
