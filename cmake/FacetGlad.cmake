@@ -3,7 +3,7 @@ find_program(GLAD_EXECUTABLE glad REQUIRED)
 
 set(FACET_GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
 set(FACET_GL_EXTENSIONS
-    GL_ARB_texture_filter_anisotropic,GL_EXT_texture_filter_anisotropic,GL_ARB_indirect_parameters,GL_ARB_shader_draw_parameters)
+    GL_ARB_texture_filter_anisotropic,GL_EXT_texture_filter_anisotropic,GL_ARB_indirect_parameters,GL_ARB_shader_draw_parameters,GL_ARB_polygon_offset_clamp)
 set(FACET_EGL_EXTENSIONS
     EGL_EXT_platform_base,EGL_MESA_platform_surfaceless,EGL_KHR_no_config_context,EGL_KHR_create_context,EGL_KHR_surfaceless_context)
 add_custom_command(

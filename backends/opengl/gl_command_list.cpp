@@ -6,6 +6,7 @@
 #include "gl_objects.hpp"
 
 #include <bit>
+#include <cmath>
 #include <cstring>
 
 namespace facet::gl {
@@ -81,14 +82,15 @@ void GLCommandList::openRenderPass(const RenderPassDesc& pass) {
     }
     GLenum depthPoint = GL_DEPTH_ATTACHMENT;
     if (pass.depth.texture) {
-        key.attachments[kMaxColorAttachments] = {glTexture(pass.depth.texture->object()).handle(), 0,
-                                                 pass.depth.layer};
+        key.attachments[kMaxColorAttachments] = {glTexture(pass.depth.texture->object()).handle(),
+                                                 pass.depth.mip, pass.depth.layer};
         if (formatInfo(pass.depth.texture->format()).hasStencil) depthPoint = GL_DEPTH_STENCIL_ATTACHMENT;
     }
     framebuffer_ = device_.framebuffer(key, static_cast<GLsizei>(pass.colors.size()), depthPoint);
+    stencilReference_ = 0;
 
     const Texture& first = pass.colors.empty() ? *pass.depth.texture : *pass.colors[0].texture;
-    const uint32_t mip = pass.colors.empty() ? 0 : pass.colors[0].mip;
+    const uint32_t mip = pass.colors.empty() ? pass.depth.mip : pass.colors[0].mip;
     width_ = first.width(mip);
     height_ = first.height(mip);
 
@@ -156,6 +158,47 @@ void GLCommandList::setViewport(const Viewport& v) {
     glDepthRangef(v.minDepth, v.maxDepth);
 }
 
+void GLCommandList::setStencilReference(uint32_t reference) {
+    stencilReference_ = reference;
+    if (pipeline_) pipeline_->applyStencilReference(reference);
+}
+
+void GLCommandList::clearTexture(detail::TextureObject& texture, const std::array<float, 4>& value,
+                                 uint32_t mip, uint32_t layer) {
+    const GLTexture& t = glTexture(texture);
+    const TextureDesc& d = texture.desc();
+    const auto w = static_cast<GLsizei>(mipExtent(d.width, mip)),
+               h = static_cast<GLsizei>(mipExtent(d.height, mip));
+    // A 3D level is cleared whole, as Vulkan clears it.
+    const bool volume = d.type == TextureType::Texture3D;
+    const auto z = static_cast<GLint>(volume ? 0 : layer);
+    const auto slices = static_cast<GLsizei>(volume ? mipExtent(d.depth, mip) : 1);
+    auto clear = [&](GLenum format, GLenum type, const void* data) {
+        glClearTexSubImage(t.handle(), static_cast<GLint>(mip), 0, 0, z, w, h, slices, format, type, data);
+    };
+    const FormatInfo& info = formatInfo(d.format);
+    if (d.format == Format::D24_UNORM_S8_UINT) {
+        struct {
+            float depth;
+            uint32_t stencil;
+        } const depthStencil{value[0], uint32_t(value[1]) & 0xff};
+        clear(GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, &depthStencil);
+    } else if (info.isDepth) {
+        clear(GL_DEPTH_COMPONENT, GL_FLOAT, value.data());
+    } else if (info.isInteger) {
+        const uint32_t integer = static_cast<uint32_t>(value[0]);
+        clear(GL_RED_INTEGER, GL_UNSIGNED_INT, &integer);
+    } else {
+        // Texel data is stored as given: encode linear values for sRGB formats, as Vulkan's clear does.
+        std::array<float, 4> texel = value;
+        if (info.isSrgb)
+            for (size_t c = 0; c < 3; ++c)
+                texel[c] = texel[c] <= 0.0031308f ? texel[c] * 12.92f
+                                                  : 1.055f * std::pow(texel[c], 1.0f / 2.4f) - 0.055f;
+        clear(GL_RGBA, GL_FLOAT, texel.data());
+    }
+}
+
 void GLCommandList::setScissor(const Rect& s) {
     glScissor(s.x, s.y, static_cast<GLsizei>(s.width), static_cast<GLsizei>(s.height));
 }
@@ -164,7 +207,7 @@ void GLCommandList::bindPipeline(const detail::PipelineObject& pipeline) {
     const auto& p = static_cast<const GLPipeline&>(pipeline);
     if (&p == pipeline_) return;
     pipeline_ = &p;
-    p.applyState();
+    p.applyState(stencilReference_);
     ++issued.pipelines;
     vertexBuffersDirty_ = ~0u;
     indexBufferDirty_ = true;
@@ -393,7 +436,7 @@ void GLCommandList::copyBufferToTexture(const detail::BufferObject& src, uint64_
     const auto h = static_cast<GLsizei>(mipExtent(dst.desc().height, mip));
     glBindBuffer(GL_PIXEL_UNPACK_BUFFER, glBuffer(src).handle());
     const auto* offset = reinterpret_cast<const void*>(static_cast<uintptr_t>(srcOffset));
-    if (t.target() == GL_TEXTURE_2D_ARRAY)
+    if (t.layered())
         glTextureSubImage3D(t.handle(), static_cast<GLint>(mip), 0, 0, static_cast<GLint>(layer), w, h, 1,
                             f.format, f.type, offset);
     else

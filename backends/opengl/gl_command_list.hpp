@@ -50,6 +50,7 @@ private:
     GLDevice& device_;
     const GLPipeline* pipeline_ = nullptr;
     const GLComputePipeline* computePipeline_ = nullptr;
+    uint32_t stencilReference_ = 0;
     bool wroteStorage_ = false;
 
     std::array<BoundBuffer, kMaxVertexBufferSlots> vertexBuffers_{};

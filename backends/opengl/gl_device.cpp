@@ -19,6 +19,14 @@ void GLAD_API_PTR debugCallback(GLenum source, GLenum type, GLuint id, GLenum se
     static_cast<GLDevice*>(const_cast<void*>(user))->onDebugMessage(source, type, id, severity, message);
 }
 
+// Arrays, cube maps and 3D textures attach one layer, face or slice.
+bool isLayered(GLuint texture) {
+    GLint target = 0;
+    glGetTextureParameteriv(texture, GL_TEXTURE_TARGET, &target);
+    return target == GL_TEXTURE_2D_ARRAY || target == GL_TEXTURE_CUBE_MAP ||
+           target == GL_TEXTURE_CUBE_MAP_ARRAY || target == GL_TEXTURE_3D;
+}
+
 std::string glString(GLenum name) {
     const auto* s = reinterpret_cast<const char*>(glGetString(name));
     return s ? s : "";
@@ -87,6 +95,11 @@ void GLDevice::queryCapabilities() {
     // OpenGL has no such query: GLsizeiptr bounds the size, and the driver reports GL_OUT_OF_MEMORY.
     c.limits.maxBufferSize = uint64_t(std::numeric_limits<GLsizeiptr>::max());
     c.limits.maxTextureArrayLayers = integer(GL_MAX_ARRAY_TEXTURE_LAYERS);
+    c.limits.maxTextureSize3D = integer(GL_MAX_3D_TEXTURE_SIZE);
+    c.limits.maxTextureSizeCube = integer(GL_MAX_CUBE_MAP_TEXTURE_SIZE);
+    c.cubeArrays = true; // core since 4.0
+    c.depthClamp = true; // core since 3.2
+    c.depthBiasClamp = GLAD_GL_ARB_polygon_offset_clamp != 0;
     c.limits.maxColorAttachments = std::min(integer(GL_MAX_COLOR_ATTACHMENTS), kMaxColorAttachments);
     c.limits.maxVertexAttributes = integer(GL_MAX_VERTEX_ATTRIBS);
     c.limits.maxUniformBufferRange = integer(GL_MAX_UNIFORM_BLOCK_SIZE);
@@ -208,7 +221,7 @@ std::unique_ptr<detail::TextureObject> GLDevice::cloneTexture(const detail::Text
         glCopyImageSubData(
             src.handle(), src.target(), static_cast<GLint>(mip), 0, 0, 0, copy->handle(), copy->target(),
             static_cast<GLint>(mip), 0, 0, 0, static_cast<GLsizei>(mipExtent(desc.width, mip)),
-            static_cast<GLsizei>(mipExtent(desc.height, mip)), static_cast<GLsizei>(desc.layers));
+            static_cast<GLsizei>(mipExtent(desc.height, mip)), static_cast<GLsizei>(layerCount(desc, mip)));
     return copy;
 }
 
@@ -273,16 +286,12 @@ GLuint GLDevice::framebuffer(const FramebufferKey& key, GLsizei colorCount, GLen
     std::array<GLenum, kMaxColorAttachments> drawBuffers{};
     for (GLsizei i = 0; i < colorCount; ++i) {
         const auto& a = key.attachments[static_cast<size_t>(i)];
-        GLint target = 0;
-        glGetTextureParameteriv(a[0], GL_TEXTURE_TARGET, &target);
-        attach(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i), a, target == GL_TEXTURE_2D_ARRAY);
+        attach(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i), a, isLayered(a[0]));
         drawBuffers[static_cast<size_t>(i)] = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
     }
     const auto& depth = key.attachments[kMaxColorAttachments];
     if (depth[0]) {
-        GLint target = 0;
-        glGetTextureParameteriv(depth[0], GL_TEXTURE_TARGET, &target);
-        attach(depthAttachmentPoint, depth, target == GL_TEXTURE_2D_ARRAY);
+        attach(depthAttachmentPoint, depth, isLayered(depth[0]));
     }
     glNamedFramebufferDrawBuffers(fbo, colorCount, drawBuffers.data());
     if (colorCount == 0) glNamedFramebufferReadBuffer(fbo, GL_NONE);

@@ -94,8 +94,32 @@ GLenum glWrap(WrapMode mode) {
         return GL_MIRRORED_REPEAT;
     case WrapMode::ClampToEdge:
         return GL_CLAMP_TO_EDGE;
+    case WrapMode::ClampToBorder:
+        return GL_CLAMP_TO_BORDER;
     }
     return GL_REPEAT;
+}
+
+GLenum glStencilOp(StencilOp op) {
+    switch (op) {
+    case StencilOp::Keep:
+        return GL_KEEP;
+    case StencilOp::Zero:
+        return GL_ZERO;
+    case StencilOp::Replace:
+        return GL_REPLACE;
+    case StencilOp::IncrementClamp:
+        return GL_INCR;
+    case StencilOp::DecrementClamp:
+        return GL_DECR;
+    case StencilOp::Invert:
+        return GL_INVERT;
+    case StencilOp::IncrementWrap:
+        return GL_INCR_WRAP;
+    case StencilOp::DecrementWrap:
+        return GL_DECR_WRAP;
+    }
+    return GL_KEEP;
 }
 
 GLenum glMinFilter(Filter filter, MipFilter mip) {

@@ -18,6 +18,7 @@ GLenum glCompare(CompareOp op);
 GLenum glBlendFactor(BlendFactor factor);
 GLenum glBlendOp(BlendOp op);
 GLenum glWrap(WrapMode mode);
+GLenum glStencilOp(StencilOp op);
 GLenum glMinFilter(Filter filter, MipFilter mip);
 GLenum glTopology(PrimitiveTopology topology);
 

@@ -76,22 +76,37 @@ GLTexture::GLTexture(GLDevice& device, const TextureDesc& desc)
     : TextureObject(device, desc), glDevice_(device) {
     const GLFormat& f = glFormat(desc.format);
     const auto width = static_cast<GLsizei>(desc.width), height = static_cast<GLsizei>(desc.height);
-    target_ = desc.samples > 1                           ? GL_TEXTURE_2D_MULTISAMPLE
-              : desc.type == TextureType::Texture2DArray ? GL_TEXTURE_2D_ARRAY
-                                                         : GL_TEXTURE_2D;
+    switch (desc.type) {
+    case TextureType::Texture2D:
+        target_ = desc.samples > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+        break;
+    case TextureType::Texture2DArray:
+        target_ = GL_TEXTURE_2D_ARRAY;
+        break;
+    case TextureType::Cube:
+        target_ = GL_TEXTURE_CUBE_MAP;
+        break;
+    case TextureType::CubeArray:
+        target_ = GL_TEXTURE_CUBE_MAP_ARRAY;
+        break;
+    case TextureType::Texture3D:
+        target_ = GL_TEXTURE_3D;
+        break;
+    }
+    layered_ = desc.type != TextureType::Texture2D;
     glCreateTextures(target_, 1, &texture_);
+    const auto levels = static_cast<GLsizei>(desc.mipLevels);
     device.allocateStorage(
         "texture '" + name() + "' of " + std::to_string(desc.width) + "x" + std::to_string(desc.height),
         [&] {
             if (target_ == GL_TEXTURE_2D_MULTISAMPLE)
                 glTextureStorage2DMultisample(texture_, static_cast<GLsizei>(desc.samples), f.internalFormat,
                                               width, height, GL_TRUE);
-            else if (target_ == GL_TEXTURE_2D_ARRAY)
-                glTextureStorage3D(texture_, static_cast<GLsizei>(desc.mipLevels), f.internalFormat, width,
-                                   height, static_cast<GLsizei>(desc.layers));
+            else if (target_ == GL_TEXTURE_2D || target_ == GL_TEXTURE_CUBE_MAP)
+                glTextureStorage2D(texture_, levels, f.internalFormat, width, height);
             else
-                glTextureStorage2D(texture_, static_cast<GLsizei>(desc.mipLevels), f.internalFormat, width,
-                                   height);
+                glTextureStorage3D(texture_, levels, f.internalFormat, width, height,
+                                   static_cast<GLsizei>(target_ == GL_TEXTURE_3D ? desc.depth : desc.layers));
         },
         [&] { glDeleteTextures(1, &texture_); });
     device.label(GL_TEXTURE, texture_, this->name());
@@ -107,7 +122,7 @@ void GLTexture::upload(uint32_t mip, uint32_t layer, const void* data, uint64_t)
     const GLFormat& f = glFormat(desc().format);
     const auto w = static_cast<GLsizei>(mipExtent(desc().width, mip)),
                h = static_cast<GLsizei>(mipExtent(desc().height, mip));
-    if (target_ == GL_TEXTURE_2D_ARRAY)
+    if (layered_)
         glTextureSubImage3D(texture_, static_cast<GLint>(mip), 0, 0, static_cast<GLint>(layer), w, h, 1,
                             f.format, f.type, data);
     else
@@ -147,6 +162,12 @@ GLSampler::GLSampler(GLDevice& device, const SamplerDesc& desc) : SamplerObject(
     glSamplerParameteri(sampler_, GL_TEXTURE_WRAP_S, static_cast<GLint>(glWrap(desc.wrapU)));
     glSamplerParameteri(sampler_, GL_TEXTURE_WRAP_T, static_cast<GLint>(glWrap(desc.wrapV)));
     glSamplerParameteri(sampler_, GL_TEXTURE_WRAP_R, static_cast<GLint>(glWrap(desc.wrapW)));
+    const float borders[][4] = {{0, 0, 0, 0}, {0, 0, 0, 1}, {1, 1, 1, 1}};
+    glSamplerParameterfv(sampler_, GL_TEXTURE_BORDER_COLOR, borders[static_cast<size_t>(desc.borderColor)]);
+    if (desc.compare) {
+        glSamplerParameteri(sampler_, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        glSamplerParameteri(sampler_, GL_TEXTURE_COMPARE_FUNC, static_cast<GLint>(glCompare(*desc.compare)));
+    }
     glSamplerParameterf(sampler_, GL_TEXTURE_MIN_LOD, desc.minLod);
     // Without a mip filter only the base level is read, as in Vulkan with maxLod clamped to 0.
     glSamplerParameterf(sampler_, GL_TEXTURE_MAX_LOD, desc.mipFilter == MipFilter::None ? 0.0f : desc.maxLod);
@@ -228,10 +249,31 @@ void GLPipeline::releaseApiObject() noexcept {
     glDeleteVertexArrays(1, &vertexArray_);
 }
 
-void GLPipeline::applyState() const {
+void GLPipeline::applyState(uint32_t stencilReference) const {
     const GraphicsPipelineDesc& d = desc();
     glUseProgram(shader_.program());
     glBindVertexArray(vertexArray_);
+
+    const DepthState& depth = d.depth;
+    const GLenum offsetModes[] = {GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT};
+    const bool biased = depth.biasConstant != 0.0f || depth.biasSlope != 0.0f;
+    for (GLenum mode : offsetModes) biased ? glEnable(mode) : glDisable(mode);
+    if (biased && GLAD_GL_ARB_polygon_offset_clamp)
+        glPolygonOffsetClamp(depth.biasSlope, depth.biasConstant, depth.biasClamp);
+    else if (biased)
+        glPolygonOffset(depth.biasSlope, depth.biasConstant);
+    depth.clamp ? glEnable(GL_DEPTH_CLAMP) : glDisable(GL_DEPTH_CLAMP);
+    d.alphaToCoverage ? glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE) : glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    if (d.stencil.enable) {
+        glEnable(GL_STENCIL_TEST);
+        for (const auto& [face, s] :
+             {std::pair{GL_FRONT, d.stencil.front}, std::pair{GL_BACK, d.stencil.back}})
+            glStencilOpSeparate(face, glStencilOp(s.fail), glStencilOp(s.depthFail), glStencilOp(s.pass));
+        glStencilMask(d.stencil.writeMask);
+        applyStencilReference(stencilReference);
+    } else {
+        glDisable(GL_STENCIL_TEST);
+    }
 
     if (d.cullMode == CullMode::None) {
         glDisable(GL_CULL_FACE);
@@ -273,6 +315,14 @@ void GLPipeline::applyState() const {
 GLComputePipeline::GLComputePipeline(GLDevice& device, const ComputePipelineDesc& desc)
     : ComputePipelineObject(device, desc),
       shader_(static_cast<const GLShader&>(ComputePipelineObject::shader().object())) {}
+
+void GLPipeline::applyStencilReference(uint32_t reference) const {
+    const StencilState& s = desc().stencil;
+    if (!s.enable) return;
+    const auto ref = static_cast<GLint>(reference);
+    glStencilFuncSeparate(GL_FRONT, glCompare(s.front.compare), ref, s.readMask);
+    glStencilFuncSeparate(GL_BACK, glCompare(s.back.compare), ref, s.readMask);
+}
 
 // ---- GLTimer
 

@@ -32,12 +32,15 @@ public:
     TextureData read(uint32_t mip, uint32_t layer) const override;
     GLuint handle() const noexcept { return texture_; }
     GLenum target() const noexcept { return target_; }
+    // Arrays, cube maps and 3D textures: a layer, face or slice is a z offset in image calls.
+    bool layered() const noexcept { return layered_; }
 
 private:
     void releaseApiObject() noexcept override;
     GLDevice& glDevice_;
     GLuint texture_ = 0;
     GLenum target_ = GL_TEXTURE_2D;
+    bool layered_ = false;
 };
 
 class GLSampler final : public detail::SamplerObject {
@@ -89,7 +92,8 @@ public:
     VertexArrayState& vertexArrayState() const noexcept { return vertexArrayState_; }
     GLenum topology() const noexcept { return topology_; }
     // Applies every piece of fixed-function state this pipeline defines.
-    void applyState() const;
+    void applyState(uint32_t stencilReference) const;
+    void applyStencilReference(uint32_t reference) const;
 
 private:
     void releaseApiObject() noexcept override;

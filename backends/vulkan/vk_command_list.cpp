@@ -189,14 +189,15 @@ void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
     const bool hasDepth = pass.depth.texture != nullptr;
     const bool hasStencil = hasDepth && formatInfo(pass.depth.texture->format()).hasStencil;
     if (hasDepth) {
-        depth.imageView = vkTexture(pass.depth.texture->object()).attachmentView(0, pass.depth.layer);
+        depth.imageView =
+            vkTexture(pass.depth.texture->object()).attachmentView(pass.depth.mip, pass.depth.layer);
         depth.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
         depth.loadOp = loadOp(pass.depth.load);
         depth.storeOp = storeOp(pass.depth.store);
         depth.clearValue.depthStencil = {pass.depth.clearDepth, pass.depth.clearStencil};
     }
     const Texture& first = pass.colors.empty() ? *pass.depth.texture : *pass.colors[0].texture;
-    const uint32_t mip = pass.colors.empty() ? 0 : pass.colors[0].mip;
+    const uint32_t mip = pass.colors.empty() ? pass.depth.mip : pass.colors[0].mip;
     passWidth_ = first.width(mip);
     passHeight_ = first.height(mip);
     VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
@@ -212,6 +213,8 @@ void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
     const VkRect2D scissor{{0, 0}, {passWidth_, passHeight_}};
     vkCmdSetScissor(commands_, 0, 1, &scissor);
     pipeline_ = nullptr;
+    stencilReference_ = 0;
+    stencilDirty_ = true;
 }
 
 void VKCommandList::endRenderPass() {
@@ -222,6 +225,33 @@ void VKCommandList::endRenderPass() {
 void VKCommandList::setViewport(const Viewport& v) {
     const VkViewport viewport = flipped(v.x, v.y, v.width, v.height, v.minDepth, v.maxDepth);
     vkCmdSetViewport(commands_, 0, 1, &viewport);
+}
+
+void VKCommandList::setStencilReference(uint32_t reference) {
+    stencilReference_ = reference;
+    stencilDirty_ = true;
+}
+
+void VKCommandList::clearTexture(detail::TextureObject& texture, const std::array<float, 4>& value,
+                                 uint32_t mip, uint32_t layer) {
+    const TextureDesc& d = texture.desc();
+    const VkImage image = vkTexture(texture).image();
+    // A 3D image's level is cleared whole: its slices are not layers (CommandList::clearTexture says so).
+    const bool volume = d.type == TextureType::Texture3D;
+    const VkImageSubresourceRange range{aspectsOf(d.format), mip, 1, volume ? 0 : layer, 1};
+    fullBarrier(commands_);
+    if (isDepthFormat(d.format)) {
+        const VkClearDepthStencilValue clear{value[0], uint32_t(value[1]) & 0xff};
+        vkCmdClearDepthStencilImage(commands_, image, VK_IMAGE_LAYOUT_GENERAL, &clear, 1, &range);
+    } else {
+        VkClearColorValue clear{};
+        if (formatInfo(d.format).isInteger)
+            for (size_t c = 0; c < 4; ++c) clear.uint32[c] = uint32_t(value[c]);
+        else
+            std::memcpy(clear.float32, value.data(), sizeof clear.float32);
+        vkCmdClearColorImage(commands_, image, VK_IMAGE_LAYOUT_GENERAL, &clear, 1, &range);
+    }
+    fullBarrier(commands_);
 }
 
 void VKCommandList::setScissor(const Rect& s) {
@@ -395,7 +425,12 @@ void VKCommandList::flushBindings() {
                 setDirty_[kGraphics][set] = true;
         setsShader_[kGraphics] = &shader;
         pushDirty_[kGraphics] = true;
+        stencilDirty_ = true;
         pipelineDirty_ = false;
+    }
+    if (stencilDirty_ && pipeline_->desc().stencil.enable) {
+        vkCmdSetStencilReference(commands_, VK_STENCIL_FACE_FRONT_AND_BACK, stencilReference_);
+        stencilDirty_ = false;
     }
     flushSets(kGraphics, shader, pipeline_->reflection());
     for (uint32_t slots = vertexBuffersDirty_; slots; slots &= slots - 1) {
@@ -511,10 +546,8 @@ void VKCommandList::copyBuffer(const detail::BufferObject& src, uint64_t srcOffs
 void VKCommandList::copyBufferToTexture(const detail::BufferObject& src, uint64_t srcOffset,
                                         detail::TextureObject& dst, uint32_t mip, uint32_t layer) {
     fullBarrier(commands_);
-    VkBufferImageCopy region{};
-    region.bufferOffset = srcOffset;
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, layer, 1};
-    region.imageExtent = {mipExtent(dst.desc().width, mip), mipExtent(dst.desc().height, mip), 1};
+    const VkBufferImageCopy region =
+        bufferRegion(dst.desc(), mip, layer, VK_IMAGE_ASPECT_COLOR_BIT, srcOffset);
     vkCmdCopyBufferToImage(commands_, vkBuffer(src).handle(), vkTexture(dst).image(), VK_IMAGE_LAYOUT_GENERAL,
                            1, &region);
     fullBarrier(commands_);
@@ -523,10 +556,8 @@ void VKCommandList::copyBufferToTexture(const detail::BufferObject& src, uint64_
 void VKCommandList::copyTextureToBuffer(const detail::TextureObject& src, uint32_t mip, uint32_t layer,
                                         detail::BufferObject& dst, uint64_t dstOffset) {
     fullBarrier(commands_);
-    VkBufferImageCopy region{};
-    region.bufferOffset = dstOffset;
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, layer, 1};
-    region.imageExtent = {mipExtent(src.desc().width, mip), mipExtent(src.desc().height, mip), 1};
+    const VkBufferImageCopy region =
+        bufferRegion(src.desc(), mip, layer, VK_IMAGE_ASPECT_COLOR_BIT, dstOffset);
     vkCmdCopyImageToBuffer(commands_, vkTexture(src).image(), VK_IMAGE_LAYOUT_GENERAL, vkBuffer(dst).handle(),
                            1, &region);
     fullBarrier(commands_);
@@ -535,10 +566,14 @@ void VKCommandList::copyTextureToBuffer(const detail::TextureObject& src, uint32
 void VKCommandList::copyTexture(const detail::TextureObject& src, uint32_t srcMip, uint32_t srcLayer,
                                 detail::TextureObject& dst, uint32_t dstMip, uint32_t dstLayer) {
     fullBarrier(commands_);
+    const LevelRegion from = levelRegion(src.desc(), srcMip, srcLayer, aspectsOf(src.desc().format));
+    const LevelRegion to = levelRegion(dst.desc(), dstMip, dstLayer, aspectsOf(dst.desc().format));
     VkImageCopy region{};
-    region.srcSubresource = {aspectsOf(src.desc().format), srcMip, srcLayer, 1};
-    region.dstSubresource = {aspectsOf(dst.desc().format), dstMip, dstLayer, 1};
-    region.extent = {mipExtent(src.desc().width, srcMip), mipExtent(src.desc().height, srcMip), 1};
+    region.srcSubresource = from.subresource;
+    region.srcOffset = from.offset;
+    region.dstSubresource = to.subresource;
+    region.dstOffset = to.offset;
+    region.extent = from.extent;
     vkCmdCopyImage(commands_, vkTexture(src).image(), VK_IMAGE_LAYOUT_GENERAL, vkTexture(dst).image(),
                    VK_IMAGE_LAYOUT_GENERAL, 1, &region);
     fullBarrier(commands_);
@@ -555,13 +590,17 @@ void VKCommandList::generateMips(detail::TextureObject& texture) {
                                          "': the Vulkan device cannot filter " +
                                          std::string(toString(d.format)) + " images");
     const VkImage image = vkTexture(texture).image();
+    auto corner = [&](uint32_t mip) {
+        return VkOffset3D{int32_t(mipExtent(d.width, mip)), int32_t(mipExtent(d.height, mip)),
+                          d.type == TextureType::Texture3D ? int32_t(mipExtent(d.depth, mip)) : 1};
+    };
     for (uint32_t mip = 1; mip < d.mipLevels; ++mip) {
         fullBarrier(commands_);
         VkImageBlit blit{};
         blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip - 1, 0, d.layers};
-        blit.srcOffsets[1] = {int32_t(mipExtent(d.width, mip - 1)), int32_t(mipExtent(d.height, mip - 1)), 1};
+        blit.srcOffsets[1] = corner(mip - 1);
         blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 0, d.layers};
-        blit.dstOffsets[1] = {int32_t(mipExtent(d.width, mip)), int32_t(mipExtent(d.height, mip)), 1};
+        blit.dstOffsets[1] = corner(mip);
         vkCmdBlitImage(commands_, image, VK_IMAGE_LAYOUT_GENERAL, image, VK_IMAGE_LAYOUT_GENERAL, 1, &blit,
                        VK_FILTER_LINEAR);
     }

@@ -77,6 +77,8 @@ private:
     std::array<std::byte, kMaxPushConstantBytes> pushData_{};
     std::array<bool, kBindPoints> pushDirty_{};
     uint32_t passWidth_ = 0, passHeight_ = 0;
+    uint32_t stencilReference_ = 0;
+    bool stencilDirty_ = true;
 };
 
 } // namespace facet::vk

@@ -210,8 +210,48 @@ VkSamplerAddressMode vkWrap(WrapMode mode) {
         return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
     case WrapMode::ClampToEdge:
         return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case WrapMode::ClampToBorder:
+        return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
     }
     return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+}
+
+VkStencilOp vkStencilOp(StencilOp op) {
+    switch (op) {
+    case StencilOp::Keep:
+        return VK_STENCIL_OP_KEEP;
+    case StencilOp::Zero:
+        return VK_STENCIL_OP_ZERO;
+    case StencilOp::Replace:
+        return VK_STENCIL_OP_REPLACE;
+    case StencilOp::IncrementClamp:
+        return VK_STENCIL_OP_INCREMENT_AND_CLAMP;
+    case StencilOp::DecrementClamp:
+        return VK_STENCIL_OP_DECREMENT_AND_CLAMP;
+    case StencilOp::Invert:
+        return VK_STENCIL_OP_INVERT;
+    case StencilOp::IncrementWrap:
+        return VK_STENCIL_OP_INCREMENT_AND_WRAP;
+    case StencilOp::DecrementWrap:
+        return VK_STENCIL_OP_DECREMENT_AND_WRAP;
+    }
+    return VK_STENCIL_OP_KEEP;
+}
+
+VkImageViewType vkViewType(TextureType type) {
+    switch (type) {
+    case TextureType::Texture2D:
+        return VK_IMAGE_VIEW_TYPE_2D;
+    case TextureType::Texture2DArray:
+        return VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+    case TextureType::Cube:
+        return VK_IMAGE_VIEW_TYPE_CUBE;
+    case TextureType::CubeArray:
+        return VK_IMAGE_VIEW_TYPE_CUBE_ARRAY;
+    case TextureType::Texture3D:
+        return VK_IMAGE_VIEW_TYPE_3D;
+    }
+    return VK_IMAGE_VIEW_TYPE_2D;
 }
 
 VkPrimitiveTopology vkTopology(PrimitiveTopology topology) {

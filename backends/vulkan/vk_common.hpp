@@ -21,6 +21,8 @@ VkCompareOp vkCompare(CompareOp op);
 VkBlendFactor vkBlendFactor(BlendFactor factor);
 VkBlendOp vkBlendOp(BlendOp op);
 VkSamplerAddressMode vkWrap(WrapMode mode);
+VkStencilOp vkStencilOp(StencilOp op);
+VkImageViewType vkViewType(TextureType type);
 VkPrimitiveTopology vkTopology(PrimitiveTopology topology);
 VkSampleCountFlagBits vkSamples(uint32_t samples);
 

@@ -283,6 +283,9 @@ void VKDevice::createDevice(bool needsSwapchain) {
     want.features.drawIndirectFirstInstance = has.features.drawIndirectFirstInstance;
     want.features.fragmentStoresAndAtomics = has.features.fragmentStoresAndAtomics;
     want.features.vertexPipelineStoresAndAtomics = has.features.vertexPipelineStoresAndAtomics;
+    want.features.imageCubeArray = cubeArrays_ = has.features.imageCubeArray;
+    want.features.depthClamp = depthClamp_ = has.features.depthClamp;
+    want.features.depthBiasClamp = depthBiasClamp_ = has.features.depthBiasClamp;
     want12.drawIndirectCount = drawIndirectCount_ = has12.drawIndirectCount;
     shaderFloat16_ = has12.shaderFloat16;
     want12.shaderFloat16 = has12.shaderFloat16;
@@ -339,6 +342,11 @@ void VKDevice::queryCapabilities() {
     c.limits.maxBufferSize =
         std::min({maintenance4.maxBufferSize, maintenance3.maxMemoryAllocationSize, largestHeap});
     c.limits.maxTextureArrayLayers = l.maxImageArrayLayers;
+    c.limits.maxTextureSize3D = l.maxImageDimension3D;
+    c.limits.maxTextureSizeCube = l.maxImageDimensionCube;
+    c.cubeArrays = cubeArrays_;
+    c.depthClamp = depthClamp_;
+    c.depthBiasClamp = depthBiasClamp_;
     c.limits.maxColorAttachments = std::min(l.maxColorAttachments, kMaxColorAttachments);
     c.limits.maxVertexAttributes = l.maxVertexInputAttributes;
     c.limits.maxUniformBufferRange = l.maxUniformBufferRange;
@@ -639,11 +647,13 @@ std::unique_ptr<detail::TextureObject> VKDevice::cloneTexture(const detail::Text
     const VkImage src = static_cast<const VKTexture&>(source).image(), dst = copy->image();
     submitImmediate([&](VkCommandBuffer cb) {
         std::vector<VkImageCopy> regions;
+        const bool volume = desc.type == TextureType::Texture3D;
         for (uint32_t mip = 0; mip < desc.mipLevels; ++mip) {
             VkImageCopy r{};
             r.srcSubresource = {aspectsOf(desc.format), mip, 0, desc.layers};
             r.dstSubresource = r.srcSubresource;
-            r.extent = {mipExtent(desc.width, mip), mipExtent(desc.height, mip), 1};
+            r.extent = {mipExtent(desc.width, mip), mipExtent(desc.height, mip),
+                        volume ? mipExtent(desc.depth, mip) : 1};
             regions.push_back(r);
         }
         vkCmdCopyImage(cb, src, VK_IMAGE_LAYOUT_GENERAL, dst, VK_IMAGE_LAYOUT_GENERAL,

@@ -102,6 +102,9 @@ private:
     PFN_vkCmdInsertDebugUtilsLabelEXT cmdInsertLabel_ = nullptr;
     bool anisotropy_ = false;
     bool multiDrawIndirect_ = false;
+    bool cubeArrays_ = false;
+    bool depthClamp_ = false;
+    bool depthBiasClamp_ = false;
     bool drawIndirectCount_ = false;
     bool shaderFloat16_ = false;
     uint32_t maxDynamicUniformBuffers_ = 0;

@@ -28,17 +28,26 @@ VkShaderStageFlags stageFlags(ShaderStageBits stages) {
     return flags;
 }
 
-// Texel data of one level travels through a host-visible staging buffer of this many bytes.
-VkBufferImageCopy levelRegion(const TextureDesc& desc, uint32_t mip, uint32_t layer,
-                              VkImageAspectFlags aspect, VkDeviceSize offset = 0) {
-    VkBufferImageCopy region{};
-    region.bufferOffset = offset;
-    region.imageSubresource = {aspect, mip, layer, 1};
-    region.imageExtent = {mipExtent(desc.width, mip), mipExtent(desc.height, mip), 1};
-    return region;
+} // namespace
+
+LevelRegion levelRegion(const TextureDesc& desc, uint32_t mip, uint32_t layer, VkImageAspectFlags aspect) {
+    // A 3D image has one array layer: its slices are depths.
+    const bool volume = desc.type == TextureType::Texture3D;
+    return {{aspect, mip, volume ? 0 : layer, 1},
+            {0, 0, volume ? int32_t(layer) : 0},
+            {mipExtent(desc.width, mip), mipExtent(desc.height, mip), 1}};
 }
 
-} // namespace
+VkBufferImageCopy bufferRegion(const TextureDesc& desc, uint32_t mip, uint32_t layer,
+                               VkImageAspectFlags aspect, VkDeviceSize bufferOffset) {
+    const LevelRegion r = levelRegion(desc, mip, layer, aspect);
+    VkBufferImageCopy region{};
+    region.bufferOffset = bufferOffset;
+    region.imageSubresource = r.subresource;
+    region.imageOffset = r.offset;
+    region.imageExtent = r.extent;
+    return region;
+}
 
 uint64_t levelBytes(const TextureDesc& desc, uint32_t mip) {
     return uint64_t(mipExtent(desc.width, mip)) * mipExtent(desc.height, mip) *
@@ -104,9 +113,15 @@ void VKBuffer::read(uint64_t offset, void* out, uint64_t size) const {
 VKTexture::VKTexture(VKDevice& device, const TextureDesc& desc)
     : TextureObject(device, desc), vkDevice_(device) {
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-    info.imageType = VK_IMAGE_TYPE_2D;
+    const bool volume = desc.type == TextureType::Texture3D;
+    info.imageType = volume ? VK_IMAGE_TYPE_3D : VK_IMAGE_TYPE_2D;
+    if (desc.type == TextureType::Cube || desc.type == TextureType::CubeArray)
+        info.flags |= VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
+    // Rendering into one slice of a 3D image goes through a 2D view of it.
+    if (volume && hasAny(desc.usage, TextureUsage::RenderTarget))
+        info.flags |= VK_IMAGE_CREATE_2D_ARRAY_COMPATIBLE_BIT;
     info.format = vkFormat(desc.format);
-    info.extent = {desc.width, desc.height, 1};
+    info.extent = {desc.width, desc.height, desc.depth};
     info.mipLevels = desc.mipLevels;
     info.arrayLayers = desc.layers;
     info.samples = vkSamples(desc.samples);
@@ -151,8 +166,7 @@ void VKTexture::createViews() {
     if (!hasAny(desc().usage, TextureUsage::Sampled)) return;
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = image_;
-    view.viewType =
-        desc().type == TextureType::Texture2DArray ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+    view.viewType = vkViewType(desc().type);
     view.format = vkFormat(desc().format);
     // Depth formats are sampled through their depth aspect only.
     const VkImageAspectFlags aspect =
@@ -180,8 +194,7 @@ VkImageView VKTexture::storageView(uint32_t mip) const {
     if (it != storageViews_.end()) return it->second;
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = image_;
-    view.viewType =
-        desc().type == TextureType::Texture2DArray ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+    view.viewType = vkViewType(desc().type);
     view.format = vkFormat(desc().format);
     view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 1, 0, desc().layers};
     VkImageView handle = VK_NULL_HANDLE;
@@ -213,8 +226,8 @@ void VKTexture::upload(uint32_t mip, uint32_t layer, const void* data, uint64_t 
     const VkBuffer src = staging->handle();
     const VkImage dst = image_;
     const VkBufferImageCopy region =
-        levelRegion(desc(), mip, layer,
-                    isDepthFormat(desc().format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT);
+        bufferRegion(desc(), mip, layer,
+                     isDepthFormat(desc().format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT);
     vkDevice_.submitImmediate([&](VkCommandBuffer cb) {
         vkCmdCopyBufferToImage(cb, src, dst, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
     });
@@ -237,12 +250,12 @@ TextureData VKTexture::read(uint32_t mip, uint32_t layer) const {
     const VkImage src = image_;
     std::vector<VkBufferImageCopy> regions;
     if (depthStencil) {
-        regions.push_back(levelRegion(desc(), mip, layer, VK_IMAGE_ASPECT_DEPTH_BIT));
-        regions.push_back(levelRegion(desc(), mip, layer, VK_IMAGE_ASPECT_STENCIL_BIT, bytes));
+        regions.push_back(bufferRegion(desc(), mip, layer, VK_IMAGE_ASPECT_DEPTH_BIT));
+        regions.push_back(bufferRegion(desc(), mip, layer, VK_IMAGE_ASPECT_STENCIL_BIT, bytes));
     } else {
-        regions.push_back(levelRegion(desc(), mip, layer,
-                                      isDepthFormat(desc().format) ? VK_IMAGE_ASPECT_DEPTH_BIT
-                                                                   : VK_IMAGE_ASPECT_COLOR_BIT));
+        regions.push_back(bufferRegion(desc(), mip, layer,
+                                       isDepthFormat(desc().format) ? VK_IMAGE_ASPECT_DEPTH_BIT
+                                                                    : VK_IMAGE_ASPECT_COLOR_BIT));
     }
     const uint64_t serial = vkDevice_.submitImmediate([&](VkCommandBuffer cb) {
         vkCmdCopyImageToBuffer(cb, src, VK_IMAGE_LAYOUT_GENERAL, dst, static_cast<uint32_t>(regions.size()),
@@ -281,7 +294,11 @@ VKSampler::VKSampler(VKDevice& device, const SamplerDesc& desc, bool anisotropy)
     const float maxAnisotropy = device.capabilities().limits.maxSamplerAnisotropy;
     info.anisotropyEnable = anisotropy && desc.maxAnisotropy > 1.0f ? VK_TRUE : VK_FALSE;
     info.maxAnisotropy = std::min(desc.maxAnisotropy, maxAnisotropy);
-    info.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
+    const VkBorderColor borders[] = {VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK,
+                                     VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK, VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE};
+    info.borderColor = borders[static_cast<size_t>(desc.borderColor)];
+    info.compareEnable = desc.compare.has_value();
+    info.compareOp = desc.compare ? vkCompare(*desc.compare) : VK_COMPARE_OP_NEVER;
     check(vkCreateSampler(device.handle(), &info, nullptr, &sampler_), "vkCreateSampler");
     device.name(VK_OBJECT_TYPE_SAMPLER, reinterpret_cast<uint64_t>(sampler_), name());
 }
@@ -417,14 +434,32 @@ VKPipeline::VKPipeline(VKDevice& device, const GraphicsPipelineDesc& desc)
     raster.frontFace = desc.frontFace == FrontFace::CounterClockwise ? VK_FRONT_FACE_COUNTER_CLOCKWISE
                                                                      : VK_FRONT_FACE_CLOCKWISE;
     raster.lineWidth = 1.0f;
+    raster.depthClampEnable = desc.depth.clamp;
+    raster.depthBiasEnable = desc.depth.biasConstant != 0.0f || desc.depth.biasSlope != 0.0f;
+    raster.depthBiasConstantFactor = desc.depth.biasConstant;
+    raster.depthBiasSlopeFactor = desc.depth.biasSlope;
+    raster.depthBiasClamp = desc.depth.biasClamp;
     VkPipelineMultisampleStateCreateInfo multisample{
         VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
     multisample.rasterizationSamples = vkSamples(desc.samples);
+    multisample.alphaToCoverageEnable = desc.alphaToCoverage;
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     const bool hasDepth = desc.depthFormat != Format::Undefined;
     depth.depthTestEnable = hasDepth && (desc.depth.testEnable || desc.depth.writeEnable);
     depth.depthWriteEnable = hasDepth && desc.depth.writeEnable;
     depth.depthCompareOp = desc.depth.testEnable ? vkCompare(desc.depth.compare) : VK_COMPARE_OP_ALWAYS;
+    depth.stencilTestEnable = desc.stencil.enable;
+    auto stencilFace = [&](const StencilFace& f) {
+        return VkStencilOpState{vkStencilOp(f.fail),
+                                vkStencilOp(f.pass),
+                                vkStencilOp(f.depthFail),
+                                vkCompare(f.compare),
+                                desc.stencil.readMask,
+                                desc.stencil.writeMask,
+                                0};
+    };
+    depth.front = stencilFace(desc.stencil.front);
+    depth.back = stencilFace(desc.stencil.back);
     std::vector<VkPipelineColorBlendAttachmentState> blends;
     for (size_t i = 0; i < desc.colorFormats.size(); ++i) {
         const BlendState b = i < desc.blend.size() ? desc.blend[i] : BlendState{};
@@ -445,9 +480,10 @@ VKPipeline::VKPipeline(VKDevice& device, const GraphicsPipelineDesc& desc)
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = static_cast<uint32_t>(blends.size());
     blend.pAttachments = blends.data();
-    const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                            VK_DYNAMIC_STATE_STENCIL_REFERENCE};
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamic.dynamicStateCount = 2;
+    dynamic.dynamicStateCount = desc.stencil.enable ? 3 : 2;
     dynamic.pDynamicStates = dynamicStates;
     std::vector<VkFormat> colorFormats;
     for (Format f : desc.colorFormats) colorFormats.push_back(vkFormat(f));

@@ -143,7 +143,17 @@ private:
     bool ended_ = false;
 };
 
-// Texture data for one level, as vkCmdCopyImageToBuffer writes it and Facet defines it.
+// Texture data for one level of one layer or slice, as vkCmdCopyImageToBuffer writes it and Facet defines it.
 uint64_t levelBytes(const TextureDesc& desc, uint32_t mip);
+// Where one level of one layer (cube face, 3D slice) lies in an image.
+struct LevelRegion {
+    VkImageSubresourceLayers subresource;
+    VkOffset3D offset;
+    VkExtent3D extent;
+};
+LevelRegion levelRegion(const TextureDesc& desc, uint32_t mip, uint32_t layer, VkImageAspectFlags aspect);
+// The same region copied to or from tightly packed texels at `bufferOffset` of a buffer.
+VkBufferImageCopy bufferRegion(const TextureDesc& desc, uint32_t mip, uint32_t layer,
+                               VkImageAspectFlags aspect, VkDeviceSize bufferOffset = 0);
 
 } // namespace facet::vk

@@ -21,7 +21,7 @@ void checkAttachment(const Texture* texture, uint32_t mip, uint32_t layer, const
     if (!hasAny(d.usage, TextureUsage::RenderTarget))
         fail(ErrorCode::InvalidUsage, std::string("render pass ") + role + " texture " + inQuotes(d.name) +
                                           " was created without TextureUsage::RenderTarget");
-    if (mip >= d.mipLevels || layer >= d.layers)
+    if (mip >= d.mipLevels || layer >= layerCount(d, mip))
         fail(ErrorCode::InvalidArgument, std::string("render pass ") + role + " texture " + inQuotes(d.name) +
                                              ": mip " + std::to_string(mip) + " layer " +
                                              std::to_string(layer) + " does not exist");
@@ -248,13 +248,13 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
     }
     passDepthFormat_ = Format::Undefined;
     if (pass.depth.texture) {
-        checkAttachment(pass.depth.texture, 0, pass.depth.layer, "depth attachment");
+        checkAttachment(pass.depth.texture, pass.depth.mip, pass.depth.layer, "depth attachment");
         if (!isDepthFormat(pass.depth.texture->format()))
             fail(ErrorCode::InvalidArgument, "render pass '" + pass.label + "': depth attachment " +
                                                  inQuotes(pass.depth.texture->desc().name) +
                                                  " has the colour format " +
                                                  std::string(toString(pass.depth.texture->format())));
-        checkExtent(*pass.depth.texture, 0);
+        checkExtent(*pass.depth.texture, pass.depth.mip);
         passDepthFormat_ = pass.depth.texture->format();
     }
     passSamples_ = samples;
@@ -285,6 +285,14 @@ void CommandList::setViewport(const Viewport& viewport) {
 void CommandList::setScissor(const Rect& scissor) {
     requireInPass("setScissor");
     object_->setScissor(scissor);
+}
+
+void CommandList::setStencilReference(uint32_t reference) {
+    requireInPass("setStencilReference");
+    if (reference > 0xff)
+        fail(ErrorCode::InvalidArgument,
+             "setStencilReference(" + std::to_string(reference) + "): stencil values are 8 bits (0..255)");
+    object_->setStencilReference(reference);
 }
 
 void CommandList::bindPipeline(const GraphicsPipeline& pipeline) {
@@ -459,10 +467,47 @@ void CommandList::bindStorageBuffer(uint32_t set, uint32_t binding, const Buffer
     object_->bindStorageBuffer(set, binding, b, offset, size);
 }
 
+namespace {
+
+ImageDimension dimensionOf(TextureType type) {
+    switch (type) {
+    case TextureType::Texture2D:
+        return ImageDimension::Texture2D;
+    case TextureType::Texture2DArray:
+        return ImageDimension::Texture2DArray;
+    case TextureType::Cube:
+        return ImageDimension::Cube;
+    case TextureType::CubeArray:
+        return ImageDimension::CubeArray;
+    case TextureType::Texture3D:
+        return ImageDimension::Texture3D;
+    }
+    return ImageDimension::Texture2D;
+}
+
+// A texture bound by name must have the shape the shader declares.
+void requireDimension(const Texture& texture, ImageDimension declared, const std::string& variable,
+                      const std::string& pipeline) {
+    if (!texture.valid() || dimensionOf(texture.desc().type) == declared) return;
+    fail(ErrorCode::InvalidArgument,
+         "texture " + inQuotes(texture.desc().name) + " is a " + toString(texture.desc().type) +
+             " but pipeline " + inQuotes(pipeline) + " declares '" + variable + "' as " + toString(declared));
+}
+
+} // namespace
+
 void CommandList::bindTexture(std::string_view name, const Texture& texture, const Sampler& sampler) {
     std::string pipeline;
     const ShaderReflection& r = namingReflection("bindTexture", pipeline);
     const SampledImage& image = requireNamed(r.findSampledImage(name), r, name, pipeline, "texture");
+    requireDimension(texture, image.dimension, image.name, pipeline);
+    if (sampler.valid() && image.depthCompare != sampler.desc().compare.has_value())
+        fail(ErrorCode::InvalidArgument,
+             "sampler " + inQuotes(sampler.desc().name) + " bound to '" + image.name + "' of pipeline " +
+                 inQuotes(pipeline) +
+                 (image.depthCompare
+                      ? ": the shader declares a shadow sampler, which needs SamplerDesc::compare"
+                      : ": a comparison sampler needs a shadow sampler in the shader"));
     bindTexture(image.set, image.binding, texture, sampler);
 }
 
@@ -476,6 +521,11 @@ void CommandList::bindTexture(uint32_t set, uint32_t binding, const Texture& tex
     if (!hasAny(t.desc().usage, TextureUsage::Sampled))
         fail(ErrorCode::InvalidUsage,
              "texture " + inQuotes(t.name()) + " is bound for sampling but lacks TextureUsage::Sampled");
+    if (s.desc().compare && !isDepthFormat(t.desc().format))
+        fail(ErrorCode::InvalidArgument, "comparison sampler " + inQuotes(s.name()) + " bound with texture " +
+                                             inQuotes(t.name()) + " of the colour format " +
+                                             std::string(toString(t.desc().format)) +
+                                             "; comparisons need a depth format");
     markBound(set, binding, detail::BindingKind::Texture, t, &s);
     ++requested_.textures;
     object_->bindTexture(set, binding, t, s);
@@ -485,6 +535,7 @@ void CommandList::bindStorageTexture(std::string_view name, const Texture& textu
     std::string pipeline;
     const ShaderReflection& r = namingReflection("bindStorageTexture", pipeline);
     const StorageImage& image = requireNamed(r.findStorageImage(name), r, name, pipeline, "storage image");
+    requireDimension(texture, image.dimension, image.name, pipeline);
     if (texture.valid() && texture.format() != image.format)
         fail(ErrorCode::InvalidArgument, "storage texture " + inQuotes(texture.desc().name) + " is " +
                                              std::string(toString(texture.format())) + " but pipeline " +
@@ -726,7 +777,7 @@ uint64_t levelBytes(const TextureDesc& d, uint32_t mip) {
 }
 
 void checkCopyable(const TextureDesc& d, uint32_t mip, uint32_t layer, const char* what) {
-    if (mip >= d.mipLevels || layer >= d.layers)
+    if (mip >= d.mipLevels || layer >= layerCount(d, mip))
         fail(ErrorCode::InvalidArgument, std::string(what) + ": texture '" + d.name + "' has no mip " +
                                              std::to_string(mip) + " layer " + std::to_string(layer));
 }
@@ -824,6 +875,23 @@ void CommandList::fillBuffer(Buffer& buffer, uint64_t offset, uint64_t size, uin
     const detail::ResourceUse use{b.serial(), detail::Stages::Transfer, detail::Accesses::TransferWrite};
     orderAccesses(&use, 1, false);
     object_->fillBuffer(b, offset, size, value);
+}
+
+void CommandList::clearTexture(Texture& texture, const std::array<float, 4>& value, uint32_t mip,
+                               uint32_t layer) {
+    requireOutsidePass("clearTexture");
+    detail::TextureObject& t = texture.object();
+    requireSameDevice(t);
+    checkCopyable(t.desc(), mip, layer, "clearTexture");
+    if (t.desc().type == TextureType::Texture3D && layer != 0)
+        fail(ErrorCode::InvalidArgument, "clearTexture of 3D texture " + inQuotes(t.name()) + " at slice " +
+                                             std::to_string(layer) +
+                                             ": a 3D level is cleared whole; give layer 0");
+    if (t.desc().samples > 1)
+        fail(ErrorCode::Unsupported, "clearTexture of " + inQuotes(t.name()) +
+                                         ": multisampled textures are cleared by render passes");
+    orderTransfer(t, t);
+    object_->clearTexture(t, value, mip, layer);
 }
 
 void CommandList::orderTransfer(const detail::Object& src, const detail::Object& dst) {

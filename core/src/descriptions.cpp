@@ -8,8 +8,24 @@
 
 namespace facet {
 
-uint32_t fullMipCount(uint32_t width, uint32_t height) {
-    return static_cast<uint32_t>(std::bit_width(std::max({width, height, 1u})));
+uint32_t fullMipCount(uint32_t width, uint32_t height, uint32_t depth) {
+    return static_cast<uint32_t>(std::bit_width(std::max({width, height, depth, 1u})));
+}
+
+const char* toString(TextureType type) {
+    switch (type) {
+    case TextureType::Texture2D:
+        return "Texture2D";
+    case TextureType::Texture2DArray:
+        return "Texture2DArray";
+    case TextureType::Cube:
+        return "Cube";
+    case TextureType::CubeArray:
+        return "CubeArray";
+    case TextureType::Texture3D:
+        return "Texture3D";
+    }
+    return "?";
 }
 
 const VertexFormatInfo& vertexFormatInfo(VertexFormat format) {

@@ -4,6 +4,7 @@
 #include "facet/error.hpp"
 
 #include <bit>
+#include <cmath>
 
 namespace facet {
 namespace {
@@ -19,16 +20,42 @@ void validateTexture(const TextureDesc& desc, const Capabilities& caps) {
     if (desc.format == Format::Undefined) fail(ErrorCode::InvalidArgument, name + " has an undefined format");
     if (desc.width == 0 || desc.height == 0 || desc.layers == 0)
         fail(ErrorCode::InvalidArgument, name + " has a zero width, height or layer count");
-    if (desc.width > caps.limits.maxTextureSize2D || desc.height > caps.limits.maxTextureSize2D)
-        fail(ErrorCode::Unsupported, name + " is " + std::to_string(desc.width) + "x" +
-                                         std::to_string(desc.height) + "; the device allows at most " +
-                                         std::to_string(caps.limits.maxTextureSize2D));
+    if (desc.depth == 0) fail(ErrorCode::InvalidArgument, name + " has a zero depth");
+    const bool cube = desc.type == TextureType::Cube || desc.type == TextureType::CubeArray;
+    const bool volume = desc.type == TextureType::Texture3D;
+    const uint32_t maxSize = volume ? caps.limits.maxTextureSize3D
+                             : cube ? caps.limits.maxTextureSizeCube
+                                    : caps.limits.maxTextureSize2D;
+    if (desc.width > maxSize || desc.height > maxSize || desc.depth > maxSize)
+        fail(ErrorCode::Unsupported,
+             name + " is " + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
+                 (volume ? "x" + std::to_string(desc.depth) : std::string()) +
+                 "; the device allows at most " + std::to_string(maxSize) + " for a " + toString(desc.type));
     if (desc.type == TextureType::Texture2D && desc.layers != 1)
         fail(ErrorCode::InvalidArgument, name + " is a Texture2D with " + std::to_string(desc.layers) +
                                              " layers; use TextureType::Texture2DArray");
+    if (!volume && desc.depth != 1)
+        fail(ErrorCode::InvalidArgument, name + " is a " + std::string(toString(desc.type)) + " with depth " +
+                                             std::to_string(desc.depth) + "; only a Texture3D has depth");
+    if (volume && desc.layers != 1)
+        fail(ErrorCode::InvalidArgument, name + " is a Texture3D with " + std::to_string(desc.layers) +
+                                             " layers; 3D textures have depth slices, not layers");
+    if (cube && desc.width != desc.height)
+        fail(ErrorCode::InvalidArgument, name + " is a " + std::string(toString(desc.type)) + " of " +
+                                             std::to_string(desc.width) + "x" + std::to_string(desc.height) +
+                                             "; cube faces are square");
+    if (desc.type == TextureType::Cube && desc.layers != kCubeFaces)
+        fail(ErrorCode::InvalidArgument,
+             name + " is a Cube with " + std::to_string(desc.layers) + " layers; a cube has 6, one per face");
+    if (desc.type == TextureType::CubeArray && desc.layers % kCubeFaces != 0)
+        fail(ErrorCode::InvalidArgument, name + " is a CubeArray with " + std::to_string(desc.layers) +
+                                             " layers; a cube array has 6 per cube");
+    if (desc.type == TextureType::CubeArray && !caps.cubeArrays)
+        fail(ErrorCode::Unsupported,
+             name + ": this device has no cube map arrays (Capabilities::cubeArrays)");
     if (desc.layers > caps.limits.maxTextureArrayLayers)
         fail(ErrorCode::Unsupported, name + " has more layers than the device allows");
-    const uint32_t fullChain = fullMipCount(desc.width, desc.height);
+    const uint32_t fullChain = fullMipCount(desc.width, desc.height, volume ? desc.depth : 1);
     if (desc.mipLevels > fullChain)
         fail(ErrorCode::InvalidArgument, name + " asks for " + std::to_string(desc.mipLevels) +
                                              " mip levels; a chain of that size has " +
@@ -72,6 +99,18 @@ void validatePipeline(const GraphicsPipelineDesc& desc, const Capabilities& caps
         if (!isColorFormat(f)) fail(ErrorCode::InvalidArgument, name + " lists a non-colour colour format");
     if (desc.depthFormat != Format::Undefined && !isDepthFormat(desc.depthFormat))
         fail(ErrorCode::InvalidArgument, name + " has a depth format that is not a depth format");
+    if (desc.stencil.enable && !formatInfo(desc.depthFormat).hasStencil)
+        fail(ErrorCode::InvalidArgument, name + ": stencil.enable needs a depth format with stencil, not " +
+                                             std::string(toString(desc.depthFormat)));
+    if (desc.depth.clamp && !caps.depthClamp)
+        fail(ErrorCode::Unsupported, name + ": depth.clamp needs Capabilities::depthClamp");
+    if (desc.depth.biasClamp != 0.0f && !caps.depthBiasClamp)
+        fail(ErrorCode::Unsupported, name + ": depth.biasClamp needs Capabilities::depthBiasClamp");
+    if (!std::isfinite(desc.depth.biasConstant) || !std::isfinite(desc.depth.biasSlope) ||
+        !std::isfinite(desc.depth.biasClamp))
+        fail(ErrorCode::InvalidArgument, name + ": depth bias factors must be finite");
+    if (desc.alphaToCoverage && desc.samples == 1)
+        fail(ErrorCode::InvalidArgument, name + ": alphaToCoverage needs a multisampled pipeline");
     if (desc.samples != 1 && !std::has_single_bit(desc.samples))
         fail(ErrorCode::InvalidArgument, name + " asks for " + std::to_string(desc.samples) + " samples");
     auto checkSamples = [&](Format f) {
@@ -227,7 +266,9 @@ Buffer Device::createBuffer(const BufferDesc& desc, const void* initialData) {
 
 Texture Device::createTexture(const TextureDesc& desc) {
     TextureDesc resolved = desc;
-    if (resolved.mipLevels == kAllMips) resolved.mipLevels = fullMipCount(desc.width, desc.height);
+    if (resolved.mipLevels == kAllMips)
+        resolved.mipLevels =
+            fullMipCount(desc.width, desc.height, desc.type == TextureType::Texture3D ? desc.depth : 1);
     validateTexture(resolved, capabilities());
     return Texture(impl().createTexture(resolved));
 }
@@ -237,6 +278,9 @@ Sampler Device::createSampler(const SamplerDesc& desc) {
         fail(ErrorCode::InvalidArgument, "sampler '" + desc.name + "': maxAnisotropy < 1");
     if (desc.minLod > desc.maxLod)
         fail(ErrorCode::InvalidArgument, "sampler '" + desc.name + "': minLod > maxLod");
+    if (desc.compare && desc.maxAnisotropy > 1.0f)
+        fail(ErrorCode::InvalidArgument,
+             "sampler '" + desc.name + "': a comparison sampler cannot filter anisotropically");
     return Sampler(impl().createSampler(desc));
 }
 

@@ -12,11 +12,12 @@ namespace {
 }
 
 void checkSubresource(const TextureDesc& desc, uint32_t mip, uint32_t layer, const char* what) {
-    if (mip >= desc.mipLevels || layer >= desc.layers)
-        fail(ErrorCode::InvalidArgument, std::string(what) + " of texture '" + desc.name + "': mip " +
-                                             std::to_string(mip) + " layer " + std::to_string(layer) +
-                                             " is outside its " + std::to_string(desc.mipLevels) +
-                                             " mip(s) and " + std::to_string(desc.layers) + " layer(s)");
+    if (mip >= desc.mipLevels || layer >= layerCount(desc, mip))
+        fail(ErrorCode::InvalidArgument,
+             std::string(what) + " of texture '" + desc.name + "': mip " + std::to_string(mip) + " layer " +
+                 std::to_string(layer) + " is outside its " + std::to_string(desc.mipLevels) +
+                 " mip(s) and " + std::to_string(mip < desc.mipLevels ? layerCount(desc, mip) : desc.layers) +
+                 (desc.type == TextureType::Texture3D ? " slice(s) at that mip" : " layer(s)"));
 }
 
 } // namespace

@@ -35,6 +35,7 @@ double wrap(double t, WrapMode mode) {
         return m > 1.0 ? 2.0 - m : m;
     }
     case WrapMode::ClampToEdge:
+    case WrapMode::ClampToBorder: // glTF has no border mode: imported materials never use it
         return std::clamp(t, 0.0, 1.0);
     }
     return t;

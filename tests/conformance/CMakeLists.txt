@@ -13,7 +13,9 @@ add_executable(facet-conformance
   test_device.cpp
   test_misuse.cpp
   test_compute.cpp
-  test_compute_misuse.cpp)
+  test_compute_misuse.cpp
+  test_texture_types.cpp
+  test_pipeline_state.cpp)
 target_link_libraries(facet-conformance PRIVATE facet_test_support)
 
 foreach(backend opengl vulkan)

@@ -115,3 +115,24 @@ TEST_CASE("an empty cache folder setting disables the disk cache", "[cache]") {
     CHECK(second.stats().compiles == 1);
     CHECK(second.stats().diskHits == 0);
 }
+
+TEST_CASE("compute shaders with storage resources come back from the disk cache whole", "[cache][compute]") {
+    test::TempDir dir("cache-compute");
+    const std::filesystem::path histogram =
+        std::filesystem::path(FACET_TEST_SHADER_DIR) / "compute_histogram.glsl";
+    const std::filesystem::path image = std::filesystem::path(FACET_TEST_SHADER_DIR) / "compute_image.glsl";
+    for (ShaderTarget target : {ShaderTarget::Vulkan, ShaderTarget::OpenGL})
+        for (const auto& file : {histogram, image}) {
+            CompiledShader first;
+            {
+                ShaderCompiler compiler = compilerWithCache(dir.path);
+                first = compiler.compile(file, {}, target);
+            }
+            ShaderCompiler relaunched = compilerWithCache(dir.path);
+            const CompiledShader fromDisk = relaunched.compile(file, {}, target);
+            CHECK(relaunched.stats().diskHits == 1);
+            CHECK(fromDisk == first);
+            CHECK((fromDisk.reflection.storageBlocks.size() + fromDisk.reflection.storageImages.size()) > 0);
+            CHECK(fromDisk.reflection.workgroupSize[0] > 0);
+        }
+}

@@ -153,3 +153,96 @@ TEST_CASE("fragment inputs the vertex stage does not write, or writes with anoth
         Catch::Matchers::StartsWith(
             "inline.glsl:6: error: fragment input 'vUv' (location 1) is not written by the vertex stage"));
 }
+
+TEST_CASE("compute shaders reflect storage blocks, storage images, workgroup size and shared memory",
+          "[compiler][reflection][compute]") {
+    ShaderCompiler compiler = memoryOnlyCompiler();
+    const std::string source = R"(// a compute shader
+#shader comp
+layout(local_size_x = 8, local_size_y = 4, local_size_z = 2) in;
+struct Particle { vec4 position; vec4 velocity; };
+layout(std430, set = 0, binding = 0) readonly buffer Input { uint count; Particle particles[]; } inputs;
+layout(std430, set = 0, binding = 1) writeonly buffer Output { vec4 positions[]; };
+layout(std430, set = 1, binding = 0) buffer Counters { uint hits[4]; } counters;
+layout(set = 0, binding = 2, r32f) readonly uniform image2DArray heights;
+layout(set = 0, binding = 3, rgba8) writeonly uniform imageCube sky;
+layout(set = 0, binding = 4) uniform samplerCubeShadow shadow;
+shared vec4 tile[8][4];
+shared uint flags[16];
+void main() {
+    tile[gl_LocalInvocationID.x][gl_LocalInvocationID.y] = inputs.particles[0].position;
+    flags[0] = 1u;
+    positions[gl_LocalInvocationIndex] = tile[0][0] + imageLoad(heights, ivec3(0)).x +
+                                         texture(shadow, vec4(1, 0, 0, 0.5));
+    imageStore(sky, ivec3(0), vec4(1));
+    atomicAdd(counters.hits[0], inputs.count + flags[0]);
+}
+)";
+    for (ShaderTarget target : {ShaderTarget::Vulkan, ShaderTarget::OpenGL}) {
+        const CompiledShader shader = compiler.compileSource(source, "compute.glsl", {}, target);
+        const ShaderReflection& r = shader.reflection;
+        REQUIRE(shader.stages.size() == 1);
+        CHECK(shader.stages[0].stage == ShaderStage::Compute);
+        CHECK(r.workgroupSize == std::array<uint32_t, 3>{8, 4, 2});
+        CHECK(r.sharedMemoryBytes == 8 * 4 * 16 + 16 * 4);
+        REQUIRE(r.storageBlocks.size() == 3);
+        const StorageBlock* in = r.findStorageBlock("inputs");
+        REQUIRE(in);
+        CHECK(in->name == "Input");
+        CHECK(in->size == 16); // the uint, padded to the struct array's 16-byte alignment
+        CHECK(in->runtimeArrayStride == 32);
+        CHECK(in->readable);
+        CHECK_FALSE(in->writable);
+        const StorageBlock* out = r.findStorageBlock("Output");
+        REQUIRE(out);
+        CHECK_FALSE(out->readable);
+        CHECK(out->writable);
+        CHECK(out->runtimeArrayStride == 16);
+        const StorageBlock* counters = r.findStorageBlock("counters");
+        REQUIRE(counters);
+        CHECK(counters->set == 1);
+        CHECK(counters->runtimeArrayStride == 0);
+        CHECK(counters->size == 16);
+        REQUIRE(r.storageImages.size() == 2);
+        CHECK(r.storageImages[0].name == "heights");
+        CHECK(r.storageImages[0].format == Format::R32_FLOAT);
+        CHECK(r.storageImages[0].dimension == ImageDimension::Texture2DArray);
+        CHECK_FALSE(r.storageImages[0].writable);
+        CHECK(r.storageImages[1].format == Format::RGBA8_UNORM);
+        CHECK(r.storageImages[1].dimension == ImageDimension::Cube);
+        CHECK_FALSE(r.storageImages[1].readable);
+        REQUIRE(r.sampledImages.size() == 1);
+        CHECK(r.sampledImages[0].dimension == ImageDimension::Cube);
+        CHECK(r.sampledImages[0].depthCompare);
+        if (target == ShaderTarget::OpenGL) {
+            // Each resource kind has its own flat GL namespace.
+            CHECK(r.storageBlocks[0].glBinding == 0);
+            CHECK(r.storageBlocks[2].glBinding == 2);
+            CHECK(r.storageImages[1].glBinding == 1);
+            CHECK(shader.stages[0].glsl.find("layout(binding = 2, std430) buffer Counters") !=
+                  std::string::npos);
+        }
+    }
+}
+
+TEST_CASE("compute shaders Facet cannot bind are rejected with reasons", "[compiler][errors][compute]") {
+    CHECK_THAT(compileError("#shader comp\nlayout(local_size_x = 1) in;\n"
+                            "layout(set = 0, binding = 0) writeonly uniform image2D img;\n"
+                            "void main() { imageStore(img, ivec2(0), vec4(1)); }\n"),
+               Catch::Matchers::Contains("storage image 'img' needs one of the layout formats"));
+    CHECK_THAT(compileError("#shader comp\nlayout(local_size_x = 1) in;\n"
+                            "layout(std430, set = 4, binding = 0) buffer B { uint v; } b;\n"
+                            "void main() { b.v = 1u; }\n"),
+               Catch::Matchers::Contains("'B' is at (set 4, binding 0); Facet allows sets 0..3"));
+    CHECK_THAT(compileError("#shader comp\nlayout(local_size_x = 1) in;\n"
+                            "layout(std430, set = 0, binding = 0) buffer A { uint v; } a;\n"
+                            "layout(set = 0, binding = 0) uniform U { uint w; } u;\n"
+                            "void main() { a.v = u.w; }\n"),
+               Catch::Matchers::Contains("share (set 0, binding 0)"));
+    CHECK_THAT(compileError("#shader comp\nlayout(local_size_x = 1) in;\nvoid main() { undefined(); }\n",
+                            "broken.glsl"),
+               Catch::Matchers::StartsWith("broken.glsl:3: error:"));
+    CHECK_THAT(compileError("#shader comp\nlayout(local_size_x = 1) in;\nvoid main() {}\n#shader frag\n"
+                            "void main() {}\n"),
+               Catch::Matchers::Contains("a compute shader cannot have other stages"));
+}

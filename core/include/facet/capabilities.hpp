@@ -12,6 +12,8 @@ namespace facet {
 
 struct Limits {
     uint32_t maxTextureSize2D = 0;
+    uint32_t maxTextureSize3D = 0;
+    uint32_t maxTextureSizeCube = 0;
     // The largest buffer the API accepts (Vulkan: also the largest memory heap). A smaller one can still
     // fail with ErrorCode::OutOfMemory when memory runs out.
     uint64_t maxBufferSize = 0;
@@ -45,6 +47,9 @@ struct Capabilities {
     bool shaderFloat16 = false;
     // drawIndirect with a drawCount above 1.
     bool multiDrawIndirect = false;
+    bool cubeArrays = false;     // TextureType::CubeArray
+    bool depthClamp = false;     // DepthState::clamp
+    bool depthBiasClamp = false; // a non-zero DepthState::biasClamp
     // drawIndirectCount: the draw count read from a buffer (Vulkan 1.2 core; OpenGL 4.6 or
     // GL_ARB_indirect_parameters).
     bool drawIndirectCount = false;

@@ -70,6 +70,8 @@ public:
     void endRenderPass();
     void setViewport(const Viewport& viewport);
     void setScissor(const Rect& scissor);
+    // The reference value of the bound pipeline's stencil tests (0..255); 0 at the start of every pass.
+    void setStencilReference(uint32_t reference);
 
     // Graphics pipelines bind inside render passes, compute pipelines outside them.
     void bindPipeline(const GraphicsPipeline& pipeline);
@@ -138,6 +140,11 @@ public:
     // Sets `size` bytes (a multiple of 4; Buffer::kWholeSize: to the end) at `offset` (a multiple of 4) to
     // the repeated 32-bit `value`.
     void fillBuffer(Buffer& buffer, uint64_t offset, uint64_t size, uint32_t value);
+    // Sets one level of one layer (or face) to a value: RGBA for colour formats (linear: sRGB formats are
+    // encoded), value[0] as an integer for R32_UINT, depth value[0] and stencil value[1] for depth formats.
+    // A 3D texture's level is cleared whole (layer 0).
+    void clearTexture(Texture& texture, const std::array<float, 4>& value, uint32_t mip = 0,
+                      uint32_t layer = 0);
     // Fills mip levels 1..n-1 of every layer by filtering level 0 down.
     void generateMips(Texture& texture);
 

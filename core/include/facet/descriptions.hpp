@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,11 @@ struct BufferDesc {
     std::string name;
 };
 
-enum class TextureType : uint8_t { Texture2D, Texture2DArray };
+// Cube maps hold their faces as layers in the order +X, -X, +Y, -Y, +Z, -Z (a cube array: 6 per cube); a 3D
+// texture has `depth` slices, addressed where other types take a layer.
+enum class TextureType : uint8_t { Texture2D, Texture2DArray, Cube, CubeArray, Texture3D };
+const char* toString(TextureType type);
+inline constexpr uint32_t kCubeFaces = 6;
 
 enum class TextureUsage : uint32_t {
     None = 0,
@@ -58,21 +63,28 @@ struct TextureDesc {
     Format format = Format::RGBA8_UNORM;
     uint32_t width = 1;
     uint32_t height = 1;
-    uint32_t layers = 1;
+    uint32_t depth = 1;  // Texture3D only
+    uint32_t layers = 1; // Texture2DArray; Cube: 6; CubeArray: 6 per cube
     uint32_t mipLevels = 1;
     uint32_t samples = 1;
     TextureUsage usage = TextureUsage::Sampled | TextureUsage::TransferSrc | TextureUsage::TransferDst;
     std::string name;
 };
 
-uint32_t fullMipCount(uint32_t width, uint32_t height);
+uint32_t fullMipCount(uint32_t width, uint32_t height, uint32_t depth = 1);
 inline uint32_t mipExtent(uint32_t extent, uint32_t mip) {
     return extent >> mip ? extent >> mip : 1;
+}
+// What `layer` counts to at a mip level: the array layers (faces of cubes), or a 3D texture's depth slices.
+inline uint32_t layerCount(const TextureDesc& desc, uint32_t mip) {
+    return desc.type == TextureType::Texture3D ? mipExtent(desc.depth, mip) : desc.layers;
 }
 
 enum class Filter : uint8_t { Nearest, Linear };
 enum class MipFilter : uint8_t { None, Nearest, Linear };
-enum class WrapMode : uint8_t { Repeat, MirroredRepeat, ClampToEdge };
+enum class WrapMode : uint8_t { Repeat, MirroredRepeat, ClampToEdge, ClampToBorder };
+// The border colours both APIs share, for WrapMode::ClampToBorder.
+enum class BorderColor : uint8_t { TransparentBlack, OpaqueBlack, OpaqueWhite };
 enum class CompareOp : uint8_t { Never, Less, Equal, LessOrEqual, Greater, NotEqual, GreaterOrEqual, Always };
 
 struct SamplerDesc {
@@ -85,6 +97,10 @@ struct SamplerDesc {
     float maxAnisotropy = 1.0f; // 1 disables anisotropic filtering
     float minLod = 0.0f;
     float maxLod = 1000.0f;
+    BorderColor borderColor = BorderColor::TransparentBlack;
+    // Set: a comparison sampler for depth textures (sampler2DShadow and kin), returning the share of texels
+    // for which `reference compare texel` holds (filtered when the filters are linear).
+    std::optional<CompareOp> compare;
     std::string name;
 };
 
@@ -142,6 +158,41 @@ struct DepthState {
     bool testEnable = false;
     bool writeEnable = false;
     CompareOp compare = CompareOp::Less;
+    // Depth = constant * r + slope * max |dz/dx|, |dz/dy|, clamped to +-clamp (0: unclamped; a non-zero clamp
+    // needs Capabilities::depthBiasClamp), with r the smallest resolvable difference of the depth format.
+    float biasConstant = 0.0f;
+    float biasSlope = 0.0f;
+    float biasClamp = 0.0f;
+    // Clamp fragment depth to the viewport's range instead of clipping at the near and far planes
+    // (Capabilities::depthClamp).
+    bool clamp = false;
+};
+
+enum class StencilOp : uint8_t {
+    Keep,
+    Zero,
+    Replace,
+    IncrementClamp,
+    DecrementClamp,
+    Invert,
+    IncrementWrap,
+    DecrementWrap
+};
+
+struct StencilFace {
+    CompareOp compare = CompareOp::Always; // reference compare stencil
+    StencilOp fail = StencilOp::Keep;
+    StencilOp depthFail = StencilOp::Keep;
+    StencilOp pass = StencilOp::Keep;
+};
+
+// The reference value is set per draw (CommandList::setStencilReference); the masks are per pipeline.
+struct StencilState {
+    bool enable = false;
+    StencilFace front;
+    StencilFace back;
+    uint8_t readMask = 0xff;
+    uint8_t writeMask = 0xff;
 };
 
 enum class BlendFactor : uint8_t {
@@ -189,10 +240,13 @@ struct GraphicsPipelineDesc {
     CullMode cullMode = CullMode::None;
     FrontFace frontFace = FrontFace::CounterClockwise;
     DepthState depth;
+    StencilState stencil; // needs a depth format with stencil
     std::vector<Format> colorFormats;
     std::vector<BlendState> blend; // one per colour attachment; missing entries mean "no blending"
     Format depthFormat = Format::Undefined;
     uint32_t samples = 1;
+    // Multisampled targets: the fragment's alpha decides how many samples it covers.
+    bool alphaToCoverage = false;
     std::string name;
 };
 
@@ -227,7 +281,7 @@ class Texture;
 struct ColorAttachment {
     Texture* texture = nullptr;
     uint32_t mip = 0;
-    uint32_t layer = 0;
+    uint32_t layer = 0; // array layer, cube face (6 * cube + face) or 3D slice
     LoadOp load = LoadOp::Clear;
     StoreOp store = StoreOp::Store;
     std::array<float, 4> clearColor{0, 0, 0, 0};
@@ -236,7 +290,8 @@ struct ColorAttachment {
 
 struct DepthAttachment {
     Texture* texture = nullptr;
-    uint32_t layer = 0;
+    uint32_t mip = 0;
+    uint32_t layer = 0; // array layer, cube face (6 * cube + face) or 3D slice
     LoadOp load = LoadOp::Clear;
     StoreOp store = StoreOp::Store;
     float clearDepth = 1.0f;

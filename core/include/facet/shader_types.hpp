@@ -78,6 +78,7 @@ struct SampledImage {
     uint32_t set = 0;
     uint32_t binding = 0;
     ImageDimension dimension = ImageDimension::Texture2D;
+    bool depthCompare = false; // sampler2DShadow and kin: needs a comparison sampler
     ShaderStageBits stages = ShaderStageBits::None;
     uint32_t glBinding = 0; // flat GL texture unit assigned by the compiler
     bool operator==(const SampledImage&) const = default;

@@ -227,6 +227,7 @@ ShaderReflection reflect(const std::vector<PreprocessedStage>& stages,
             sampled.set = compiler.get_decoration(image.id, spv::DecorationDescriptorSet);
             sampled.binding = compiler.get_decoration(image.id, spv::DecorationBinding);
             sampled.dimension = dimensionOf(type.image);
+            sampled.depthCompare = type.image.depth;
             sampled.stages = bit;
             mergeInto(reflection.sampledImages, std::move(sampled), name, "texture");
         }

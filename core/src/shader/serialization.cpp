@@ -160,6 +160,7 @@ std::vector<uint8_t> serialize(const CompiledShader& shader) {
         w.u32(i.set);
         w.u32(i.binding);
         w.u8(static_cast<uint8_t>(i.dimension));
+        w.u8(i.depthCompare);
         w.u32(static_cast<uint32_t>(i.stages));
         w.u32(i.glBinding);
     }
@@ -240,6 +241,7 @@ std::optional<CompiledShader> deserialize(const std::vector<uint8_t>& bytes) {
         i.set = r.u32();
         i.binding = r.u32();
         i.dimension = r.dimension();
+        i.depthCompare = r.u8() != 0;
         i.stages = static_cast<ShaderStageBits>(r.u32());
         i.glBinding = r.u32();
     }

@@ -15,6 +15,7 @@ FACET_COMMAND(beginRenderPass, (const RenderPassDesc& pass))
 FACET_COMMAND(endRenderPass, ())
 FACET_COMMAND(setViewport, (const Viewport& viewport))
 FACET_COMMAND(setScissor, (const Rect& scissor))
+FACET_COMMAND(setStencilReference, (uint32_t reference))
 
 // Pipelines and bindings
 FACET_COMMAND(bindPipeline, (const detail::PipelineObject& pipeline))
@@ -49,6 +50,8 @@ FACET_COMMAND(copyTextureToBuffer, (const detail::TextureObject& src, uint32_t m
 FACET_COMMAND(copyTexture, (const detail::TextureObject& src, uint32_t srcMip, uint32_t srcLayer,
                             detail::TextureObject& dst, uint32_t dstMip, uint32_t dstLayer))
 FACET_COMMAND(fillBuffer, (detail::BufferObject& buffer, uint64_t offset, uint64_t size, uint32_t value))
+FACET_COMMAND(clearTexture, (detail::TextureObject& texture, const std::array<float, 4>& value, uint32_t mip,
+                             uint32_t layer))
 FACET_COMMAND(generateMips, (detail::TextureObject& texture))
 
 // Timing and debugging
