@@ -420,3 +420,125 @@ CONFORMANCE_CASE("debug groups and labels nest and must be closed before submit"
     cmd.popDebugGroup();
     ctx.device.submit(cmd);
 }
+
+CONFORMANCE_CASE("storage images of every dimension take writes per layer, slice and face",
+                 "[compute][storage-image]") {
+    struct Shape {
+        TextureDesc desc;
+        std::vector<ShaderDefine> features;
+    };
+    const TextureUsage usage = TextureUsage::Storage | TextureUsage::TransferSrc;
+    std::vector<Shape> shapes = {
+        {{.type = TextureType::Texture2DArray,
+          .width = 4,
+          .height = 4,
+          .layers = 3,
+          .usage = usage,
+          .name = "array"},
+         {}},
+        {{.type = TextureType::Texture3D,
+          .width = 4,
+          .height = 4,
+          .depth = 3,
+          .usage = usage,
+          .name = "volume"},
+         {{"VOLUME"}}},
+        {{.type = TextureType::Cube, .width = 4, .height = 4, .layers = 6, .usage = usage, .name = "cube"},
+         {{"CUBE"}}},
+    };
+    for (const Shape& shape : shapes) {
+        INFO(shape.desc.name);
+        const Shader shader = ctx.shader("compute_dimensions.glsl", shape.features);
+        const ComputePipeline pipeline = ctx.device.createComputePipeline({&shader, shape.desc.name});
+        Texture image = ctx.device.createTexture(shape.desc);
+        const uint32_t layers = layerCount(shape.desc, 0);
+        ctx.run([&](CommandList& cmd) {
+            cmd.bindComputePipeline(pipeline);
+            cmd.bindStorageTexture("target", image);
+            cmd.dispatch(1, 1, layers);
+        });
+        for (uint32_t z = 0; z < layers; ++z) {
+            const TextureData data = image.read(0, z);
+            for (uint32_t y = 0; y < 4; ++y)
+                for (uint32_t x = 0; x < 4; ++x) {
+                    const size_t at = (y * 4 + x) * 4;
+                    REQUIRE(std::to_integer<uint32_t>(data.bytes[at]) == x);
+                    REQUIRE(std::to_integer<uint32_t>(data.bytes[at + 1]) == y);
+                    REQUIRE(std::to_integer<uint32_t>(data.bytes[at + 2]) == z);
+                }
+        }
+    }
+}
+
+CONFORMANCE_CASE("a vertex shader pulls its positions from a storage buffer a dispatch wrote",
+                 "[compute][storage]") {
+    const ComputePipeline generate = computePipeline(ctx, "compute_vertices.glsl");
+    const Shader shader = ctx.shader("vertex_pulling.glsl");
+    const GraphicsPipeline pull =
+        ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, {}));
+    REQUIRE(pull.reflection().storageBlocks.size() == 1);
+    Buffer positions = ctx.device.createBuffer({6 * sizeof(Vec2), BufferUsage::Storage, "positions"});
+    Buffer unused = ctx.device.createBuffer({sizeof(DrawIndirectCommand), BufferUsage::Storage, "arguments"});
+    Texture target = ctx.renderTarget(Format::RGBA8_UNORM, 8, 8);
+    const float bounds[4] = {-1, -1, 0, 0}; // the bottom-left quarter
+    ctx.run([&](CommandList& cmd) {
+        cmd.bindComputePipeline(generate);
+        cmd.bindStorageBuffer("vertices", positions);
+        cmd.bindStorageBuffer("arguments", unused);
+        cmd.pushConstants(bounds);
+        cmd.dispatch(1);
+        cmd.beginRenderPass(colorPass(target));
+        cmd.bindPipeline(pull);
+        cmd.bindStorageBuffer("positions", positions);
+        cmd.draw(6);
+        cmd.endRenderPass();
+    });
+    requireImage(
+        target.read(),
+        [](uint32_t x, uint32_t y) { return x < 4 && y >= 4 ? rgba(1, 0.5f, 0) : rgba(0, 0, 0, 0); },
+        1.0f / 255);
+}
+
+CONFORMANCE_CASE("a compute shader samples a texture with a sampler", "[compute][texture]") {
+    const ComputePipeline sample = computePipeline(ctx, "compute_sample.glsl");
+    std::vector<std::byte> texels(4 * 4 * 4);
+    for (size_t i = 0; i < texels.size(); ++i) texels[i] = std::byte(uint8_t(i * 3));
+    Texture texture = ctx.device.createTexture({.width = 4, .height = 4, .name = "texels"});
+    texture.upload(texels.data(), texels.size());
+    const Sampler nearest = ctx.device.createSampler(
+        {.minFilter = Filter::Nearest, .magFilter = Filter::Nearest, .mipFilter = MipFilter::None});
+    Buffer result = ctx.device.createBuffer({16 * 16, kStorage, "result"});
+    ctx.run([&](CommandList& cmd) {
+        cmd.bindComputePipeline(sample);
+        cmd.bindTexture("source", texture, nearest);
+        cmd.bindStorageBuffer("result", result);
+        cmd.dispatch(1, 1);
+    });
+    const std::vector<std::byte> bytes = result.read();
+    for (size_t i = 0; i < texels.size(); ++i) {
+        float v = 0;
+        std::memcpy(&v, &bytes[i * 4], 4);
+        REQUIRE(std::abs(v - float(std::to_integer<uint8_t>(texels[i])) / 255.0f) < 1e-6f);
+    }
+}
+
+CONFORMANCE_CASE("a GPU timer measures a dispatch", "[compute][timer]") {
+    if (!ctx.device.capabilities().timestamps) return;
+    const ComputePipeline fill = computePipeline(ctx, "compute_fill.glsl");
+    Buffer values = ctx.device.createBuffer({64 * 1024 * 4, kStorage, "values"});
+    Buffer params = fillParams(ctx, 1, 0);
+    GpuTimer timer = ctx.device.createGpuTimer("dispatch");
+    ctx.run([&](CommandList& cmd) {
+        cmd.bindComputePipeline(fill);
+        cmd.bindUniformBuffer("Params", params);
+        cmd.bindStorageBuffer("outputs", values);
+        cmd.pushConstants(64u * 1024u);
+        cmd.beginTimer(timer);
+        cmd.dispatch(1024);
+        cmd.endTimer(timer);
+    });
+    const double ms = timer.elapsedMilliseconds();
+    CHECK(ms >= 0.0);
+    CHECK(ms < 60000.0);
+    CHECK(words(values, 4 * 65535, 4) == std::vector<uint32_t>{65535});
+}
