@@ -10,5 +10,6 @@ add_custom_target(facet_shaders ALL
   COMMENT "Copying shaders next to bin/")
 
 add_subdirectory(triangle)
+add_subdirectory(particles)
 add_subdirectory(viewer)
 add_subdirectory(bench)

@@ -111,3 +111,22 @@ set_tests_properties(tools.bench-skip-quick-output PROPERTIES LABELS "tools;benc
 add_test(NAME tools.bench-quick-output
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.py ${CMAKE_BINARY_DIR}/test-output/bench)
 set_tests_properties(tools.bench-quick-output PROPERTIES LABELS "tools;bench" FIXTURES_REQUIRED bench-output)
+
+# facet-particles: a compute-driven indirect draw that lands the same picture on both backends (the draw list
+# is filled in atomic order, but additive blending of the same particles is order-independent here).
+foreach(backend opengl vulkan)
+  add_test(NAME tools.particles-${backend}
+    COMMAND $<TARGET_FILE:facet-particles> --backend ${backend} --count 20000 --frames 40 --size 320x180
+            --out ${CMAKE_BINARY_DIR}/test-output/particles-${backend}.png)
+  set_tests_properties(tools.particles-${backend} PROPERTIES LABELS tools FIXTURES_SETUP particle-images
+    PASS_REGULAR_EXPRESSION "20000 particles, 40 frames, [1-9][0-9]* drawn in the last"
+    ENVIRONMENT "${tool_environment}")
+endforeach()
+add_test(NAME tools.particles-images-match
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py ${CMAKE_BINARY_DIR}/test-output/particles-opengl.png
+          ${CMAKE_BINARY_DIR}/test-output/particles-vulkan.png 2 0.001 45)
+set_tests_properties(tools.particles-images-match PROPERTIES LABELS tools FIXTURES_REQUIRED particle-images)
+add_test(NAME tools.particles-rejects-zero-particles
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-particles>;--count;0;--headless"
+          "-DEXPECT=--count must be at least 1" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+set_tests_properties(tools.particles-rejects-zero-particles PROPERTIES LABELS tools)
