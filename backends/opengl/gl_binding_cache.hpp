@@ -21,6 +21,12 @@ public:
         return exchange(storageBuffers_, point, {buffer, offset, size});
     }
     bool texture(GLuint unit, GLuint texture) { return exchange(textures_, unit, texture); }
+    // The program glUseProgram made current.
+    bool program(GLuint program) {
+        if (program_ == program) return false;
+        program_ = program;
+        return true;
+    }
     bool sampler(GLuint unit, GLuint sampler) { return exchange(samplers_, unit, sampler); }
     // An image unit holds a texture's mip level; the level is part of what is bound.
     bool image(GLuint unit, GLuint texture, GLint mip) {
@@ -33,6 +39,7 @@ public:
         images_.fill({});
         textures_.fill(0);
         samplers_.fill(0);
+        program_ = 0;
         ++deletions_;
     }
     // Changes with every deletion: vertex-array caches compare it to know their recorded names still hold.
@@ -57,6 +64,7 @@ private:
     std::array<Range, kPoints> images_{}; // texture, mip
     std::array<GLuint, kPoints> textures_{};
     std::array<GLuint, kPoints> samplers_{};
+    GLuint program_ = 0;
     unsigned long long deletions_ = 0;
 };
 

@@ -207,6 +207,7 @@ void GLCommandList::bindPipeline(const detail::PipelineObject& pipeline) {
     const auto& p = static_cast<const GLPipeline&>(pipeline);
     if (&p == pipeline_) return;
     pipeline_ = &p;
+    device_.bindings().program(p.glShader().program());
     p.applyState(stencilReference_);
     ++issued.pipelines;
     vertexBuffersDirty_ = ~0u;
@@ -332,7 +333,10 @@ void GLCommandList::flushResources(const ShaderReflection& reflection) {
 }
 
 void GLCommandList::flushCompute() {
-    glUseProgram(computePipeline_->program());
+    if (device_.bindings().program(computePipeline_->program())) {
+        glUseProgram(computePipeline_->program());
+        ++issued.pipelines;
+    }
     flushResources(computePipeline_->reflection());
     const auto& push = computePipeline_->reflection().pushConstants;
     if (push) device_.bindPushConstants(push->glBinding, pushData_.data(), push->size);

@@ -221,6 +221,7 @@ GLShader::GLShader(GLDevice& device, const CompiledShader& compiled) : ShaderObj
 }
 
 void GLShader::releaseApiObject() noexcept {
+    static_cast<GLDevice&>(device()).bindings().objectDeleted();
     if (program_) glDeleteProgram(program_);
 }
 

@@ -14,13 +14,15 @@ struct Options {
     std::vector<Backend> backends{Backend::OpenGL, Backend::Vulkan};
     std::filesystem::path assets;
     // The sections to run; none named on the command line runs every one.
-    bool accuracy = false, overhead = false, skip = false;
+    bool accuracy = false, overhead = false, skip = false, compute = false;
 };
 
 // Run time against error: DIR/results.csv, results-linear.csv, results.json, chart.png and images/.
 void runAccuracy(const Options& options);
 // Facet against the raw APIs on the drawstress workload: DIR/overhead.csv and overhead.json.
 void runOverhead(const Options& options);
+// Dispatch overhead and automatic barriers against the raw APIs: DIR/compute.csv and compute.json.
+void runCompute(const Options& options);
 // What skipping unneeded work saves (culling, lean variants, unchanged data): DIR/skip.csv and skip.json.
 void runSkip(const Options& options);
 

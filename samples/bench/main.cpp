@@ -1,7 +1,7 @@
 // facet-bench: run time against error, the RHI's overhead against the raw APIs, and (with --skip) what
 // skipping unneeded work saves. docs/benchmarks.md describes every section and holds a full run.
 //   facet-bench [--quick] [--out DIR] [--backend opengl|vulkan] [--assets DIR] [--accuracy] [--overhead]
-//   [--skip]
+//   [--skip] [--compute]
 #include "bench_options.hpp"
 
 #include <cstdio>
@@ -31,16 +31,19 @@ int main(int argc, char** argv) {
                 o.overhead = true;
             else if (arg == "--skip")
                 o.skip = true;
+            else if (arg == "--compute")
+                o.compute = true;
             else
                 fail(ErrorCode::InvalidArgument,
                      "unknown option '" + arg +
                          "' (facet-bench [--quick] [--out DIR] [--backend NAME] [--assets DIR] [--accuracy] "
-                         "[--overhead] [--skip])");
+                         "[--overhead] [--skip] [--compute])");
         }
-        // No section named: the accuracy and overhead sections; --skip runs only when asked for.
-        if (!o.accuracy && !o.overhead && !o.skip) o.accuracy = o.overhead = true;
+        // No section named: the accuracy, overhead and compute sections; --skip runs only when asked for.
+        if (!o.accuracy && !o.overhead && !o.skip && !o.compute) o.accuracy = o.overhead = o.compute = true;
         if (o.accuracy) bench::runAccuracy(o);
         if (o.overhead) bench::runOverhead(o);
+        if (o.compute) bench::runCompute(o);
         if (o.skip) bench::runSkip(o);
         return 0;
     } catch (const Error& e) {

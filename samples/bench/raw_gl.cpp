@@ -1,7 +1,8 @@
 // The drawstress workload written directly against OpenGL 4.5 (DSA), as an application without Facet would:
-// the baseline of the RHI-overhead figures. This file alone in the samples talks to a graphics API, on
+// the baseline of the RHI-overhead figures. The raw_* files alone in the samples talk to a graphics API, on
 // purpose.
 #include "drawstress.hpp"
+#include "raw_opengl.hpp"
 
 #include <cstring>
 #include <glad/egl.h>
@@ -9,61 +10,14 @@
 #include <string>
 
 namespace facet::bench {
-namespace {
 
-struct EglContext {
-    EGLDisplay display = EGL_NO_DISPLAY;
-    EGLContext context = EGL_NO_CONTEXT;
-    EglContext() {
-        if (!gladLoaderLoadEGL(EGL_NO_DISPLAY)) fail(ErrorCode::BackendUnavailable, "raw OpenGL: no libEGL");
-        display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-        EGLint major = 0, minor = 0;
-        if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor))
-            fail(ErrorCode::BackendUnavailable, "raw OpenGL: no surfaceless EGL display");
-        gladLoaderLoadEGL(display);
-        eglBindAPI(EGL_OPENGL_API);
-        const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
-                                  4,
-                                  EGL_CONTEXT_MINOR_VERSION,
-                                  5,
-                                  EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                  EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                  EGL_NONE};
-        context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
-        if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) ||
-            !gladLoadGL(reinterpret_cast<GLADloadfunc>(eglGetProcAddress)))
-            fail(ErrorCode::BackendUnavailable, "raw OpenGL: no 4.5 core context");
-    }
-    ~EglContext() {
-        eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        eglDestroyContext(display, context);
-        eglTerminate(display);
-    }
-};
-
-GLuint compile(GLenum type, const std::string& source) {
-    const GLuint s = glCreateShader(type);
-    const char* text = source.c_str();
-    glShaderSource(s, 1, &text, nullptr);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) fail(ErrorCode::ShaderCompilation, "raw OpenGL: the drawstress shader does not compile");
-    return s;
-}
-
-} // namespace
+using namespace raw;
 
 DrawstressResult runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
                                     const CompiledShader& shader) {
     EglContext egl;
     glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE); // the same conventions as Facet's backend, so the same work
-    const GLuint program = glCreateProgram();
-    for (const ShaderStageCode& stage : shader.stages)
-        glAttachShader(
-            program,
-            compile(stage.stage == ShaderStage::Vertex ? GL_VERTEX_SHADER : GL_FRAGMENT_SHADER, stage.glsl));
-    glLinkProgram(program);
+    const GLuint program = linkProgram(shader);
     const UniformBlock& cameraBlock = shader.reflection.uniformBlocks.at(0);
     const GLuint perDrawBinding = shader.reflection.pushConstants->glBinding;
     const GLuint textureUnit = shader.reflection.sampledImages.at(0).glBinding;

@@ -2,257 +2,15 @@
 // application without Facet would: the Vulkan baseline of the RHI-overhead figures. Like raw_gl.cpp, this
 // file talks to a graphics API on purpose.
 #include "drawstress.hpp"
+#include "raw_vulkan.hpp"
 
 #include <cstring>
 #include <string>
 #include <vulkan/vulkan.h>
 
 namespace facet::bench {
-namespace {
 
-void check(VkResult result, const char* what) {
-    if (result != VK_SUCCESS)
-        fail(ErrorCode::DeviceFailure,
-             std::string("raw Vulkan: ") + what + " failed (VkResult " + std::to_string(int(result)) + ")");
-}
-
-// Facet's device rule (discrete > integrated > virtual > CPU), so both sides of the ratio run on one device.
-int devicePreference(VkPhysicalDeviceType type) {
-    switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
-        return 4;
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
-        return 3;
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
-        return 2;
-    case VK_PHYSICAL_DEVICE_TYPE_CPU:
-        return 1;
-    default:
-        return 0;
-    }
-}
-
-struct Allocation {
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    void* mapped = nullptr;
-};
-
-// Every object of the baseline, destroyed in reverse order of creation by the destructor.
-class RawVulkan {
-public:
-    VkInstance instance = VK_NULL_HANDLE;
-    VkPhysicalDevice physical = VK_NULL_HANDLE;
-    VkDevice device = VK_NULL_HANDLE;
-    VkQueue queue = VK_NULL_HANDLE;
-    uint32_t queueFamily = 0;
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    VkFence fence = VK_NULL_HANDLE;
-    std::vector<VkBuffer> buffers;
-    std::vector<VkImage> images;
-    std::vector<VkImageView> views;
-    std::vector<Allocation> allocations;
-    VkSampler sampler = VK_NULL_HANDLE;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
-    VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
-    std::vector<VkShaderModule> modules;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-
-    RawVulkan() {
-        VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
-        app.pApplicationName = "facet-bench raw Vulkan";
-        app.apiVersion = VK_API_VERSION_1_3;
-        VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
-        ici.pApplicationInfo = &app;
-        check(vkCreateInstance(&ici, nullptr, &instance), "vkCreateInstance");
-        uint32_t count = 0;
-        vkEnumeratePhysicalDevices(instance, &count, nullptr);
-        std::vector<VkPhysicalDevice> candidates(count);
-        vkEnumeratePhysicalDevices(instance, &count, candidates.data());
-        int best = 0;
-        for (VkPhysicalDevice candidate : candidates) {
-            VkPhysicalDeviceProperties props;
-            vkGetPhysicalDeviceProperties(candidate, &props);
-            const int preference = devicePreference(props.deviceType);
-            if (props.apiVersion >= VK_API_VERSION_1_3 && preference > best) {
-                best = preference;
-                physical = candidate;
-            }
-        }
-        if (!physical) fail(ErrorCode::BackendUnavailable, "raw Vulkan: no Vulkan 1.3 device");
-        vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, nullptr);
-        std::vector<VkQueueFamilyProperties> families(count);
-        vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, families.data());
-        while (queueFamily < count && !(families[queueFamily].queueFlags & VK_QUEUE_GRAPHICS_BIT))
-            ++queueFamily;
-        if (queueFamily == count) fail(ErrorCode::BackendUnavailable, "raw Vulkan: no graphics queue");
-        const float priority = 1.0f;
-        VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-        qci.queueFamilyIndex = queueFamily;
-        qci.queueCount = 1;
-        qci.pQueuePriorities = &priority;
-        VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-        features13.dynamicRendering = VK_TRUE;
-        features13.synchronization2 = VK_TRUE;
-        VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-        dci.pNext = &features13;
-        dci.queueCreateInfoCount = 1;
-        dci.pQueueCreateInfos = &qci;
-        check(vkCreateDevice(physical, &dci, nullptr, &device), "vkCreateDevice");
-        vkGetDeviceQueue(device, queueFamily, 0, &queue);
-        VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        pci.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
-        pci.queueFamilyIndex = queueFamily;
-        check(vkCreateCommandPool(device, &pci, nullptr, &pool), "vkCreateCommandPool");
-        VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-        cai.commandPool = pool;
-        cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        cai.commandBufferCount = 1;
-        check(vkAllocateCommandBuffers(device, &cai, &cmd), "vkAllocateCommandBuffers");
-        VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        check(vkCreateFence(device, &fci, nullptr, &fence), "vkCreateFence");
-    }
-    RawVulkan(const RawVulkan&) = delete;
-    RawVulkan& operator=(const RawVulkan&) = delete;
-    ~RawVulkan() {
-        if (device) {
-            vkDeviceWaitIdle(device);
-            vkDestroyPipeline(device, pipeline, nullptr);
-            for (VkShaderModule m : modules) vkDestroyShaderModule(device, m, nullptr);
-            vkDestroyPipelineLayout(device, pipelineLayout, nullptr);
-            vkDestroyDescriptorPool(device, descriptorPool, nullptr);
-            vkDestroyDescriptorSetLayout(device, setLayout, nullptr);
-            vkDestroySampler(device, sampler, nullptr);
-            for (VkImageView v : views) vkDestroyImageView(device, v, nullptr);
-            for (VkImage i : images) vkDestroyImage(device, i, nullptr);
-            for (VkBuffer b : buffers) vkDestroyBuffer(device, b, nullptr);
-            for (const Allocation& a : allocations) vkFreeMemory(device, a.memory, nullptr);
-            vkDestroyFence(device, fence, nullptr);
-            vkDestroyCommandPool(device, pool, nullptr);
-            vkDestroyDevice(device, nullptr);
-        }
-        vkDestroyInstance(instance, nullptr);
-    }
-
-    Allocation& allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags flags) {
-        VkPhysicalDeviceMemoryProperties props;
-        vkGetPhysicalDeviceMemoryProperties(physical, &props);
-        uint32_t type = 0;
-        while (type < props.memoryTypeCount && !((req.memoryTypeBits & (1u << type)) &&
-                                                 (props.memoryTypes[type].propertyFlags & flags) == flags))
-            ++type;
-        if (type == props.memoryTypeCount)
-            fail(ErrorCode::DeviceFailure, "raw Vulkan: no suitable memory type");
-        VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-        mai.allocationSize = req.size;
-        mai.memoryTypeIndex = type;
-        Allocation& a = allocations.emplace_back();
-        check(vkAllocateMemory(device, &mai, nullptr, &a.memory), "vkAllocateMemory");
-        if (flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
-            check(vkMapMemory(device, a.memory, 0, VK_WHOLE_SIZE, 0, &a.mapped), "vkMapMemory");
-        return a;
-    }
-
-    // A host-visible, coherent buffer, mapped for the lifetime of the baseline.
-    std::pair<VkBuffer, void*> createBuffer(VkDeviceSize size, VkBufferUsageFlags usage, const void* data) {
-        VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-        bci.size = size;
-        bci.usage = usage;
-        VkBuffer& buffer = buffers.emplace_back();
-        check(vkCreateBuffer(device, &bci, nullptr, &buffer), "vkCreateBuffer");
-        VkMemoryRequirements req;
-        vkGetBufferMemoryRequirements(device, buffer, &req);
-        Allocation& a =
-            allocate(req, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-        check(vkBindBufferMemory(device, buffer, a.memory, 0), "vkBindBufferMemory");
-        if (data) std::memcpy(a.mapped, data, size);
-        return {buffer, a.mapped};
-    }
-
-    std::pair<VkImage, VkImageView> createImage(VkFormat format, uint32_t width, uint32_t height,
-                                                VkImageUsageFlags usage, VkImageAspectFlags aspect) {
-        VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-        ici.imageType = VK_IMAGE_TYPE_2D;
-        ici.format = format;
-        ici.extent = {width, height, 1};
-        ici.mipLevels = 1;
-        ici.arrayLayers = 1;
-        ici.samples = VK_SAMPLE_COUNT_1_BIT;
-        ici.tiling = VK_IMAGE_TILING_OPTIMAL;
-        ici.usage = usage;
-        VkImage& image = images.emplace_back();
-        check(vkCreateImage(device, &ici, nullptr, &image), "vkCreateImage");
-        VkMemoryRequirements req;
-        vkGetImageMemoryRequirements(device, image, &req);
-        check(vkBindImageMemory(device, image, allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT).memory, 0),
-              "vkBindImageMemory");
-        VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-        vci.image = image;
-        vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
-        vci.format = format;
-        vci.subresourceRange = {aspect, 0, 1, 0, 1};
-        VkImageView& view = views.emplace_back();
-        check(vkCreateImageView(device, &vci, nullptr, &view), "vkCreateImageView");
-        return {image, view};
-    }
-
-    VkShaderModule createModule(const std::vector<uint32_t>& spirv) {
-        VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-        smci.codeSize = spirv.size() * 4;
-        smci.pCode = spirv.data();
-        VkShaderModule& module = modules.emplace_back();
-        check(vkCreateShaderModule(device, &smci, nullptr, &module), "vkCreateShaderModule");
-        return module;
-    }
-
-    void begin() {
-        check(vkResetCommandPool(device, pool, 0), "vkResetCommandPool");
-        VkCommandBufferBeginInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        cbi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-        check(vkBeginCommandBuffer(cmd, &cbi), "vkBeginCommandBuffer");
-    }
-
-    void submitAndWait() {
-        check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
-        VkCommandBufferSubmitInfo cbsi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-        cbsi.commandBuffer = cmd;
-        VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-        si.commandBufferInfoCount = 1;
-        si.pCommandBufferInfos = &cbsi;
-        check(vkQueueSubmit2(queue, 1, &si, fence), "vkQueueSubmit2");
-        check(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-        check(vkResetFences(device, 1, &fence), "vkResetFences");
-    }
-};
-
-void barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
-             VkImageLayout to, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-             VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    b.srcStageMask = srcStage;
-    b.srcAccessMask = srcAccess;
-    b.dstStageMask = dstStage;
-    b.dstAccessMask = dstAccess;
-    b.oldLayout = from;
-    b.newLayout = to;
-    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = image;
-    b.subresourceRange = {aspect, 0, 1, 0, 1};
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = 1;
-    dep.pImageMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dep);
-}
-
-VkShaderStageFlags vulkanStages(ShaderStageBits stages) {
-    VkShaderStageFlags flags = 0;
-    if ((uint32_t(stages) & uint32_t(ShaderStageBits::Vertex)) != 0) flags |= VK_SHADER_STAGE_VERTEX_BIT;
-    if ((uint32_t(stages) & uint32_t(ShaderStageBits::Fragment)) != 0) flags |= VK_SHADER_STAGE_FRAGMENT_BIT;
-    return flags;
-}
-
-} // namespace
+using namespace raw;
 
 DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
                                         const CompiledShader& shader) {
@@ -307,7 +65,7 @@ DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t wa
     sci.magFilter = sci.minFilter = VK_FILTER_NEAREST;
     sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
     sci.maxLod = 0.0f;
-    check(vkCreateSampler(vk.device, &sci, nullptr, &vk.sampler), "vkCreateSampler");
+    check(vkCreateSampler(vk.device, &sci, nullptr, &vk.samplers.emplace_back()), "vkCreateSampler");
 
     // One descriptor set per texture, written once: the camera and one of the three textures.
     const VkDescriptorSetLayoutBinding bindings[2] = {{cameraBlock.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
@@ -318,7 +76,7 @@ DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t wa
     VkDescriptorSetLayoutCreateInfo dslci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     dslci.bindingCount = 2;
     dslci.pBindings = bindings;
-    check(vkCreateDescriptorSetLayout(vk.device, &dslci, nullptr, &vk.setLayout),
+    check(vkCreateDescriptorSetLayout(vk.device, &dslci, nullptr, &vk.setLayouts.emplace_back()),
           "vkCreateDescriptorSetLayout");
     const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 3},
                                                {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3}};
@@ -326,17 +84,19 @@ DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t wa
     dpci.maxSets = 3;
     dpci.poolSizeCount = 2;
     dpci.pPoolSizes = poolSizes;
-    check(vkCreateDescriptorPool(vk.device, &dpci, nullptr, &vk.descriptorPool), "vkCreateDescriptorPool");
-    const VkDescriptorSetLayout layouts[3] = {vk.setLayout, vk.setLayout, vk.setLayout};
+    check(vkCreateDescriptorPool(vk.device, &dpci, nullptr, &vk.descriptorPools.emplace_back()),
+          "vkCreateDescriptorPool");
+    const VkDescriptorSetLayout setLayout = vk.setLayouts.back();
+    const VkDescriptorSetLayout layouts[3] = {setLayout, setLayout, setLayout};
     VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    dsai.descriptorPool = vk.descriptorPool;
+    dsai.descriptorPool = vk.descriptorPools.back();
     dsai.descriptorSetCount = 3;
     dsai.pSetLayouts = layouts;
     std::array<VkDescriptorSet, 3> sets{};
     check(vkAllocateDescriptorSets(vk.device, &dsai, sets.data()), "vkAllocateDescriptorSets");
     for (size_t t = 0; t < 3; ++t) {
         const VkDescriptorBufferInfo bufferInfo{camera, 0, 64};
-        const VkDescriptorImageInfo imageInfo{vk.sampler, textureViews[t],
+        const VkDescriptorImageInfo imageInfo{vk.samplers.back(), textureViews[t],
                                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         VkWriteDescriptorSet writes[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
                                           {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
@@ -355,10 +115,12 @@ DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t wa
     const VkPushConstantRange pushRange{vulkanStages(perDraw.stages), 0, perDraw.size};
     VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     plci.setLayoutCount = 1;
-    plci.pSetLayouts = &vk.setLayout;
+    plci.pSetLayouts = &setLayout;
     plci.pushConstantRangeCount = 1;
     plci.pPushConstantRanges = &pushRange;
-    check(vkCreatePipelineLayout(vk.device, &plci, nullptr, &vk.pipelineLayout), "vkCreatePipelineLayout");
+    check(vkCreatePipelineLayout(vk.device, &plci, nullptr, &vk.pipelineLayouts.emplace_back()),
+          "vkCreatePipelineLayout");
+    const VkPipelineLayout pipelineLayout = vk.pipelineLayouts.back();
 
     std::vector<VkPipelineShaderStageCreateInfo> stages;
     for (const ShaderStageCode& stage : shader.stages) {
@@ -423,9 +185,10 @@ DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t wa
     gpci.pDepthStencilState = &depthState;
     gpci.pColorBlendState = &blend;
     gpci.pDynamicState = &dynamic;
-    gpci.layout = vk.pipelineLayout;
-    check(vkCreateGraphicsPipelines(vk.device, VK_NULL_HANDLE, 1, &gpci, nullptr, &vk.pipeline),
-          "vkCreateGraphicsPipelines");
+    gpci.layout = pipelineLayout;
+    check(
+        vkCreateGraphicsPipelines(vk.device, VK_NULL_HANDLE, 1, &gpci, nullptr, &vk.pipelines.emplace_back()),
+        "vkCreateGraphicsPipelines");
 
     // Facet's conventions, so that both sides draw the same pixels: a y-flipped viewport, clockwise fronts.
     const VkViewport viewport{0, float(height), float(width), -float(height), 0, 1};
@@ -467,7 +230,7 @@ DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t wa
                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
         vkCmdBeginRendering(vk.cmd, &renderingInfo);
-        vkCmdBindPipeline(vk.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, vk.pipeline);
+        vkCmdBindPipeline(vk.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, vk.pipelines.back());
         vkCmdSetViewport(vk.cmd, 0, 1, &viewport);
         vkCmdSetScissor(vk.cmd, 0, 1, &scissor);
         const VkDeviceSize zero = 0;
@@ -475,9 +238,9 @@ DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t wa
         vkCmdBindIndexBuffer(vk.cmd, indices, 0, VK_INDEX_TYPE_UINT16);
         for (uint32_t i = 0; i < w.draws; ++i) {
             if (i % 1000 == 0)
-                vkCmdBindDescriptorSets(vk.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, vk.pipelineLayout, 0, 1,
+                vkCmdBindDescriptorSets(vk.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 0, 1,
                                         &sets[(i / 1000) % 3], 0, nullptr);
-            vkCmdPushConstants(vk.cmd, vk.pipelineLayout, pushRange.stageFlags, 0, 16, &w.perDraw[i]);
+            vkCmdPushConstants(vk.cmd, pipelineLayout, pushRange.stageFlags, 0, 16, &w.perDraw[i]);
             vkCmdDrawIndexed(vk.cmd, 36, 1, 0, 0, 0);
         }
         vkCmdEndRendering(vk.cmd);

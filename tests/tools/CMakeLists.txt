@@ -130,3 +130,13 @@ add_test(NAME tools.particles-rejects-zero-particles
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-particles>;--count;0;--headless"
           "-DEXPECT=--count must be at least 1" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 set_tests_properties(tools.particles-rejects-zero-particles PROPERTIES LABELS tools)
+
+# facet-bench's compute section: the raw Vulkan baselines under the validation layer with synchronization
+# validation (their hand-placed barriers must be right), the chain images of both sides compared.
+add_test(NAME tools.bench-compute-validated
+  COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
+          VK_LOADER_LAYERS_ENABLE=*validation VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT
+          $<TARGET_FILE:facet-bench> --quick --compute --out ${CMAKE_BINARY_DIR}/test-output/bench-compute)
+set_tests_properties(tools.bench-compute-validated PROPERTIES LABELS "tools;bench;vulkan" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "wrote .*bench-compute/compute.csv and compute.json"
+  FAIL_REGULAR_EXPRESSION "Validation Error|Validation Warning|drew different")
