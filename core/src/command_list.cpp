@@ -179,6 +179,7 @@ void CommandList::markBound(uint32_t set, uint32_t binding, detail::BindingKind 
 }
 
 CommandStats CommandList::stats() const {
+    static_assert(std::tuple_size_v<decltype(boundByKind_)> == detail::kBindingKinds);
     return {draws_, dispatches_, barriers_, requested_, object().issued};
 }
 
@@ -591,36 +592,42 @@ void CommandList::orderAccesses(const detail::ResourceUse* uses, size_t count, b
     object_->barrier(*barrier);
 }
 
+namespace {
+
+// Every resource a draw or dispatch can touch, on the stack: the hazard checks allocate nothing.
+struct CommandUses {
+    std::array<detail::ResourceUse, kMaxVertexBufferSlots + 3 + kMaxBindingSets * kMaxBindingsPerSet> uses;
+    size_t count = 0;
+    void add(uint64_t serial, detail::Stages stages, detail::Accesses access) {
+        uses[count++] = {serial, stages, access};
+    }
+};
+
+} // namespace
+
 void CommandList::orderDrawAccesses(const Buffer* indirect, const Buffer* count) {
     const detail::PipelineBindings& bindings = pipeline_->bindings();
     if (!hazards_->active() && !bindings.writesStorage()) return;
-    std::array<detail::ResourceUse, kMaxVertexBufferSlots + 3 + kMaxBindingSets * kMaxBindingsPerSet> uses;
-    size_t n = 0;
+    CommandUses u;
     for (uint32_t slots = pipeline_->requiredVertexSlots(); slots; slots &= slots - 1)
-        uses[n++] = {vertexSerials_[std::countr_zero(slots)], detail::Stages::VertexInput,
-                     detail::Accesses::VertexRead};
-    if (indexBufferBound_)
-        uses[n++] = {indexSerial_, detail::Stages::VertexInput, detail::Accesses::IndexRead};
+        u.add(vertexSerials_[std::countr_zero(slots)], detail::Stages::VertexInput,
+              detail::Accesses::VertexRead);
+    if (indexBufferBound_) u.add(indexSerial_, detail::Stages::VertexInput, detail::Accesses::IndexRead);
     if (indirect)
-        uses[n++] = {indirect->object().serial(), detail::Stages::DrawIndirect,
-                     detail::Accesses::IndirectRead};
-    if (count)
-        uses[n++] = {count->object().serial(), detail::Stages::DrawIndirect, detail::Accesses::IndirectRead};
-    for (const detail::BindingUse& u : bindings.uses())
-        uses[n++] = {resourceSerials_[u.set][u.binding], u.stages, u.access};
-    orderAccesses(uses.data(), n, false);
+        u.add(indirect->object().serial(), detail::Stages::DrawIndirect, detail::Accesses::IndirectRead);
+    if (count) u.add(count->object().serial(), detail::Stages::DrawIndirect, detail::Accesses::IndirectRead);
+    for (const detail::BindingUse& b : bindings.uses())
+        u.add(resourceSerials_[b.set][b.binding], b.stages, b.access);
+    orderAccesses(u.uses.data(), u.count, false);
 }
 
 void CommandList::orderDispatchAccesses(const Buffer* indirect) {
-    const detail::PipelineBindings& bindings = computePipeline_->bindings();
-    std::vector<detail::ResourceUse> uses;
-    uses.reserve(bindings.uses().size() + 1);
+    CommandUses u;
     if (indirect)
-        uses.push_back(
-            {indirect->object().serial(), detail::Stages::DrawIndirect, detail::Accesses::IndirectRead});
-    for (const detail::BindingUse& u : bindings.uses())
-        uses.push_back({resourceSerials_[u.set][u.binding], u.stages, u.access});
-    orderAccesses(uses.data(), uses.size(), true);
+        u.add(indirect->object().serial(), detail::Stages::DrawIndirect, detail::Accesses::IndirectRead);
+    for (const detail::BindingUse& b : computePipeline_->bindings().uses())
+        u.add(resourceSerials_[b.set][b.binding], b.stages, b.access);
+    orderAccesses(u.uses.data(), u.count, true);
 }
 
 // ---- Draws and dispatches
@@ -691,9 +698,9 @@ void CommandList::indirectDraw(const char* what, const Buffer& arguments, uint64
     requireIndirectBuffer(arguments, offset, uint64_t(drawCount - 1) * stride + record, what);
     if (count) requireIndirectBuffer(*count, countOffset, 4, what);
     orderDrawAccesses(&arguments, count);
-    ++draws_;
     object_->drawIndirect({&arguments.object(), offset, count ? &count->object() : nullptr, countOffset,
                            drawCount, drawCount > 1 || count ? stride : record, indexed});
+    ++draws_;
 }
 
 void CommandList::drawIndirect(const Buffer& arguments, uint64_t offset, uint32_t drawCount,

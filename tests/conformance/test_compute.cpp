@@ -542,3 +542,75 @@ CONFORMANCE_CASE("a GPU timer measures a dispatch", "[compute][timer]") {
     CHECK(ms < 60000.0);
     CHECK(words(values, 4 * 65535, 4) == std::vector<uint32_t>{65535});
 }
+
+CONFORMANCE_CASE("a buffer a dispatch wrote is read by a draw as a uniform block", "[compute][hazards]") {
+    const ComputePipeline write = computePipeline(ctx, "compute_uniform.glsl");
+    const Shader shader = ctx.shader("uniform_colour.glsl");
+    const GraphicsPipeline draw =
+        ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions2D()));
+    Buffer colour = ctx.device.createBuffer({16, BufferUsage::Storage | BufferUsage::Uniform, "colour"});
+    Buffer quad = ctx.vertexBuffer(kFullscreenQuad);
+    Texture target = ctx.renderTarget(Format::RGBA8_UNORM, 4, 4);
+    ctx.run([&](CommandList& cmd) {
+        for (const Pixel& value :
+             {rgba(1, 0, 0), rgba(0.2f, 0.4f, 0.8f)}) { // the second overwrites the first
+            cmd.bindComputePipeline(write);
+            cmd.bindStorageBuffer("colour", colour);
+            cmd.pushConstants(value);
+            cmd.dispatch(1);
+        }
+        cmd.beginRenderPass(colorPass(target));
+        cmd.bindPipeline(draw);
+        cmd.bindVertexBuffer(0, quad);
+        cmd.bindUniformBuffer("Colour", colour);
+        cmd.draw(6);
+        cmd.endRenderPass();
+        CHECK(cmd.stats().barriers == 2); // write after write, then before the pass
+    });
+    requireImage(target.read(), everywhere(rgba(0.2f, 0.4f, 0.8f)), 1.0f / 255);
+}
+
+CONFORMANCE_CASE("drawIndexedIndirectCount draws the records and the count a dispatch wrote",
+                 "[compute][indirect]") {
+    const Capabilities& caps = ctx.device.capabilities();
+    const ComputePipeline arguments = computePipeline(ctx, "compute_indexed_args.glsl");
+    const Shader shader = ctx.shader("storage_vertex.glsl");
+    const GraphicsPipeline draw =
+        ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions2D()));
+    std::vector<Vec2> quads;
+    for (uint32_t d = 0; d < 3; ++d) {
+        const std::vector<Vec2> q = pixelRect(float(4 * d), 0, float(4 * d + 4), 4, 12, 4);
+        quads.insert(quads.end(), q.begin(), q.end());
+    }
+    Buffer vertices = ctx.vertexBuffer(quads.data(), quads.size() * sizeof(Vec2));
+    const uint16_t indices[6] = {0, 1, 2, 3, 4, 5};
+    Buffer indexBuffer = ctx.device.createBuffer({sizeof indices, BufferUsage::Index, "indices"}, indices);
+    // The count, then records at offset 4 with the std430 stride of 20 bytes.
+    Buffer records = ctx.device.createBuffer({4 + 3 * sizeof(DrawIndexedIndirectCommand),
+                                              BufferUsage::Storage | BufferUsage::Indirect, "records"});
+    Texture target = ctx.renderTarget(Format::RGBA8_UNORM, 12, 4);
+    ctx.run([&](CommandList& cmd) {
+        cmd.bindComputePipeline(arguments);
+        cmd.bindStorageBuffer("draws", records);
+        cmd.pushConstants(2u);
+        cmd.dispatch(1);
+        cmd.beginRenderPass(colorPass(target));
+        cmd.bindPipeline(draw);
+        cmd.bindVertexBuffer(0, vertices);
+        cmd.bindIndexBuffer(indexBuffer, IndexType::UInt16);
+        if (caps.drawIndirectCount)
+            cmd.drawIndexedIndirectCount(records, 4, records, 0, 3);
+        else
+            REQUIRE_FACET_ERROR(cmd.drawIndexedIndirectCount(records, 4, records, 0, 3),
+                                ErrorCode::Unsupported, "drawIndirectCount");
+        cmd.endRenderPass();
+    });
+    if (!caps.drawIndirectCount) return;
+    requireImage(
+        target.read(),
+        [](uint32_t x, uint32_t) {
+            const uint32_t d = x / 4;
+            return d < 2 ? rgba(0.25f * float(d + 1), 1, 0) : rgba(0, 0, 0, 0);
+        },
+        1.0f / 255);
+}

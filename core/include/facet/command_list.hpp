@@ -205,8 +205,9 @@ private:
     uint32_t boundVertexSlots_ = 0; // bit per slot
     bool indexBufferBound_ = false;
     uint64_t indexOffset_ = 0;
-    std::array<uint64_t, kMaxBindingSets> boundResources_{};             // bit per (set, binding)
-    std::array<std::array<uint64_t, kMaxBindingSets>, 4> boundByKind_{}; // the same, per detail::BindingKind
+    std::array<uint64_t, kMaxBindingSets> boundResources_{}; // bit per (set, binding)
+    // The same, per detail::BindingKind (uniform buffer, texture, storage buffer, storage texture).
+    std::array<std::array<uint64_t, kMaxBindingSets>, 4> boundByKind_{};
     // The serials of what is bound, so that a draw can tell a resource destroyed after it was bound.
     // Checked only when the device destroyed something since the last check.
     uint64_t pipelineSerial_ = 0, indexSerial_ = 0;
