@@ -85,7 +85,7 @@ public:
     // What the vertex array holds, for skipping binds that change nothing; valid while no GL object has
     // been deleted since `deletions` (GLBindingCache::deletions).
     struct VertexArrayState {
-        std::array<std::pair<GLuint, GLintptr>, 16> buffers{};
+        std::array<std::pair<GLuint, GLintptr>, kMaxVertexBufferSlots> buffers{};
         GLuint elements = 0;
         unsigned long long deletions = ~0ull;
     };

@@ -122,73 +122,16 @@ DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t wa
           "vkCreatePipelineLayout");
     const VkPipelineLayout pipelineLayout = vk.pipelineLayouts.back();
 
-    std::vector<VkPipelineShaderStageCreateInfo> stages;
-    for (const ShaderStageCode& stage : shader.stages) {
-        VkPipelineShaderStageCreateInfo s{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-        s.stage =
-            stage.stage == ShaderStage::Vertex ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
-        s.module = vk.createModule(stage.spirv);
-        s.pName = "main";
-        stages.push_back(s);
-    }
-    const VkVertexInputBindingDescription vertexBinding{0, 24, VK_VERTEX_INPUT_RATE_VERTEX};
-    const VkVertexInputAttributeDescription attributes[3] = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
-                                                             {1, 0, VK_FORMAT_R32G32_SFLOAT, 12},
-                                                             {2, 0, VK_FORMAT_R32_SFLOAT, 20}};
-    VkPipelineVertexInputStateCreateInfo vertexInput{
-        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vertexInput.vertexBindingDescriptionCount = 1;
-    vertexInput.pVertexBindingDescriptions = &vertexBinding;
-    vertexInput.vertexAttributeDescriptionCount = 3;
-    vertexInput.pVertexAttributeDescriptions = attributes;
-    VkPipelineInputAssemblyStateCreateInfo assembly{
-        VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkPipelineViewportStateCreateInfo viewportState{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-    viewportState.viewportCount = viewportState.scissorCount = 1;
-    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_BACK_BIT;
-    raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
-    raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample{
-        VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-    VkPipelineDepthStencilStateCreateInfo depthState{
-        VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    depthState.depthTestEnable = depthState.depthWriteEnable = VK_TRUE;
-    depthState.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-    VkPipelineColorBlendAttachmentState blendAttachment{};
-    blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                     VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-    VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    blend.attachmentCount = 1;
-    blend.pAttachments = &blendAttachment;
-    const VkDynamicState dynamicStates[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamic.dynamicStateCount = 2;
-    dynamic.pDynamicStates = dynamicStates;
-    const VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
-    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachmentFormats = &colorFormat;
-    rendering.depthAttachmentFormat = VK_FORMAT_D32_SFLOAT;
-    VkGraphicsPipelineCreateInfo gpci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-    gpci.pNext = &rendering;
-    gpci.stageCount = uint32_t(stages.size());
-    gpci.pStages = stages.data();
-    gpci.pVertexInputState = &vertexInput;
-    gpci.pInputAssemblyState = &assembly;
-    gpci.pViewportState = &viewportState;
-    gpci.pRasterizationState = &raster;
-    gpci.pMultisampleState = &multisample;
-    gpci.pDepthStencilState = &depthState;
-    gpci.pColorBlendState = &blend;
-    gpci.pDynamicState = &dynamic;
-    gpci.layout = pipelineLayout;
-    check(
-        vkCreateGraphicsPipelines(vk.device, VK_NULL_HANDLE, 1, &gpci, nullptr, &vk.pipelines.emplace_back()),
-        "vkCreateGraphicsPipelines");
+    const VkPipeline pipeline =
+        vk.createGraphicsPipeline({.shader = &shader,
+                                   .layout = pipelineLayout,
+                                   .stride = 24,
+                                   .attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                                                  {1, 0, VK_FORMAT_R32G32_SFLOAT, 12},
+                                                  {2, 0, VK_FORMAT_R32_SFLOAT, 20}},
+                                   .cullMode = VK_CULL_MODE_BACK_BIT,
+                                   .frontFace = VK_FRONT_FACE_CLOCKWISE,
+                                   .depthFormat = VK_FORMAT_D32_SFLOAT});
 
     // Facet's conventions, so that both sides draw the same pixels: a y-flipped viewport, clockwise fronts.
     const VkViewport viewport{0, float(height), float(width), -float(height), 0, 1};
@@ -230,7 +173,7 @@ DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t wa
                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
         vkCmdBeginRendering(vk.cmd, &renderingInfo);
-        vkCmdBindPipeline(vk.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, vk.pipelines.back());
+        vkCmdBindPipeline(vk.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkCmdSetViewport(vk.cmd, 0, 1, &viewport);
         vkCmdSetScissor(vk.cmd, 0, 1, &scissor);
         const VkDeviceSize zero = 0;

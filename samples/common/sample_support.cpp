@@ -17,6 +17,16 @@ std::filesystem::path shaderDir() {
     return FACET_SOURCE_SHADER_DIR;
 }
 
+Size parseSize(const std::string& value) {
+    const auto x = value.find('x');
+    if (x == std::string::npos)
+        fail(ErrorCode::InvalidArgument, "--size wants WIDTHxHEIGHT, got '" + value + "'");
+    const Size size{static_cast<uint32_t>(std::stoul(value.substr(0, x))),
+                    static_cast<uint32_t>(std::stoul(value.substr(x + 1)))};
+    if (size.width == 0 || size.height == 0) fail(ErrorCode::InvalidArgument, "--size must be positive");
+    return size;
+}
+
 bool displayAvailable() {
     const char* display = std::getenv("DISPLAY");
     return display && *display;

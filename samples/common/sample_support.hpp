@@ -3,6 +3,7 @@
 
 #include "facet/facet.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -17,6 +18,12 @@ std::filesystem::path shaderDir();
 
 // True when an X display is there to open windows on.
 bool displayAvailable();
+
+struct Size {
+    uint32_t width = 0, height = 0;
+};
+// A --size value, "WIDTHxHEIGHT", both positive; Error(InvalidArgument) otherwise.
+Size parseSize(const std::string& value);
 
 // A GLFW window suited to the backend (an OpenGL 4.5 core context, or no client API for Vulkan).
 class Window {

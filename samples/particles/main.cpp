@@ -50,11 +50,8 @@ Options parse(int argc, char** argv) {
         else if (arg == "--seconds")
             o.seconds = std::stod(value());
         else if (arg == "--size") {
-            const std::string v = value();
-            const size_t x = v.find('x');
-            if (x == std::string::npos) facet::fail(facet::ErrorCode::InvalidArgument, "--size takes WxH");
-            o.width = static_cast<uint32_t>(std::stoul(v.substr(0, x)));
-            o.height = static_cast<uint32_t>(std::stoul(v.substr(x + 1)));
+            const facet::samples::Size size = facet::samples::parseSize(value());
+            o.width = size.width, o.height = size.height;
         } else if (arg == "--help" || arg == "-h") {
             std::printf(
                 "usage: facet-particles [--backend opengl|vulkan] [--count N] [--headless] [--out FILE.png] "

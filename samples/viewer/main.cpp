@@ -47,14 +47,8 @@ Options parse(int argc, char** argv) {
         else if (arg == "--msaa")
             o.settings.msaa = static_cast<uint32_t>(std::stoul(value()));
         else if (arg == "--size") {
-            const std::string v = value();
-            const auto x = v.find('x');
-            if (x == std::string::npos)
-                facet::fail(facet::ErrorCode::InvalidArgument, "--size wants WIDTHxHEIGHT, got '" + v + "'");
-            o.width = static_cast<uint32_t>(std::stoul(v.substr(0, x)));
-            o.height = static_cast<uint32_t>(std::stoul(v.substr(x + 1)));
-            if (o.width == 0 || o.height == 0)
-                facet::fail(facet::ErrorCode::InvalidArgument, "--size must be positive");
+            const facet::samples::Size size = facet::samples::parseSize(value());
+            o.width = size.width, o.height = size.height;
         } else if (arg == "--tonemap")
             o.settings.toneMapper = facet::renderer::parseToneMapper(value());
         else if (arg == "--exposure")

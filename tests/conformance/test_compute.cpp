@@ -30,6 +30,16 @@ Buffer fillParams(Context& ctx, uint32_t scale, uint32_t base) {
     return ctx.device.createBuffer({sizeof params, BufferUsage::Uniform, "params"}, params);
 }
 
+// `count` quads of six vertices each; quad d covers columns 4d..4d+3 of a 12x4 target.
+Buffer columnQuads(Context& ctx, uint32_t count) {
+    std::vector<Vec2> quads;
+    for (uint32_t d = 0; d < count; ++d) {
+        const std::vector<Vec2> q = pixelRect(float(4 * d), 0, float(4 * d + 4), 4, 12, 4);
+        quads.insert(quads.end(), q.begin(), q.end());
+    }
+    return ctx.vertexBuffer(quads.data(), quads.size() * sizeof(Vec2), "column quads");
+}
+
 } // namespace
 
 CONFORMANCE_CASE("a dispatch writes a storage buffer read back on the host", "[compute][storage]") {
@@ -160,13 +170,7 @@ CONFORMANCE_CASE("dispatchIndirect and drawIndirectCount read arguments a dispat
     Buffer drawArgs =
         ctx.device.createBuffer({16 + 4 * sizeof(DrawIndirectCommand),
                                  BufferUsage::Storage | BufferUsage::Indirect, "draw arguments"});
-    // Quad d covers columns 4d..4d+3 of a 12x4 target.
-    std::vector<Vec2> quads;
-    for (uint32_t d = 0; d < 4; ++d) {
-        const std::vector<Vec2> q = pixelRect(float(4 * d), 0, float(4 * d + 4), 4, 12, 4);
-        quads.insert(quads.end(), q.begin(), q.end());
-    }
-    Buffer vertices = ctx.vertexBuffer(quads.data(), quads.size() * sizeof(Vec2));
+    Buffer vertices = columnQuads(ctx, 4);
     Buffer values = ctx.device.createBuffer({256 * 4, kStorage, "values"});
     Buffer params = fillParams(ctx, 2, 1);
     Texture target = ctx.renderTarget(Format::RGBA8_UNORM, 12, 4);
@@ -210,12 +214,7 @@ CONFORMANCE_CASE("multi-draw indirect draws each record with its own first verte
     const Shader shader = ctx.shader("storage_vertex.glsl");
     const GraphicsPipeline draw =
         ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions2D()));
-    std::vector<Vec2> quads;
-    for (uint32_t d = 0; d < 3; ++d) {
-        const std::vector<Vec2> q = pixelRect(float(4 * d), 0, float(4 * d + 4), 4, 12, 4);
-        quads.insert(quads.end(), q.begin(), q.end());
-    }
-    Buffer vertices = ctx.vertexBuffer(quads.data(), quads.size() * sizeof(Vec2));
+    Buffer vertices = columnQuads(ctx, 3);
     // Indexed: quad d's six vertices through indices 0..5 offset by vertexOffset 6d; drawn in reverse order,
     // with a padded stride.
     const uint16_t indices[6] = {0, 1, 2, 3, 4, 5};
@@ -577,12 +576,7 @@ CONFORMANCE_CASE("drawIndexedIndirectCount draws the records and the count a dis
     const Shader shader = ctx.shader("storage_vertex.glsl");
     const GraphicsPipeline draw =
         ctx.device.createGraphicsPipeline(pipelineDesc(shader, {Format::RGBA8_UNORM}, positions2D()));
-    std::vector<Vec2> quads;
-    for (uint32_t d = 0; d < 3; ++d) {
-        const std::vector<Vec2> q = pixelRect(float(4 * d), 0, float(4 * d + 4), 4, 12, 4);
-        quads.insert(quads.end(), q.begin(), q.end());
-    }
-    Buffer vertices = ctx.vertexBuffer(quads.data(), quads.size() * sizeof(Vec2));
+    Buffer vertices = columnQuads(ctx, 3);
     const uint16_t indices[6] = {0, 1, 2, 3, 4, 5};
     Buffer indexBuffer = ctx.device.createBuffer({sizeof indices, BufferUsage::Index, "indices"}, indices);
     // The count, then records at offset 4 with the std430 stride of 20 bytes.

@@ -77,6 +77,11 @@ CONFORMANCE_CASE("cube faces upload, read back, copy and sample per face and mip
     Texture flat = ctx.device.createTexture({.width = 2, .height = 2, .name = "flat"});
     ctx.run([&](CommandList& cmd) { cmd.copyTexture(cube, 1, 3, flat, 0, 0); });
     REQUIRE(flat.read().bytes == solid(4, tag(3, 1)));
+    // generateMips filters every face on its own: mip 1 of each face becomes its mip 0 colour again.
+    Texture filtered = cube;
+    ctx.run([&](CommandList& cmd) { cmd.generateMips(filtered); });
+    for (uint32_t face = 0; face < kCubeFaces; ++face)
+        REQUIRE(filtered.read(1, face).bytes == solid(4, tag(face, 0)));
 
     const TextureData seen =
         probe(ctx, cube, ctx.device.createSampler(nearest()), {{"CUBE"}}, kFaceDirections);

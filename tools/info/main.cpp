@@ -25,7 +25,8 @@ bool describe(facet::Backend backend) {
         for (facet::Format f : facet::kAllFormats) {
             std::string counts;
             for (uint32_t s : c.sampleCounts(f)) counts += (counts.empty() ? "" : ", ") + std::to_string(s);
-            std::printf("    %-18s %s\n", std::string(facet::toString(f)).c_str(), counts.c_str());
+            std::printf("    %-18s %s%s\n", std::string(facet::toString(f)).c_str(), counts.c_str(),
+                        c.supportsStorage(f) ? "  (storage)" : "");
         }
         const facet::Limits& l = c.limits;
         std::printf(
@@ -35,6 +36,21 @@ bool describe(facet::Backend backend) {
             l.maxTextureSize2D, l.maxTextureArrayLayers, l.maxColorAttachments, l.maxVertexAttributes,
             static_cast<unsigned long long>(l.maxUniformBufferRange), l.uniformBufferOffsetAlignment,
             l.maxPushConstantBytes, double(l.maxSamplerAnisotropy));
+        std::printf(
+            "    3D textures %u, cube maps %u, storage buffer range %llu, offset alignment %u\n"
+            "    compute: workgroups %u x %u x %u, workgroup size %u x %u x %u, %u invocations, %u bytes "
+            "shared\n",
+            l.maxTextureSize3D, l.maxTextureSizeCube,
+            static_cast<unsigned long long>(l.maxStorageBufferRange), l.storageBufferOffsetAlignment,
+            l.maxComputeWorkGroupCount[0], l.maxComputeWorkGroupCount[1], l.maxComputeWorkGroupCount[2],
+            l.maxComputeWorkGroupSize[0], l.maxComputeWorkGroupSize[1], l.maxComputeWorkGroupSize[2],
+            l.maxComputeWorkGroupInvocations, l.maxComputeSharedMemoryBytes);
+        std::printf("  features: multi-draw indirect %s (up to %u draws), draw counts from buffers %s, cube "
+                    "arrays %s, "
+                    "depth clamp %s, depth bias clamp %s\n",
+                    c.multiDrawIndirect ? "yes" : "no", l.maxDrawIndirectCount,
+                    c.drawIndirectCount ? "yes" : "no", c.cubeArrays ? "yes" : "no",
+                    c.depthClamp ? "yes" : "no", c.depthBiasClamp ? "yes" : "no");
         return true;
     } catch (const facet::Error& e) {
         std::fprintf(stderr, "%s: unavailable: %s\n", facet::toString(backend), e.what());
