@@ -143,8 +143,8 @@ void VKDevice::createInstance(const DeviceDesc& desc) {
     debugUtils_ = hasInstanceExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     if (debugUtils_) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     std::vector<const char*> layers;
-    const bool validation = desc.validation && hasLayer(kValidationLayer);
-    if (desc.validation && !validation) {
+    const bool validation = desc.validation.value() && hasLayer(kValidationLayer);
+    if (desc.validation.value() && !validation) {
         // Counted like a validation warning, so that tests cannot pass unvalidated.
         log(LogLevel::Warning,
             "Vulkan: validation requested but VK_LAYER_KHRONOS_validation is not installed");

@@ -5,6 +5,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstdlib>
 
 namespace facet {
 namespace {
@@ -219,12 +220,35 @@ uint32_t DeviceStats::totalLiveObjects() const {
     return total;
 }
 
-Device Device::create(const DeviceDesc& desc) {
-    return Device(detail::createBackend(desc), desc.shaderCompiler);
+namespace {
+
+// DeviceDesc::validation when the application leaves it unset.
+bool defaultValidation() {
+    if (const char* value = std::getenv("FACET_VALIDATION"); value && *value) {
+        const std::string v = value;
+        if (v != "0" && v != "1")
+            fail(ErrorCode::InvalidArgument, "FACET_VALIDATION='" + v + "': use 0 (off) or 1 (on)");
+        return v == "1";
+    }
+#ifdef NDEBUG
+    return false;
+#else
+    return true;
+#endif
 }
 
-Device::Device(std::unique_ptr<detail::DeviceBackend> backend, ShaderCompilerOptions compilerOptions)
-    : backend_(std::move(backend)), compiler_(std::make_unique<ShaderCompiler>(std::move(compilerOptions))) {}
+} // namespace
+
+Device Device::create(const DeviceDesc& desc) {
+    DeviceDesc resolved = desc;
+    resolved.validation = desc.validation.value_or(defaultValidation());
+    return Device(detail::createBackend(resolved), desc.shaderCompiler, *resolved.validation);
+}
+
+Device::Device(std::unique_ptr<detail::DeviceBackend> backend, ShaderCompilerOptions compilerOptions,
+               bool validation)
+    : backend_(std::move(backend)), compiler_(std::make_unique<ShaderCompiler>(std::move(compilerOptions))),
+      validation_(validation) {}
 
 Device::Device(Device&&) noexcept = default;
 

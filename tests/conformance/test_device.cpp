@@ -2,6 +2,8 @@
 #include "conformance_helpers.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 using namespace facet;
 using namespace facet::test;
@@ -183,4 +185,33 @@ CONFORMANCE_CASE("thousands of draws with fresh bindings in one command list", "
             return ((y * kSide + x) % 3 == 0) ? rgba(1, 0, 0, 1) : rgba(0, 0, 1, 1);
         },
         0.0f);
+}
+
+CONFORMANCE_CASE("validation follows DeviceDesc, else FACET_VALIDATION, else the build", "[device]") {
+    CHECK(ctx.device.validationEnabled()); // the tests ask for it
+    const char* previous = std::getenv("FACET_VALIDATION");
+    const std::string saved = previous ? previous : "";
+    struct Restore {
+        const char* previous;
+        std::string saved;
+        ~Restore() { previous ? setenv("FACET_VALIDATION", saved.c_str(), 1) : unsetenv("FACET_VALIDATION"); }
+    } restore{previous, saved};
+    DeviceDesc desc = testDeviceDesc();
+    desc.validation.reset();
+    setenv("FACET_VALIDATION", "0", 1);
+    CHECK_FALSE(Device::create(desc).validationEnabled());
+    setenv("FACET_VALIDATION", "1", 1);
+    CHECK(Device::create(desc).validationEnabled());
+    desc.validation = false; // an explicit choice wins over the variable
+    CHECK_FALSE(Device::create(desc).validationEnabled());
+    desc.validation.reset();
+    setenv("FACET_VALIDATION", "maybe", 1);
+    REQUIRE_FACET_ERROR(Device::create(desc), ErrorCode::InvalidArgument,
+                        "FACET_VALIDATION='maybe': use 0 (off) or 1 (on)");
+    unsetenv("FACET_VALIDATION");
+#ifdef NDEBUG
+    CHECK_FALSE(Device::create(desc).validationEnabled()); // an optimised build
+#else
+    CHECK(Device::create(desc).validationEnabled()); // a debug build
+#endif
 }

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,9 +31,14 @@ struct DeviceDesc {
     // window must have been created with GLFW_CLIENT_API = GLFW_OPENGL_API and a 4.5 core context; for Vulkan
     // with GLFW_NO_API.
     GLFWwindow* window = nullptr;
+    // Presenting waits for the display's refresh (FIFO): frame times of a windowed program are then those of
+    // the display, not of the work. Off: mailbox or immediate presentation where the surface offers it.
     bool vsync = true;
     // KHR_debug (OpenGL) or VK_LAYER_KHRONOS_validation (Vulkan): messages go to the log and are counted.
-    bool validation = true;
+    // Unset: on in debug builds of Facet, off in optimised ones, unless $FACET_VALIDATION is 0 or 1. What it
+    // costs: the Vulkan layer checks every command and descriptor on the CPU, so a program timed with it on
+    // measures the layer; KHR_debug makes OpenGL report synchronously. Tests set it on.
+    std::optional<bool> validation;
     ShaderCompilerOptions shaderCompiler;
 };
 
@@ -64,6 +70,8 @@ public:
     Backend backend() const;
     const Capabilities& capabilities() const;
     DeviceStats stats() const;
+    // Whether API validation is on (DeviceDesc::validation, or its default when unset).
+    bool validationEnabled() const noexcept { return validation_; }
 
     Buffer createBuffer(const BufferDesc& desc, const void* initialData = nullptr);
     Texture createTexture(const TextureDesc& desc);
@@ -89,10 +97,12 @@ public:
     ShaderTarget shaderTarget() const;
 
 private:
-    explicit Device(std::unique_ptr<detail::DeviceBackend> backend, ShaderCompilerOptions compilerOptions);
+    Device(std::unique_ptr<detail::DeviceBackend> backend, ShaderCompilerOptions compilerOptions,
+           bool validation);
     detail::DeviceBackend& impl() const;
     std::unique_ptr<detail::DeviceBackend> backend_;
     std::unique_ptr<ShaderCompiler> compiler_;
+    bool validation_ = false;
 };
 
 } // namespace facet

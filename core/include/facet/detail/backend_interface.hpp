@@ -290,6 +290,7 @@ private:
 };
 
 // Defined where the backends are built (backends/registry.cpp): the one place that knows them all.
+// `desc.validation` is always set: Device::create resolves the default first.
 std::unique_ptr<DeviceBackend> createBackend(const DeviceDesc& desc);
 
 } // namespace facet::detail
