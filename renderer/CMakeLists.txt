@@ -7,7 +7,8 @@ add_library(facet_renderer STATIC
   src/material_variant.cpp
   src/scene.cpp
   src/scene_lights.cpp
-  src/scene_renderer.cpp)
+  src/scene_renderer.cpp
+  src/tinygltf_implementation.cpp)
 target_include_directories(facet_renderer PUBLIC include)
 
 # The CPU ground truth: the BRDF from its formulas, independent of the shaders. No RHI.
@@ -16,5 +17,6 @@ target_include_directories(facet_reference PUBLIC include)
 target_link_libraries(facet_reference PUBLIC facet_renderer glm::glm)
 target_compile_definitions(facet_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
 target_link_libraries(facet_renderer PUBLIC facet glm::glm PRIVATE PkgConfig::STB)
-# tinygltf's implementation is third-party code: its warnings are not ours to fix.
-set_source_files_properties(src/gltf_loader.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-error")
+# tinygltf's implementation is third-party code: its warnings are not ours to fix. Facet's glTF code is not
+# exempt: it includes only tinygltf's declarations, from a system header.
+set_source_files_properties(src/tinygltf_implementation.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-error")

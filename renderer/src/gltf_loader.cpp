@@ -1,12 +1,9 @@
 // glTF 2.0 → Scene. tinygltf parses the JSON and the containers; everything the renderer consumes is checked
 // here again (indices, ranges, strides, component types, images), since tinygltf accepts many files the
 // specification forbids.
-#define TINYGLTF_IMPLEMENTATION
-#define TINYGLTF_NO_STB_IMAGE
-#define TINYGLTF_NO_STB_IMAGE_WRITE
-#define TINYGLTF_USE_CPP14
-#include <tiny_gltf.h>
+#include "tinygltf_config.hpp"
 // The image decoder comes from Debian's libstb, linked as a library.
+
 #include "facet/error.hpp"
 #include "facet/renderer/gltf_loader.hpp"
 #include "gltf_prechecks.hpp"
