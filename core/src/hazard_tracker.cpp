@@ -17,6 +17,15 @@ Accesses writes(Accesses a) {
     return static_cast<Accesses>(static_cast<uint32_t>(a) & static_cast<uint32_t>(kWriteAccesses));
 }
 
+static_assert(static_cast<uint32_t>(Stages::Attachments) == 1u << 6,
+              "HazardTracker::kStageCount follows Stages");
+
+template <class Visible, class Each>
+void forEachStage(Visible& visible, Stages stages, Each each) {
+    for (size_t bit = 0; bit < visible.size(); ++bit)
+        if (static_cast<uint32_t>(stages) >> bit & 1) each(visible[bit]);
+}
+
 std::optional<Barrier> nonEmpty(const Barrier& b) {
     if (b.srcStages == Stages::None || b.dstStages == Stages::None) return std::nullopt;
     return b;
@@ -33,8 +42,9 @@ std::optional<Barrier> HazardTracker::use(std::span<const ResourceUse> uses, boo
         const State& s = it->second;
         const Accesses read = reads(u.access), write = writes(u.access);
         const bool writePending = s.writeStages != Stages::None;
-        if (writePending && read != Accesses::None &&
-            !(covers(s.visibleStages, u.stages) && covers(s.visibleAccess, read))) {
+        bool visible = true;
+        forEachStage(s.visible, u.stages, [&](Accesses seen) { visible = visible && covers(seen, read); });
+        if (writePending && read != Accesses::None && !visible) {
             barrier.srcStages |= s.writeStages, barrier.srcAccess |= s.writeAccess;
             barrier.dstStages |= u.stages, barrier.dstAccess |= read;
         }
@@ -59,7 +69,7 @@ std::optional<Barrier> HazardTracker::use(std::span<const ResourceUse> uses, boo
         }
         State& s = it->second;
         if (read != Accesses::None) {
-            s.visibleStages |= u.stages, s.visibleAccess |= read;
+            forEachStage(s.visible, u.stages, [&](Accesses& seen) { seen |= read; });
             s.readStages |= u.stages;
         }
         if (write != Accesses::None)
@@ -71,14 +81,16 @@ std::optional<Barrier> HazardTracker::use(std::span<const ResourceUse> uses, boo
 std::optional<Barrier> HazardTracker::beforeRenderPass() {
     Barrier barrier;
     for (auto& [serial, s] : states_) {
-        const bool writePending =
-            s.writeStages != Stages::None &&
-            !(covers(s.visibleStages, kGraphicsStages) && covers(s.visibleAccess, reads(kGraphicsAccesses)));
+        bool visible = true;
+        forEachStage(s.visible, kGraphicsStages,
+                     [&](Accesses seen) { visible = visible && covers(seen, reads(kGraphicsAccesses)); });
+        const bool writePending = s.writeStages != Stages::None && !visible;
         const bool readsPending = !covers(s.readsBeforeGraphics, s.readStages);
         if (!writePending && !readsPending) continue;
         if (writePending) {
             barrier.srcStages |= s.writeStages, barrier.srcAccess |= s.writeAccess;
-            s.visibleStages |= kGraphicsStages, s.visibleAccess |= reads(kGraphicsAccesses);
+            forEachStage(s.visible, kGraphicsStages,
+                         [](Accesses& seen) { seen |= reads(kGraphicsAccesses); });
         }
         barrier.srcStages |= s.readStages;
         s.readsBeforeGraphics = s.readStages;

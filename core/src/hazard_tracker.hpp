@@ -5,6 +5,7 @@
 
 #include "facet/detail/backend_interface.hpp"
 
+#include <array>
 #include <optional>
 #include <span>
 #include <unordered_map>
@@ -31,11 +32,14 @@ public:
     void reset() { states_.clear(); }
 
 private:
+    // One entry per Stages bit (Stages::Attachments is the last).
+    static constexpr size_t kStageCount = 7;
     struct State {
         Stages writeStages = Stages::None; // the last write not yet followed by a barrier to every reader
         Accesses writeAccess = Accesses::None;
-        Stages visibleStages = Stages::None; // where that write is visible already
-        Accesses visibleAccess = Accesses::None;
+        // Per stage, the accesses that write is visible to already: as a barrier makes it, for every access
+        // of its destination in every stage of it, and not for pairs that two barriers covered separately.
+        std::array<Accesses, kStageCount> visible{};
         Stages readStages = Stages::None; // reads since the last write, which a next write must wait for
         Stages readsBeforeGraphics = Stages::None; // those of them already ordered before graphics work
     };
