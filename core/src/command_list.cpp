@@ -90,13 +90,17 @@ void CommandList::requireBoundAlive(const char* what) const {
     checkedDestructions_ = device.destructions();
 }
 
-const detail::PipelineObject& CommandList::boundPipeline(const char* what) const {
-    if (!pipeline_) fail(ErrorCode::InvalidUsage, std::string(what) + " without a bound pipeline");
+void CommandList::requirePipelineAlive(const char* what, uint64_t serial, const char* kind) const {
     // Pushes and binds by name come once per draw: look the pipeline up only when something was destroyed.
     const detail::DeviceBackend& device = object().device();
-    if (device.destructions() != checkedDestructions_ && !device.isLive(pipelineSerial_))
+    if (device.destructions() != checkedDestructions_ && !device.isLive(serial))
         fail(ErrorCode::InvalidUsage,
-             std::string(what) + ": the pipeline was destroyed after it was bound; bind it again");
+             std::string(what) + ": the " + kind + " was destroyed after it was bound; bind it again");
+}
+
+const detail::PipelineObject& CommandList::boundPipeline(const char* what) const {
+    if (!pipeline_) fail(ErrorCode::InvalidUsage, std::string(what) + " without a bound pipeline");
+    requirePipelineAlive(what, pipelineSerial_, "pipeline");
     return *pipeline_;
 }
 
@@ -354,7 +358,7 @@ void CommandList::bindIndexBuffer(const Buffer& buffer, IndexType type, uint64_t
     object_->bindIndexBuffer(b, type, offset);
 }
 
-const ShaderReflection& CommandList::namingReflection(const char* what, std::string& pipelineName) const {
+const ShaderReflection& CommandList::boundReflection(const char* what, std::string& pipelineName) const {
     requireRecording(what);
     if (inPass_) {
         const detail::PipelineObject& p = boundPipeline(what);
@@ -363,18 +367,10 @@ const ShaderReflection& CommandList::namingReflection(const char* what, std::str
     }
     if (!computePipeline_)
         fail(ErrorCode::InvalidUsage,
-             std::string(what) + " by name outside a render pass without a bound compute pipeline");
-    requirePipelineAlive(what);
+             std::string(what) + " outside a render pass without a bound compute pipeline");
+    requirePipelineAlive(what, computePipelineSerial_, "compute pipeline");
     pipelineName = computePipeline_->name();
     return computePipeline_->reflection();
-}
-
-void CommandList::requirePipelineAlive(const char* what) const {
-    const detail::DeviceBackend& device = object().device();
-    if (computePipeline_ && device.destructions() != checkedDestructions_ &&
-        !device.isLive(computePipelineSerial_))
-        fail(ErrorCode::InvalidUsage,
-             std::string(what) + ": the compute pipeline was destroyed after it was bound; bind it again");
 }
 
 namespace {
@@ -399,7 +395,7 @@ const Found& requireNamed(const Found* found, const ShaderReflection& r, std::st
 void CommandList::bindUniformBuffer(std::string_view name, const Buffer& buffer, uint64_t offset,
                                     uint64_t size) {
     std::string pipeline;
-    const ShaderReflection& r = namingReflection("bindUniformBuffer", pipeline);
+    const ShaderReflection& r = boundReflection("bindUniformBuffer", pipeline);
     const UniformBlock& block = requireNamed(r.findUniformBlock(name), r, name, pipeline, "uniform block");
     bindUniformBuffer(block.set, block.binding, buffer, offset, size);
 }
@@ -447,7 +443,7 @@ void CommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const Buffer
 void CommandList::bindStorageBuffer(std::string_view name, const Buffer& buffer, uint64_t offset,
                                     uint64_t size) {
     std::string pipeline;
-    const ShaderReflection& r = namingReflection("bindStorageBuffer", pipeline);
+    const ShaderReflection& r = boundReflection("bindStorageBuffer", pipeline);
     const StorageBlock& block = requireNamed(r.findStorageBlock(name), r, name, pipeline, "storage block");
     bindStorageBuffer(block.set, block.binding, buffer, offset, size);
 }
@@ -499,7 +495,7 @@ void requireDimension(const Texture& texture, ImageDimension declared, const std
 
 void CommandList::bindTexture(std::string_view name, const Texture& texture, const Sampler& sampler) {
     std::string pipeline;
-    const ShaderReflection& r = namingReflection("bindTexture", pipeline);
+    const ShaderReflection& r = boundReflection("bindTexture", pipeline);
     const SampledImage& image = requireNamed(r.findSampledImage(name), r, name, pipeline, "texture");
     requireDimension(texture, image.dimension, image.name, pipeline);
     if (sampler.valid() && image.depthCompare != sampler.desc().compare.has_value())
@@ -534,7 +530,7 @@ void CommandList::bindTexture(uint32_t set, uint32_t binding, const Texture& tex
 
 void CommandList::bindStorageTexture(std::string_view name, const Texture& texture, uint32_t mip) {
     std::string pipeline;
-    const ShaderReflection& r = namingReflection("bindStorageTexture", pipeline);
+    const ShaderReflection& r = boundReflection("bindStorageTexture", pipeline);
     const StorageImage& image = requireNamed(r.findStorageImage(name), r, name, pipeline, "storage image");
     requireDimension(texture, image.dimension, image.name, pipeline);
     if (texture.valid() && texture.format() != image.format)
@@ -561,16 +557,8 @@ void CommandList::bindStorageTexture(uint32_t set, uint32_t binding, const Textu
 }
 
 void CommandList::pushConstants(const void* data, uint32_t size, uint32_t offset) {
-    requireRecording("pushConstants");
-    const ShaderReflection* reflection = nullptr;
     std::string pipeline;
-    if (inPass_) {
-        const detail::PipelineObject& p = boundPipeline("pushConstants");
-        reflection = &p.reflection(), pipeline = p.name();
-    } else {
-        reflection = &namingReflection("pushConstants", pipeline);
-    }
-    const auto& block = reflection->pushConstants;
+    const auto& block = boundReflection("pushConstants", pipeline).pushConstants;
     if (!block)
         fail(ErrorCode::InvalidUsage, "pipeline " + inQuotes(pipeline) + " has no push-constant block");
     if (!data || offset + uint64_t(size) > block->size)

@@ -173,11 +173,11 @@ private:
     void requireBindings(const char* what, const detail::Object& pipeline,
                          const detail::PipelineBindings& bindings, const ShaderReflection& reflection) const;
     void requireBoundAlive(const char* what) const;
-    void requirePipelineAlive(const char* what) const;
+    void requirePipelineAlive(const char* what, uint64_t serial, const char* kind) const;
     const detail::PipelineObject& boundPipeline(const char* what) const;
-    // The pipeline whose names binds by name resolve against: the graphics one inside a pass, else the
+    // The pipeline that binds by name and push constants address: the graphics one inside a pass, else the
     // compute one.
-    const ShaderReflection& namingReflection(const char* what, std::string& pipelineName) const;
+    const ShaderReflection& boundReflection(const char* what, std::string& pipelineName) const;
     void requireIndirectBuffer(const Buffer& buffer, uint64_t offset, uint64_t bytes, const char* what) const;
     void indirectDraw(const char* what, const Buffer& arguments, uint64_t offset, const Buffer* count,
                       uint64_t countOffset, uint32_t drawCount, uint32_t stride, bool indexed);
