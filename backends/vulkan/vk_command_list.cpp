@@ -413,18 +413,23 @@ void VKCommandList::flushSets(BindPoint point, const VKShader& shader, const Sha
     }
 }
 
+void VKCommandList::bindPipelineAt(BindPoint point, VkPipeline pipeline, const VKShader& shader) {
+    vkCmdBindPipeline(commands_,
+                      point == kGraphics ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE,
+                      pipeline);
+    ++issued.pipelines;
+    // Sets bound under an incompatible layout are disturbed; those under a compatible one stay valid.
+    for (uint32_t set = 0; set < VKShader::kMaxSets; ++set)
+        if (!setsShader_[point] || setsShader_[point]->layoutPrefix(set) != shader.layoutPrefix(set))
+            setDirty_[point][set] = true;
+    setsShader_[point] = &shader;
+    pushDirty_[point] = true;
+}
+
 void VKCommandList::flushBindings() {
     const VKShader& shader = pipeline_->vkShader();
     if (pipelineDirty_) {
-        vkCmdBindPipeline(commands_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_->handle());
-        ++issued.pipelines;
-        // Sets bound under an incompatible layout are disturbed; those under a compatible one stay valid.
-        for (uint32_t set = 0; set < VKShader::kMaxSets; ++set)
-            if (!setsShader_[kGraphics] ||
-                setsShader_[kGraphics]->layoutPrefix(set) != shader.layoutPrefix(set))
-                setDirty_[kGraphics][set] = true;
-        setsShader_[kGraphics] = &shader;
-        pushDirty_[kGraphics] = true;
+        bindPipelineAt(kGraphics, pipeline_->handle(), shader);
         stencilDirty_ = true;
         pipelineDirty_ = false;
     }
@@ -454,14 +459,7 @@ void VKCommandList::flushBindings() {
 void VKCommandList::flushCompute() {
     const VKShader& shader = computePipeline_->vkShader();
     if (computePipelineDirty_) {
-        vkCmdBindPipeline(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, computePipeline_->handle());
-        ++issued.pipelines;
-        for (uint32_t set = 0; set < VKShader::kMaxSets; ++set)
-            if (!setsShader_[kCompute] ||
-                setsShader_[kCompute]->layoutPrefix(set) != shader.layoutPrefix(set))
-                setDirty_[kCompute][set] = true;
-        setsShader_[kCompute] = &shader;
-        pushDirty_[kCompute] = true;
+        bindPipelineAt(kCompute, computePipeline_->handle(), shader);
         computePipelineDirty_ = false;
     }
     flushSets(kCompute, shader, computePipeline_->reflection());

@@ -33,6 +33,7 @@ private:
     void flushBindings();
     void flushCompute();
     void flushSets(BindPoint point, const VKShader& shader, const ShaderReflection& reflection);
+    void bindPipelineAt(BindPoint point, VkPipeline pipeline, const VKShader& shader);
     void setsChanged(uint32_t set);
     VkDescriptorSet allocateSet(VkDescriptorSetLayout layout);
 
