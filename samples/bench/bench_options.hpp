@@ -13,8 +13,10 @@ struct Options {
     std::filesystem::path out = "bench";
     std::vector<Backend> backends{Backend::OpenGL, Backend::Vulkan};
     std::filesystem::path assets;
+    std::vector<uint32_t> objects; // the renderer section's object counts; empty: its own
+    bool noFragmentsOnly = false;  // the renderer section's lattice-nofrag case alone
     // The sections to run; none named on the command line runs every one.
-    bool accuracy = false, overhead = false, skip = false, compute = false;
+    bool accuracy = false, overhead = false, skip = false, compute = false, renderer = false;
 };
 
 // Run time against error: DIR/results.csv, results-linear.csv, results.json, chart.png and images/.
@@ -25,5 +27,7 @@ void runOverhead(const Options& options);
 void runCompute(const Options& options);
 // What skipping unneeded work saves (culling, lean variants, unchanged data): DIR/skip.csv and skip.json.
 void runSkip(const Options& options);
+// SceneRenderer's cost per object beside the RHI's per draw: DIR/renderer.csv and renderer.json.
+void runRenderer(const Options& options);
 
 } // namespace facet::bench

@@ -1,8 +1,9 @@
 // facet-bench: run time against error, the RHI's overhead against the raw APIs, and (with --skip) what
 // skipping unneeded work saves. docs/benchmarks.md describes every section and holds a full run.
 //   facet-bench [--quick] [--out DIR] [--backend opengl|vulkan] [--assets DIR] [--accuracy] [--overhead]
-//   [--skip] [--compute]
+//   [--skip] [--compute] [--renderer]
 #include "bench_options.hpp"
+#include "sample_support.hpp"
 
 #include <cstdio>
 #include <string>
@@ -33,18 +34,27 @@ int main(int argc, char** argv) {
                 o.skip = true;
             else if (arg == "--compute")
                 o.compute = true;
+            else if (arg == "--renderer")
+                o.renderer = true;
+            else if (arg == "--objects")
+                o.objects.push_back(samples::parseCount(arg, value()));
+            else if (arg == "--nofrag")
+                o.noFragmentsOnly = true;
             else
                 fail(ErrorCode::InvalidArgument,
                      "unknown option '" + arg +
                          "' (facet-bench [--quick] [--out DIR] [--backend NAME] [--assets DIR] [--accuracy] "
-                         "[--overhead] [--skip] [--compute])");
+                         "[--overhead] [--skip] [--compute] [--renderer [--objects N]... [--nofrag]])");
         }
-        // No section named: the accuracy, overhead and compute sections; --skip runs only when asked for.
-        if (!o.accuracy && !o.overhead && !o.skip && !o.compute) o.accuracy = o.overhead = o.compute = true;
+        // No section named: the accuracy, overhead, compute and renderer sections; --skip runs only when
+        // asked for.
+        if (!o.accuracy && !o.overhead && !o.skip && !o.compute && !o.renderer)
+            o.accuracy = o.overhead = o.compute = o.renderer = true;
         if (o.accuracy) bench::runAccuracy(o);
         if (o.overhead) bench::runOverhead(o);
         if (o.compute) bench::runCompute(o);
         if (o.skip) bench::runSkip(o);
+        if (o.renderer) bench::runRenderer(o);
         return 0;
     } catch (const Error& e) {
         std::fprintf(stderr, "facet-bench: %s\n", e.what());

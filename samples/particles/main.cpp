@@ -40,15 +40,15 @@ Options parse(int argc, char** argv) {
         if (arg == "--backend")
             o.backend = facet::parseBackend(value());
         else if (arg == "--count")
-            o.count = static_cast<uint32_t>(std::stoul(value()));
+            o.count = facet::samples::parseCount(arg, value());
         else if (arg == "--headless")
             o.headless = true;
         else if (arg == "--out")
             o.out = value(), o.headless = true;
         else if (arg == "--frames")
-            o.frames = std::stoi(value());
+            o.frames = static_cast<int>(facet::samples::parseCount(arg, value()));
         else if (arg == "--seconds")
-            o.seconds = std::stod(value());
+            o.seconds = facet::samples::parseReal(arg, value());
         else if (arg == "--size") {
             const facet::samples::Size size = facet::samples::parseSize(value());
             o.width = size.width, o.height = size.height;

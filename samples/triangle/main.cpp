@@ -38,11 +38,11 @@ Options parse(int argc, char** argv) {
         else if (arg == "--out")
             o.out = value(), o.headless = true;
         else if (arg == "--frames")
-            o.frames = std::stoi(value());
+            o.frames = static_cast<int>(facet::samples::parseCount(arg, value()));
         else if (arg == "--seconds")
-            o.seconds = std::stod(value());
+            o.seconds = facet::samples::parseReal(arg, value());
         else if (arg == "--resize-at")
-            o.resizeAt = std::stoi(value());
+            o.resizeAt = static_cast<int>(facet::samples::parseCount(arg, value()));
         else if (arg == "--help" || arg == "-h") {
             std::printf("usage: facet-triangle [--backend opengl|vulkan] [--headless] [--out FILE.png] "
                         "[--frames N] [--seconds S] [--resize-at N]\n");

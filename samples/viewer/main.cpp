@@ -45,22 +45,22 @@ Options parse(int argc, char** argv) {
         if (arg == "--backend")
             o.backend = facet::parseBackend(value());
         else if (arg == "--msaa")
-            o.settings.msaa = static_cast<uint32_t>(std::stoul(value()));
+            o.settings.msaa = facet::samples::parseCount(arg, value());
         else if (arg == "--size") {
             const facet::samples::Size size = facet::samples::parseSize(value());
             o.width = size.width, o.height = size.height;
         } else if (arg == "--tonemap")
             o.settings.toneMapper = facet::renderer::parseToneMapper(value());
         else if (arg == "--exposure")
-            o.settings.exposure = std::stof(value());
+            o.settings.exposure = static_cast<float>(facet::samples::parseReal(arg, value()));
         else if (arg == "--camera")
-            o.camera = std::stoi(value());
+            o.camera = static_cast<int>(facet::samples::parseCount(arg, value()));
         else if (arg == "--headless")
             o.headless = true;
         else if (arg == "--frames")
-            o.frames = std::stoi(value());
+            o.frames = static_cast<int>(facet::samples::parseCount(arg, value()));
         else if (arg == "--seconds")
-            o.seconds = std::stod(value());
+            o.seconds = facet::samples::parseReal(arg, value());
         else if (arg == "--out")
             o.out = value(), o.headless = true;
         else if (arg == "--help" || arg == "-h") {

@@ -80,6 +80,16 @@ add_test(NAME tools.viewer-rejects-an-unsupported-sample-count
 set_tests_properties(tools.viewer-rejects-an-unsupported-sample-count PROPERTIES LABELS tools
   ENVIRONMENT "${tool_environment}")
 
+# A malformed number on the command line is an error naming the flag, not an uncaught exception.
+add_test(NAME tools.viewer-rejects-a-malformed-number
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-viewer>;--headless;--frames;3x"
+          "-DEXPECT=--frames wants a whole number, got '3x'" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+set_tests_properties(tools.viewer-rejects-a-malformed-number PROPERTIES LABELS tools)
+add_test(NAME tools.bench-rejects-a-malformed-number
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-bench>;--renderer;--objects;-5"
+          "-DEXPECT=--objects wants a whole number, got '-5'" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+set_tests_properties(tools.bench-rejects-a-malformed-number PROPERTIES LABELS tools)
+
 add_test(NAME tools.reference-writes-pfm-and-png
   COMMAND $<TARGET_FILE:facet-reference> --size 64x36 --spp 4 --out ${CMAKE_BINARY_DIR}/test-output/reference-tool)
 set_tests_properties(tools.reference-writes-pfm-and-png PROPERTIES LABELS tools
@@ -90,7 +100,7 @@ add_test(NAME tools.bench-quick
   COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
           $<TARGET_FILE:facet-bench> --quick --out ${CMAKE_BINARY_DIR}/test-output/bench)
 set_tests_properties(tools.bench-quick PROPERTIES LABELS "tools;bench" TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "wrote .*bench/overhead.csv and overhead.json" FIXTURES_SETUP bench-output)
+  PASS_REGULAR_EXPRESSION "wrote .*bench/renderer.csv and renderer.json" FIXTURES_SETUP bench-output)
 # The raw Vulkan baseline is checked by the validation layer (synchronization included), forced on through the
 # loader because facet-bench times with validation off; the raw OpenGL one checks glGetError itself.
 add_test(NAME tools.bench-overhead-validated

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks what `facet-bench --quick --out DIR` wrote: exact CSV headers, rows for every backend, the JSON, the
 chart and the images; with --skip, what `facet-bench --quick --skip` wrote: skip.csv's header, every case on
-every backend, and the static scene uploading nothing. Usage: check_bench_output.py [--skip] DIR"""
+every backend, and the static scene uploading nothing; renderer.csv's header, both lattice cases on both backends and consistent
+per-object figures. Usage: check_bench_output.py [--skip] DIR"""
 import csv
 import json
 import pathlib
@@ -12,6 +13,8 @@ RESULTS_HEADER = ("scene,backend,aa,variant,width,height,cpu_ms_median,cpu_ms_p9
 OVERHEAD_HEADER = "backend,draws,facet_ms,raw_ms,ratio"
 SKIP_HEADER = "case,backend,p,frame_ms,limit_ms,ratio,binds_per_frame,bytes_uploaded_per_frame"
 SKIP_CASES = {"cull", "nocull", "minimal_variant", "full_variant", "static_upload"}
+RENDERER_HEADER = ("case,backend,objects,unique_meshes,instanced,gpu_culling,cpu_ms_median,gpu_ms_median,draw_calls,"
+                   "renderer_us_per_object,rhi_us_per_draw,ratio")
 
 
 def rows(path, header):
@@ -33,6 +36,22 @@ def check_skip(out):
         if r["case"] == "cull" and int(r["binds_per_frame"]) <= 0:
             sys.exit(f"skip.csv: no binds counted in {r}")
     print(f"facet-bench --skip output: {len(skip)} rows")
+
+
+def check_renderer(out):
+    renderer = rows(out / "renderer.csv", RENDERER_HEADER)
+    for backend in ("opengl", "vulkan"):
+        cases = {r["case"] for r in renderer if r["backend"] == backend}
+        if cases != {"lattice", "lattice-nofrag"}:
+            sys.exit(f"renderer.csv: {backend} has cases {sorted(cases)}, expected lattice and lattice-nofrag")
+    for r in renderer:
+        objects, draws = int(r["objects"]), int(r["draw_calls"])
+        per_object = float(r["cpu_ms_median"]) * 1000 / objects
+        if not 0 < draws <= objects or abs(per_object - float(r["renderer_us_per_object"])) > 0.01 * per_object:
+            sys.exit(f"renderer.csv: inconsistent row {r}")
+        if abs(float(r["renderer_us_per_object"]) / float(r["rhi_us_per_draw"]) - float(r["ratio"])) > 0.01:
+            sys.exit(f"renderer.csv: the ratio of {r} is not renderer / rhi")
+    return len(renderer)
 
 
 def main():
@@ -58,7 +77,9 @@ def main():
         sys.exit("chart.png is not a PNG")
     if len(list((out / "images").glob("*.png"))) < len(mapped) + 1:
         sys.exit("images/ lacks an image per row plus the reference")
-    print(f"facet-bench output: {len(mapped)} result rows, {len(overhead)} overhead rows, chart and images")
+    renderer = check_renderer(out)
+    print(f"facet-bench output: {len(mapped)} result rows, {len(overhead)} overhead rows, {renderer} renderer rows, "
+          "chart and images")
 
 
 if __name__ == "__main__":
