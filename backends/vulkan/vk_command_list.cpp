@@ -170,7 +170,8 @@ VkDescriptorSet VKCommandList::allocateSet(VkDescriptorSetLayout layout) {
 }
 
 void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
-    std::vector<VkRenderingAttachmentInfo> colors;
+    std::array<VkRenderingAttachmentInfo, kMaxColorAttachments> colors{};
+    uint32_t colorCount = 0;
     for (const ColorAttachment& c : pass.colors) {
         VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
         a.imageView = vkTexture(c.texture->object()).attachmentView(c.mip, c.layer);
@@ -183,7 +184,7 @@ void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
             a.resolveImageView = vkTexture(c.resolveTarget->object()).attachmentView(0, 0);
             a.resolveImageLayout = VK_IMAGE_LAYOUT_GENERAL;
         }
-        colors.push_back(a);
+        colors[colorCount++] = a;
     }
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     const bool hasDepth = pass.depth.texture != nullptr;
@@ -203,7 +204,7 @@ void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
     VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
     info.renderArea = {{0, 0}, {passWidth_, passHeight_}};
     info.layerCount = 1;
-    info.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+    info.colorAttachmentCount = colorCount;
     info.pColorAttachments = colors.data();
     info.pDepthAttachment = hasDepth ? &depth : nullptr;
     info.pStencilAttachment = hasStencil ? &depth : nullptr;
@@ -357,10 +358,11 @@ void VKCommandList::flushSets(BindPoint point, const VKShader& shader, const Sha
         if (newSet) {
             boundSets[set] = allocateSet(shader.setLayout(set));
             std::array<VkDescriptorBufferInfo, kMaxBindingsPerSet> buffers{};
-            std::vector<VkWriteDescriptorSet> writes;
+            std::array<VkWriteDescriptorSet, kMaxBindingsPerSet> writes{};
+            uint32_t writeCount = 0;
             auto write = [&](uint32_t binding, VkDescriptorType type) -> VkWriteDescriptorSet& {
-                VkWriteDescriptorSet& w =
-                    writes.emplace_back(VkWriteDescriptorSet{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
+                VkWriteDescriptorSet& w = writes[writeCount++];
+                w = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
                 w.dstSet = boundSets[set];
                 w.dstBinding = binding;
                 w.descriptorCount = 1;
@@ -369,7 +371,7 @@ void VKCommandList::flushSets(BindPoint point, const VKShader& shader, const Sha
             };
             for (const UniformBlock& b : reflection.uniformBlocks) {
                 if (b.set != set) continue;
-                VkDescriptorBufferInfo& info = buffers[writes.size()];
+                VkDescriptorBufferInfo& info = buffers[writeCount];
                 info = uniformBuffers_[set][b.binding];
                 if (dynamic) info.offset = 0;
                 write(b.binding,
@@ -379,7 +381,7 @@ void VKCommandList::flushSets(BindPoint point, const VKShader& shader, const Sha
             }
             for (const StorageBlock& b : reflection.storageBlocks) {
                 if (b.set != set) continue;
-                VkDescriptorBufferInfo& info = buffers[writes.size()];
+                VkDescriptorBufferInfo& info = buffers[writeCount];
                 info = storageBuffers_[set][b.binding];
                 write(b.binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER).pBufferInfo = &info;
                 ++issued.storageBuffers;
@@ -396,8 +398,7 @@ void VKCommandList::flushSets(BindPoint point, const VKShader& shader, const Sha
                     &storageImages_[set][i.binding];
                 ++issued.storageTextures;
             }
-            vkUpdateDescriptorSets(device_.handle(), static_cast<uint32_t>(writes.size()), writes.data(), 0,
-                                   nullptr);
+            vkUpdateDescriptorSets(device_.handle(), writeCount, writes.data(), 0, nullptr);
         } else {
             issued.uniformBuffers += offsetCount; // the same set, new dynamic offsets
         }

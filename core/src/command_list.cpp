@@ -10,8 +10,8 @@
 namespace facet {
 namespace {
 
-std::string inQuotes(const std::string& name) {
-    return "'" + name + "'";
+std::string inQuotes(std::string_view name) {
+    return "'" + std::string(name) + "'";
 }
 
 void checkAttachment(const Texture* texture, uint32_t mip, uint32_t layer, const char* role) {
@@ -358,7 +358,7 @@ void CommandList::bindIndexBuffer(const Buffer& buffer, IndexType type, uint64_t
     object_->bindIndexBuffer(b, type, offset);
 }
 
-const ShaderReflection& CommandList::boundReflection(const char* what, std::string& pipelineName) const {
+const ShaderReflection& CommandList::boundReflection(const char* what, std::string_view& pipelineName) const {
     requireRecording(what);
     if (inPass_) {
         const detail::PipelineObject& p = boundPipeline(what);
@@ -378,7 +378,7 @@ namespace {
 // A by-name bind of one kind at a name the shader gives another kind names both.
 template <class Found>
 const Found& requireNamed(const Found* found, const ShaderReflection& r, std::string_view name,
-                          const std::string& pipeline, const char* kind) {
+                          std::string_view pipeline, const char* kind) {
     if (found) return *found;
     std::string other;
     if (r.findUniformBlock(name)) other = "a uniform block";
@@ -394,7 +394,7 @@ const Found& requireNamed(const Found* found, const ShaderReflection& r, std::st
 
 void CommandList::bindUniformBuffer(std::string_view name, const Buffer& buffer, uint64_t offset,
                                     uint64_t size) {
-    std::string pipeline;
+    std::string_view pipeline;
     const ShaderReflection& r = boundReflection("bindUniformBuffer", pipeline);
     const UniformBlock& block = requireNamed(r.findUniformBlock(name), r, name, pipeline, "uniform block");
     bindUniformBuffer(block.set, block.binding, buffer, offset, size);
@@ -442,7 +442,7 @@ void CommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const Buffer
 
 void CommandList::bindStorageBuffer(std::string_view name, const Buffer& buffer, uint64_t offset,
                                     uint64_t size) {
-    std::string pipeline;
+    std::string_view pipeline;
     const ShaderReflection& r = boundReflection("bindStorageBuffer", pipeline);
     const StorageBlock& block = requireNamed(r.findStorageBlock(name), r, name, pipeline, "storage block");
     bindStorageBuffer(block.set, block.binding, buffer, offset, size);
@@ -484,7 +484,7 @@ ImageDimension dimensionOf(TextureType type) {
 
 // A texture bound by name must have the shape the shader declares.
 void requireDimension(const Texture& texture, ImageDimension declared, const std::string& variable,
-                      const std::string& pipeline) {
+                      std::string_view pipeline) {
     if (!texture.valid() || dimensionOf(texture.desc().type) == declared) return;
     fail(ErrorCode::InvalidArgument,
          "texture " + inQuotes(texture.desc().name) + " is a " + toString(texture.desc().type) +
@@ -494,7 +494,7 @@ void requireDimension(const Texture& texture, ImageDimension declared, const std
 } // namespace
 
 void CommandList::bindTexture(std::string_view name, const Texture& texture, const Sampler& sampler) {
-    std::string pipeline;
+    std::string_view pipeline;
     const ShaderReflection& r = boundReflection("bindTexture", pipeline);
     const SampledImage& image = requireNamed(r.findSampledImage(name), r, name, pipeline, "texture");
     requireDimension(texture, image.dimension, image.name, pipeline);
@@ -529,7 +529,7 @@ void CommandList::bindTexture(uint32_t set, uint32_t binding, const Texture& tex
 }
 
 void CommandList::bindStorageTexture(std::string_view name, const Texture& texture, uint32_t mip) {
-    std::string pipeline;
+    std::string_view pipeline;
     const ShaderReflection& r = boundReflection("bindStorageTexture", pipeline);
     const StorageImage& image = requireNamed(r.findStorageImage(name), r, name, pipeline, "storage image");
     requireDimension(texture, image.dimension, image.name, pipeline);
@@ -557,7 +557,7 @@ void CommandList::bindStorageTexture(uint32_t set, uint32_t binding, const Textu
 }
 
 void CommandList::pushConstants(const void* data, uint32_t size, uint32_t offset) {
-    std::string pipeline;
+    std::string_view pipeline;
     const auto& block = boundReflection("pushConstants", pipeline).pushConstants;
     if (!block)
         fail(ErrorCode::InvalidUsage, "pipeline " + inQuotes(pipeline) + " has no push-constant block");

@@ -177,7 +177,7 @@ private:
     const detail::PipelineObject& boundPipeline(const char* what) const;
     // The pipeline that binds by name and push constants address: the graphics one inside a pass, else the
     // compute one.
-    const ShaderReflection& boundReflection(const char* what, std::string& pipelineName) const;
+    const ShaderReflection& boundReflection(const char* what, std::string_view& pipelineName) const;
     void requireIndirectBuffer(const Buffer& buffer, uint64_t offset, uint64_t bytes, const char* what) const;
     void indirectDraw(const char* what, const Buffer& arguments, uint64_t offset, const Buffer* count,
                       uint64_t countOffset, uint32_t drawCount, uint32_t stride, bool indexed);
