@@ -2,13 +2,18 @@
 find_package(glm CONFIG REQUIRED)
 add_library(facet_renderer STATIC
   src/default_scene.cpp
+  src/draw_list.cpp
+  src/forward_targets.cpp
   src/gltf_loader.cpp
+  src/gpu_scene.cpp
   src/gltf_prechecks.cpp
   src/material_variant.cpp
   src/scene.cpp
   src/scene_lights.cpp
+  src/scene_pipelines.cpp
   src/scene_renderer.cpp
-  src/tinygltf_implementation.cpp)
+  src/tinygltf_implementation.cpp
+  src/visible_set.cpp)
 target_include_directories(facet_renderer PUBLIC include)
 
 # The CPU ground truth: the BRDF from its formulas, independent of the shaders. No RHI.

@@ -44,7 +44,7 @@ layout(location = 3) out vec4 vUV;
 layout(location = 4) out vec4 vColor;
 
 void main() {
-    ObjectData object = objectChunk.objects[gl_InstanceIndex];
+    ObjectData object = drawnObject();
     vec4 world = object.model * vec4(inPosition, 1.0);
     vWorldPosition = world.xyz;
     vNormal = mat3(object.normalMatrix) * inNormal;

@@ -35,7 +35,7 @@ void main() {
 #else
     vColor = vec4(1.0);
 #endif
-    ObjectData object = objectChunk.objects[gl_InstanceIndex];
+    ObjectData object = drawnObject();
     gl_Position = camera.viewProjection * (object.model * vec4(inPosition, 1.0));
 }
 

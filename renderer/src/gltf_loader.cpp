@@ -9,8 +9,8 @@
 #include "gltf_prechecks.hpp"
 
 #include <fstream>
-#include <limits>
 #include <glm/gtc/type_ptr.hpp>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <stb/stb_image.h>
@@ -43,7 +43,8 @@ std::string printable(const std::string& text) {
 // How messages name an image: by its URI, or by the bufferView that holds it.
 std::string imageLabel(const tinygltf::Image& image, int index) {
     return "image " + std::to_string(index) + " (" +
-           (image.uri.empty() ? "bufferView " + std::to_string(image.bufferView) : "'" + image.uri + "'") + ")";
+           (image.uri.empty() ? "bufferView " + std::to_string(image.bufferView) : "'" + image.uri + "'") +
+           ")";
 }
 
 class Loader {
@@ -674,19 +675,22 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
         fail(ErrorCode::InvalidArgument, file.string() + ": " + problem);
     };
     if (bytes.empty()) malformed("is empty");
-    if (bytes.size() > std::numeric_limits<uint32_t>::max()) malformed("is 4 GiB or larger, beyond glTF's limit");
+    if (bytes.size() > std::numeric_limits<uint32_t>::max())
+        malformed("is 4 GiB or larger, beyond glTF's limit");
     const bool binary = file.extension() == ".glb" || file.extension() == ".GLB";
     GltfLoadResult result;
     if (binary) {
-        if (const std::string problem = detail::glbContainerProblem(bytes); !problem.empty()) malformed(problem);
+        if (const std::string problem = detail::glbContainerProblem(bytes); !problem.empty())
+            malformed(problem);
         if (const size_t length = detail::glbLength(bytes); length < bytes.size()) {
             result.warnings.push_back(file.string() + ": " + std::to_string(bytes.size() - length) +
                                       " bytes after the GLB's declared length are ignored");
             bytes.resize(length);
         }
     }
-    const std::string_view json = binary ? detail::glbJson(bytes)
-                                         : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    const std::string_view json =
+        binary ? detail::glbJson(bytes)
+               : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     if (const std::string problem = detail::jsonNestingProblem(json); !problem.empty()) malformed(problem);
 
     tinygltf::TinyGLTF parser;

@@ -46,7 +46,9 @@ std::string glbContainerProblem(std::span<const uint8_t> file) {
     return {};
 }
 
-size_t glbLength(std::span<const uint8_t> file) { return word(file, 8); }
+size_t glbLength(std::span<const uint8_t> file) {
+    return word(file, 8);
+}
 
 std::string_view glbJson(std::span<const uint8_t> file) {
     return {reinterpret_cast<const char*>(file.data()) + kHeader + kChunkHeader, word(file, 12)};
@@ -68,8 +70,8 @@ std::string jsonNestingProblem(std::string_view json) {
             inString = true;
         } else if (c == '[' || c == '{') {
             if (++depth > kMaxJsonNesting)
-                return "its JSON is nested deeper than " + std::to_string(kMaxJsonNesting) + " levels (at byte " +
-                       std::to_string(i) + ")";
+                return "its JSON is nested deeper than " + std::to_string(kMaxJsonNesting) +
+                       " levels (at byte " + std::to_string(i) + ")";
         } else if ((c == ']' || c == '}') && depth > 0) {
             --depth;
         }

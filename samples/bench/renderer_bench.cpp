@@ -7,6 +7,7 @@
 #include "sample_support.hpp"
 #include "timing.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -69,7 +70,8 @@ struct RendererTimes {
 
 // Frames of the lattice, each recorded, submitted and waited for, as drawstress's frames are. The output is
 // the HDR format itself, single-sampled and not tone mapped: one pass, as drawstress has.
-RendererTimes measureLattice(Backend backend, const Scene& scene, uint32_t warmup, uint32_t frames) {
+RendererTimes measureLattice(Backend backend, const Scene& scene, bool instancing, uint32_t warmup,
+                             uint32_t frames) {
     DeviceDesc desc;
     desc.backend = backend;
     desc.validation = false;
@@ -77,6 +79,7 @@ RendererTimes measureLattice(Backend backend, const Scene& scene, uint32_t warmu
     RenderSettings settings;
     settings.msaa = 1;
     settings.toneMapper = ToneMapper::None;
+    settings.instancing = instancing;
     Texture output = device.createTexture({.format = settings.hdrFormat,
                                            .width = DrawstressWorkload::kWidth,
                                            .height = DrawstressWorkload::kHeight,
@@ -129,45 +132,57 @@ void runRenderer(const Options& o) {
             const Scene scene = lattice(objects, noFragments);
             const DrawstressWorkload drawstress = makeDrawstress(objects, true);
             for (Backend backend : o.backends) {
-                // The RHI's floor: drawstress without fragments, the same number of draws. Renderer, RHI,
-                // RHI, renderer, so that drift over the four runs falls on both sides alike.
+                // The RHI's floor: drawstress without fragments, the same number of draws. Renderer (plain,
+                // instanced), RHI, RHI, renderer (instanced, plain), so that drift over the six runs falls on
+                // every side alike.
                 auto rhi = [&] {
                     return runDrawstressFacet(backend, drawstress, warmup, frames, samples::shaderDir())
                         .times;
                 };
-                const RendererTimes first = measureLattice(backend, scene, warmup, frames);
+                std::array<RendererTimes, 2> first, second; // by instancing off, on
+                for (const bool instancing : {false, true})
+                    first[instancing] = measureLattice(backend, scene, instancing, warmup, frames);
                 const FrameTimes rhiFirst = rhi(), rhiSecond = rhi();
-                const RendererTimes second = measureLattice(backend, scene, warmup, frames);
-                const double cpuMs = (first.cpu.median + second.cpu.median) / 2,
-                             gpuMs = (first.gpu.median + second.gpu.median) / 2,
-                             rhiMs = (rhiFirst.median + rhiSecond.median) / 2;
-                const double rendererUs = cpuMs * 1000.0 / objects, rhiUs = rhiMs * 1000.0 / objects;
-                const char* name = noFragments ? "lattice-nofrag" : "lattice";
-                const FrameStats& s = second.stats;
-                char line[256];
-                std::snprintf(line, sizeof line, "%s,%s,%u,%u,%d,%d,%.3f,%.3f,%u,%.3f,%.3f,%.3f\n", name,
-                              toString(backend), objects, kUniqueMeshes, 0, 0, cpuMs, gpuMs, s.draws,
-                              rendererUs, rhiUs, rendererUs / rhiUs);
-                csv << line;
-                std::printf("facet-bench: renderer %-14s %-6s %6u objects  cpu %8.2f ms  gpu %8.2f ms  "
-                            "%6u draws  %.2f us/object  rhi %.2f us/draw  ratio %.2f\n",
-                            name, toString(backend), objects, cpuMs, gpuMs, s.draws, rendererUs, rhiUs,
-                            rendererUs / rhiUs);
-                rows.push_back({{"case", name},
-                                {"backend", toString(backend)},
-                                {"objects", objects},
-                                {"warmup_frames", warmup},
-                                {"frames", frames},
-                                {"cpu_ms", cpuMs},
-                                {"cpu_p10", (first.cpu.p10 + second.cpu.p10) / 2},
-                                {"cpu_p90", (first.cpu.p90 + second.cpu.p90) / 2},
-                                {"gpu_ms", gpuMs},
-                                {"rhi_ms", rhiMs},
-                                {"draws", s.draws},
-                                {"culled", s.culled},
-                                {"binds_requested", s.bindsRequested},
-                                {"binds_issued", s.bindsIssued},
-                                {"bytes_uploaded", s.bytesUploaded}});
+                for (const bool instancing : {true, false})
+                    second[instancing] = measureLattice(backend, scene, instancing, warmup, frames);
+                const double rhiMs = (rhiFirst.median + rhiSecond.median) / 2,
+                             rhiUs = rhiMs * 1000.0 / objects;
+                for (const bool instancing : {false, true}) {
+                    const RendererTimes &a = first[instancing], &b = second[instancing];
+                    const double cpuMs = (a.cpu.median + b.cpu.median) / 2,
+                                 gpuMs = (a.gpu.median + b.gpu.median) / 2;
+                    const double rendererUs = cpuMs * 1000.0 / objects;
+                    const char* name = noFragments ? "lattice-nofrag" : "lattice";
+                    const FrameStats& s = b.stats;
+                    char line[256];
+                    std::snprintf(line, sizeof line, "%s,%s,%u,%u,%d,%d,%.3f,%.3f,%u,%.3f,%.3f,%.3f\n", name,
+                                  toString(backend), objects, kUniqueMeshes, int(instancing), 0, cpuMs, gpuMs,
+                                  s.draws, rendererUs, rhiUs, rendererUs / rhiUs);
+                    csv << line;
+                    std::printf(
+                        "facet-bench: renderer %-14s %-6s %6u objects %s  cpu %8.2f ms  gpu %8.2f ms  "
+                        "%6u draws  %.2f us/object  rhi %.2f us/draw  ratio %.2f\n",
+                        name, toString(backend), objects, instancing ? "instanced" : "plain    ", cpuMs,
+                        gpuMs, s.draws, rendererUs, rhiUs, rendererUs / rhiUs);
+                    rows.push_back({{"case", name},
+                                    {"backend", toString(backend)},
+                                    {"objects", objects},
+                                    {"instanced", instancing},
+                                    {"gpu_culling", false},
+                                    {"warmup_frames", warmup},
+                                    {"frames", frames},
+                                    {"cpu_ms", cpuMs},
+                                    {"cpu_p10", (a.cpu.p10 + b.cpu.p10) / 2},
+                                    {"cpu_p90", (a.cpu.p90 + b.cpu.p90) / 2},
+                                    {"gpu_ms", gpuMs},
+                                    {"rhi_ms", rhiMs},
+                                    {"draws", s.draws},
+                                    {"instances", s.instances},
+                                    {"culled", s.culled},
+                                    {"binds_requested", s.bindsRequested},
+                                    {"binds_issued", s.bindsIssued},
+                                    {"bytes_uploaded", s.bytesUploaded}});
+                }
             }
         }
     }

@@ -125,8 +125,9 @@ TEST_CASE("a static scene uploads nothing but a moved camera, and a touched node
     }
 }
 
-TEST_CASE("binds that change nothing are dropped before they reach the API", "[renderer-gpu][skip]") {
-    // Twenty instances of one mesh and one material: after the first draw only the object slot changes.
+TEST_CASE("the renderer binds per change of state, not per draw, and the RHI drops binds that change nothing",
+          "[renderer-gpu][skip]") {
+    // Twenty instances of one mesh and one material: one draw's binds, whether drawn as 20 draws or one.
     Scene shared = quadRow({0.0f});
     for (int i = 1; i < 20; ++i) {
         Node n = shared.nodes[0];
@@ -140,20 +141,33 @@ TEST_CASE("binds that change nothing are dropped before they reach the API", "[r
         INFO(toString(backend));
         Harness h(backend);
         h.renderer.setScene(shared);
-        h.frame(orthographic());
-        const FrameStats instances = h.frame(orthographic());
+        RenderSettings plain;
+        plain.instancing = false;
+        h.frame(orthographic(), plain);
+        const FrameStats separate = h.frame(orthographic(), plain);
+        const FrameStats instanced = h.frame(orthographic());
         h.renderer.setScene(grid);
         const View view = frameBounds(grid.worldBounds(), 1.0f);
         h.frame(view);
         const FrameStats defaults = h.frame(view);
         std::printf(
-            "%s: binds requested / issued per frame: one mesh x 20 instances %u / %u, default scene (%u "
-            "draws, one mesh and material each) %u / %u\n",
-            toString(backend), instances.bindsRequested, instances.bindsIssued, defaults.draws,
-            defaults.bindsRequested, defaults.bindsIssued);
-        CHECK(instances.draws == 20);
-        CHECK(instances.bindsIssued * 3 < instances.bindsRequested);
-        CHECK(defaults.bindsIssued < defaults.bindsRequested);
+            "%s: binds requested / issued per frame: one mesh x 20 instances %u / %u in 20 draws, %u / %u in "
+            "one, default scene (%u draws) %u / %u\n",
+            toString(backend), separate.bindsRequested, separate.bindsIssued, instanced.bindsRequested,
+            instanced.bindsIssued, defaults.draws, defaults.bindsRequested, defaults.bindsIssued);
+        CHECK(separate.draws == 20);
+        CHECK(separate.instances == 20);
+        CHECK(instanced.draws == 1);
+        CHECK(instanced.instances == 20);
+        CHECK(separate.bindsRequested == instanced.bindsRequested);
+        // A pipeline, its four frame resources, a material, two streams and indices; then the tone-mapping
+        // pass's pipeline, image and block.
+        CHECK(separate.bindsRequested == 12);
+        // Binding everything before every draw asked for about ten binds a draw.
+        CHECK(defaults.bindsRequested < 5 * defaults.draws);
+        // OpenGL's binding cache can only drop binds; Vulkan writes a changed descriptor set whole, so that
+        // its issued count is not comparable.
+        if (backend == Backend::OpenGL) CHECK(defaults.bindsIssued < defaults.bindsRequested);
     }
 }
 

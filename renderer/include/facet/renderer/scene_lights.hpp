@@ -17,6 +17,7 @@ struct WorldLight {
     glm::vec3 radiantColor{1.0f};           // colour times intensity (lux or candela)
     float range = 0.0f;                     // 0: infinite
     float coneScale = 1.0f, coneOffset = 0.0f;
+    float rank = 0.0f; // which lights are kept first: +infinity for directional ones, else the intensity
 };
 
 struct FrameLights {
@@ -28,5 +29,8 @@ struct FrameLights {
 // gets, when `defaultLight` is set, one 3 lux directional key light from over the viewer's left shoulder.
 FrameLights collectLights(const Scene& scene, const glm::mat4& viewMatrix, bool defaultLight,
                           size_t maxLights);
+// The same into `out`, reusing its storage: a renderer calling it every frame allocates nothing.
+void collectLights(const Scene& scene, const glm::mat4& viewMatrix, bool defaultLight, size_t maxLights,
+                   FrameLights& out);
 
 } // namespace facet::renderer

@@ -1,5 +1,8 @@
-// The forward renderer: uploads a Scene once, then draws it into an HDR target (MSAA when asked), resolves,
-// and tone maps into the output texture. Opaque first, then alpha-masked, then blended back to front.
+// The forward renderer: uploads a Scene once (buffers, textures, samplers, per-instance transforms), then
+// draws it into an HDR target (MSAA when asked), resolves, and tone maps into the output texture. Opaque
+// first, then alpha-masked, then blended back to front; the visible instances of one primitive and material
+// are one instanced draw. After the first frame of a scene, a frame allocates nothing and submits nothing of
+// its own.
 #pragma once
 
 #include "facet/device.hpp"
@@ -29,6 +32,9 @@ struct RenderSettings {
     // HALF_PRECISION (pbr_brdf.glsl; the last needs Capabilities::shaderFloat16, else render() refuses it).
     std::vector<ShaderDefine> shading;
     bool frustumCulling = true; // skip primitives whose world bounds lie outside the view
+    // Visible instances of one primitive with one material are drawn by one instanced draw; off, each is a
+    // draw of its own (the same pixels, for comparison).
+    bool instancing = true;
 };
 
 struct View {
@@ -44,9 +50,10 @@ View frameBounds(const Bounds& bounds, float aspect, float yaw = 0.6f, float pit
 View sceneCameraView(const Scene& scene, int index, float aspect);
 
 struct FrameStats {
-    uint32_t submitted = 0; // draws the scene holds (one per mesh instance and primitive)
+    uint32_t submitted = 0; // primitives the scene draws (one per mesh instance and primitive)
     uint32_t culled = 0;    // of those, wholly outside the view frustum
-    uint32_t draws = 0;     // recorded
+    uint32_t draws = 0;     // draw calls recorded
+    uint32_t instances = 0; // primitives those draws drew: submitted - culled
     uint32_t lights = 0;
     uint32_t bindsRequested = 0; // state binds the frame asked the RHI for
     uint32_t bindsIssued = 0;    // of those, the ones that changed something and reached the API

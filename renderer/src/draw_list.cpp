@@ -1,0 +1,109 @@
+#include "draw_list.hpp"
+
+#include "facet/error.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <map>
+
+namespace facet::renderer::detail {
+namespace {
+
+// Changed object slots closer than this are written by one upload: uploads cost per call (Vulkan stages
+// each one), bytes are cheap.
+constexpr size_t kUploadMergeGap = 32;
+
+} // namespace
+
+void DrawList::prepare(const Scene& scene, const GpuScene& gpu, bool newScene) {
+    if (!newScene && scene.revision() == revision_) return;
+    revision_ = scene.revision();
+    if (newScene) objectShadow_.clear();
+    records_.clear();
+    batches_.clear();
+    pipelinesChosen_ = false;
+    std::map<std::pair<const GpuPrimitive*, int>, uint32_t> batchOf;
+    std::vector<ObjectData> objects;
+    for (size_t n = 0; n < scene.nodes.size(); ++n) {
+        const int mesh = scene.nodes[n].mesh;
+        if (mesh < 0) continue;
+        const glm::mat4& world = scene.world(int(n));
+        const auto objectId = uint32_t(objects.size());
+        objects.push_back({world, glm::mat4(glm::inverseTranspose(glm::mat3(world)))});
+        for (const GpuPrimitive& p : gpu.mesh(mesh)) {
+            const auto [it, added] =
+                batchOf.emplace(std::make_pair(&p, p.material), uint32_t(batches_.size()));
+            if (added) {
+                const AlphaMode alpha =
+                    p.material >= 0 ? scene.materials[size_t(p.material)].alphaMode : AlphaMode::Opaque;
+                batches_.push_back({&p, p.material,
+                                    alpha == AlphaMode::Opaque ? Pass::Opaque
+                                    : alpha == AlphaMode::Mask ? Pass::Mask
+                                                               : Pass::Blend});
+            }
+            records_.push_back({it->second, objectId, p.bounds.transformed(world)});
+        }
+    }
+    writeObjects(objects);
+}
+
+void DrawList::writeObjects(const std::vector<ObjectData>& objects) {
+    const uint64_t bytes = std::max<size_t>(objects.size(), 1) * sizeof(ObjectData);
+    if (!objects_.valid() || objects_.size() != bytes) {
+        objects_ = device_.createBuffer({bytes, BufferUsage::Storage, "scene objects"});
+        objectShadow_.clear();
+    }
+    auto changed = [&](size_t i) {
+        return i >= objectShadow_.size() ||
+               std::memcmp(&objects[i], &objectShadow_[i], sizeof(ObjectData)) != 0;
+    };
+    for (size_t i = 0; i < objects.size();) {
+        if (!changed(i)) {
+            ++i;
+            continue;
+        }
+        size_t last = i;
+        for (size_t j = i + 1; j < objects.size() && j <= last + kUploadMergeGap; ++j)
+            if (changed(j)) last = j;
+        objects_.upload(&objects[i], (last - i + 1) * sizeof(ObjectData), i * sizeof(ObjectData));
+        i = last + 1;
+    }
+    objectShadow_ = objects;
+}
+
+void DrawList::choosePipelines(const Scene& scene, ScenePipelines& pipelines,
+                               const std::vector<ShaderDefine>& shading, uint32_t lightCount) {
+    if (pipelinesChosen_ && chosenLightCount_ == lightCount && chosenGeneration_ == pipelines.generation() &&
+        chosenShading_ == shading)
+        return;
+    static const Material kDefault;
+    std::map<const MaterialPipeline*, uint32_t> firstUse;
+    for (Batch& b : batches_) {
+        const Material& m = b.material >= 0 ? scene.materials[size_t(b.material)] : kDefault;
+        const GpuPrimitive& p = *b.primitive;
+        const PrimitiveTraits traits{p.has(Tangent), p.has(Color), p.has(UV1)};
+        b.pipeline = &pipelines.material(selectVariant(m, traits, shading, lightCount));
+        for (uint32_t s = 0; s < StreamCount; ++s)
+            if ((b.pipeline->streams >> s & 1) && !p.has(Stream(s)))
+                fail(ErrorCode::InvalidArgument, "a primitive of material '" + m.name + "' lacks the " +
+                                                     kStreams[s].name + " its shader reads (location " +
+                                                     std::to_string(s) + ")");
+        firstUse.emplace(b.pipeline, uint32_t(firstUse.size()));
+    }
+    // Batches by pass, then pipeline, then material, then primitive: consecutive batches share the most.
+    std::vector<uint32_t> byState(batches_.size());
+    for (uint32_t i = 0; i < byState.size(); ++i) byState[i] = i;
+    std::sort(byState.begin(), byState.end(), [&](uint32_t a, uint32_t b) {
+        const Batch &x = batches_[a], &y = batches_[b];
+        const uint32_t px = firstUse[x.pipeline], py = firstUse[y.pipeline];
+        return std::tie(x.pass, px, x.material, a) < std::tie(y.pass, py, y.material, b);
+    });
+    for (uint32_t rank = 0; rank < byState.size(); ++rank) batches_[byState[rank]].order = rank;
+    pipelinesChosen_ = true;
+    chosenLightCount_ = lightCount;
+    chosenGeneration_ = pipelines.generation();
+    chosenShading_ = shading;
+}
+
+} // namespace facet::renderer::detail

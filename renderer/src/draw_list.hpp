@@ -1,0 +1,64 @@
+// The scene prepared for drawing: one record per (mesh instance, primitive), records grouped into batches
+// that share a primitive and a material (each batch one instanced draw), every instance's transform in one
+// storage buffer, and each batch's pipeline. Rebuilt only when the scene's revision or the shading options
+// change.
+#pragma once
+
+#include "facet/renderer/scene.hpp"
+#include "gpu_scene.hpp"
+#include "scene_pipelines.hpp"
+
+#include <vector>
+
+namespace facet::renderer::detail {
+
+enum class Pass : uint8_t { Opaque, Mask, Blend };
+
+struct Batch {
+    const GpuPrimitive* primitive;
+    int material; // -1: the default material
+    Pass pass;
+    const MaterialPipeline* pipeline = nullptr;
+    uint32_t order = 0; // rank by (pass, pipeline, material, primitive): the order that changes least state
+};
+
+struct DrawRecord {
+    uint32_t batch;
+    uint32_t objectId; // slot in the Objects buffer
+    Bounds worldBounds;
+};
+
+class DrawList {
+public:
+    explicit DrawList(Device& device) : device_(device) {}
+
+    // After Scene::touch(), or with a new scene: the records again, and the object slots whose transforms
+    // changed written to the GPU. `gpu` must hold this scene's resources.
+    void prepare(const Scene& scene, const GpuScene& gpu, bool newScene);
+    // Each batch's pipeline for these options; recomputed only when they, the light count or the pipelines'
+    // targets change.
+    void choosePipelines(const Scene& scene, ScenePipelines& pipelines,
+                         const std::vector<ShaderDefine>& shading, uint32_t lightCount);
+
+    const std::vector<DrawRecord>& records() const { return records_; }
+    const std::vector<Batch>& batches() const { return batches_; }
+    const Buffer& objects() const { return objects_; }
+    uint64_t revision() const { return revision_; }
+
+private:
+    void writeObjects(const std::vector<ObjectData>& objects);
+
+    Device& device_;
+    std::vector<DrawRecord> records_;
+    std::vector<Batch> batches_;
+    Buffer objects_; // ObjectData per mesh instance
+    std::vector<ObjectData> objectShadow_;
+    uint64_t revision_ = ~0ull;
+    // The options the batches' pipelines were chosen for.
+    bool pipelinesChosen_ = false;
+    uint32_t chosenLightCount_ = 0;
+    uint64_t chosenGeneration_ = 0;
+    std::vector<ShaderDefine> chosenShading_;
+};
+
+} // namespace facet::renderer::detail

@@ -1,0 +1,43 @@
+// The CPU mirrors of the blocks the scene shaders read (shaders/scene_interface.glsl, scene_lighting.glsl,
+// material_params.glsl, tonemap.glsl): std140 for uniform blocks, std430 for storage blocks.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace facet::renderer::detail {
+
+constexpr int kMaxLights = 8;
+
+struct LightData {
+    glm::vec4 positionRange;
+    glm::vec4 directionType;
+    glm::vec4 colorIntensity;
+    glm::vec4 cone;
+};
+struct CameraData {
+    glm::mat4 viewProjection;
+    glm::vec4 cameraPosition;
+};
+struct LightingData {
+    glm::vec4 ambient;
+    LightData lights[kMaxLights];
+};
+struct DisplayData {
+    glm::vec4 exposure;
+};
+struct MaterialData {
+    glm::vec4 baseColorFactor;
+    glm::vec4 emissive;
+    glm::vec4 factors;
+    glm::vec4 alpha;
+    glm::ivec4 texCoordSets;
+    glm::ivec4 texCoordSets2;
+    glm::mat4 uvTransforms[5];
+};
+// One per mesh instance, in the Objects storage block.
+struct ObjectData {
+    glm::mat4 model;
+    glm::mat4 normalMatrix;
+};
+
+} // namespace facet::renderer::detail

@@ -1,0 +1,84 @@
+#include "scene_pipelines.hpp"
+
+namespace facet::renderer::detail {
+namespace {
+
+template <class Reflected>
+std::optional<BindingSlot> slotOf(const Reflected* reflected) {
+    if (!reflected) return std::nullopt;
+    return BindingSlot{reflected->set, reflected->binding};
+}
+
+} // namespace
+
+void ScenePipelines::setTargets(Format color, Format depth, uint32_t samples) {
+    if (color == color_ && depth == depth_ && samples == samples_) return;
+    color_ = color, depth_ = depth, samples_ = samples;
+    materials_.clear();
+    ++generation_;
+}
+
+const Shader& ScenePipelines::shader(const std::string& file, const std::vector<ShaderDefine>& defines) {
+    std::string key = file;
+    for (const ShaderDefine& d : defines) key += "|" + d.name + "=" + d.value;
+    auto it = shaders_.find(key);
+    if (it == shaders_.end())
+        it = shaders_.emplace(key, device_.loadShader(shaderDir_ / file, defines)).first;
+    return it->second;
+}
+
+const MaterialPipeline& ScenePipelines::material(const MaterialVariant& variant) {
+    const std::string key = variant.key();
+    if (auto it = materials_.find(key); it != materials_.end()) return it->second;
+    const Shader& s = shader(variant.type->shader, variant.defines);
+    const ShaderReflection& r = s.reflection();
+    GraphicsPipelineDesc d;
+    d.shader = &s;
+    // One buffer per stream, bound only where the variant's shader reads it.
+    MaterialPipeline p;
+    for (const StreamInfo& stream : kStreams) d.vertexLayout.buffers.push_back({stream.stride, false});
+    for (const VertexInput& input : r.vertexInputs) {
+        d.vertexLayout.attributes.push_back(
+            {input.location, input.location, kStreams[input.location].format, 0});
+        p.streams |= 1u << input.location;
+    }
+    d.cullMode = variant.doubleSided ? CullMode::None : CullMode::Back;
+    d.depth = {.testEnable = true, .writeEnable = !variant.blend, .compare = CompareOp::LessOrEqual};
+    d.colorFormats = {color_};
+    if (variant.blend) d.blend = {BlendState::alpha()};
+    d.depthFormat = depth_;
+    d.samples = samples_;
+    d.name = key;
+    p.pipeline = device_.createGraphicsPipeline(d);
+    p.camera = slotOf(r.findUniformBlock("Camera"));
+    p.lighting = slotOf(r.findUniformBlock("Lighting"));
+    p.material = slotOf(r.findUniformBlock("MaterialParams"));
+    p.objects = slotOf(r.findStorageBlock("Objects"));
+    p.instances = slotOf(r.findStorageBlock("Instances"));
+    for (uint32_t slot = 0; slot < TextureSlotCount; ++slot)
+        p.textures[slot] = slotOf(r.findSampledImage(kTextureSlots[slot].shaderName));
+    return materials_.emplace(key, std::move(p)).first->second;
+}
+
+const GraphicsPipeline& ScenePipelines::tonemap(ToneMapper mapper, Format output) {
+    if (lastTonemap_.pipeline && lastTonemap_.mapper == mapper && lastTonemap_.output == output)
+        return *lastTonemap_.pipeline;
+    std::vector<ShaderDefine> defines;
+    if (mapper == ToneMapper::KhronosNeutral) defines.push_back({"TONEMAP_NEUTRAL"});
+    if (mapper == ToneMapper::Aces) defines.push_back({"TONEMAP_ACES"});
+    if (output != Format::RGBA8_SRGB) defines.push_back({"MANUAL_SRGB"});
+    std::string key = std::string(toString(output));
+    for (const ShaderDefine& d : defines) key += "|" + d.name;
+    auto it = tonemaps_.find(key);
+    if (it == tonemaps_.end()) {
+        GraphicsPipelineDesc d;
+        d.shader = &shader("tonemap.glsl", defines);
+        d.colorFormats = {output};
+        d.name = "tonemap|" + key;
+        it = tonemaps_.emplace(key, device_.createGraphicsPipeline(d)).first;
+    }
+    lastTonemap_ = {mapper, output, &it->second};
+    return it->second;
+}
+
+} // namespace facet::renderer::detail

@@ -1,0 +1,48 @@
+// The frame's part of a DrawList: records inside the view, in drawing order (opaque and masked by state, then
+// front to back; blended back to front), and the draw calls that cover them, with consecutive instances of
+// one batch merged into one instanced draw when instancing is on.
+#pragma once
+
+#include "draw_list.hpp"
+#include "facet/renderer/scene_renderer.hpp"
+
+#include <array>
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace facet::renderer::detail {
+
+struct DrawCall {
+    uint32_t batch;
+    uint32_t firstInstance; // into objectIds()
+    uint32_t instanceCount;
+};
+
+// The six planes of a Vulkan-convention (depth 0..1) view-projection, as (n, d) with n.p + d >= 0 inside.
+std::array<glm::vec4, 6> frustumPlanes(const glm::mat4& viewProjection);
+// False only when the box lies wholly outside one plane: partly visible boxes are kept.
+bool intersects(const std::array<glm::vec4, 6>& planes, const Bounds& box);
+
+class VisibleSet {
+public:
+    // Reuses its storage: after the first frame of a scene, building allocates nothing.
+    void build(const DrawList& list, const View& view, bool frustumCulling, bool instancing);
+
+    const std::vector<DrawCall>& draws() const { return draws_; }
+    // The object id of each drawn instance, in draw order: the Instances storage block.
+    const std::vector<uint32_t>& objectIds() const { return objectIds_; }
+    uint32_t culled() const { return culled_; }
+
+private:
+    struct Item {
+        uint64_t key;
+        uint32_t record;
+        bool operator<(const Item& other) const { return key < other.key; }
+    };
+    std::vector<Item> items_;
+    std::vector<DrawCall> draws_;
+    std::vector<uint32_t> objectIds_;
+    uint32_t culled_ = 0;
+};
+
+} // namespace facet::renderer::detail

@@ -1,0 +1,127 @@
+// Automatic instancing: the visible instances of one primitive and material drawn by one draw give the pixels
+// of one draw per instance, on both backends, and the frame's counters say exactly what was drawn.
+#include "facet/facet.hpp"
+#include "facet/renderer/default_scene.hpp"
+#include "facet/renderer/scene_renderer.hpp"
+#include "test_context.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
+
+using namespace facet;
+using namespace facet::renderer;
+
+namespace {
+
+constexpr uint32_t kColumns = 8, kRows = 5, kOffscreen = 6;
+
+// Two meshes and three materials over kColumns x kRows nodes, kOffscreen more far outside the view: a sphere
+// (opaque), a two-primitive mesh (masked and blended halves), turned and scaled per node, so that batches
+// differ by primitive as well as by material.
+Scene crowd() {
+    Scene s;
+    Material opaque, masked, blended;
+    opaque.baseColorFactor = {0.8f, 0.3f, 0.2f, 1.0f};
+    opaque.roughnessFactor = 0.4f;
+    masked.baseColorFactor = {0.2f, 0.7f, 0.3f, 0.9f};
+    masked.alphaMode = AlphaMode::Mask;
+    blended.baseColorFactor = {0.2f, 0.3f, 0.9f, 0.5f};
+    blended.alphaMode = AlphaMode::Blend;
+    s.materials = {opaque, masked, blended};
+    Primitive sphere = makeSphere(0.35f, 12, 6);
+    sphere.material = 0;
+    s.meshes.push_back({"sphere", {sphere}});
+    Primitive lower = makeSphere(0.3f, 10, 5), upper = makeSphere(0.2f, 10, 5);
+    for (glm::vec3& p : upper.positions) p.y += 0.25f;
+    upper.bounds.min.y += 0.25f, upper.bounds.max.y += 0.25f;
+    lower.material = 1, upper.material = 2;
+    s.meshes.push_back({"pair", {lower, upper}});
+    for (uint32_t i = 0; i < kColumns * kRows + kOffscreen; ++i) {
+        Node n;
+        n.mesh = int(i % 3 == 0);
+        const bool offscreen = i >= kColumns * kRows;
+        n.translation = offscreen ? glm::vec3(1000.0f + float(i), 0, 0)
+                                  : glm::vec3(float(i % kColumns) - 3.5f, float(i / kColumns) - 2.0f,
+                                              -0.3f * float(i % 4));
+        n.rotation = glm::angleAxis(0.4f * float(i), glm::normalize(glm::vec3(1, 2, 3)));
+        n.scale = glm::vec3(0.8f + 0.05f * float(i % 5));
+        s.nodes.push_back(n);
+        s.roots.push_back(int(i));
+    }
+    s.touch();
+    return s;
+}
+
+View crowdView() {
+    View v;
+    v.position = {0, 0, 8};
+    v.view = glm::lookAt(v.position, glm::vec3(0), glm::vec3(0, 1, 0));
+    v.projection = glm::perspectiveRH_ZO(0.9f, 1.5f, 0.5f, 20.0f);
+    return v;
+}
+
+double psnr(const TextureData& a, const TextureData& b) {
+    REQUIRE(a.bytes.size() == b.bytes.size());
+    double squared = 0;
+    for (size_t i = 0; i < a.bytes.size(); ++i) {
+        const double d = (double(a.bytes[i]) - double(b.bytes[i])) / 255.0;
+        squared += d * d;
+    }
+    return squared == 0 ? INFINITY : 10 * std::log10(double(a.bytes.size()) / squared);
+}
+
+} // namespace
+
+TEST_CASE("instanced draws give the pixels of one draw per instance, and the counters are exact",
+          "[renderer-gpu][instancing]") {
+    const Scene scene = crowd();
+    const uint32_t pairs = (kColumns * kRows + kOffscreen + 2) / 3,
+                   spheres = kColumns * kRows + kOffscreen - pairs;
+    uint32_t visiblePairs = 0;
+    for (uint32_t i = 0; i < kColumns * kRows; ++i) visiblePairs += i % 3 == 0;
+    const uint32_t primitives = spheres + 2 * pairs;
+    const uint32_t culled = primitives - (kColumns * kRows - visiblePairs) - 2 * visiblePairs;
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        DeviceDesc desc = test::testDeviceDesc();
+        desc.backend = backend;
+        Device device = Device::create(desc);
+        SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
+        renderer.setScene(scene);
+        Texture output =
+            device.createTexture({.format = Format::RGBA8_SRGB,
+                                  .width = 96,
+                                  .height = 64,
+                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                  .name = "output"});
+        RenderSettings settings;
+        settings.msaa = 4;
+        auto frame = [&](bool instancing) {
+            settings.instancing = instancing;
+            CommandList commands = device.createCommandList("frame");
+            const FrameStats stats = renderer.render(commands, output, crowdView(), settings);
+            device.submit(commands);
+            return std::make_pair(stats, output.read());
+        };
+        const auto [plain, plainImage] = frame(false);
+        const auto [instanced, instancedImage] = frame(true);
+        const double db = psnr(plainImage, instancedImage);
+        std::printf("%s: %u instances in %u draws instanced, %u plain; PSNR %.1f dB\n", toString(backend),
+                    instanced.instances, instanced.draws, plain.draws, db);
+        CHECK(db >= 50.0);
+        for (const FrameStats& s : {plain, instanced}) {
+            CHECK(s.submitted == primitives);
+            CHECK(s.culled == culled);
+            CHECK(s.instances == primitives - culled);
+        }
+        CHECK(plain.draws == plain.instances);
+        // One draw per (primitive, material) in view: the sphere, and the pair's masked and blended halves
+        // (the blended ones are ordered back to front, and no other blended draw comes between them).
+        CHECK(instanced.draws == 3);
+        // The same frame again writes nothing: the visible set is unchanged.
+        CHECK(frame(true).first.bytesUploaded == 0);
+        CHECK(device.stats().validationErrors + device.stats().validationWarnings == 0);
+    }
+}
