@@ -20,9 +20,9 @@ namespace {
 
 constexpr uint32_t kMaxImageExtent = 16384;
 constexpr size_t kMaxElementsWithoutData = size_t(1) << 24;
-const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
-                                                    "KHR_materials_unlit", "KHR_texture_transform",
-                                                    "KHR_mesh_quantization"};
+const std::set<std::string> kSupportedExtensions = {
+    "KHR_lights_punctual",   "KHR_materials_emissive_strength", "KHR_materials_unlit",
+    "KHR_texture_transform", "KHR_mesh_quantization",           "EXT_mesh_gpu_instancing"};
 
 // The parser quotes the bytes it choked on; a corrupt file must not put invalid UTF-8 or control characters
 // into a message that terminals and logs print. Everything outside printable ASCII becomes \xNN.
@@ -77,6 +77,7 @@ private:
     Material buildMaterial(const tinygltf::Material& m, size_t index) const;
     TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
                           const std::string& where) const;
+    void addGpuInstances(Scene& scene, size_t node, const tinygltf::Value& extension) const;
 
     std::string file_;
     const tinygltf::Model& m_;
@@ -566,6 +567,11 @@ Scene Loader::build() {
         for (int c : n.children) at(m_.nodes, c, "node"), out.children.push_back(c);
         scene.nodes.push_back(std::move(out));
     }
+    // After every glTF node, so that node indices stay the file's.
+    for (size_t i = 0; i < m_.nodes.size(); ++i)
+        if (auto it = m_.nodes[i].extensions.find("EXT_mesh_gpu_instancing");
+            it != m_.nodes[i].extensions.end())
+            addGpuInstances(scene, i, it->second);
     // Every node has at most one parent and the graph has no cycles: a forest.
     for (size_t i = 0; i < scene.nodes.size(); ++i)
         for (int c : scene.nodes[i].children) {
@@ -602,6 +608,56 @@ Scene Loader::build() {
     }
     scene.touch();
     return scene;
+}
+
+// EXT_mesh_gpu_instancing: the node's mesh drawn once per instance, each instance's TRS applied before the
+// node's own transform. Each instance becomes a child node carrying the mesh, so that every consumer of the
+// scene (the GPU renderer's automatic instancing, the CPU reference, bounds, culling) sees them as it sees
+// any repeated mesh.
+void Loader::addGpuInstances(Scene& scene, size_t node, const tinygltf::Value& extension) const {
+    const std::string where = "node " + std::to_string(node) + " EXT_mesh_gpu_instancing";
+    if (scene.nodes[node].mesh < 0) error(where + ": the node has no mesh to instance");
+    if (!extension.IsObject() || !extension.Has("attributes") || !extension.Get("attributes").IsObject())
+        error(where + ": 'attributes' is missing or not an object");
+    const tinygltf::Value& attributes = extension.Get("attributes");
+    struct Attribute {
+        const char* name;
+        int components;
+        std::vector<float> values;
+    };
+    Attribute trs[3] = {{"TRANSLATION", 3, {}}, {"ROTATION", 4, {}}, {"SCALE", 3, {}}};
+    size_t count = 0;
+    for (Attribute& a : trs) {
+        if (!attributes.Has(a.name)) continue;
+        const tinygltf::Value& index = attributes.Get(a.name);
+        if (!index.IsInt()) error(where + ": attribute " + a.name + " is not an accessor index");
+        a.values = readFloats(index.GetNumberAsInt(), a.components, where + " " + a.name);
+        const size_t n = a.values.size() / size_t(a.components);
+        if (count && n != count)
+            error(where + ": attribute " + a.name + " has " + std::to_string(n) + " instances, the others " +
+                  std::to_string(count));
+        count = n;
+    }
+    if (count == 0) error(where + ": no TRANSLATION, ROTATION or SCALE attribute with instances");
+    Node& instanced = scene.nodes[node];
+    const int mesh = instanced.mesh;
+    instanced.mesh = -1;
+    for (size_t k = 0; k < count; ++k) {
+        Node instance;
+        instance.name = scene.nodes[node].name + " instance " + std::to_string(k);
+        instance.mesh = mesh;
+        if (!trs[0].values.empty()) instance.translation = glm::make_vec3(&trs[0].values[k * 3]);
+        if (!trs[1].values.empty()) {
+            const float* q = &trs[1].values[k * 4];
+            const glm::quat rotation(q[3], q[0], q[1], q[2]);
+            if (glm::length(rotation) < 1e-6f)
+                error(where + ": instance " + std::to_string(k) + " has a zero rotation");
+            instance.rotation = glm::normalize(rotation);
+        }
+        if (!trs[2].values.empty()) instance.scale = glm::make_vec3(&trs[2].values[k * 3]);
+        scene.nodes[node].children.push_back(int(scene.nodes.size()));
+        scene.nodes.push_back(std::move(instance));
+    }
 }
 
 // stb refuses PNGs too large to decode with a generic reason; their header says what is wrong.

@@ -88,6 +88,13 @@ std::string triangleJson(const std::string& name) {
     return json;
 }
 
+// Replaces the one occurrence of `from` in `text`.
+void substitute(std::string& text, const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+}
+
 } // namespace
 
 TEST_CASE("interleaved, normalised and small-integer accessors decode as the spec says", "[gltf]") {
@@ -290,4 +297,51 @@ TEST_CASE("byte, short and unsigned-int accessors (KHR_mesh_quantization style) 
     CHECK(p.normals[2].z == -1.0f); // -128 clamps to -1, as the spec's max(c / 127, -1)
     CHECK(p.indices == std::vector<uint32_t>{0, 2, 1});
     CHECK(r.warnings.empty());
+}
+
+TEST_CASE("EXT_mesh_gpu_instancing draws the node's mesh once per instance, each TRS before the node's",
+          "[gltf]") {
+    test::TempDir dir("gltf-test");
+    Bytes bin = triangleBytes();
+    // Three instances: translations (float VEC3), rotations (normalised short VEC4), scales (float VEC3).
+    for (float t : {1.f, 0.f, 0.f, 0.f, 2.f, 0.f, 0.f, 0.f, 3.f}) bin.put(t); // offset 64
+    const int16_t identity[4] = {0, 0, 0, 32767}, quarterTurnY[4] = {0, 23170, 0, 23170};
+    for (const int16_t* q : {identity, quarterTurnY, identity})
+        for (int k = 0; k < 4; ++k) bin.put(q[k]);                            // offset 100
+    for (float s : {1.f, 1.f, 1.f, 2.f, 2.f, 2.f, 1.f, 1.f, 1.f}) bin.put(s); // offset 124
+    std::string json = triangleJson("instanced");
+    substitute(json, R"("byteLength": 64)", R"("byteLength": 160)");
+    substitute(json, R"({"buffer": 0, "byteOffset": 60, "byteLength": 3}])",
+               R"({"buffer": 0, "byteOffset": 60, "byteLength": 3},
+    {"buffer": 0, "byteOffset": 64, "byteLength": 36}, {"buffer": 0, "byteOffset": 100, "byteLength": 24},
+    {"buffer": 0, "byteOffset": 124, "byteLength": 36}])");
+    substitute(json, R"({"bufferView": 2, "componentType": 5121, "count": 3, "type": "SCALAR"}])",
+               R"({"bufferView": 2, "componentType": 5121, "count": 3, "type": "SCALAR"},
+    {"bufferView": 3, "componentType": 5126, "count": 3, "type": "VEC3"},
+    {"bufferView": 4, "componentType": 5122, "normalized": true, "count": 3, "type": "VEC4"},
+    {"bufferView": 5, "componentType": 5126, "count": 3, "type": "VEC3"}])");
+    substitute(json, R"("nodes": [{"mesh": 0}])", R"("extensionsUsed": ["EXT_mesh_gpu_instancing"],
+  "nodes": [{"mesh": 0, "translation": [0, 0, 10], "extensions": {"EXT_mesh_gpu_instancing":
+            {"attributes": {"TRANSLATION": 4, "ROTATION": 5, "SCALE": 6}}}}])");
+    const GltfLoadResult r = loadGltf(write(dir, "instanced", json, bin));
+    const Scene& s = r.scene;
+    CHECK(r.warnings.empty());
+    REQUIRE(s.nodes.size() == 4);
+    CHECK(s.nodes[0].mesh == -1); // the node itself is drawn only through its instances
+    REQUIRE(s.nodes[0].children == std::vector<int>{1, 2, 3});
+    for (int i = 1; i <= 3; ++i) CHECK(s.nodes[size_t(i)].mesh == 0);
+    // world = node (translate z by 10) * instance TRS.
+    CHECK(glm::vec3(s.world(1)[3]) == glm::vec3(1, 0, 10));
+    CHECK(glm::vec3(s.world(2)[3]) == glm::vec3(0, 2, 10));
+    CHECK(glm::vec3(s.world(3)[3]) == glm::vec3(0, 0, 13));
+    // The second instance: a quarter turn about Y, then scaled by 2: +x maps to -2z.
+    CHECK(s.world(2)[0][0] == Approx(0.0f).margin(1e-3));
+    CHECK(s.world(2)[0][2] == Approx(-2.0f).margin(1e-3));
+
+    std::string mismatched = json;
+    substitute(mismatched, R"({"bufferView": 5, "componentType": 5126, "count": 3)",
+               R"({"bufferView": 5, "componentType": 5126, "count": 2)");
+    CHECK_THAT(
+        errorOf(write(dir, "instanced", mismatched, bin)),
+        Catch::Matchers::Contains("EXT_mesh_gpu_instancing: attribute SCALE has 2 instances, the others 3"));
 }
