@@ -7,6 +7,7 @@ add_library(facet_renderer STATIC
   src/gltf_loader.cpp
   src/gpu_scene.cpp
   src/gltf_prechecks.cpp
+  src/gpu_culling.cpp
   src/material_variant.cpp
   src/scene.cpp
   src/scene_lights.cpp

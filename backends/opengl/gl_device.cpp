@@ -120,6 +120,7 @@ void GLDevice::queryCapabilities() {
     c.multiDrawIndirect = true;
     c.limits.maxDrawIndirectCount = uint32_t(std::numeric_limits<GLsizei>::max());
     c.drawIndirectCount = GLAD_GL_ARB_indirect_parameters != 0;
+    c.indirectFirstInstance = GLAD_GL_ARB_shader_draw_parameters != 0;
     // OpenGL 4.5 requires image load/store for these formats.
     for (Format f : {Format::RGBA8_UNORM, Format::RGBA16_FLOAT, Format::RGBA32_FLOAT, Format::R32_FLOAT,
                      Format::R32_UINT})

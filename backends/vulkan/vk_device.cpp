@@ -280,7 +280,7 @@ void VKDevice::createDevice(bool needsSwapchain) {
     want.features.samplerAnisotropy = has.features.samplerAnisotropy;
     // Optional features Capabilities reports: indirect draws, and storage writes outside compute shaders.
     want.features.multiDrawIndirect = multiDrawIndirect_ = has.features.multiDrawIndirect;
-    want.features.drawIndirectFirstInstance = has.features.drawIndirectFirstInstance;
+    want.features.drawIndirectFirstInstance = indirectFirstInstance_ = has.features.drawIndirectFirstInstance;
     want.features.fragmentStoresAndAtomics = has.features.fragmentStoresAndAtomics;
     want.features.vertexPipelineStoresAndAtomics = has.features.vertexPipelineStoresAndAtomics;
     want.features.imageCubeArray = cubeArrays_ = has.features.imageCubeArray;
@@ -365,6 +365,7 @@ void VKDevice::queryCapabilities() {
     c.limits.maxComputeSharedMemoryBytes = l.maxComputeSharedMemorySize;
     c.multiDrawIndirect = multiDrawIndirect_;
     c.drawIndirectCount = drawIndirectCount_;
+    c.indirectFirstInstance = indirectFirstInstance_;
     c.limits.maxDrawIndirectCount = multiDrawIndirect_ ? l.maxDrawIndirectCount : 1;
     uint32_t familyCount = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);

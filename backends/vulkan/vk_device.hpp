@@ -106,6 +106,7 @@ private:
     bool depthClamp_ = false;
     bool depthBiasClamp_ = false;
     bool drawIndirectCount_ = false;
+    bool indirectFirstInstance_ = false;
     bool shaderFloat16_ = false;
     uint32_t maxDynamicUniformBuffers_ = 0;
     float timestampPeriod_ = 1.0f;

@@ -22,6 +22,7 @@ void DrawList::prepare(const Scene& scene, const GpuScene& gpu, bool newScene) {
     if (newScene) objectShadow_.clear();
     records_.clear();
     batches_.clear();
+    objectNodes_.clear();
     pipelinesChosen_ = false;
     std::map<std::pair<const GpuPrimitive*, int>, uint32_t> batchOf;
     std::vector<ObjectData> objects;
@@ -31,13 +32,16 @@ void DrawList::prepare(const Scene& scene, const GpuScene& gpu, bool newScene) {
         const glm::mat4& world = scene.world(int(n));
         const auto objectId = uint32_t(objects.size());
         objects.push_back({world, glm::mat4(glm::inverseTranspose(glm::mat3(world)))});
-        for (const GpuPrimitive& p : gpu.mesh(mesh)) {
+        objectNodes_.push_back(int(n));
+        const std::vector<GpuPrimitive>& primitives = gpu.mesh(mesh);
+        for (uint32_t k = 0; k < primitives.size(); ++k) {
+            const GpuPrimitive& p = primitives[k];
             const auto [it, added] =
                 batchOf.emplace(std::make_pair(&p, p.material), uint32_t(batches_.size()));
             if (added) {
                 const AlphaMode alpha =
                     p.material >= 0 ? scene.materials[size_t(p.material)].alphaMode : AlphaMode::Opaque;
-                batches_.push_back({&p, p.material,
+                batches_.push_back({&p, k, p.material,
                                     alpha == AlphaMode::Opaque ? Pass::Opaque
                                     : alpha == AlphaMode::Mask ? Pass::Mask
                                                                : Pass::Blend});

@@ -16,7 +16,8 @@ enum class Pass : uint8_t { Opaque, Mask, Blend };
 
 struct Batch {
     const GpuPrimitive* primitive;
-    int material; // -1: the default material
+    uint32_t primitiveIndex; // within its mesh
+    int material;            // -1: the default material
     Pass pass;
     const MaterialPipeline* pipeline = nullptr;
     uint32_t order = 0; // rank by (pass, pipeline, material, primitive): the order that changes least state
@@ -43,6 +44,8 @@ public:
     const std::vector<DrawRecord>& records() const { return records_; }
     const std::vector<Batch>& batches() const { return batches_; }
     const Buffer& objects() const { return objects_; }
+    // The scene node each object id stands for.
+    int objectNode(uint32_t objectId) const { return objectNodes_[objectId]; }
     uint64_t revision() const { return revision_; }
 
 private:
@@ -53,6 +56,7 @@ private:
     std::vector<Batch> batches_;
     Buffer objects_; // ObjectData per mesh instance
     std::vector<ObjectData> objectShadow_;
+    std::vector<int> objectNodes_;
     uint64_t revision_ = ~0ull;
     // The options the batches' pipelines were chosen for.
     bool pipelinesChosen_ = false;

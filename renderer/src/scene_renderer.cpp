@@ -5,6 +5,7 @@
 #include "facet/log.hpp"
 #include "facet/renderer/scene_lights.hpp"
 #include "forward_targets.hpp"
+#include "gpu_culling.hpp"
 #include "gpu_scene.hpp"
 #include "scene_pipelines.hpp"
 #include "visible_set.hpp"
@@ -101,6 +102,8 @@ struct SceneRenderer::Impl {
     DrawList drawList;
     VisibleSet visible;
     ForwardTargets targets;
+    std::optional<GpuCulling> gpuCulling; // made on first use
+    bool lastFrameGpuCulled = false;
     const Scene* scene = nullptr;
 
     ChangedUniform<CameraData> cameraUniforms;
@@ -114,8 +117,10 @@ struct SceneRenderer::Impl {
     Sampler nearest;
     bool warnedLights = false;
 
+    std::filesystem::path shaderDir;
+
     Impl(Device& d, std::filesystem::path dir)
-        : device(d), pipelines(d, std::move(dir)), gpu(d), drawList(d) {
+        : device(d), pipelines(d, dir), gpu(d), drawList(d), shaderDir(std::move(dir)) {
         cameraUniforms.create(device, "camera uniforms");
         lightingUniforms.create(device, "lighting uniforms");
         displayUniforms.create(device, "display uniforms");
@@ -191,10 +196,11 @@ struct SceneRenderer::Impl {
 
     // Binds only what changes from one draw to the next: the pipeline's frame resources when the pipeline
     // changes, the material's block and maps when the material does, the vertex streams when the primitive
-    // does.
+    // does, the instance list when the draws go from GPU-culled to CPU-culled ones.
     void recordDraws(CommandList& cmd, FrameStats& stats) {
         const MaterialPipeline* boundPipeline = nullptr;
         const GpuPrimitive* boundPrimitive = nullptr;
+        const Buffer* boundInstances = nullptr;
         int boundMaterial = 0;
         for (const DrawCall& d : visible.draws()) {
             const Batch& b = drawList.batches()[d.batch];
@@ -205,8 +211,12 @@ struct SceneRenderer::Impl {
                 bindUniform(cmd, p.camera, cameraUniforms.buffer);
                 bindUniform(cmd, p.lighting, lightingUniforms.buffer);
                 bindStorage(cmd, p.objects, drawList.objects());
-                bindStorage(cmd, p.instances, instances);
                 boundPipeline = &p;
+            }
+            const Buffer& list = d.indirect ? gpuCulling->instances() : instances;
+            if (newPipeline || &list != boundInstances) {
+                bindStorage(cmd, p.instances, list);
+                boundInstances = &list;
             }
             if (newPipeline || b.material != boundMaterial) {
                 const GpuMaterial& m = gpu.material(b.material);
@@ -224,10 +234,42 @@ struct SceneRenderer::Impl {
                 cmd.bindIndexBuffer(prim.indices, IndexType::UInt32);
                 boundPrimitive = &prim;
             }
-            cmd.drawIndexed(prim.indexCount, d.instanceCount, 0, 0, d.firstInstance);
+            if (d.indirect)
+                cmd.drawIndexedIndirect(gpuCulling->draws(), GpuCulling::drawOffset(d.batch));
+            else
+                cmd.drawIndexed(prim.indexCount, d.instanceCount, 0, 0, d.firstInstance);
             ++stats.draws;
             stats.instances += d.instanceCount;
         }
+    }
+
+    std::vector<std::pair<int, int>> visiblePrimitives() const {
+        std::vector<std::pair<int, int>> out;
+        const std::vector<Batch>& batches = drawList.batches();
+        auto add = [&](uint32_t batch, uint32_t objectId) {
+            out.emplace_back(drawList.objectNode(objectId), int(batches[batch].primitiveIndex));
+        };
+        std::vector<uint32_t> gpuIds;
+        std::vector<DrawIndexedIndirectCommand> gpuDraws;
+        if (lastFrameGpuCulled) {
+            const std::vector<std::byte> ids = gpuCulling->instances().read();
+            gpuIds.resize(ids.size() / sizeof(uint32_t));
+            std::memcpy(gpuIds.data(), ids.data(), gpuIds.size() * sizeof(uint32_t));
+            const std::vector<std::byte> draws = gpuCulling->draws().read();
+            gpuDraws.resize(draws.size() / sizeof(DrawIndexedIndirectCommand));
+            std::memcpy(gpuDraws.data(), draws.data(), gpuDraws.size() * sizeof(DrawIndexedIndirectCommand));
+        }
+        for (const DrawCall& d : visible.draws()) {
+            if (d.indirect) {
+                const DrawIndexedIndirectCommand& c = gpuDraws[d.batch];
+                for (uint32_t i = 0; i < c.instanceCount; ++i) add(d.batch, gpuIds[c.firstInstance + i]);
+            } else {
+                for (uint32_t i = 0; i < d.instanceCount; ++i)
+                    add(d.batch, visible.objectIds()[d.firstInstance + i]);
+            }
+        }
+        std::sort(out.begin(), out.end());
+        return out;
     }
 
     FrameStats render(CommandList& cmd, Texture& output, const View& view, const RenderSettings& settings) {
@@ -249,10 +291,19 @@ struct SceneRenderer::Impl {
         FrameStats stats;
         stats.lights = writeFrame(view, settings);
         drawList.choosePipelines(*scene, pipelines, settings.shading, stats.lights);
-        visible.build(drawList, view, settings.frustumCulling, settings.instancing);
+        const bool gpuCulled = settings.gpuCulling && device.capabilities().indirectFirstInstance;
+        visible.build(drawList, view, settings.frustumCulling, settings.instancing, gpuCulled);
         writeInstances();
         stats.submitted = uint32_t(drawList.records().size());
         stats.culled = visible.culled();
+        stats.gpuCulled = visible.gpuCulled();
+        lastFrameGpuCulled = gpuCulled;
+        if (gpuCulled) {
+            if (!gpuCulling) gpuCulling.emplace(device, shaderDir);
+            gpuCulling->prepare(drawList);
+            const std::array<glm::vec4, 6> planes = frustumPlanes(view.projection * view.view);
+            gpuCulling->record(cmd, settings.frustumCulling ? &planes : nullptr);
+        }
 
         const uint32_t samples = targets.samples;
         forwardPass.colors[0] = {.texture = linear && samples == 1 ? &output : &targets.hdr,
@@ -294,6 +345,9 @@ void SceneRenderer::setScene(const Scene& scene) {
 FrameStats SceneRenderer::render(CommandList& commands, Texture& output, const View& view,
                                  const RenderSettings& settings) {
     return impl_->render(commands, output, view, settings);
+}
+std::vector<std::pair<int, int>> SceneRenderer::visiblePrimitives() const {
+    return impl_->visiblePrimitives();
 }
 const Texture& SceneRenderer::hdrImage() const {
     const ForwardTargets& t = impl_->targets;

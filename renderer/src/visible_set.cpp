@@ -29,16 +29,26 @@ bool intersects(const std::array<glm::vec4, 6>& planes, const Bounds& b) {
     return true;
 }
 
-void VisibleSet::build(const DrawList& list, const View& view, bool frustumCulling, bool instancing) {
+void VisibleSet::build(const DrawList& list, const View& view, bool frustumCulling, bool instancing,
+                       bool gpuCulled) {
     const std::vector<DrawRecord>& records = list.records();
     const std::vector<Batch>& batches = list.batches();
     items_.clear();
-    culled_ = 0;
+    culled_ = gpuCulled_ = 0;
+    if (gpuCulled)
+        for (uint32_t b = 0; b < batches.size(); ++b)
+            if (batches[b].pass != Pass::Blend)
+                items_.push_back(
+                    {uint64_t(batches[b].pass) << 62 | uint64_t(batches[b].order) << 32, kBatchItem | b});
     const std::array<glm::vec4, 6> planes = frustumPlanes(view.projection * view.view);
     // The view-space depth of a box's centre is one row of the view matrix dotted with it.
     const glm::vec4 depthRow{-view.view[0][2], -view.view[1][2], -view.view[2][2], -view.view[3][2]};
     for (uint32_t i = 0; i < records.size(); ++i) {
         const DrawRecord& r = records[i];
+        if (gpuCulled && batches[r.batch].pass != Pass::Blend) {
+            ++gpuCulled_;
+            continue;
+        }
         if (frustumCulling && !intersects(planes, r.worldBounds)) {
             ++culled_;
             continue;
@@ -56,10 +66,14 @@ void VisibleSet::build(const DrawList& list, const View& view, bool frustumCulli
     draws_.clear();
     objectIds_.clear();
     for (const Item& item : items_) {
+        if (item.record & kBatchItem) {
+            draws_.push_back({item.record & ~kBatchItem, 0, 0, true});
+            continue;
+        }
         const DrawRecord& r = records[item.record];
         const auto instance = uint32_t(objectIds_.size());
         objectIds_.push_back(r.objectId);
-        if (instancing && !draws_.empty() && draws_.back().batch == r.batch)
+        if (instancing && !draws_.empty() && draws_.back().batch == r.batch && !draws_.back().indirect)
             ++draws_.back().instanceCount;
         else
             draws_.push_back({r.batch, instance, 1});

@@ -16,6 +16,7 @@ struct DrawCall {
     uint32_t batch;
     uint32_t firstInstance; // into objectIds()
     uint32_t instanceCount;
+    bool indirect = false; // culled on the GPU: the batch's indirect draw, its instances in the GPU's list
 };
 
 // The six planes of a Vulkan-convention (depth 0..1) view-projection, as (n, d) with n.p + d >= 0 inside.
@@ -25,13 +26,16 @@ bool intersects(const std::array<glm::vec4, 6>& planes, const Bounds& box);
 
 class VisibleSet {
 public:
-    // Reuses its storage: after the first frame of a scene, building allocates nothing.
-    void build(const DrawList& list, const View& view, bool frustumCulling, bool instancing);
+    // Reuses its storage: after the first frame of a scene, building allocates nothing. With `gpuCulled`,
+    // opaque and masked records are left to the GPU: each such batch becomes one indirect draw, in its place
+    // in the order; blended ones, whose order the GPU's appends would not keep, stay here.
+    void build(const DrawList& list, const View& view, bool frustumCulling, bool instancing, bool gpuCulled);
 
     const std::vector<DrawCall>& draws() const { return draws_; }
     // The object id of each drawn instance, in draw order: the Instances storage block.
     const std::vector<uint32_t>& objectIds() const { return objectIds_; }
     uint32_t culled() const { return culled_; }
+    uint32_t gpuCulled() const { return gpuCulled_; } // records handed to the GPU's culling
 
 private:
     struct Item {
@@ -42,7 +46,8 @@ private:
     std::vector<Item> items_;
     std::vector<DrawCall> draws_;
     std::vector<uint32_t> objectIds_;
-    uint32_t culled_ = 0;
+    uint32_t culled_ = 0, gpuCulled_ = 0;
+    static constexpr uint32_t kBatchItem = 0x80000000u; // an Item standing for a whole batch
 };
 
 } // namespace facet::renderer::detail

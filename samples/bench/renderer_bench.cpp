@@ -11,7 +11,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <glm/gtc/packing.hpp>
 #include <nlohmann/json.hpp>
 
 namespace facet::bench {
@@ -65,12 +67,42 @@ Scene lattice(uint32_t objects, bool noFragments) {
 
 struct RendererTimes {
     FrameTimes cpu, gpu;
-    FrameStats stats; // of the last frame
+    FrameTimes record;     // SceneRenderer::render alone: on Vulkan the renderer's and the RHI's CPU cost
+    FrameStats stats;      // of the last frame
+    TextureData lastFrame; // RGBA16F
 };
+
+float pixelValue(const TextureData& image, size_t pixel, int channel) {
+    uint16_t half;
+    std::memcpy(&half, image.bytes.data() + (pixel * 4 + size_t(channel)) * 2, 2);
+    return glm::unpackHalf1x16(half);
+}
+
+// The fraction of pixels whose channels differ by more than 1% between two frames of the lattice.
+double frameMismatch(const TextureData& a, const TextureData& b) {
+    if (a.bytes.size() != b.bytes.size() || a.bytes.empty()) return 1.0;
+    const size_t pixels = size_t(a.width) * a.height;
+    size_t differing = 0;
+    for (size_t p = 0; p < pixels; ++p)
+        for (int c = 0; c < 4; ++c) {
+            const float x = pixelValue(a, p, c), y = pixelValue(b, p, c);
+            if (std::abs(x - y) > 0.01f * std::max(1.0f, std::abs(x))) {
+                ++differing;
+                break;
+            }
+        }
+    return double(differing) / double(pixels);
+}
 
 // Frames of the lattice, each recorded, submitted and waited for, as drawstress's frames are. The output is
 // the HDR format itself, single-sampled and not tone mapped: one pass, as drawstress has.
-RendererTimes measureLattice(Backend backend, const Scene& scene, bool instancing, uint32_t warmup,
+// What the renderer is asked to do per configuration.
+struct Configuration {
+    bool instancing, gpuCulling;
+};
+constexpr std::array<Configuration, 3> kConfigurations{{{false, false}, {true, false}, {true, true}}};
+
+RendererTimes measureLattice(Backend backend, const Scene& scene, Configuration c, uint32_t warmup,
                              uint32_t frames) {
     DeviceDesc desc;
     desc.backend = backend;
@@ -79,11 +111,12 @@ RendererTimes measureLattice(Backend backend, const Scene& scene, bool instancin
     RenderSettings settings;
     settings.msaa = 1;
     settings.toneMapper = ToneMapper::None;
-    settings.instancing = instancing;
+    settings.instancing = c.instancing;
+    settings.gpuCulling = c.gpuCulling;
     Texture output = device.createTexture({.format = settings.hdrFormat,
                                            .width = DrawstressWorkload::kWidth,
                                            .height = DrawstressWorkload::kHeight,
-                                           .usage = TextureUsage::RenderTarget,
+                                           .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
                                            .name = "lattice output"});
     SceneRenderer renderer(device, samples::shaderDir());
     renderer.setScene(scene);
@@ -91,13 +124,16 @@ RendererTimes measureLattice(Backend backend, const Scene& scene, bool instancin
                                   float(DrawstressWorkload::kWidth) / float(DrawstressWorkload::kHeight));
     CommandList commands = device.createCommandList("lattice frame");
     GpuTimer timer = device.createGpuTimer("lattice frame");
-    std::vector<double> cpu, gpu;
+    std::vector<double> cpu, gpu, record;
     RendererTimes result;
     for (uint32_t f = 0; f < warmup + frames; ++f) {
         const auto start = std::chrono::steady_clock::now();
         if (f) commands.reset();
         commands.beginTimer(timer);
+        const auto recordStart = std::chrono::steady_clock::now();
         result.stats = renderer.render(commands, output, view, settings);
+        const double recordMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - recordStart).count();
         commands.endTimer(timer);
         device.submit(commands);
         device.waitIdle();
@@ -105,10 +141,13 @@ RendererTimes measureLattice(Backend backend, const Scene& scene, bool instancin
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         if (f < warmup) continue;
         cpu.push_back(ms);
+        record.push_back(recordMs);
         gpu.push_back(timer.elapsedMilliseconds());
     }
     result.cpu = summarize(cpu);
     result.gpu = summarize(gpu);
+    result.record = summarize(record);
+    result.lastFrame = output.read();
     return result;
 }
 
@@ -132,23 +171,35 @@ void runRenderer(const Options& o) {
             const Scene scene = lattice(objects, noFragments);
             const DrawstressWorkload drawstress = makeDrawstress(objects, true);
             for (Backend backend : o.backends) {
-                // The RHI's floor: drawstress without fragments, the same number of draws. Renderer (plain,
-                // instanced), RHI, RHI, renderer (instanced, plain), so that drift over the six runs falls on
-                // every side alike.
+                // The RHI's floor: drawstress without fragments, the same number of draws. The renderer in
+                // each configuration, the RHI twice, the configurations in reverse, so that drift over the
+                // runs falls on every side alike.
                 auto rhi = [&] {
                     return runDrawstressFacet(backend, drawstress, warmup, frames, samples::shaderDir())
                         .times;
                 };
-                std::array<RendererTimes, 2> first, second; // by instancing off, on
-                for (const bool instancing : {false, true})
-                    first[instancing] = measureLattice(backend, scene, instancing, warmup, frames);
+                std::array<RendererTimes, kConfigurations.size()> first, second;
+                for (size_t c = 0; c < kConfigurations.size(); ++c)
+                    first[c] = measureLattice(backend, scene, kConfigurations[c], warmup, frames);
                 const FrameTimes rhiFirst = rhi(), rhiSecond = rhi();
-                for (const bool instancing : {true, false})
-                    second[instancing] = measureLattice(backend, scene, instancing, warmup, frames);
+                for (size_t c = kConfigurations.size(); c-- > 0;)
+                    second[c] = measureLattice(backend, scene, kConfigurations[c], warmup, frames);
                 const double rhiMs = (rhiFirst.median + rhiSecond.median) / 2,
                              rhiUs = rhiMs * 1000.0 / objects;
-                for (const bool instancing : {false, true}) {
-                    const RendererTimes &a = first[instancing], &b = second[instancing];
+                // A configuration that drew something else would make its time meaningless.
+                for (size_t c = 1; c < kConfigurations.size(); ++c) {
+                    const double mismatch = frameMismatch(second[0].lastFrame, second[c].lastFrame);
+                    if (mismatch > 1e-3)
+                        fail(ErrorCode::DeviceFailure,
+                             std::string("renderer: the lattice drawn ") +
+                                 (kConfigurations[c].gpuCulling ? "with GPU culling" : "instanced") +
+                                 " differs from one draw per instance at " + std::to_string(mismatch * 100) +
+                                 "% of the pixels on " + toString(backend));
+                }
+                for (size_t c = 0; c < kConfigurations.size(); ++c) {
+                    const bool instancing = kConfigurations[c].instancing,
+                               gpuCulling = kConfigurations[c].gpuCulling;
+                    const RendererTimes &a = first[c], &b = second[c];
                     const double cpuMs = (a.cpu.median + b.cpu.median) / 2,
                                  gpuMs = (a.gpu.median + b.gpu.median) / 2;
                     const double rendererUs = cpuMs * 1000.0 / objects;
@@ -156,25 +207,30 @@ void runRenderer(const Options& o) {
                     const FrameStats& s = b.stats;
                     char line[256];
                     std::snprintf(line, sizeof line, "%s,%s,%u,%u,%d,%d,%.3f,%.3f,%u,%.3f,%.3f,%.3f\n", name,
-                                  toString(backend), objects, kUniqueMeshes, int(instancing), 0, cpuMs, gpuMs,
-                                  s.draws, rendererUs, rhiUs, rendererUs / rhiUs);
+                                  toString(backend), objects, kUniqueMeshes, int(instancing), int(gpuCulling),
+                                  cpuMs, gpuMs, s.draws, rendererUs, rhiUs, rendererUs / rhiUs);
                     csv << line;
                     std::printf(
                         "facet-bench: renderer %-14s %-6s %6u objects %s  cpu %8.2f ms  gpu %8.2f ms  "
-                        "%6u draws  %.2f us/object  rhi %.2f us/draw  ratio %.2f\n",
-                        name, toString(backend), objects, instancing ? "instanced" : "plain    ", cpuMs,
-                        gpuMs, s.draws, rendererUs, rhiUs, rendererUs / rhiUs);
+                        "record %7.2f ms  %6u draws  %.2f us/object  rhi %.2f us/draw  ratio %.2f\n",
+                        name, toString(backend), objects,
+                        gpuCulling   ? "gpu-culled"
+                        : instancing ? "instanced "
+                                     : "plain     ",
+                        cpuMs, gpuMs, (a.record.median + b.record.median) / 2, s.draws, rendererUs, rhiUs,
+                        rendererUs / rhiUs);
                     rows.push_back({{"case", name},
                                     {"backend", toString(backend)},
                                     {"objects", objects},
                                     {"instanced", instancing},
-                                    {"gpu_culling", false},
+                                    {"gpu_culling", gpuCulling},
                                     {"warmup_frames", warmup},
                                     {"frames", frames},
                                     {"cpu_ms", cpuMs},
                                     {"cpu_p10", (a.cpu.p10 + b.cpu.p10) / 2},
                                     {"cpu_p90", (a.cpu.p90 + b.cpu.p90) / 2},
                                     {"gpu_ms", gpuMs},
+                                    {"record_ms", (a.record.median + b.record.median) / 2},
                                     {"rhi_ms", rhiMs},
                                     {"draws", s.draws},
                                     {"instances", s.instances},

@@ -125,3 +125,47 @@ TEST_CASE("instanced draws give the pixels of one draw per instance, and the cou
         CHECK(device.stats().validationErrors + device.stats().validationWarnings == 0);
     }
 }
+
+TEST_CASE("GPU culling draws the CPU's visible set and the same pixels", "[renderer-gpu][instancing]") {
+    const Scene scene = crowd();
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        DeviceDesc desc = test::testDeviceDesc();
+        desc.backend = backend;
+        Device device = Device::create(desc);
+        REQUIRE(device.capabilities().indirectFirstInstance);
+        SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
+        renderer.setScene(scene);
+        Texture output =
+            device.createTexture({.format = Format::RGBA8_SRGB,
+                                  .width = 96,
+                                  .height = 64,
+                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                  .name = "output"});
+        // Turned so that the view's edges cut through the crowd: some records straddle them.
+        View view = crowdView();
+        view.view = glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(0, 1, 0)) * view.view;
+        RenderSettings settings;
+        auto frame = [&](bool gpuCulling) {
+            settings.gpuCulling = gpuCulling;
+            CommandList commands = device.createCommandList("frame");
+            const FrameStats stats = renderer.render(commands, output, view, settings);
+            device.submit(commands);
+            return std::make_tuple(stats, output.read(), renderer.visiblePrimitives());
+        };
+        const auto [cpu, cpuImage, cpuVisible] = frame(false);
+        const auto [gpu, gpuImage, gpuVisible] = frame(true);
+        const double db = psnr(cpuImage, gpuImage);
+        std::printf(
+            "%s: %zu primitives visible of %u, %u culled on the CPU, %u handed to the GPU; PSNR %.1f dB\n",
+            toString(backend), cpuVisible.size(), cpu.submitted, cpu.culled, gpu.gpuCulled, db);
+        CHECK(cpu.culled > 8); // more than the far-off records: the edge cuts the crowd
+        CHECK(cpuVisible.size() == cpu.instances);
+        CHECK(gpuVisible == cpuVisible);
+        CHECK(db >= 50.0);
+        // Opaque and masked records go to the GPU; the blended halves of the pairs stay on the CPU.
+        CHECK(gpu.gpuCulled + gpu.instances + gpu.culled == gpu.submitted);
+        CHECK(gpu.gpuCulled == gpu.submitted - (kColumns * kRows + kOffscreen + 2) / 3);
+        CHECK(device.stats().validationErrors + device.stats().validationWarnings == 0);
+    }
+}

@@ -45,11 +45,11 @@ bool describe(facet::Backend backend) {
             l.maxComputeWorkGroupCount[0], l.maxComputeWorkGroupCount[1], l.maxComputeWorkGroupCount[2],
             l.maxComputeWorkGroupSize[0], l.maxComputeWorkGroupSize[1], l.maxComputeWorkGroupSize[2],
             l.maxComputeWorkGroupInvocations, l.maxComputeSharedMemoryBytes);
-        std::printf("  features: multi-draw indirect %s (up to %u draws), draw counts from buffers %s, cube "
-                    "arrays %s, "
-                    "depth clamp %s, depth bias clamp %s\n",
+        std::printf("  features: multi-draw indirect %s (up to %u draws), draw counts from buffers %s, indirect "
+                    "first instance %s, cube arrays %s, depth clamp %s, depth bias clamp %s\n",
                     c.multiDrawIndirect ? "yes" : "no", l.maxDrawIndirectCount,
-                    c.drawIndirectCount ? "yes" : "no", c.cubeArrays ? "yes" : "no",
+                    c.drawIndirectCount ? "yes" : "no", c.indirectFirstInstance ? "yes" : "no",
+                    c.cubeArrays ? "yes" : "no",
                     c.depthClamp ? "yes" : "no", c.depthBiasClamp ? "yes" : "no");
         return true;
     } catch (const facet::Error& e) {

@@ -53,6 +53,9 @@ struct Capabilities {
     // drawIndirectCount: the draw count read from a buffer (Vulkan 1.2 core; OpenGL 4.6 or
     // GL_ARB_indirect_parameters).
     bool drawIndirectCount = false;
+    // Indirect draws may start at a non-zero first instance, and gl_InstanceIndex counts from it (Vulkan:
+    // drawIndirectFirstInstance; OpenGL: GL_ARB_shader_draw_parameters).
+    bool indirectFirstInstance = false;
     // Bit n set: 2^n samples supported as a render target of that format (bit 0: one sample).
     std::array<uint32_t, 16> sampleCountMask{};
     // Bit per Format value: usable as a storage texture (TextureUsage::Storage).

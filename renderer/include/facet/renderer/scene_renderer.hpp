@@ -35,6 +35,10 @@ struct RenderSettings {
     // Visible instances of one primitive with one material are drawn by one instanced draw; off, each is a
     // draw of its own (the same pixels, for comparison).
     bool instancing = true;
+    // Opaque and masked instances culled by a compute pass that writes their indirect draws, instead of on
+    // the CPU; blended ones stay on the CPU, which keeps their back-to-front order. Needs
+    // Capabilities::indirectFirstInstance; without it the CPU culls everything.
+    bool gpuCulling = false;
 };
 
 struct View {
@@ -53,7 +57,9 @@ struct FrameStats {
     uint32_t submitted = 0; // primitives the scene draws (one per mesh instance and primitive)
     uint32_t culled = 0;    // of those, wholly outside the view frustum
     uint32_t draws = 0;     // draw calls recorded
-    uint32_t instances = 0; // primitives those draws drew: submitted - culled
+    uint32_t instances = 0; // primitives those draws drew: submitted - culled - gpuCulled
+    uint32_t gpuCulled =
+        0; // handed to the GPU's culling, whose outcome only the GPU knows (visiblePrimitives)
     uint32_t lights = 0;
     uint32_t bindsRequested = 0; // state binds the frame asked the RHI for
     uint32_t bindsIssued = 0;    // of those, the ones that changed something and reached the API
@@ -77,6 +83,9 @@ public:
     // The resolved HDR image of the last frame (RenderSettings::hdrFormat); an InvalidUsage error after a
     // frame with linear output, whose HDR image is the output.
     const Texture& hdrImage() const;
+    // What the last frame drew, as (node, primitive index within the node's mesh), sorted; with GPU culling
+    // read back from the GPU (waiting for the frame). For tests and tools.
+    std::vector<std::pair<int, int>> visiblePrimitives() const;
 
 private:
     struct Impl;
