@@ -5,7 +5,7 @@ set(FACET_GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
 set(FACET_GL_EXTENSIONS
     GL_ARB_texture_filter_anisotropic,GL_EXT_texture_filter_anisotropic,GL_ARB_indirect_parameters,GL_ARB_shader_draw_parameters,GL_ARB_polygon_offset_clamp)
 set(FACET_EGL_EXTENSIONS
-    EGL_EXT_platform_base,EGL_MESA_platform_surfaceless,EGL_KHR_no_config_context,EGL_KHR_create_context,EGL_KHR_surfaceless_context)
+    EGL_EXT_platform_base,EGL_MESA_platform_surfaceless,EGL_KHR_no_config_context,EGL_KHR_create_context,EGL_KHR_create_context_no_error,EGL_KHR_surfaceless_context)
 add_custom_command(
   OUTPUT ${FACET_GLAD_DIR}/src/gl.c ${FACET_GLAD_DIR}/include/glad/gl.h
   COMMAND ${GLAD_EXECUTABLE} --quiet --reproducible --api gl:core=4.5 --extensions ${FACET_GL_EXTENSIONS}

@@ -1,6 +1,9 @@
 // The drawstress workload of shared/notes/bench-workloads.md: cubes with a per-draw offset and brightness, a
 // nearest-sampled 8x8 texture. NO_FRAGMENTS collapses every vertex to the origin, so nothing is rasterised.
 #feature NO_FRAGMENTS
+// The per-draw data from a uniform block bound at a new range per draw, instead of push constants: one of the
+// raw OpenGL baselines (facet-bench --overhead).
+#feature PER_DRAW_BLOCK
 
 #shader vert
 layout(location = 0) in vec3 inPosition;
@@ -9,9 +12,15 @@ layout(location = 2) in float inBrightness;
 layout(set = 0, binding = 0) uniform Camera {
     mat4 viewProjection;
 } camera;
+#ifdef PER_DRAW_BLOCK
+layout(set = 0, binding = 2) uniform PerDraw {
+    vec4 offsetBrightness;
+} perDraw;
+#else
 layout(push_constant) uniform PerDraw {
     vec4 offsetBrightness;
 } perDraw;
+#endif
 layout(location = 0) out vec2 vUV;
 layout(location = 1) out float vBrightness;
 

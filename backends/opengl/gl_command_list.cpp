@@ -291,12 +291,19 @@ void GLCommandList::flushBindings(uint32_t firstInstance) {
         resourcesDirty_ = false;
     }
     if (pushDirty_ && reflection.pushConstants) {
-        device_.bindPushConstants(reflection.pushConstants->glBinding, pushData_.data(),
-                                  reflection.pushConstants->size);
+        pushConstantsTo(pipeline_->glShader(), reflection);
         pushDirty_ = false;
     }
     pipeline_->glShader().setBaseInstance(static_cast<GLint>(firstInstance));
     wroteStorage_ = wroteStorage_ || pipeline_->bindings().writesStorage();
+}
+
+void GLCommandList::pushConstantsTo(const GLShader& shader, const ShaderReflection& reflection) {
+    if (shader.pushesUniforms())
+        shader.setPushConstants(pushData_.data());
+    else
+        device_.bindPushConstants(reflection.pushConstants->glBinding, pushData_.data(),
+                                  reflection.pushConstants->size);
 }
 
 void GLCommandList::flushResources(const ShaderReflection& reflection) {
@@ -338,8 +345,8 @@ void GLCommandList::flushCompute() {
         ++issued.pipelines;
     }
     flushResources(computePipeline_->reflection());
-    const auto& push = computePipeline_->reflection().pushConstants;
-    if (push) device_.bindPushConstants(push->glBinding, pushData_.data(), push->size);
+    if (computePipeline_->reflection().pushConstants)
+        pushConstantsTo(computePipeline_->glShader(), computePipeline_->reflection());
     // The graphics program and its bindings are restored by the next draw.
     resourcesDirty_ = pushDirty_ = true;
     wroteStorage_ = wroteStorage_ || computePipeline_->bindings().writesStorage();

@@ -12,6 +12,7 @@ namespace facet::gl {
 class GLComputePipeline;
 class GLDevice;
 class GLPipeline;
+class GLShader;
 
 class GLCommandList final : public detail::CommandListObject {
 public:
@@ -32,6 +33,7 @@ private:
     void openRenderPass(const RenderPassDesc& pass);
     void flushBindings(uint32_t firstInstance);
     void flushResources(const ShaderReflection& reflection);
+    void pushConstantsTo(const GLShader& shader, const ShaderReflection& reflection);
     void flushCompute();
 
     struct BoundBuffer {

@@ -97,6 +97,9 @@ private:
             surface_ = eglCreatePbufferSurface(display_, config, pbufferAttribs);
             if (surface_ == EGL_NO_SURFACE) eglFailure("cannot create a pbuffer");
         }
+        // Without validation, Facet's own checks stand in for the driver's: a no-error context skips the
+        // driver's (KHR_no_error; out-of-memory is still reported), which is most of a draw's CPU cost here.
+        const bool noError = !debug && hasExtension(displayExtensions, "EGL_KHR_create_context_no_error");
         const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
                                          4,
                                          EGL_CONTEXT_MINOR_VERSION,
@@ -105,6 +108,8 @@ private:
                                          EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                          EGL_CONTEXT_OPENGL_DEBUG,
                                          debug ? EGL_TRUE : EGL_FALSE,
+                                         EGL_CONTEXT_OPENGL_NO_ERROR_KHR,
+                                         noError ? EGL_TRUE : EGL_FALSE,
                                          EGL_NONE};
         context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttribs);
         if (context_ == EGL_NO_CONTEXT) eglFailure("no OpenGL 4.5 core context");

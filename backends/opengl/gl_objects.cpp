@@ -217,7 +217,58 @@ GLShader::GLShader(GLDevice& device, const CompiledShader& compiled) : ShaderObj
              compiled.name + ": the OpenGL driver cannot link the program: " + log);
     }
     baseInstanceLocation_ = glGetUniformLocation(program_, "SPIRV_Cross_BaseInstance");
+    if (const auto& push = reflection().pushConstants; push && push->glUniforms())
+        for (const BlockMember& m : push->members) {
+            const std::string name = std::string(kGlPushConstantName) + "." + m.name;
+            // A member the stages do not read has no location; an array is found by its first element.
+            GLint location = glGetUniformLocation(program_, name.c_str());
+            if (location < 0 && m.type.arraySize > 1)
+                location = glGetUniformLocation(program_, (name + "[0]").c_str());
+            if (location >= 0) pushMembers_.push_back({location, m.type, m.offset, m.size});
+        }
     device.label(GL_PROGRAM, program_, this->name());
+}
+
+void GLShader::setPushConstants(const std::byte* data) const {
+    for (const PushMember& m : pushMembers_) {
+        if (std::memcmp(pushed_.data() + m.offset, data + m.offset, m.size) == 0) continue;
+        std::memcpy(pushed_.data() + m.offset, data + m.offset, m.size);
+        const void* p = data + m.offset;
+        const auto count = static_cast<GLsizei>(m.type.arraySize);
+        const auto* f = static_cast<const GLfloat*>(p);
+        const auto* i = static_cast<const GLint*>(p);
+        const auto* u = static_cast<const GLuint*>(p);
+        if (m.type.columns > 1) {
+            const uint32_t shape = m.type.columns * 10 + m.type.vecSize;
+            if (shape == 44) glUniformMatrix4fv(m.location, count, GL_FALSE, f);
+            if (shape == 34) glUniformMatrix3x4fv(m.location, count, GL_FALSE, f);
+            if (shape == 24) glUniformMatrix2x4fv(m.location, count, GL_FALSE, f);
+            if (shape == 22) glUniformMatrix2fv(m.location, count, GL_FALSE, f);
+            if (shape == 32) glUniformMatrix3x2fv(m.location, count, GL_FALSE, f);
+            if (shape == 42) glUniformMatrix4x2fv(m.location, count, GL_FALSE, f);
+            continue;
+        }
+        switch (m.type.base) {
+        case ShaderBaseType::Float:
+            (m.type.vecSize == 1   ? glUniform1fv
+             : m.type.vecSize == 2 ? glUniform2fv
+             : m.type.vecSize == 3 ? glUniform3fv
+                                   : glUniform4fv)(m.location, count, f);
+            break;
+        case ShaderBaseType::Int:
+            (m.type.vecSize == 1   ? glUniform1iv
+             : m.type.vecSize == 2 ? glUniform2iv
+             : m.type.vecSize == 3 ? glUniform3iv
+                                   : glUniform4iv)(m.location, count, i);
+            break;
+        default:
+            (m.type.vecSize == 1   ? glUniform1uiv
+             : m.type.vecSize == 2 ? glUniform2uiv
+             : m.type.vecSize == 3 ? glUniform3uiv
+                                   : glUniform4uiv)(m.location, count, u);
+            break;
+        }
+    }
 }
 
 void GLShader::releaseApiObject() noexcept {

@@ -68,12 +68,24 @@ public:
         glProgramUniform1i(program_, baseInstanceLocation_, value);
         baseInstance_ = value;
     }
+    // Push constants as plain uniforms (PushConstantBlock::glUniforms): sets the members whose bytes differ
+    // from what the program holds, through glUniform* (the program must be current: the DSA glProgramUniform*
+    // looks the program up on every call). False when this shader takes them through a uniform buffer.
+    bool pushesUniforms() const noexcept { return !pushMembers_.empty(); }
+    void setPushConstants(const std::byte* data) const;
 
 private:
     void releaseApiObject() noexcept override;
     GLuint program_ = 0;
     GLint baseInstanceLocation_ = -1;
     mutable GLint baseInstance_ = 0; // a new program's uniforms start at 0
+    struct PushMember {
+        GLint location;
+        ShaderType type;
+        uint32_t offset, size;
+    };
+    std::vector<PushMember> pushMembers_;
+    mutable std::array<std::byte, kMaxPushConstantBytes> pushed_{}; // a new program's uniforms start at 0
 };
 
 class GLPipeline final : public detail::PipelineObject {
@@ -108,6 +120,7 @@ public:
     GLComputePipeline(GLDevice& device, const ComputePipelineDesc& desc);
     ~GLComputePipeline() override { releaseOnce(); }
     GLuint program() const noexcept { return shader_.program(); }
+    const GLShader& glShader() const noexcept { return shader_; }
 
 private:
     void releaseApiObject() noexcept override {}

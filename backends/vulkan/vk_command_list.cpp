@@ -336,6 +336,8 @@ void VKCommandList::bindComputePipeline(const detail::ComputePipelineObject& pip
 }
 
 void VKCommandList::pushConstants(const void* data, uint32_t size, uint32_t offset) {
+    // Values that did not change are not pushed again (a pipeline bind still pushes them once).
+    if (std::memcmp(pushData_.data() + offset, data, size) == 0) return;
     std::memcpy(pushData_.data() + offset, data, size);
     pushDirty_ = {true, true};
 }

@@ -35,9 +35,14 @@ struct DrawstressResult {
 
 DrawstressResult runDrawstressFacet(Backend backend, const DrawstressWorkload& w, uint32_t warmup,
                                     uint32_t frames, const std::filesystem::path& shaderDir);
+// How a raw OpenGL baseline feeds each draw its 16 bytes: glUniform4fv into a default-block uniform (as
+// sokol_gfx and LLGL do), or glBindBufferRange of a uniform buffer filled once (the shader's PER_DRAW_BLOCK
+// variant).
+enum class RawGlPerDraw : uint8_t { Uniform, BufferRange };
+const char* toString(RawGlPerDraw variant);
 // Raw OpenGL 4.5 through its own EGL context, with the GLSL Facet's shader pipeline makes of the same source.
 DrawstressResult runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
-                                    const CompiledShader& shader);
+                                    const CompiledShader& shader, RawGlPerDraw variant);
 // Raw Vulkan 1.3 through its own instance and device (chosen by Facet's rule), with Facet's SPIR-V.
 DrawstressResult runDrawstressRawVulkan(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
                                         const CompiledShader& shader);

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
                 fail(ErrorCode::InvalidArgument,
                      "unknown option '" + arg +
                          "' (facet-bench [--quick] [--out DIR] [--backend NAME] [--assets DIR] [--accuracy] "
-                         "[--overhead] [--skip] [--compute] [--renderer [--objects N]... [--nofrag]])");
+                         "[--overhead] [--skip] [--compute] [--renderer] [--objects N]... [--nofrag])");
         }
         // No section named: the accuracy, overhead, compute and renderer sections; --skip runs only when
         // asked for.

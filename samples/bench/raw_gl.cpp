@@ -13,13 +13,23 @@ namespace facet::bench {
 
 using namespace raw;
 
+const char* toString(RawGlPerDraw variant) {
+    return variant == RawGlPerDraw::Uniform ? "gl-uniform" : "gl-buffer-range";
+}
+
 DrawstressResult runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup, uint32_t frames,
-                                    const CompiledShader& shader) {
+                                    const CompiledShader& shader, RawGlPerDraw variant) {
     EglContext egl;
     glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE); // the same conventions as Facet's backend, so the same work
     const GLuint program = linkProgram(shader);
     const UniformBlock& cameraBlock = shader.reflection.uniformBlocks.at(0);
-    const GLuint perDrawBinding = shader.reflection.pushConstants->glBinding;
+    const bool uniform = variant == RawGlPerDraw::Uniform;
+    const GLuint perDrawBinding = uniform ? 0 : shader.reflection.uniformBlocks.at(1).glBinding;
+    const GLint perDrawLocation =
+        uniform
+            ? glGetUniformLocation(program, (std::string(kGlPushConstantName) + ".offsetBrightness").c_str())
+            : -1;
+    if (uniform && perDrawLocation < 0) fail(ErrorCode::DeviceFailure, "raw OpenGL: no per-draw uniform");
     const GLuint textureUnit = shader.reflection.sampledImages.at(0).glBinding;
 
     GLuint buffers[4], vao, textures[3], sampler, fbo, attachments[2];
@@ -82,7 +92,10 @@ DrawstressResult runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup
         glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
         for (uint32_t i = 0; i < w.draws; ++i) {
             if (i % 1000 == 0) glBindTextureUnit(textureUnit, textures[(i / 1000) % 3]);
-            glBindBufferRange(GL_UNIFORM_BUFFER, perDrawBinding, buffers[3], GLintptr(i) * stride, 16);
+            if (uniform)
+                glUniform4fv(perDrawLocation, 1, &w.perDraw[i].x);
+            else
+                glBindBufferRange(GL_UNIFORM_BUFFER, perDrawBinding, buffers[3], GLintptr(i) * stride, 16);
             glDrawElements(GL_TRIANGLES, 36, GL_UNSIGNED_SHORT, nullptr);
         }
         glFinish();

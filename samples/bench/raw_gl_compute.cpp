@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
 
 namespace facet::bench {
 
@@ -28,20 +29,17 @@ ComputeResult runComputeRawGl(const ComputeWorkload& w, uint32_t warmup, uint32_
         return result;
     }
     const ShaderReflection& r = shaders[0].reflection;
-    const GLuint quadBinding = r.storageBlocks.at(0).glBinding, cellBinding = r.pushConstants->glBinding;
+    const GLuint quadBinding = r.storageBlocks.at(0).glBinding;
+    // The cell number is a push constant, which reaches OpenGL as a plain uniform.
+    const GLint cellLocation = glGetUniformLocation(
+        compute, (std::string(kGlPushConstantName) + "." + r.pushConstants->members.at(0).name).c_str());
+    if (cellLocation < 0) fail(ErrorCode::DeviceFailure, "raw OpenGL: the chain shader has no cell uniform");
     const GLuint draw = linkProgram(shaders.at(1));
-    // One quad buffer per chain link, and the cell numbers in one uniform buffer at aligned offsets.
+    // One quad buffer per chain link.
     std::vector<GLuint> quads(w.count);
     glCreateBuffers(GLsizei(w.count), quads.data());
     for (GLuint q : quads) glNamedBufferStorage(q, 48, nullptr, 0);
-    GLint alignment = 256;
-    glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &alignment);
-    const auto stride = GLsizeiptr(std::max(alignment, 16));
-    std::vector<uint8_t> cells(size_t(stride) * w.count);
-    for (uint32_t k = 0; k < w.count; ++k) std::memcpy(&cells[size_t(k) * size_t(stride)], &k, 4);
-    GLuint cellBuffer = 0, vao = 0, colour = 0, fbo = 0;
-    glCreateBuffers(1, &cellBuffer);
-    glNamedBufferStorage(cellBuffer, GLsizeiptr(cells.size()), cells.data(), 0);
+    GLuint vao = 0, colour = 0, fbo = 0;
     glCreateVertexArrays(1, &vao);
     glEnableVertexArrayAttrib(vao, 0);
     glVertexArrayAttribFormat(vao, 0, 2, GL_FLOAT, GL_FALSE, 0);
@@ -59,7 +57,7 @@ ComputeResult runComputeRawGl(const ComputeWorkload& w, uint32_t warmup, uint32_
         for (uint32_t k = 0; k < w.count; ++k) {
             glUseProgram(compute);
             glBindBufferBase(GL_SHADER_STORAGE_BUFFER, quadBinding, quads[k]);
-            glBindBufferRange(GL_UNIFORM_BUFFER, cellBinding, cellBuffer, GLintptr(k) * stride, 16);
+            glUniform1ui(cellLocation, k);
             glDispatchCompute(1, 1, 1);
             glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT); // the one the draw's vertex fetch needs
             glUseProgram(draw);
@@ -79,7 +77,6 @@ ComputeResult runComputeRawGl(const ComputeWorkload& w, uint32_t warmup, uint32_
     glDeleteFramebuffers(1, &fbo);
     glDeleteTextures(1, &colour);
     glDeleteVertexArrays(1, &vao);
-    glDeleteBuffers(1, &cellBuffer);
     glDeleteBuffers(GLsizei(w.count), quads.data());
     glDeleteProgram(draw);
     glDeleteProgram(compute);

@@ -608,3 +608,51 @@ CONFORMANCE_CASE("drawIndexedIndirectCount draws the records and the count a dis
         },
         1.0f / 255);
 }
+
+CONFORMANCE_CASE("push constants of every shape reach the shader, as plain uniforms or through a buffer",
+                 "[compute][push-constants]") {
+    for (const bool padded : {false, true}) {
+        INFO((padded ? "a 3-row matrix (uniform-buffer emulation on OpenGL)" : "4-row matrix and vectors"));
+        const Shader shader = ctx.shader("push_shapes.glsl", padded ? std::vector<ShaderDefine>{{"PADDED"}}
+                                                                    : std::vector<ShaderDefine>{});
+        REQUIRE(shader.reflection().pushConstants->glUniforms() == !padded);
+        const ComputePipeline pipeline = ctx.device.createComputePipeline({&shader, "push shapes"});
+        // The block's bytes as std430 lays them out: the matrix's columns (padded to 16 bytes when 3 rows),
+        // two colours, a pair, an int, a uint, a float.
+        std::array<float, 32> block{};
+        std::vector<float> expected(29, 0.0f);
+        for (int i = 0; i < 16; ++i) {
+            const bool present = !padded || (i % 4 < 3 && i < 12);
+            block[size_t(i)] = present ? 1.5f + float(i) : 0.0f;
+            expected[size_t(i)] = block[size_t(i)];
+        }
+        const size_t colours = padded ? 12 : 16;
+        for (size_t i = 0; i < 8; ++i) expected[16 + i] = block[colours + i] = 0.25f * float(i) - 1.0f;
+        expected[24] = block[colours + 8] = 7.0f;
+        expected[25] = block[colours + 9] = -3.5f;
+        const int32_t signedValue = -42;
+        const uint32_t count = 4000000000u;
+        std::memcpy(&block[colours + 10], &signedValue, 4);
+        std::memcpy(&block[colours + 11], &count, 4);
+        block[colours + 12] = 0.125f;
+        expected[26] = -42.0f, expected[27] = float(count), expected[28] = 0.125f;
+        Buffer out = ctx.device.createBuffer({29 * 4, kStorage, "values"});
+        auto dispatch = [&] {
+            ctx.run([&](CommandList& cmd) {
+                cmd.bindComputePipeline(pipeline);
+                cmd.bindStorageBuffer("outputs", out);
+                cmd.pushConstants(block.data(), shader.reflection().pushConstants->size);
+                cmd.dispatch(1);
+            });
+            const std::vector<std::byte> bytes = out.read();
+            std::vector<float> got(29);
+            std::memcpy(got.data(), bytes.data(), got.size() * 4);
+            return got;
+        };
+        CHECK(dispatch() == expected);
+        // One member changed, in a new command list: OpenGL sets only that member again, and the shader sees
+        // it beside the others it kept.
+        expected[28] = block[colours + 12] = 0.5f;
+        CHECK(dispatch() == expected);
+    }
+}

@@ -10,7 +10,8 @@ import sys
 
 RESULTS_HEADER = ("scene,backend,aa,variant,width,height,cpu_ms_median,cpu_ms_p95,gpu_ms_median,rmse,psnr_db,"
                   "max_abs_err,edge_rmse,interior_rmse")
-OVERHEAD_HEADER = "backend,draws,facet_ms,raw_ms,ratio"
+OVERHEAD_HEADER = "backend,draws,nofrag,variant,facet_ms,raw_ms,ratio"
+OVERHEAD_VARIANTS = {"opengl": {"gl-uniform", "gl-buffer-range"}, "vulkan": {"vk-push-constants"}}
 SKIP_HEADER = "case,backend,p,frame_ms,limit_ms,ratio,binds_per_frame,bytes_uploaded_per_frame"
 SKIP_CASES = {"cull", "nocull", "minimal_variant", "full_variant", "static_upload"}
 RENDERER_HEADER = ("case,backend,objects,unique_meshes,instanced,gpu_culling,cpu_ms_median,gpu_ms_median,draw_calls,"
@@ -63,9 +64,10 @@ def main():
     if not mapped or len(mapped) != len(linear):
         sys.exit(f"results.csv has {len(mapped)} rows, results-linear.csv {len(linear)}")
     overhead = rows(out / "overhead.csv", OVERHEAD_HEADER)
-    backends = {r["backend"] for r in overhead}
-    if backends != {"opengl", "vulkan"}:
-        sys.exit(f"overhead.csv has rows for {sorted(backends)}, expected opengl and vulkan")
+    for backend, variants in OVERHEAD_VARIANTS.items():
+        got = {r["variant"] for r in overhead if r["backend"] == backend}
+        if got != variants:
+            sys.exit(f"overhead.csv: {backend} has raw baselines {sorted(got)}, expected {sorted(variants)}")
     for r in overhead:
         if float(r["raw_ms"]) <= 0 or abs(float(r["facet_ms"]) / float(r["raw_ms"]) - float(r["ratio"])) > 0.01:
             sys.exit(f"overhead.csv: inconsistent row {r}")

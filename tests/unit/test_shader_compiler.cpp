@@ -79,8 +79,17 @@ TEST_CASE("reflection lists inputs, textures, push constants and outputs", "[com
     CHECK(r.pushConstants->members[1].name == "layer");
     CHECK(r.pushConstants->members[1].offset == 4);
     CHECK(r.colorOutputs == 1);
-    // OpenGL reads push constants from a uniform block at the binding after every other block.
-    CHECK(shader.stages[1].glsl.find("layout(binding = 0, std140) uniform Sampling") != std::string::npos);
+    // Scalars, vectors and 4-row matrices reach OpenGL as plain uniforms, set member by member.
+    CHECK(r.pushConstants->glUniforms());
+    CHECK(shader.stages[1].glsl.find("uniform Sampling facet_push;") != std::string::npos);
+    // What glUniform* cannot take packed (a 3-row matrix's padded columns) comes through a uniform block at the
+    // binding after every other block.
+    const CompiledShader padded = compiler.compileSource(
+        "#shader vert\nlayout(push_constant) uniform Padded { mat3 basis; } padded;\n"
+        "void main() { gl_Position = vec4(padded.basis[0], 1.0); }\n",
+        "padded.glsl", {}, ShaderTarget::OpenGL);
+    CHECK_FALSE(padded.reflection.pushConstants->glUniforms());
+    CHECK(padded.stages[0].glsl.find("layout(binding = 0, std140) uniform Padded") != std::string::npos);
     const CompiledShader plain = compiler.compile(kShaderDir + "/textured.glsl", {}, ShaderTarget::OpenGL);
     CHECK(plain.reflection.sampledImages[0].dimension == ImageDimension::Texture2D);
     CHECK(plain.name == kShaderDir + "/textured.glsl");

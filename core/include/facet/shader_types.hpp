@@ -118,9 +118,16 @@ struct PushConstantBlock {
     uint32_t size = 0;
     std::vector<BlockMember> members;
     ShaderStageBits stages = ShaderStageBits::None;
-    uint32_t glBinding = 0; // OpenGL emulates push constants with a uniform buffer at this binding
+    // OpenGL sets push constants as plain uniforms, member by member, when glUniforms() holds (the fastest
+    // way OpenGL has to feed small per-draw data); otherwise it emulates them with a uniform buffer at
+    // glBinding.
+    uint32_t glBinding = 0;
+    bool glUniforms() const; // every member a float, int or uint scalar, vector, or matrix of 4-row columns
     bool operator==(const PushConstantBlock&) const = default;
 };
+// The name OpenGL's GLSL gives the push constants' uniform when glUniforms() holds: members are found as
+// "facet_push.<member>".
+inline constexpr const char* kGlPushConstantName = "facet_push";
 
 struct ShaderReflection {
     std::vector<VertexInput> vertexInputs;   // sorted by location

@@ -31,7 +31,8 @@ std::string crossCompileToGlsl(const std::vector<uint32_t>& spirv, const ShaderR
     options.version = 450;
     options.es = false;
     options.vulkan_semantics = false;
-    options.emit_push_constant_as_uniform_buffer = true;
+    options.emit_push_constant_as_uniform_buffer =
+        !(reflection.pushConstants && reflection.pushConstants->glUniforms());
     compiler.set_common_options(options);
 
     const spirv_cross::ShaderResources resources = compiler.get_shader_resources();
@@ -39,8 +40,10 @@ std::string crossCompileToGlsl(const std::vector<uint32_t>& spirv, const ShaderR
     remapToGlBindings(compiler, resources.sampled_images, reflection.sampledImages);
     remapToGlBindings(compiler, resources.storage_buffers, reflection.storageBlocks);
     remapToGlBindings(compiler, resources.storage_images, reflection.storageImages);
-    for (const auto& pc : resources.push_constant_buffers)
+    for (const auto& pc : resources.push_constant_buffers) {
         compiler.set_decoration(pc.id, spv::DecorationBinding, reflection.pushConstants->glBinding);
+        compiler.set_name(pc.id, kGlPushConstantName);
+    }
 
     try {
         return compiler.compile();

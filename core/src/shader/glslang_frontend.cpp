@@ -1,10 +1,10 @@
 #include "facet/error.hpp"
 #include "shader_stages.hpp"
 
+#include <algorithm>
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
-#include <algorithm>
 #include <memory>
 #include <mutex>
 #include <regex>
@@ -80,7 +80,8 @@ std::vector<std::vector<uint32_t>> compileToSpirv(const PreprocessedShader& shad
     if (!program.link(messages)) {
         std::string log = program.getInfoLog();
         while (!log.empty() && (log.back() == '\n' || log.back() == '\r')) log.pop_back();
-        // The linker names a mismatched variable but not its line: find its declaration in the fragment stage.
+        // The linker names a mismatched variable but not its line: find its declaration in the fragment
+        // stage.
         std::string site = name + ":1";
         static const std::regex mismatch(R"re(fragment stage: " ?[\w\[\] ]*?\b(\w+)")re");
         std::smatch m;

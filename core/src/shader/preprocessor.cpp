@@ -104,7 +104,8 @@ public:
                                                "' is not supported");
             } else {
                 if (out.size() >= kMaxStageLines)
-                    errorAt(line.location, "the stage expands to more than " + std::to_string(kMaxStageLines) +
+                    errorAt(line.location, "the stage expands to more than " +
+                                               std::to_string(kMaxStageLines) +
                                                " lines (a file included many times without #pragma once?)");
                 out.push_back(line);
             }

@@ -14,6 +14,20 @@ const char* toString(ShaderStage stage) {
     return "?";
 }
 
+bool PushConstantBlock::glUniforms() const {
+    // glUniform* reads tightly packed values; std430 packs these so, and vec3 arrays and 3-row matrix
+    // columns it pads.
+    for (const BlockMember& m : members) {
+        const ShaderType& t = m.type;
+        const bool numeric = t.base == ShaderBaseType::Float || t.base == ShaderBaseType::Int ||
+                             t.base == ShaderBaseType::UInt;
+        const bool packedMatrix = t.columns == 1 || (t.base == ShaderBaseType::Float && t.arraySize == 1 &&
+                                                     (t.vecSize == 2 || t.vecSize == 4));
+        if (!numeric || !packedMatrix || (t.arraySize > 1 && t.vecSize == 3)) return false;
+    }
+    return !members.empty();
+}
+
 const char* toString(ShaderTarget target) {
     return target == ShaderTarget::Vulkan ? "vulkan (SPIR-V)" : "opengl (GLSL 450 core)";
 }
