@@ -11,6 +11,7 @@ add_library(facet_core STATIC
   src/device.cpp
   src/error.cpp
   src/format.cpp
+  src/frames_in_flight.cpp
   src/hazard_tracker.cpp
   src/image.cpp
   src/log.cpp

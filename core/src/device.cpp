@@ -4,6 +4,7 @@
 #include "facet/error.hpp"
 
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 
@@ -266,8 +267,32 @@ const Capabilities& Device::capabilities() const {
     return impl().capabilities();
 }
 DeviceStats Device::stats() const {
-    return impl().stats();
+    DeviceStats s = impl().stats();
+    s.shaderCompileMs = shaderCompileMs_;
+    s.shaderCreateMs = shaderCreateMs_;
+    s.pipelineCreateMs = pipelineCreateMs_;
+    return s;
 }
+
+namespace {
+
+// Adds the wall time of its scope to `total`, however the scope ends.
+class ScopeTimer {
+public:
+    explicit ScopeTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+    ~ScopeTimer() {
+        total_ +=
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+    }
+    ScopeTimer(const ScopeTimer&) = delete;
+    ScopeTimer& operator=(const ScopeTimer&) = delete;
+
+private:
+    double& total_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+} // namespace
 ShaderCompiler& Device::shaderCompiler() {
     return *compiler_;
 }
@@ -314,20 +339,28 @@ Shader Device::createShader(const CompiledShader& compiled) {
                                              toString(compiled.target) + ", not for this " +
                                              toString(backend()) + " device");
     validateComputeShader(compiled, capabilities());
+    const ScopeTimer timer(shaderCreateMs_);
     return Shader(impl().createShader(compiled));
 }
 
 Shader Device::loadShader(const std::filesystem::path& file, const std::vector<ShaderDefine>& defines) {
-    return createShader(compiler_->compile(file, defines, shaderTarget()));
+    CompiledShader compiled;
+    {
+        const ScopeTimer timer(shaderCompileMs_);
+        compiled = compiler_->compile(file, defines, shaderTarget());
+    }
+    return createShader(compiled);
 }
 
 GraphicsPipeline Device::createGraphicsPipeline(const GraphicsPipelineDesc& desc) {
     validatePipeline(desc, capabilities());
+    const ScopeTimer timer(pipelineCreateMs_);
     return GraphicsPipeline(impl().createPipeline(desc));
 }
 
 ComputePipeline Device::createComputePipeline(const ComputePipelineDesc& desc) {
     validateComputePipeline(desc);
+    const ScopeTimer timer(pipelineCreateMs_);
     return ComputePipeline(impl().createComputePipeline(desc));
 }
 

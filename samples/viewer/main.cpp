@@ -30,7 +30,8 @@ struct Options {
     int camera = -1;
     bool headless = false;
     int frames = 0;
-    double seconds = 0; // windowed: quit after this long (0: when the window closes)
+    double seconds = 0;          // windowed: quit after this long (0: when the window closes)
+    uint32_t framesInFlight = 2; // windowed: command lists the GPU may still be running when the next records
     std::string out = "facet-viewer.png";
 };
 
@@ -61,6 +62,8 @@ Options parse(int argc, char** argv) {
             o.frames = static_cast<int>(facet::samples::parseCount(arg, value()));
         else if (arg == "--seconds")
             o.seconds = facet::samples::parseReal(arg, value());
+        else if (arg == "--frames-in-flight")
+            o.framesInFlight = facet::samples::parseCount(arg, value());
         else if (arg == "--out")
             o.out = value(), o.headless = true;
         else if (arg == "--help" || arg == "-h") {
@@ -68,7 +71,7 @@ Options parse(int argc, char** argv) {
                 "usage: facet-viewer [FILE.gltf|FILE.glb] [--backend opengl|vulkan] [--msaa N] [--size WxH]\n"
                 "                    [--tonemap none|neutral|aces] [--exposure E] [--camera INDEX] "
                 "[--headless]\n"
-                "                    [--frames N] [--seconds S] [--out FILE.png]\n");
+                "                    [--frames N] [--seconds S] [--frames-in-flight 1-4] [--out FILE.png]\n");
             std::exit(0);
         } else if (!arg.empty() && arg[0] == '-')
             facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
@@ -101,14 +104,19 @@ void printCounters(const facet::renderer::FrameStats& s) {
 }
 
 int runHeadless(const Options& o) {
+    const auto launched = Clock::now();
     facet::DeviceDesc desc;
     desc.backend = o.backend;
     facet::Device device = facet::Device::create(desc);
+    const double deviceMs = msSince(launched);
     const auto start = Clock::now();
     facet::renderer::Scene scene = loadScene(o);
+    const double loadMs = msSince(start);
+    const auto uploadStart = Clock::now();
     facet::renderer::SceneRenderer renderer(device, facet::samples::shaderDir());
     renderer.setScene(scene);
-    const double loadMs = msSince(start);
+    const double uploadMs = msSince(uploadStart);
+    const facet::DeviceStats beforeFrame = device.stats();
     facet::Texture target =
         device.createTexture({.format = facet::Format::RGBA8_SRGB,
                               .width = o.width,
@@ -126,11 +134,24 @@ int runHeadless(const Options& o) {
         device.submit(commands);
         device.waitIdle();
         frameMs = msSince(t);
+        if (frame == 0) {
+            // Where the time to the first frame went: what the first frame spent making shaders (Facet's
+            // compiler, or its cache, and the driver's compiler) and pipelines, and the rest of it.
+            const facet::DeviceStats s = device.stats();
+            const double compile = s.shaderCompileMs - beforeFrame.shaderCompileMs,
+                         driver = s.shaderCreateMs - beforeFrame.shaderCreateMs,
+                         pipelines = s.pipelineCreateMs - beforeFrame.pipelineCreateMs;
+            std::printf(
+                "facet-viewer: first frame %.1f ms after launch: device %.1f, load %.1f, upload %.1f, "
+                "shaders %.1f (compiler %.1f, driver %.1f), pipelines %.1f, draw %.1f\n",
+                msSince(launched), deviceMs, loadMs, uploadMs, compile + driver, compile, driver, pipelines,
+                frameMs - compile - driver - pipelines);
+        }
     }
     facet::writePng(o.out, target.read());
     std::printf("facet-viewer: %s, %s, %ux%u, MSAA %ux: load %.1f ms, frame %.2f ms, %u lights\n",
                 o.file.empty() ? "default scene" : o.file.c_str(), facet::toString(o.backend), o.width,
-                o.height, o.settings.msaa, loadMs, frameMs, stats.lights);
+                o.height, o.settings.msaa, loadMs + uploadMs, frameMs, stats.lights);
     printCounters(stats);
     std::printf("facet-viewer: wrote %s\n", std::filesystem::absolute(o.out).c_str());
     return 0;
@@ -170,7 +191,7 @@ int runWindowed(const Options& o) {
     glfwSetWindowRefreshCallback(window.handle(), [](GLFWwindow* w) {
         static_cast<OrbitInput*>(glfwGetWindowUserPointer(w))->redraw = true;
     });
-    facet::CommandList commands = device.createCommandList("frame");
+    facet::FramesInFlight frameLists(device, o.framesInFlight);
     int frames = 0;
     auto reportAt = Clock::now(), lastDraw = Clock::now();
     // On demand: with nothing changed the loop sleeps in the event queue and draws nothing. --frames N draws
@@ -208,7 +229,7 @@ int runWindowed(const Options& o) {
         input.redraw = false;
         const auto t = Clock::now();
         facet::Texture& target = device.acquireSwapchainTexture();
-        if (frames) commands.reset();
+        facet::CommandList& commands = frameLists.next();
         facet::renderer::View view = viewFor(scene, o, float(target.width()) / float(target.height()),
                                              input.yaw, input.pitch, input.zoom);
         // Panning slides the camera in its own plane, by a share of its distance to the framed centre.
@@ -227,7 +248,8 @@ int runWindowed(const Options& o) {
         }
         lastDraw = Clock::now();
     }
-    std::printf("facet-viewer: drew %d frames in %.1f s\n", frames, msSince(launched) / 1000.0);
+    std::printf("facet-viewer: drew %d frames in %.1f s (%.2f ms a frame, %u in flight)\n", frames,
+                msSince(launched) / 1000.0, frames ? msSince(launched) / frames : 0.0, frameLists.count());
     return 0;
 }
 

@@ -80,3 +80,34 @@ CONFORMANCE_CASE("transfer misuse is reported clearly", "[transfer][validation]"
     cmd.endRenderPass();
     ctx.device.submit(cmd);
 }
+
+CONFORMANCE_CASE("frames in flight take turns, and each reads the upload made before it was submitted",
+                 "[transfer][frames-in-flight]") {
+    constexpr uint32_t kFrames = 10;
+    FramesInFlight frames(ctx.device, 3, "in flight");
+    Buffer shared = ctx.device.createBuffer({4, kTransfer, "per-frame value"});
+    Buffer results = ctx.device.createBuffer({kFrames * 4, kTransfer, "results"});
+    std::vector<uint32_t> turns;
+    for (uint32_t f = 0; f < kFrames; ++f) {
+        CommandList& commands = frames.next();
+        turns.push_back(frames.index());
+        // Overwritten while earlier frames may still be on the GPU: each must copy its own value.
+        shared.upload(&f, 4);
+        commands.copyBuffer(shared, 0, results, f * 4, 4);
+        ctx.device.submit(commands);
+    }
+    ctx.device.waitIdle();
+    CHECK(turns == std::vector<uint32_t>{0, 1, 2, 0, 1, 2, 0, 1, 2, 0});
+    const std::vector<std::byte> bytes = results.read();
+    std::vector<uint32_t> got(kFrames);
+    std::memcpy(got.data(), bytes.data(), kFrames * 4);
+    std::vector<uint32_t> expected(kFrames);
+    std::iota(expected.begin(), expected.end(), 0u);
+    CHECK(got == expected);
+    // A list returned and never submitted is a mistake that would otherwise deadlock its next turn.
+    frames.next();
+    frames.next();
+    frames.next();
+    REQUIRE_THROWS_WITH(frames.next(), Catch::Contains("was never submitted"));
+    REQUIRE_THROWS_WITH(FramesInFlight(ctx.device, 0), Catch::Contains("frames in flight must be 1 to 4"));
+}

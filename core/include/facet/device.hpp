@@ -52,6 +52,10 @@ struct DeviceStats {
     // Host data written into GPU resources since creation: initial contents, Buffer::upload, Texture::upload
     // and the backend's own (OpenGL's push-constant buffer). Read-backs and GPU-side copies do not count.
     uint64_t bytesUploaded = 0;
+    // Wall time spent making shaders and pipelines since creation, for telling a slow start's parts apart:
+    // Facet's compiler (glslang and SPIRV-Cross, or its disk cache), the driver's own compilation and
+    // linking in createShader, and createGraphicsPipeline / createComputePipeline.
+    double shaderCompileMs = 0, shaderCreateMs = 0, pipelineCreateMs = 0;
 
     uint32_t liveObjects(ObjectKind kind) const { return live[static_cast<size_t>(kind)]; }
     uint32_t totalLiveObjects() const;
@@ -102,6 +106,7 @@ private:
     detail::DeviceBackend& impl() const;
     std::unique_ptr<detail::DeviceBackend> backend_;
     std::unique_ptr<ShaderCompiler> compiler_;
+    double shaderCompileMs_ = 0, shaderCreateMs_ = 0, pipelineCreateMs_ = 0;
     bool validation_ = false;
 };
 

@@ -8,6 +8,7 @@
 #include "facet/device.hpp"
 #include "facet/error.hpp"
 #include "facet/format.hpp"
+#include "facet/frames_in_flight.hpp"
 #include "facet/image.hpp"
 #include "facet/log.hpp"
 #include "facet/resources.hpp"
