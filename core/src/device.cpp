@@ -3,10 +3,13 @@
 #include "facet/detail/backend_interface.hpp"
 #include "facet/error.hpp"
 
+#include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
+#include <thread>
 
 namespace facet {
 namespace {
@@ -350,6 +353,40 @@ Shader Device::loadShader(const std::filesystem::path& file, const std::vector<S
         compiled = compiler_->compile(file, defines, shaderTarget());
     }
     return createShader(compiled);
+}
+
+std::vector<Shader> Device::loadShaders(const std::vector<ShaderRequest>& requests) {
+    std::vector<CompiledShader> compiled(requests.size());
+    std::vector<std::exception_ptr> failures(requests.size());
+    {
+        const ScopeTimer timer(shaderCompileMs_);
+        const size_t threads =
+            std::min<size_t>(requests.size(), std::max(1u, std::thread::hardware_concurrency()));
+        std::atomic<size_t> next{0};
+        auto work = [&](ShaderCompiler& compiler) {
+            for (size_t i = next++; i < requests.size(); i = next++) try {
+                    compiled[i] = compiler.compile(requests[i].file, requests[i].defines, shaderTarget());
+                } catch (...) {
+                    failures[i] = std::current_exception();
+                }
+        };
+        if (threads <= 1) {
+            work(*compiler_);
+        } else {
+            std::vector<std::thread> pool;
+            for (size_t t = 0; t < threads; ++t)
+                pool.emplace_back([&] {
+                    ShaderCompiler compiler(compiler_->options());
+                    work(compiler);
+                });
+            for (std::thread& t : pool) t.join();
+        }
+    }
+    for (const std::exception_ptr& failure : failures)
+        if (failure) std::rethrow_exception(failure);
+    std::vector<Shader> shaders;
+    for (const CompiledShader& c : compiled) shaders.push_back(createShader(c));
+    return shaders;
 }
 
 GraphicsPipeline Device::createGraphicsPipeline(const GraphicsPipelineDesc& desc) {

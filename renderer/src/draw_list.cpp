@@ -82,12 +82,22 @@ void DrawList::choosePipelines(const Scene& scene, ScenePipelines& pipelines,
         chosenShading_ == shading)
         return;
     static const Material kDefault;
-    std::map<const MaterialPipeline*, uint32_t> firstUse;
-    for (Batch& b : batches_) {
-        const Material& m = b.material >= 0 ? scene.materials[size_t(b.material)] : kDefault;
+    auto materialOf = [&](const Batch& b) -> const Material& {
+        return b.material >= 0 ? scene.materials[size_t(b.material)] : kDefault;
+    };
+    std::vector<MaterialVariant> variants;
+    for (const Batch& b : batches_) {
         const GpuPrimitive& p = *b.primitive;
-        const PrimitiveTraits traits{p.has(Tangent), p.has(Color), p.has(UV1)};
-        b.pipeline = &pipelines.material(selectVariant(m, traits, shading, lightCount));
+        variants.push_back(
+            selectVariant(materialOf(b), {p.has(Tangent), p.has(Color), p.has(UV1)}, shading, lightCount));
+    }
+    pipelines.prepare(variants); // every shader the scene needs, compiled in parallel
+    std::map<const MaterialPipeline*, uint32_t> firstUse;
+    for (size_t i = 0; i < batches_.size(); ++i) {
+        Batch& b = batches_[i];
+        const Material& m = materialOf(b);
+        const GpuPrimitive& p = *b.primitive;
+        b.pipeline = &pipelines.material(variants[i]);
         for (uint32_t s = 0; s < StreamCount; ++s)
             if ((b.pipeline->streams >> s & 1) && !p.has(Stream(s)))
                 fail(ErrorCode::InvalidArgument, "a primitive of material '" + m.name + "' lacks the " +

@@ -1,5 +1,7 @@
 #include "scene_pipelines.hpp"
 
+#include <algorithm>
+
 namespace facet::renderer::detail {
 namespace {
 
@@ -18,9 +20,27 @@ void ScenePipelines::setTargets(Format color, Format depth, uint32_t samples) {
     ++generation_;
 }
 
-const Shader& ScenePipelines::shader(const std::string& file, const std::vector<ShaderDefine>& defines) {
+std::string ScenePipelines::shaderKey(const std::string& file, const std::vector<ShaderDefine>& defines) {
     std::string key = file;
     for (const ShaderDefine& d : defines) key += "|" + d.name + "=" + d.value;
+    return key;
+}
+
+void ScenePipelines::prepare(const std::vector<MaterialVariant>& variants) {
+    std::vector<std::string> keys;
+    std::vector<Device::ShaderRequest> requests;
+    for (const MaterialVariant& v : variants) {
+        std::string key = shaderKey(v.type->shader, v.defines);
+        if (shaders_.count(key) || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+        keys.push_back(std::move(key));
+        requests.push_back({shaderDir_ / v.type->shader, v.defines});
+    }
+    std::vector<Shader> made = device_.loadShaders(requests);
+    for (size_t i = 0; i < made.size(); ++i) shaders_.emplace(keys[i], std::move(made[i]));
+}
+
+const Shader& ScenePipelines::shader(const std::string& file, const std::vector<ShaderDefine>& defines) {
+    const std::string key = shaderKey(file, defines);
     auto it = shaders_.find(key);
     if (it == shaders_.end())
         it = shaders_.emplace(key, device_.loadShader(shaderDir_ / file, defines)).first;

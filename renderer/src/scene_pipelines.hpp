@@ -36,10 +36,13 @@ public:
     // Bumped by every setTargets that dropped pipelines: a MaterialPipeline pointer older than it is gone.
     uint64_t generation() const { return generation_; }
 
+    // Compiles the shaders of these variants that are not made yet, in parallel (Device::loadShaders).
+    void prepare(const std::vector<MaterialVariant>& variants);
     const MaterialPipeline& material(const MaterialVariant& variant);
     const GraphicsPipeline& tonemap(ToneMapper mapper, Format output);
 
 private:
+    static std::string shaderKey(const std::string& file, const std::vector<ShaderDefine>& defines);
     const Shader& shader(const std::string& file, const std::vector<ShaderDefine>& defines);
 
     Device& device_;

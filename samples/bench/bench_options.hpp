@@ -16,7 +16,7 @@ struct Options {
     std::vector<uint32_t> objects; // the renderer section's object counts and the overhead section's draw counts
     bool noFragmentsOnly = false;  // the renderer and overhead sections' cases without fragments alone
     // The sections to run; none named on the command line runs every one.
-    bool accuracy = false, overhead = false, skip = false, compute = false, renderer = false;
+    bool accuracy = false, overhead = false, skip = false, compute = false, renderer = false, soak = false;
 };
 
 // Run time against error: DIR/results.csv, results-linear.csv, results.json, chart.png and images/.
@@ -29,5 +29,8 @@ void runCompute(const Options& options);
 void runSkip(const Options& options);
 // SceneRenderer's cost per object beside the RHI's per draw: DIR/renderer.csv and renderer.json.
 void runRenderer(const Options& options);
+// Windowed frames with frames in flight, resizes and scene reloads; fails when live objects or memory grow:
+// DIR/soak.csv. Needs a display (Xvfb).
+void runSoak(const Options& options);
 
 } // namespace facet::bench

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 using namespace facet;
@@ -214,4 +216,25 @@ CONFORMANCE_CASE("validation follows DeviceDesc, else FACET_VALIDATION, else the
 #else
     CHECK(Device::create(desc).validationEnabled()); // a debug build
 #endif
+}
+
+CONFORMANCE_CASE("loadShaders compiles several shaders at once and gives each its own reflection",
+                 "[device][shaders]") {
+    const std::string dir = FACET_TEST_SHADER_DIR;
+    const std::vector<Device::ShaderRequest> requests = {
+        {dir + "/solid.glsl", {}}, {dir + "/textured.glsl", {{"ARRAY"}}}, {dir + "/compute_fill.glsl", {}}};
+    const double compiledBefore = ctx.device.stats().shaderCompileMs;
+    const std::vector<Shader> shaders = ctx.device.loadShaders(requests);
+    REQUIRE(shaders.size() == 3);
+    for (size_t i = 0; i < shaders.size(); ++i)
+        CHECK(shaders[i].reflection() ==
+              ctx.shader(requests[i].file.filename().string(), requests[i].defines).reflection());
+    CHECK(ctx.device.stats().shaderCompileMs > compiledBefore);
+    // One broken source among good ones: its error, at its line, once every compile has finished.
+    const std::filesystem::path broken =
+        std::filesystem::temp_directory_path() / "facet-broken-parallel.glsl";
+    std::ofstream(broken) << "#shader vert\nvoid main() { gl_Position = vec4(missing); }\n";
+    REQUIRE_THROWS_WITH(ctx.device.loadShaders({{dir + "/solid.glsl", {}}, {broken, {}}}),
+                        Catch::Contains("facet-broken-parallel.glsl:2: error: 'missing'"));
+    std::filesystem::remove(broken);
 }

@@ -83,6 +83,14 @@ public:
     Shader createShader(const CompiledShader& compiled);
     // Compiles (or takes from the cache) a shader source for this device's backend.
     Shader loadShader(const std::filesystem::path& file, const std::vector<ShaderDefine>& defines = {});
+    struct ShaderRequest {
+        std::filesystem::path file;
+        std::vector<ShaderDefine> defines;
+    };
+    // The same for several shaders, compiled in parallel on up to one thread per core (each with a compiler
+    // of its own over the same disk cache), then created in order; the first failure is thrown once all are
+    // done.
+    std::vector<Shader> loadShaders(const std::vector<ShaderRequest>& requests);
     GraphicsPipeline createGraphicsPipeline(const GraphicsPipelineDesc& desc);
     ComputePipeline createComputePipeline(const ComputePipelineDesc& desc);
     CommandList createCommandList(const std::string& name = {});

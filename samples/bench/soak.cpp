@@ -1,0 +1,126 @@
+// The soak section of facet-bench: many windowed frames with frames in flight, window resizes and scene
+// reloads, watching what a long session must keep flat: live GPU objects, the process's resident memory, and
+// the bytes a frame uploads.
+#include "bench_options.hpp"
+#include "facet/renderer/default_scene.hpp"
+#include "facet/renderer/scene_renderer.hpp"
+#include "sample_support.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <unistd.h>
+
+namespace facet::bench {
+namespace {
+
+using namespace facet::renderer;
+
+// Resident set size in KiB (/proc/self/statm counts pages).
+uint64_t residentKib() {
+    std::ifstream statm("/proc/self/statm");
+    uint64_t size = 0, resident = 0;
+    statm >> size >> resident;
+    return resident * uint64_t(sysconf(_SC_PAGESIZE)) / 1024;
+}
+
+struct Checkpoint {
+    uint32_t frame;
+    uint32_t liveObjects;
+    uint64_t residentKib;
+};
+
+// Frames of the default scene in a window; every `resizeEvery` frames the window changes size (so the
+// swapchain and the renderer's targets are made again), every `reloadEvery` the scene is handed to the
+// renderer anew.
+std::vector<Checkpoint> soak(Backend backend, uint32_t frames, uint32_t framesInFlight,
+                             uint32_t reportEvery) {
+    constexpr uint32_t kResizeEvery = 50, kReloadEvery = 500;
+    samples::Window window(backend, 320, 180, "facet-bench soak");
+    DeviceDesc desc;
+    desc.backend = backend;
+    desc.window = window.handle();
+    desc.vsync = false;
+    Device device = Device::create(desc);
+    std::vector<Checkpoint> checkpoints;
+    {
+        Scene scene = makeDefaultScene();
+        SceneRenderer renderer(device, samples::shaderDir());
+        renderer.setScene(scene);
+        FramesInFlight lists(device, framesInFlight, "soak frame");
+        RenderSettings settings;
+        settings.msaa = 1;
+        const auto start = std::chrono::steady_clock::now();
+        for (uint32_t f = 1; f <= frames; ++f) {
+            window.pollEvents();
+            if (f % kResizeEvery == 0) {
+                window.resize(f / kResizeEvery % 2 ? 352 : 320, f / kResizeEvery % 2 ? 198 : 180);
+                window.pollEvents();
+            }
+            if (f % kReloadEvery == 0) {
+                device.waitIdle(); // the renderer's resources of the old scene may still be in flight
+                scene = makeDefaultScene();
+                renderer.setScene(scene);
+            }
+            Texture& target = device.acquireSwapchainTexture();
+            CommandList& commands = lists.next();
+            const View view = frameBounds(scene.worldBounds(), float(target.width()) / float(target.height()),
+                                          0.6f + 0.002f * float(f));
+            renderer.render(commands, target, view, settings);
+            device.submit(commands);
+            device.present();
+            if (f % reportEvery == 0) {
+                const Checkpoint c{f, device.stats().totalLiveObjects(), residentKib()};
+                checkpoints.push_back(c);
+                const double seconds =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                std::printf(
+                    "facet-bench: soak %-6s frame %6u  %5.1f s  live objects %4u  resident %7llu KiB\n",
+                    toString(backend), f, seconds, c.liveObjects,
+                    static_cast<unsigned long long>(c.residentKib));
+                std::fflush(stdout);
+            }
+        }
+        device.waitIdle();
+    }
+    return checkpoints;
+}
+
+} // namespace
+
+void runSoak(const Options& o) {
+    if (!samples::displayAvailable())
+        fail(ErrorCode::BackendUnavailable,
+             "--soak draws into a window and needs an X display (run it under Xvfb)");
+    // The full run: 10,000 frames with a report every 1,000; --quick: 600 frames, a report every 100.
+    const uint32_t frames = o.quick ? 600 : 10000, reportEvery = o.quick ? 100 : 1000;
+    std::filesystem::create_directories(o.out);
+    std::ofstream csv(o.out / "soak.csv");
+    csv << "backend,frame,live_objects,resident_kib\n";
+    bool grew = false;
+    for (Backend backend : o.backends) {
+        const std::vector<Checkpoint> c = soak(backend, frames, 2, reportEvery);
+        for (const Checkpoint& p : c)
+            csv << toString(backend) << ',' << p.frame << ',' << p.liveObjects << ',' << p.residentKib
+                << '\n';
+        // After the first two reports (caches, pipelines and allocator pools filling), nothing may grow: live
+        // objects not at all, resident memory by at most 2% of the second report's figure.
+        for (size_t i = 2; i < c.size(); ++i) {
+            if (c[i].liveObjects != c[1].liveObjects) {
+                std::printf("facet-bench: soak %s: live objects went from %u to %u by frame %u\n",
+                            toString(backend), c[1].liveObjects, c[i].liveObjects, c[i].frame);
+                grew = true;
+            }
+            if (c[i].residentKib > c[1].residentKib + c[1].residentKib / 50) {
+                std::printf("facet-bench: soak %s: resident memory grew from %llu to %llu KiB by frame %u\n",
+                            toString(backend), static_cast<unsigned long long>(c[1].residentKib),
+                            static_cast<unsigned long long>(c[i].residentKib), c[i].frame);
+                grew = true;
+            }
+        }
+    }
+    if (grew) fail(ErrorCode::DeviceFailure, "soak: something grew over the run (see above)");
+    std::printf("facet-bench: soak flat; wrote %s/soak.csv\n", o.out.c_str());
+}
+
+} // namespace facet::bench
