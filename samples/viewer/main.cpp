@@ -97,9 +97,9 @@ facet::renderer::View viewFor(const facet::renderer::Scene& scene, const Options
 
 // What the renderer skipped, in the last frame.
 void printCounters(const facet::renderer::FrameStats& s) {
-    std::printf("facet-viewer: %u of %u primitives drawn (%u culled), %u of %u binds issued, %llu bytes "
-                "uploaded\n",
-                s.draws, s.submitted, s.culled, s.bindsIssued, s.bindsRequested,
+    std::printf("facet-viewer: %u of %u primitives drawn (%u culled) in %u draws, %u of %u binds issued, %llu "
+                "bytes uploaded\n",
+                s.instances, s.submitted, s.culled, s.draws, s.bindsIssued, s.bindsRequested,
                 static_cast<unsigned long long>(s.bytesUploaded));
 }
 
