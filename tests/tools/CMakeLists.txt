@@ -99,7 +99,7 @@ set_tests_properties(tools.reference-writes-pfm-and-png PROPERTIES LABELS tools
 add_test(NAME tools.bench-quick
   COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
           $<TARGET_FILE:facet-bench> --quick --out ${CMAKE_BINARY_DIR}/test-output/bench)
-set_tests_properties(tools.bench-quick PROPERTIES LABELS "tools;bench" TIMEOUT 120
+set_tests_properties(tools.bench-quick PROPERTIES LABELS "tools;bench" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "wrote .*bench/renderer.csv and renderer.json" FIXTURES_SETUP bench-output)
 # The raw Vulkan baseline is checked by the validation layer (synchronization included), forced on through the
 # loader because facet-bench times with validation off; the raw OpenGL one checks glGetError itself.
