@@ -62,6 +62,27 @@ View crowdView() {
     return v;
 }
 
+// A validated device of the backend, a renderer holding `scene`, and a 96x64 sRGB output.
+struct Harness {
+    Device device;
+    SceneRenderer renderer;
+    Texture output;
+    Harness(Backend backend, const Scene& scene)
+        : device(Device::create([&] {
+              DeviceDesc d = test::testDeviceDesc();
+              d.backend = backend;
+              return d;
+          }())),
+          renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders"),
+          output(device.createTexture({.format = Format::RGBA8_SRGB,
+                                       .width = 96,
+                                       .height = 64,
+                                       .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                       .name = "output"})) {
+        renderer.setScene(scene);
+    }
+};
+
 double psnr(const TextureData& a, const TextureData& b) {
     REQUIRE(a.bytes.size() == b.bytes.size());
     double squared = 0;
@@ -85,17 +106,8 @@ TEST_CASE("instanced draws give the pixels of one draw per instance, and the cou
     const uint32_t culled = primitives - (kColumns * kRows - visiblePairs) - 2 * visiblePairs;
     for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
         INFO(toString(backend));
-        DeviceDesc desc = test::testDeviceDesc();
-        desc.backend = backend;
-        Device device = Device::create(desc);
-        SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
-        renderer.setScene(scene);
-        Texture output =
-            device.createTexture({.format = Format::RGBA8_SRGB,
-                                  .width = 96,
-                                  .height = 64,
-                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
-                                  .name = "output"});
+        Harness h(backend, scene);
+        auto& [device, renderer, output] = h;
         RenderSettings settings;
         settings.msaa = 4;
         auto frame = [&](bool instancing) {
@@ -130,18 +142,9 @@ TEST_CASE("GPU culling draws the CPU's visible set and the same pixels", "[rende
     const Scene scene = crowd();
     for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
         INFO(toString(backend));
-        DeviceDesc desc = test::testDeviceDesc();
-        desc.backend = backend;
-        Device device = Device::create(desc);
+        Harness h(backend, scene);
+        auto& [device, renderer, output] = h;
         REQUIRE(device.capabilities().indirectFirstInstance);
-        SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
-        renderer.setScene(scene);
-        Texture output =
-            device.createTexture({.format = Format::RGBA8_SRGB,
-                                  .width = 96,
-                                  .height = 64,
-                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
-                                  .name = "output"});
         // Turned so that the view's edges cut through the crowd: some records straddle them.
         View view = crowdView();
         view.view = glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(0, 1, 0)) * view.view;
