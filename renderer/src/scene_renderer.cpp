@@ -165,6 +165,7 @@ struct SceneRenderer::Impl {
             while (first < ids.size() && ids[first] == instanceShadow[first]) ++first;
             while (last > first && ids[last - 1] == instanceShadow[last - 1]) --last;
         }
+        if (first == last && instanceShadow.size() == ids.size()) return; // unchanged: no copy either
         if (first < last)
             instances.upload(ids.data() + first, (last - first) * sizeof(uint32_t), first * sizeof(uint32_t));
         instanceShadow.assign(ids.begin(), ids.end());
