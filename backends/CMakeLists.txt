@@ -7,6 +7,7 @@ add_library(facet STATIC
   vulkan/vk_memory.cpp
   vulkan/vk_objects.cpp
   vulkan/vk_swapchain.cpp
+  vulkan/vk_sync.cpp
   opengl/gl_command_list.cpp
   opengl/gl_context_egl.cpp
   opengl/gl_context_glfw.cpp

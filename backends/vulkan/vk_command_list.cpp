@@ -4,6 +4,7 @@
 #include "vk_common.hpp"
 #include "vk_device.hpp"
 #include "vk_objects.hpp"
+#include "vk_sync.hpp"
 
 #include <bit>
 #include <cstring>
@@ -99,7 +100,8 @@ void VKCommandList::begin() {
     info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     check(vkBeginCommandBuffer(commands_, &info), "vkBeginCommandBuffer");
     // Orders this list after everything submitted before it. Within the list, transfers and render passes
-    // end with full barriers, and the hazards of everything else get the barriers Facet's tracking places.
+    // move the images they touch out of their resting layouts and back (vk_sync.hpp), and the hazards of
+    // dispatches and storage writes get the barriers Facet's tracking places.
     fullBarrier(commands_);
     recording_ = true;
     device_.commandListOpened();
@@ -169,20 +171,32 @@ VkDescriptorSet VKCommandList::allocateSet(VkDescriptorSetLayout layout) {
     }
 }
 
+VkImageLayout VKCommandList::attach(const Texture& texture, uint32_t mip, uint32_t layer, ImageUse use) {
+    const TextureDesc& desc = texture.desc();
+    const VkImage image = vkTexture(texture.object()).image();
+    const VkImageSubresourceRange range = levelRange(desc, mip, layer);
+    passBarriers_.toUse(image, desc, use, range);
+    // The states, not the texture: it may be destroyed before the pass ends (its image lives on until then).
+    passAttachments_[passAttachmentCount_++] = {image, imageState(desc, use),
+                                                imageState(desc, ImageUse::Resting), range};
+    return imageState(desc, use).layout;
+}
+
 void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
     std::array<VkRenderingAttachmentInfo, kMaxColorAttachments> colors{};
     uint32_t colorCount = 0;
+    passAttachmentCount_ = 0;
     for (const ColorAttachment& c : pass.colors) {
         VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
         a.imageView = vkTexture(c.texture->object()).attachmentView(c.mip, c.layer);
-        a.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
+        a.imageLayout = attach(*c.texture, c.mip, c.layer, ImageUse::ColorAttachment);
         a.loadOp = loadOp(c.load);
         a.storeOp = storeOp(c.store);
         std::memcpy(a.clearValue.color.float32, c.clearColor.data(), sizeof(float) * 4);
         if (c.resolveTarget) {
             a.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
             a.resolveImageView = vkTexture(c.resolveTarget->object()).attachmentView(0, 0);
-            a.resolveImageLayout = VK_IMAGE_LAYOUT_GENERAL;
+            a.resolveImageLayout = attach(*c.resolveTarget, 0, 0, ImageUse::ColorAttachment);
         }
         colors[colorCount++] = a;
     }
@@ -192,7 +206,8 @@ void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
     if (hasDepth) {
         depth.imageView =
             vkTexture(pass.depth.texture->object()).attachmentView(pass.depth.mip, pass.depth.layer);
-        depth.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
+        depth.imageLayout =
+            attach(*pass.depth.texture, pass.depth.mip, pass.depth.layer, ImageUse::DepthAttachment);
         depth.loadOp = loadOp(pass.depth.load);
         depth.storeOp = storeOp(pass.depth.store);
         depth.clearValue.depthStencil = {pass.depth.clearDepth, pass.depth.clearStencil};
@@ -208,6 +223,7 @@ void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
     info.pColorAttachments = colors.data();
     info.pDepthAttachment = hasDepth ? &depth : nullptr;
     info.pStencilAttachment = hasStencil ? &depth : nullptr;
+    passBarriers_.record(commands_);
     vkCmdBeginRendering(commands_, &info);
     const VkViewport viewport = flipped(0, 0, float(passWidth_), float(passHeight_), 0, 1);
     vkCmdSetViewport(commands_, 0, 1, &viewport);
@@ -220,7 +236,15 @@ void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
 
 void VKCommandList::endRenderPass() {
     vkCmdEndRendering(commands_);
-    fullBarrier(commands_);
+    for (uint32_t i = 0; i < passAttachmentCount_; ++i) {
+        const PassAttachment& a = passAttachments_[i];
+        passBarriers_.between(a.image, a.range, a.used, a.resting);
+    }
+    passAttachmentCount_ = 0;
+    // What the pass's shaders read (untracked: Facet tracks a resource from its first write) must be read
+    // before later commands write it, and what they stored must be visible to what follows.
+    passBarriers_.afterShaders();
+    passBarriers_.record(commands_);
 }
 
 void VKCommandList::setViewport(const Viewport& v) {
@@ -238,21 +262,24 @@ void VKCommandList::clearTexture(detail::TextureObject& texture, const std::arra
     const TextureDesc& d = texture.desc();
     const VkImage image = vkTexture(texture).image();
     // A 3D image's level is cleared whole: its slices are not layers (CommandList::clearTexture says so).
-    const bool volume = d.type == TextureType::Texture3D;
-    const VkImageSubresourceRange range{aspectsOf(d.format), mip, 1, volume ? 0 : layer, 1};
-    fullBarrier(commands_);
+    const VkImageSubresourceRange range = levelRange(d, mip, layer);
+    const VkImageLayout layout = imageState(d, ImageUse::TransferDst).layout;
+    Barriers barriers;
+    barriers.toUse(image, d, ImageUse::TransferDst, range);
+    barriers.record(commands_);
     if (isDepthFormat(d.format)) {
         const VkClearDepthStencilValue clear{value[0], uint32_t(value[1]) & 0xff};
-        vkCmdClearDepthStencilImage(commands_, image, VK_IMAGE_LAYOUT_GENERAL, &clear, 1, &range);
+        vkCmdClearDepthStencilImage(commands_, image, layout, &clear, 1, &range);
     } else {
         VkClearColorValue clear{};
         if (formatInfo(d.format).isInteger)
             for (size_t c = 0; c < 4; ++c) clear.uint32[c] = uint32_t(value[c]);
         else
             std::memcpy(clear.float32, value.data(), sizeof clear.float32);
-        vkCmdClearColorImage(commands_, image, VK_IMAGE_LAYOUT_GENERAL, &clear, 1, &range);
+        vkCmdClearColorImage(commands_, image, layout, &clear, 1, &range);
     }
-    fullBarrier(commands_);
+    barriers.toRest(image, d, ImageUse::TransferDst, range);
+    barriers.record(commands_);
 }
 
 void VKCommandList::setScissor(const Rect& s) {
@@ -312,7 +339,7 @@ void VKCommandList::bindTexture(uint32_t set, uint32_t binding, const detail::Te
                                 const detail::SamplerObject& sampler) {
     VkDescriptorImageInfo& bound = textures_[set][binding];
     const VkDescriptorImageInfo next{static_cast<const VKSampler&>(sampler).handle(),
-                                     vkTexture(texture).sampledView(), VK_IMAGE_LAYOUT_GENERAL};
+                                     vkTexture(texture).sampledView(), vkTexture(texture).restingLayout()};
     if (bound.sampler == next.sampler && bound.imageView == next.imageView) return;
     bound = next;
     setsChanged(set);
@@ -521,9 +548,12 @@ void VKCommandList::barrier(const detail::Barrier& b) {
 }
 
 void VKCommandList::fillBuffer(detail::BufferObject& buffer, uint64_t offset, uint64_t size, uint32_t value) {
-    fullBarrier(commands_);
+    Barriers barriers;
+    barriers.beforeBufferTransfer();
+    barriers.record(commands_);
     vkCmdFillBuffer(commands_, vkBuffer(buffer).handle(), offset, size, value);
-    fullBarrier(commands_);
+    barriers.afterBufferTransfer();
+    barriers.record(commands_);
 }
 
 void VKCommandList::pushDebugGroup(const std::string& label) {
@@ -538,35 +568,58 @@ void VKCommandList::insertDebugLabel(const std::string& label) {
 
 void VKCommandList::copyBuffer(const detail::BufferObject& src, uint64_t srcOffset, detail::BufferObject& dst,
                                uint64_t dstOffset, uint64_t size) {
-    fullBarrier(commands_);
+    Barriers barriers;
+    barriers.beforeBufferTransfer();
+    barriers.record(commands_);
     const VkBufferCopy region{srcOffset, dstOffset, size};
     vkCmdCopyBuffer(commands_, vkBuffer(src).handle(), vkBuffer(dst).handle(), 1, &region);
-    fullBarrier(commands_);
+    barriers.afterBufferTransfer();
+    barriers.record(commands_);
 }
 
 void VKCommandList::copyBufferToTexture(const detail::BufferObject& src, uint64_t srcOffset,
                                         detail::TextureObject& dst, uint32_t mip, uint32_t layer) {
-    fullBarrier(commands_);
+    const VkImage image = vkTexture(dst).image();
+    const VkImageSubresourceRange range = levelRange(dst.desc(), mip, layer);
+    Barriers barriers;
+    barriers.beforeBufferTransfer();
+    barriers.toUse(image, dst.desc(), ImageUse::TransferDst, range);
+    barriers.record(commands_);
     const VkBufferImageCopy region =
         bufferRegion(dst.desc(), mip, layer, VK_IMAGE_ASPECT_COLOR_BIT, srcOffset);
-    vkCmdCopyBufferToImage(commands_, vkBuffer(src).handle(), vkTexture(dst).image(), VK_IMAGE_LAYOUT_GENERAL,
-                           1, &region);
-    fullBarrier(commands_);
+    vkCmdCopyBufferToImage(commands_, vkBuffer(src).handle(), image,
+                           imageState(dst.desc(), ImageUse::TransferDst).layout, 1, &region);
+    barriers.afterBufferTransfer();
+    barriers.toRest(image, dst.desc(), ImageUse::TransferDst, range);
+    barriers.record(commands_);
 }
 
 void VKCommandList::copyTextureToBuffer(const detail::TextureObject& src, uint32_t mip, uint32_t layer,
                                         detail::BufferObject& dst, uint64_t dstOffset) {
-    fullBarrier(commands_);
+    const VkImage image = vkTexture(src).image();
+    const VkImageSubresourceRange range = levelRange(src.desc(), mip, layer);
+    Barriers barriers;
+    barriers.beforeBufferTransfer();
+    barriers.toUse(image, src.desc(), ImageUse::TransferSrc, range);
+    barriers.record(commands_);
     const VkBufferImageCopy region =
         bufferRegion(src.desc(), mip, layer, VK_IMAGE_ASPECT_COLOR_BIT, dstOffset);
-    vkCmdCopyImageToBuffer(commands_, vkTexture(src).image(), VK_IMAGE_LAYOUT_GENERAL, vkBuffer(dst).handle(),
-                           1, &region);
-    fullBarrier(commands_);
+    vkCmdCopyImageToBuffer(commands_, image, imageState(src.desc(), ImageUse::TransferSrc).layout,
+                           vkBuffer(dst).handle(), 1, &region);
+    barriers.afterBufferTransfer();
+    barriers.toRest(image, src.desc(), ImageUse::TransferSrc, range);
+    barriers.record(commands_);
 }
 
 void VKCommandList::copyTexture(const detail::TextureObject& src, uint32_t srcMip, uint32_t srcLayer,
                                 detail::TextureObject& dst, uint32_t dstMip, uint32_t dstLayer) {
-    fullBarrier(commands_);
+    const VkImage sourceImage = vkTexture(src).image(), targetImage = vkTexture(dst).image();
+    const VkImageSubresourceRange srcRange = levelRange(src.desc(), srcMip, srcLayer);
+    const VkImageSubresourceRange dstRange = levelRange(dst.desc(), dstMip, dstLayer);
+    Barriers barriers;
+    barriers.toUse(sourceImage, src.desc(), ImageUse::TransferSrc, srcRange);
+    barriers.toUse(targetImage, dst.desc(), ImageUse::TransferDst, dstRange);
+    barriers.record(commands_);
     const LevelRegion from = levelRegion(src.desc(), srcMip, srcLayer, aspectsOf(src.desc().format));
     const LevelRegion to = levelRegion(dst.desc(), dstMip, dstLayer, aspectsOf(dst.desc().format));
     VkImageCopy region{};
@@ -575,9 +628,11 @@ void VKCommandList::copyTexture(const detail::TextureObject& src, uint32_t srcMi
     region.dstSubresource = to.subresource;
     region.dstOffset = to.offset;
     region.extent = from.extent;
-    vkCmdCopyImage(commands_, vkTexture(src).image(), VK_IMAGE_LAYOUT_GENERAL, vkTexture(dst).image(),
-                   VK_IMAGE_LAYOUT_GENERAL, 1, &region);
-    fullBarrier(commands_);
+    vkCmdCopyImage(commands_, sourceImage, imageState(src.desc(), ImageUse::TransferSrc).layout, targetImage,
+                   imageState(dst.desc(), ImageUse::TransferDst).layout, 1, &region);
+    barriers.toRest(sourceImage, src.desc(), ImageUse::TransferSrc, srcRange);
+    barriers.toRest(targetImage, dst.desc(), ImageUse::TransferDst, dstRange);
+    barriers.record(commands_);
 }
 
 void VKCommandList::generateMips(detail::TextureObject& texture) {
@@ -595,17 +650,30 @@ void VKCommandList::generateMips(detail::TextureObject& texture) {
         return VkOffset3D{int32_t(mipExtent(d.width, mip)), int32_t(mipExtent(d.height, mip)),
                           d.type == TextureType::Texture3D ? int32_t(mipExtent(d.depth, mip)) : 1};
     };
+    auto levels = [](uint32_t first, uint32_t count) {
+        return VkImageSubresourceRange{VK_IMAGE_ASPECT_COLOR_BIT, first, count, 0, VK_REMAINING_ARRAY_LAYERS};
+    };
+    const ImageState source = imageState(d, ImageUse::TransferSrc);
+    const ImageState destination = imageState(d, ImageUse::TransferDst);
+    const ImageState resting = imageState(d, ImageUse::Resting);
+    // Every level starts as a destination; each becomes the source of the next once it is written.
+    Barriers barriers;
+    barriers.toUse(image, d, ImageUse::TransferDst, levels(0, d.mipLevels));
+    barriers.record(commands_);
     for (uint32_t mip = 1; mip < d.mipLevels; ++mip) {
-        fullBarrier(commands_);
+        barriers.between(image, levels(mip - 1, 1), destination, source);
+        barriers.record(commands_);
         VkImageBlit blit{};
         blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip - 1, 0, d.layers};
         blit.srcOffsets[1] = corner(mip - 1);
         blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 0, d.layers};
         blit.dstOffsets[1] = corner(mip);
-        vkCmdBlitImage(commands_, image, VK_IMAGE_LAYOUT_GENERAL, image, VK_IMAGE_LAYOUT_GENERAL, 1, &blit,
+        vkCmdBlitImage(commands_, image, source.layout, image, destination.layout, 1, &blit,
                        VK_FILTER_LINEAR);
     }
-    fullBarrier(commands_);
+    barriers.between(image, levels(0, d.mipLevels - 1), source, resting);
+    barriers.between(image, levels(d.mipLevels - 1, 1), destination, resting);
+    barriers.record(commands_);
 }
 
 void VKCommandList::beginTimer(detail::GpuTimerObject& timer) {

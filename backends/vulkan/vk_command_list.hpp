@@ -3,6 +3,7 @@
 #pragma once
 
 #include "facet/detail/backend_interface.hpp"
+#include "vk_sync.hpp"
 
 #include <array>
 #include <vector>
@@ -36,6 +37,9 @@ private:
     void bindPipelineAt(BindPoint point, VkPipeline pipeline, const VKShader& shader);
     void setsChanged(uint32_t set);
     VkDescriptorSet allocateSet(VkDescriptorSetLayout layout);
+    // Moves one attachment of the pass being begun to `use` and remembers it for the pass's end; returns the
+    // layout it is in.
+    VkImageLayout attach(const Texture& texture, uint32_t mip, uint32_t layer, ImageUse use);
 
     VKDevice& device_;
     VkCommandBuffer commands_ = VK_NULL_HANDLE;
@@ -78,6 +82,14 @@ private:
     std::array<std::byte, kMaxPushConstantBytes> pushData_{};
     std::array<bool, kBindPoints> pushDirty_{};
     uint32_t passWidth_ = 0, passHeight_ = 0;
+    struct PassAttachment {
+        VkImage image = VK_NULL_HANDLE;
+        ImageState used, resting;
+        VkImageSubresourceRange range{};
+    };
+    std::array<PassAttachment, 2 * kMaxColorAttachments + 1> passAttachments_{};
+    uint32_t passAttachmentCount_ = 0;
+    Barriers passBarriers_;
     uint32_t stencilReference_ = 0;
     bool stencilDirty_ = true;
 };

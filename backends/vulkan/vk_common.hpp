@@ -26,8 +26,8 @@ VkImageViewType vkViewType(TextureType type);
 VkPrimitiveTopology vkTopology(PrimitiveTopology topology);
 VkSampleCountFlagBits vkSamples(uint32_t samples);
 
-// A full memory barrier between everything before and everything after on the queue. Facet keeps every image
-// in VK_IMAGE_LAYOUT_GENERAL, so ordering is all that transfers and passes need.
+// A full memory barrier between everything before and everything after on the queue: what opens a command
+// list, whose first commands may touch anything the lists submitted before it wrote.
 void fullBarrier(VkCommandBuffer commands);
 // A layout change of every mip level and layer of `image`, ordered after everything before on the queue.
 void transitionLayout(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspects, VkImageLayout from,

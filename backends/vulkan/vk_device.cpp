@@ -6,6 +6,7 @@
 #include "vk_common.hpp"
 #include "vk_objects.hpp"
 #include "vk_swapchain.hpp"
+#include "vk_sync.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -646,7 +647,13 @@ std::unique_ptr<detail::TextureObject> VKDevice::cloneTexture(const detail::Text
     desc.name = source.name() + " (copy)";
     auto copy = std::make_unique<VKTexture>(*this, desc);
     const VkImage src = static_cast<const VKTexture&>(source).image(), dst = copy->image();
+    const VkImageSubresourceRange whole{aspectsOf(desc.format), 0, VK_REMAINING_MIP_LEVELS, 0,
+                                        VK_REMAINING_ARRAY_LAYERS};
     submitImmediate([&](VkCommandBuffer cb) {
+        Barriers barriers;
+        barriers.toUse(src, desc, ImageUse::TransferSrc, whole);
+        barriers.toUse(dst, desc, ImageUse::TransferDst, whole);
+        barriers.record(cb);
         std::vector<VkImageCopy> regions;
         const bool volume = desc.type == TextureType::Texture3D;
         for (uint32_t mip = 0; mip < desc.mipLevels; ++mip) {
@@ -657,8 +664,12 @@ std::unique_ptr<detail::TextureObject> VKDevice::cloneTexture(const detail::Text
                         volume ? mipExtent(desc.depth, mip) : 1};
             regions.push_back(r);
         }
-        vkCmdCopyImage(cb, src, VK_IMAGE_LAYOUT_GENERAL, dst, VK_IMAGE_LAYOUT_GENERAL,
-                       static_cast<uint32_t>(regions.size()), regions.data());
+        vkCmdCopyImage(cb, src, imageState(desc, ImageUse::TransferSrc).layout, dst,
+                       imageState(desc, ImageUse::TransferDst).layout, static_cast<uint32_t>(regions.size()),
+                       regions.data());
+        barriers.toRest(src, desc, ImageUse::TransferSrc, whole);
+        barriers.toRest(dst, desc, ImageUse::TransferDst, whole);
+        barriers.record(cb);
     });
     return copy;
 }

@@ -3,6 +3,7 @@
 #include "facet/error.hpp"
 #include "vk_common.hpp"
 #include "vk_device.hpp"
+#include "vk_sync.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -111,7 +112,8 @@ void VKBuffer::read(uint64_t offset, void* out, uint64_t size) const {
 // ---- VKTexture
 
 VKTexture::VKTexture(VKDevice& device, const TextureDesc& desc)
-    : TextureObject(device, desc), vkDevice_(device) {
+    : TextureObject(device, desc), vkDevice_(device),
+      restingLayout_(imageState(desc, ImageUse::Resting).layout) {
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     const bool volume = desc.type == TextureType::Texture3D;
     info.imageType = volume ? VK_IMAGE_TYPE_3D : VK_IMAGE_TYPE_2D;
@@ -151,16 +153,17 @@ VKTexture::VKTexture(VKDevice& device, const TextureDesc& desc)
         throw;
     }
     device.name(VK_OBJECT_TYPE_IMAGE, reinterpret_cast<uint64_t>(image_), name());
-    // Facet keeps every image in the general layout for its whole life.
     const VkImage image = image_;
     const VkImageAspectFlags aspects = aspectsOf(desc.format);
+    const VkImageLayout resting = restingLayout_;
     device.submitImmediate([&](VkCommandBuffer cb) {
-        transitionLayout(cb, image, aspects, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL);
+        transitionLayout(cb, image, aspects, VK_IMAGE_LAYOUT_UNDEFINED, resting);
     });
 }
 
 VKTexture::VKTexture(VKDevice& device, const TextureDesc& desc, VkImage swapchainImage)
-    : TextureObject(device, desc), vkDevice_(device), image_(swapchainImage), ownsImage_(false) {}
+    : TextureObject(device, desc), vkDevice_(device), image_(swapchainImage), ownsImage_(false),
+      restingLayout_(imageState(desc, ImageUse::Resting).layout) {}
 
 void VKTexture::createViews() {
     if (!hasAny(desc().usage, TextureUsage::Sampled)) return;
@@ -228,8 +231,14 @@ void VKTexture::upload(uint32_t mip, uint32_t layer, const void* data, uint64_t 
     const VkBufferImageCopy region =
         bufferRegion(desc(), mip, layer,
                      isDepthFormat(desc().format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT);
+    const VkImageSubresourceRange range = levelRange(desc(), mip, layer);
     vkDevice_.submitImmediate([&](VkCommandBuffer cb) {
-        vkCmdCopyBufferToImage(cb, src, dst, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+        Barriers barriers;
+        barriers.toUse(dst, desc(), ImageUse::TransferDst, range);
+        barriers.record(cb);
+        vkCmdCopyBufferToImage(cb, src, dst, imageState(desc(), ImageUse::TransferDst).layout, 1, &region);
+        barriers.toRest(dst, desc(), ImageUse::TransferDst, range);
+        barriers.record(cb);
     });
 }
 
@@ -257,9 +266,15 @@ TextureData VKTexture::read(uint32_t mip, uint32_t layer) const {
                                        isDepthFormat(desc().format) ? VK_IMAGE_ASPECT_DEPTH_BIT
                                                                     : VK_IMAGE_ASPECT_COLOR_BIT));
     }
+    const VkImageSubresourceRange range = levelRange(desc(), mip, layer);
     const uint64_t serial = vkDevice_.submitImmediate([&](VkCommandBuffer cb) {
-        vkCmdCopyImageToBuffer(cb, src, VK_IMAGE_LAYOUT_GENERAL, dst, static_cast<uint32_t>(regions.size()),
-                               regions.data());
+        Barriers barriers;
+        barriers.toUse(src, desc(), ImageUse::TransferSrc, range);
+        barriers.record(cb);
+        vkCmdCopyImageToBuffer(cb, src, imageState(desc(), ImageUse::TransferSrc).layout, dst,
+                               static_cast<uint32_t>(regions.size()), regions.data());
+        barriers.toRest(src, desc(), ImageUse::TransferSrc, range);
+        barriers.record(cb);
     });
     vkDevice_.waitForSerial(serial);
     data.bytes.resize(bytes);

@@ -39,6 +39,8 @@ public:
     TextureData read(uint32_t mip, uint32_t layer) const override;
     VkImage image() const noexcept { return image_; }
     VkImageView sampledView() const noexcept { return sampledView_; }
+    // The layout between commands (vk_sync.hpp): what a descriptor of this image names.
+    VkImageLayout restingLayout() const noexcept { return restingLayout_; }
     // A view of one mip level of one layer, made on first use.
     VkImageView attachmentView(uint32_t mip, uint32_t layer) const;
     // A view of one mip level with every layer, for storage access; made on first use.
@@ -50,6 +52,7 @@ private:
     VKDevice& vkDevice_;
     VkImage image_ = VK_NULL_HANDLE;
     bool ownsImage_ = true;
+    VkImageLayout restingLayout_;
     Allocation allocation_;
     VkImageView sampledView_ = VK_NULL_HANDLE;
     mutable std::map<std::pair<uint32_t, uint32_t>, VkImageView> attachmentViews_;

@@ -142,10 +142,10 @@ Texture& Swapchain::acquire() {
         outOfDate_ = result == VK_SUBOPTIMAL_KHR;
         check(vkWaitForFences(device_.handle(), 1, &acquired_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
         vkResetFences(device_.handle(), 1, &acquired_);
-        const VkImage image = static_cast<const VKTexture&>(images_[current_].object()).image();
+        const auto& texture = static_cast<const VKTexture&>(images_[current_].object());
         device_.submitImmediate([&](VkCommandBuffer cb) {
-            transitionLayout(cb, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                             VK_IMAGE_LAYOUT_GENERAL);
+            transitionLayout(cb, texture.image(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                             texture.restingLayout());
         });
         return images_[current_];
     }
@@ -154,12 +154,12 @@ Texture& Swapchain::acquire() {
 
 void Swapchain::present() {
     if (current_ == ~0u) fail(ErrorCode::InvalidUsage, "present before acquireSwapchainTexture");
-    const VkImage image = static_cast<const VKTexture&>(images_[current_].object()).image();
+    const auto& texture = static_cast<const VKTexture&>(images_[current_].object());
     VkCommandBuffer cb = device_.allocateCommandBuffer();
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     vkBeginCommandBuffer(cb, &begin);
-    transitionLayout(cb, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
+    transitionLayout(cb, texture.image(), VK_IMAGE_ASPECT_COLOR_BIT, texture.restingLayout(),
                      VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
     vkEndCommandBuffer(cb);
     device_.submitCommands(cb, {}, {rendered_[current_]});
