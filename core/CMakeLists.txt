@@ -5,6 +5,7 @@ pkg_check_modules(SPIRV_CROSS_C REQUIRED spirv-cross-c-shared)
 add_library(facet_core STATIC
   src/backend.cpp
   src/backend_objects.cpp
+  src/cache_file.cpp
   src/capabilities.cpp
   src/command_list.cpp
   src/descriptions.cpp

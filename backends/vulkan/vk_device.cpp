@@ -1,5 +1,6 @@
 #include "vk_device.hpp"
 
+#include "facet/detail/cache_file.hpp"
 #include "facet/error.hpp"
 #include "facet/log.hpp"
 #include "vk_command_list.hpp"
@@ -11,9 +12,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace facet::vk {
 namespace {
@@ -65,14 +64,16 @@ std::string versionString(uint32_t v) {
            std::to_string(VK_API_VERSION_PATCH(v));
 }
 
-// The pipeline cache file: our magic, the size and a checksum of the driver's blob, then the blob.
-constexpr char kCacheMagic[8] = {'F', 'C', 'T', 'V', 'K', 'P', 'C', '1'};
+constexpr detail::CacheMagic kPipelineCacheMagic = {'F', 'C', 'T', 'V', 'K', 'P', 'C', '2'};
 
-uint64_t checksum(const std::vector<char>& bytes, size_t from) {
-    uint64_t h = 0xcbf29ce484222325ull;
-    for (size_t i = from; i < bytes.size(); ++i)
-        h = (h ^ static_cast<unsigned char>(bytes[i])) * 0x100000001b3ull;
-    return h;
+// The pipeline cache's key: the device and the cache identity its driver gives (which changes with the
+// driver).
+std::string pipelineCacheKey(const VkPhysicalDeviceProperties& p) {
+    detail::ContentHash hash;
+    hash.add(std::to_string(p.vendorID) + ":" + std::to_string(p.deviceID) + ":" +
+             std::to_string(p.driverVersion));
+    hash.add(std::string_view(reinterpret_cast<const char*>(p.pipelineCacheUUID), VK_UUID_SIZE));
+    return hash.hex();
 }
 
 } // namespace
@@ -401,39 +402,35 @@ void VKDevice::queryCapabilities() {
 void VKDevice::loadPipelineCache(const std::filesystem::path& cacheDir) {
     VkPhysicalDeviceProperties p;
     vkGetPhysicalDeviceProperties(physical_, &p);
-    std::vector<char> blob;
+    detail::CacheEntry entry;
     if (!cacheDir.empty()) {
         char name[96];
         std::snprintf(name, sizeof name, "vulkan-pipelines-%04x-%04x.bin", p.vendorID, p.deviceID);
         pipelineCachePath_ = cacheDir / name;
-        std::ifstream in(pipelineCachePath_, std::ios::binary);
-        std::vector<char> file((std::istreambuf_iterator<char>(in)), {});
+        pipelineCacheKey_ = pipelineCacheKey(p);
+        entry = detail::readCacheFile(pipelineCachePath_, kPipelineCacheMagic, pipelineCacheKey_);
         // The driver's own header (length, version, vendor, device, cache UUID) must match this device too.
-        const size_t header = sizeof kCacheMagic + 16;
-        bool valid = false;
-        if (file.size() >= header + 32 && std::equal(kCacheMagic, kCacheMagic + 8, file.begin())) {
-            uint64_t size = 0, sum = 0;
-            std::memcpy(&size, &file[8], 8);
-            std::memcpy(&sum, &file[16], 8);
-            uint32_t headerLength = 0, headerVersion = 0, vendor = 0, device = 0;
-            std::memcpy(&headerLength, &file[header], 4);
-            std::memcpy(&headerVersion, &file[header + 4], 4);
-            std::memcpy(&vendor, &file[header + 8], 4);
-            std::memcpy(&device, &file[header + 12], 4);
-            valid = size == file.size() - header && checksum(file, header) == sum && headerLength >= 32 &&
-                    headerVersion == VK_PIPELINE_CACHE_HEADER_VERSION_ONE && vendor == p.vendorID &&
-                    device == p.deviceID &&
-                    std::memcmp(&file[header + 16], p.pipelineCacheUUID, VK_UUID_SIZE) == 0;
+        const std::vector<uint8_t>& blob = entry.payload;
+        uint32_t headerLength = 0, headerVersion = 0, vendor = 0, device = 0;
+        if (blob.size() >= 32) {
+            std::memcpy(&headerLength, &blob[0], 4);
+            std::memcpy(&headerVersion, &blob[4], 4);
+            std::memcpy(&vendor, &blob[8], 4);
+            std::memcpy(&device, &blob[12], 4);
         }
-        if (valid)
-            blob.assign(file.begin() + static_cast<std::ptrdiff_t>(header), file.end());
-        else if (!file.empty())
+        const bool matches = headerLength >= 32 && headerVersion == VK_PIPELINE_CACHE_HEADER_VERSION_ONE &&
+                             vendor == p.vendorID && device == p.deviceID &&
+                             std::memcmp(&blob[16], p.pipelineCacheUUID, VK_UUID_SIZE) == 0;
+        if (entry.status == detail::CacheEntry::Status::Corrupt ||
+            (entry.status == detail::CacheEntry::Status::Valid && !matches)) {
             log(LogLevel::Warning,
                 "Vulkan pipeline cache " + pipelineCachePath_.string() + " is stale or corrupt; discarded");
+            entry.payload.clear();
+        }
     }
     VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
-    info.initialDataSize = blob.size();
-    info.pInitialData = blob.empty() ? nullptr : blob.data();
+    info.initialDataSize = entry.payload.size();
+    info.pInitialData = entry.payload.empty() ? nullptr : entry.payload.data();
     check(vkCreatePipelineCache(device_, &info, nullptr, &pipelineCache_), "vkCreatePipelineCache");
 }
 
@@ -441,23 +438,10 @@ void VKDevice::savePipelineCache() noexcept {
     if (pipelineCachePath_.empty()) return;
     size_t size = 0;
     if (vkGetPipelineCacheData(device_, pipelineCache_, &size, nullptr) != VK_SUCCESS || size == 0) return;
-    std::vector<char> file(sizeof kCacheMagic + 16 + size);
-    if (vkGetPipelineCacheData(device_, pipelineCache_, &size, file.data() + 24) != VK_SUCCESS) return;
-    file.resize(24 + size);
-    std::memcpy(file.data(), kCacheMagic, 8);
-    const uint64_t size64 = size, sum = checksum(file, 24);
-    std::memcpy(&file[8], &size64, 8);
-    std::memcpy(&file[16], &sum, 8);
-    std::error_code ec;
-    std::filesystem::create_directories(pipelineCachePath_.parent_path(), ec);
-    const std::filesystem::path temp = pipelineCachePath_.string() + ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(temp, std::ios::binary);
-        out.write(file.data(), static_cast<std::streamsize>(file.size()));
-        if (!out) return;
-    }
-    std::filesystem::rename(temp, pipelineCachePath_, ec);
-    if (ec) std::filesystem::remove(temp, ec);
+    std::vector<uint8_t> blob(size);
+    if (vkGetPipelineCacheData(device_, pipelineCache_, &size, blob.data()) != VK_SUCCESS) return;
+    blob.resize(size);
+    detail::writeCacheFile(pipelineCachePath_, kPipelineCacheMagic, pipelineCacheKey_, blob);
 }
 
 void VKDevice::name(VkObjectType type, uint64_t handle, const std::string& text) const {

@@ -96,6 +96,7 @@ private:
     VkCommandPool commandPool_ = VK_NULL_HANDLE;
     VkPipelineCache pipelineCache_ = VK_NULL_HANDLE;
     std::filesystem::path pipelineCachePath_;
+    std::string pipelineCacheKey_;
     bool debugUtils_ = false;
     PFN_vkCmdBeginDebugUtilsLabelEXT cmdBeginLabel_ = nullptr;
     PFN_vkCmdEndDebugUtilsLabelEXT cmdEndLabel_ = nullptr;

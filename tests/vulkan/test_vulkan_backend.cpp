@@ -1,8 +1,8 @@
 // What only the Vulkan backend has: the persisted pipeline cache and device selection.
 #include "facet/facet.hpp"
-#include "vk_common.hpp"
-#include "test_context.hpp"
 #include "temp_dir.hpp"
+#include "test_context.hpp"
+#include "vk_common.hpp"
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -46,7 +46,9 @@ TEST_CASE("the pipeline cache persists beside the shader cache and a corrupt fil
     const std::filesystem::path file = pipelineCacheFile(dir.path);
     REQUIRE_FALSE(file.empty());
     const auto size = std::filesystem::file_size(file);
-    REQUIRE(size >= 24 + 32); // Facet's header, then at least the driver's
+    // Facet's header (magic, 32-digit key, checksum), then at least the driver's 32 bytes.
+    constexpr std::streamoff kFacetHeader = 8 + 32 + 8;
+    REQUIRE(size >= kFacetHeader + 32);
     makePipeline(dir.path, log);
     CHECK_FALSE(log.contains("stale or corrupt"));
 
@@ -60,12 +62,12 @@ TEST_CASE("the pipeline cache persists beside the shader cache and a corrupt fil
     }
     SECTION("another device's cache UUID") {
         std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
-        f.seekp(24 + 16);
+        f.seekp(kFacetHeader + 16);
         f.write("0123456789abcdef", 16);
     }
     makePipeline(dir.path, log);
     CHECK(log.contains("stale or corrupt; discarded"));
-    REQUIRE(std::filesystem::file_size(pipelineCacheFile(dir.path)) >= 24 + 32);
+    REQUIRE(std::filesystem::file_size(pipelineCacheFile(dir.path)) >= kFacetHeader + 32);
 }
 
 TEST_CASE("FACET_VK_DEVICE picks a device by index or name, and a wrong one lists the devices",
@@ -93,13 +95,15 @@ TEST_CASE("FACET_VK_DEVICE picks a device by index or name, and a wrong one list
     unsetenv("FACET_VK_DEVICE");
 }
 
-TEST_CASE("out-of-memory and device-lost results are errors the application can tell apart", "[vulkan][errors]") {
+TEST_CASE("out-of-memory and device-lost results are errors the application can tell apart",
+          "[vulkan][errors]") {
     // lavapipe cannot be made to lose its device, so the mapping every Vulkan call goes through is tested.
     auto codeOf = [](VkResult result) {
         try {
             vk::check(result, "vkQueueSubmit");
         } catch (const Error& e) {
-            CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("vkQueueSubmit failed with VK_ERROR_"));
+            CHECK_THAT(std::string(e.what()),
+                       Catch::Matchers::Contains("vkQueueSubmit failed with VK_ERROR_"));
             return e.code();
         }
         FAIL("no error");

@@ -1,3 +1,4 @@
+#include "facet/detail/cache_file.hpp"
 #include "facet/error.hpp"
 #include "facet/log.hpp"
 #include "facet/shader_compiler.hpp"
@@ -6,50 +7,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <glslang/build_info.h>
 #include <map>
 #include <sstream>
 #include <system_error>
-#include <unistd.h>
 
 namespace facet {
 namespace {
 
-// Two independent 64-bit FNV-1a hashes (different offset bases) make a 128-bit key; collisions are then
-// practically impossible, and the entry still stores its key to reject a mismatched file.
-struct Hash128 {
-    uint64_t a = 0xcbf29ce484222325ull;
-    uint64_t b = 0x84222325cbf29ce4ull;
-    void add(std::string_view s) {
-        for (unsigned char c : s) {
-            a = (a ^ c) * 0x100000001b3ull;
-            b = (b ^ c) * 0x100000001b3ull + 0x9e3779b97f4a7c15ull;
-        }
-        a = (a ^ 0xff) * 0x100000001b3ull; // separator, so that ("ab","c") differs from ("a","bc")
-        b = (b ^ 0xff) * 0x100000001b3ull;
-    }
-    std::string hex() const {
-        char text[33];
-        std::snprintf(text, sizeof text, "%016llx%016llx", static_cast<unsigned long long>(a),
-                      static_cast<unsigned long long>(b));
-        return text;
-    }
-};
-
-uint64_t checksum(const std::vector<uint8_t>& bytes) {
-    uint64_t h = 0xcbf29ce484222325ull;
-    for (uint8_t c : bytes) h = (h ^ c) * 0x100000001b3ull;
-    return h;
-}
-
-constexpr char kMagic[8] = {'F', 'C', 'T', 'S', 'H', 'D', 'R', '1'};
-
-std::vector<uint8_t> readAll(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return {};
-    return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), {});
-}
+constexpr detail::CacheMagic kMagic = {'F', 'C', 'T', 'S', 'H', 'D', 'R', '1'};
 
 std::string describe(const std::string& file, const std::vector<ShaderDefine>& defines) {
     std::string name = file;
@@ -87,22 +53,14 @@ struct ShaderCompiler::State {
     std::optional<CompiledShader> loadFromDisk(const std::string& key) {
         if (options.cacheDir.empty()) return std::nullopt;
         const std::filesystem::path path = options.cacheDir / (key + ".bin");
-        std::error_code ec;
-        if (!std::filesystem::exists(path, ec)) return std::nullopt;
-        const std::vector<uint8_t> bytes = readAll(path);
-        // magic, key (32 hex chars), checksum (8 bytes), payload
-        constexpr size_t header = sizeof kMagic + 32 + 8;
+        const detail::CacheEntry entry = detail::readCacheFile(path, kMagic, key);
+        if (entry.status == detail::CacheEntry::Status::Missing) return std::nullopt;
         std::optional<CompiledShader> shader;
-        if (bytes.size() > header && std::equal(kMagic, kMagic + 8, bytes.begin()) &&
-            std::string(bytes.begin() + 8, bytes.begin() + 40) == key) {
-            uint64_t storedSum = 0;
-            std::memcpy(&storedSum, bytes.data() + 40, 8);
-            const std::vector<uint8_t> payload(bytes.begin() + header, bytes.end());
-            if (checksum(payload) == storedSum) shader = shader::deserialize(payload);
-        }
+        if (entry.status == detail::CacheEntry::Status::Valid) shader = shader::deserialize(entry.payload);
         if (!shader) {
             ++stats.corruptEntries;
             log(LogLevel::Warning, "shader cache entry " + path.string() + " is corrupt; recompiling");
+            std::error_code ec;
             std::filesystem::remove(path, ec);
         }
         return shader;
@@ -110,33 +68,13 @@ struct ShaderCompiler::State {
 
     void storeOnDisk(const std::string& key, const CompiledShader& shader) {
         if (options.cacheDir.empty()) return;
-        std::error_code ec;
-        std::filesystem::create_directories(options.cacheDir, ec);
-        const std::vector<uint8_t> payload = shader::serialize(shader);
-        const uint64_t sum = checksum(payload);
-        // Written under a unique temporary name, then renamed: readers never see half a file.
         const std::filesystem::path path = options.cacheDir / (key + ".bin");
-        const std::filesystem::path temp = options.cacheDir / (key + ".tmp" + std::to_string(::getpid()));
-        {
-            std::ofstream out(temp, std::ios::binary);
-            out.write(kMagic, sizeof kMagic);
-            out.write(key.data(), static_cast<std::streamsize>(key.size()));
-            out.write(reinterpret_cast<const char*>(&sum), 8);
-            out.write(reinterpret_cast<const char*>(payload.data()),
-                      static_cast<std::streamsize>(payload.size()));
-            if (!out) {
-                log(LogLevel::Warning, "cannot write shader cache entry " + temp.string());
-                out.close();
-                std::filesystem::remove(temp, ec);
-                return;
-            }
-        }
-        std::filesystem::rename(temp, path, ec);
-        if (ec) std::filesystem::remove(temp, ec);
+        if (!detail::writeCacheFile(path, kMagic, key, shader::serialize(shader)))
+            log(LogLevel::Warning, "cannot write shader cache entry " + path.string());
     }
 
     CompiledShader compile(const PreprocessedShader& pre, const std::string& name, ShaderTarget target) {
-        Hash128 hash;
+        detail::ContentHash hash;
         hash.add(shaderCompilerVersion());
         hash.add(toString(target));
         for (const PreprocessedStage& stage : pre.stages) {
