@@ -13,7 +13,8 @@ add_library(facet STATIC
   opengl/gl_context_glfw.cpp
   opengl/gl_device.cpp
   opengl/gl_formats.cpp
-  opengl/gl_objects.cpp)
+  opengl/gl_objects.cpp
+  opengl/gl_program_cache.cpp)
 target_link_libraries(facet PUBLIC facet_core PRIVATE facet_glad glfw Vulkan::Vulkan)
 
 # facet_core's Device::create calls detail::createBackend, defined here: the two static libraries resolve

@@ -55,6 +55,7 @@ GLDevice::GLDevice(const DeviceDesc& desc) : validation_(desc.validation.value()
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     queryCapabilities();
+    programCache_ = GLProgramCache(desc.shaderCompiler.cacheDir);
 
     ring_.alignment = capabilities_.limits.uniformBufferOffsetAlignment;
     glCreateBuffers(1, &ring_.buffer);

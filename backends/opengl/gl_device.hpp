@@ -4,6 +4,7 @@
 #include "facet/detail/backend_interface.hpp"
 #include "gl_binding_cache.hpp"
 #include "gl_context.hpp"
+#include "gl_program_cache.hpp"
 
 #include <functional>
 #include <glad/gl.h>
@@ -60,6 +61,7 @@ public:
     // Copies push-constant data into the ring and binds that range at `binding`.
     void bindPushConstants(GLuint binding, const void* data, uint32_t size);
     GLBindingCache& bindings() noexcept { return bindings_; }
+    const GLProgramCache& programCache() const noexcept { return programCache_; }
 
     void label(GLenum identifier, GLuint name, const std::string& text) const;
     void onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity, const char* message);
@@ -80,6 +82,7 @@ private:
     bool validation_;
     std::map<FramebufferKey, GLuint> framebuffers_;
     GLBindingCache bindings_;
+    GLProgramCache programCache_;
     const detail::CommandListObject* passOwner_ = nullptr;
 
     struct PushRing {

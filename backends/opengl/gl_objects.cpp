@@ -185,6 +185,32 @@ void GLSampler::releaseApiObject() noexcept {
 // ---- GLShader
 
 GLShader::GLShader(GLDevice& device, const CompiledShader& compiled) : ShaderObject(device, compiled) {
+    const GLProgramCache& cache = device.programCache();
+    const std::string key = cache.enabled() ? cache.key(compiled.stages) : std::string();
+    program_ = glCreateProgram();
+    if (cache.enabled() && cache.load(program_, key)) {
+        device.countProgramBinaryLoad();
+    } else {
+        // Whatever a failed load left in the program, it is made afresh from source.
+        glDeleteProgram(program_);
+        program_ = glCreateProgram();
+        linkFromSource(compiled);
+        if (cache.enabled()) cache.store(program_, key);
+    }
+    baseInstanceLocation_ = glGetUniformLocation(program_, "SPIRV_Cross_BaseInstance");
+    if (const auto& push = reflection().pushConstants; push && push->glUniforms())
+        for (const BlockMember& m : push->members) {
+            const std::string name = std::string(kGlPushConstantName) + "." + m.name;
+            // A member the stages do not read has no location; an array is found by its first element.
+            GLint location = glGetUniformLocation(program_, name.c_str());
+            if (location < 0 && m.type.arraySize > 1)
+                location = glGetUniformLocation(program_, (name + "[0]").c_str());
+            if (location >= 0) pushMembers_.push_back({location, m.type, m.offset, m.size});
+        }
+    device.label(GL_PROGRAM, program_, this->name());
+}
+
+void GLShader::linkFromSource(const CompiledShader& compiled) {
     std::vector<GLuint> stages;
     try {
         for (const ShaderStageCode& stage : compiled.stages) {
@@ -195,10 +221,12 @@ GLShader::GLShader(GLDevice& device, const CompiledShader& compiled) : ShaderObj
         }
     } catch (...) {
         for (GLuint s : stages) glDeleteShader(s);
+        glDeleteProgram(program_);
+        program_ = 0;
         throw;
     }
-    program_ = glCreateProgram();
     for (GLuint s : stages) glAttachShader(program_, s);
+    glProgramParameteri(program_, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
     glLinkProgram(program_);
     for (GLuint s : stages) {
         glDetachShader(program_, s);
@@ -216,17 +244,6 @@ GLShader::GLShader(GLDevice& device, const CompiledShader& compiled) : ShaderObj
         fail(ErrorCode::ShaderCompilation,
              compiled.name + ": the OpenGL driver cannot link the program: " + log);
     }
-    baseInstanceLocation_ = glGetUniformLocation(program_, "SPIRV_Cross_BaseInstance");
-    if (const auto& push = reflection().pushConstants; push && push->glUniforms())
-        for (const BlockMember& m : push->members) {
-            const std::string name = std::string(kGlPushConstantName) + "." + m.name;
-            // A member the stages do not read has no location; an array is found by its first element.
-            GLint location = glGetUniformLocation(program_, name.c_str());
-            if (location < 0 && m.type.arraySize > 1)
-                location = glGetUniformLocation(program_, (name + "[0]").c_str());
-            if (location >= 0) pushMembers_.push_back({location, m.type, m.offset, m.size});
-        }
-    device.label(GL_PROGRAM, program_, this->name());
 }
 
 void GLShader::setPushConstants(const std::byte* data) const {

@@ -76,6 +76,8 @@ public:
 
 private:
     void releaseApiObject() noexcept override;
+    // Compiles the stages' GLSL and links them into program_; throws, with program_ deleted, on failure.
+    void linkFromSource(const CompiledShader& compiled);
     GLuint program_ = 0;
     GLint baseInstanceLocation_ = -1;
     mutable GLint baseInstance_ = 0; // a new program's uniforms start at 0

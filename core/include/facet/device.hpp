@@ -56,6 +56,9 @@ struct DeviceStats {
     // Facet's compiler (glslang and SPIRV-Cross, or its disk cache), the driver's own compilation and
     // linking in createShader, and createGraphicsPipeline / createComputePipeline.
     double shaderCompileMs = 0, shaderCreateMs = 0, pipelineCreateMs = 0;
+    // OpenGL programs made from the program-binary cache rather than compiled and linked
+    // (docs/architecture.md).
+    uint32_t programBinaryLoads = 0;
 
     uint32_t liveObjects(ObjectKind kind) const { return live[static_cast<size_t>(kind)]; }
     uint32_t totalLiveObjects() const;

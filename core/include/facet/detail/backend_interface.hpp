@@ -268,6 +268,7 @@ public:
     void countValidationMessage(bool isError) noexcept;
     // Every transfer of application data from the host into a GPU resource, backend-internal ones included.
     void countUpload(uint64_t bytes) noexcept { stats_.bytesUploaded += bytes; }
+    void countProgramBinaryLoad() noexcept { ++stats_.programBinaryLoads; }
     bool isLive(uint64_t serial) const { return liveSerials_.count(serial) != 0; }
     // How many objects were destroyed so far: while it stays the same, whatever was alive still is.
     uint64_t destructions() const noexcept { return destructions_; }
