@@ -20,9 +20,9 @@ namespace {
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
 VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                             VkDebugUtilsMessageTypeFlagsEXT type,
+                                             VkDebugUtilsMessageTypeFlagsEXT /*type*/,
                                              const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
-    static_cast<VKDevice*>(user)->onValidationMessage(severity, type, data->pMessage);
+    static_cast<VKDevice*>(user)->onValidationMessage(severity, data->pMessage);
     return VK_FALSE;
 }
 
@@ -474,15 +474,8 @@ void VKDevice::insertLabel(VkCommandBuffer commands, const std::string& label) c
     cmdInsertLabel_(commands, &info);
 }
 
-void VKDevice::onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                   VkDebugUtilsMessageTypeFlagsEXT type, const char* message) {
+void VKDevice::onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* message) {
     const bool isError = severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-    // Facet keeps images in the general layout on purpose (docs/architecture.md); the layer's performance
-    // advice about that is logged, not counted.
-    if (!isError && type == VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) {
-        log(LogLevel::Debug, std::string("Vulkan performance note: ") + message);
-        return;
-    }
     log(isError ? LogLevel::Error : LogLevel::Warning, std::string("Vulkan validation: ") + message);
     countValidationMessage(isError);
 }

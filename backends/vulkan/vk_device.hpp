@@ -73,8 +73,7 @@ public:
     void beginLabel(VkCommandBuffer commands, const std::string& label) const;
     void endLabel(VkCommandBuffer commands) const;
     void insertLabel(VkCommandBuffer commands, const std::string& label) const;
-    void onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                             VkDebugUtilsMessageTypeFlagsEXT type, const char* message);
+    void onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* message);
 
 private:
     void createInstance(const DeviceDesc& desc);

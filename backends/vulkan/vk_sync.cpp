@@ -68,7 +68,6 @@ ImageState imageState(const TextureDesc& desc, ImageUse use) {
                  VK_ACCESS_2_TRANSFER_WRITE_BIT};
         break;
     }
-    if (resting.layout == VK_IMAGE_LAYOUT_GENERAL) state.layout = VK_IMAGE_LAYOUT_GENERAL;
     return state;
 }
 

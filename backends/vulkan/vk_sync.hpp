@@ -23,8 +23,9 @@ struct ImageState {
     bool operator==(const ImageState&) const = default;
 };
 
-// Sampled images rest shader-readable; storage images in the general layout (shaders write them in place, and
-// every use of them stays general); images only rendered to rest in their attachment layout.
+// Sampled images rest shader-readable; storage images in the general layout (shaders write them in place);
+// images only rendered to rest in their attachment layout. Every other use has its optimal layout, storage
+// images' copies included.
 ImageState imageState(const TextureDesc& desc, ImageUse use);
 
 // Collects the barriers one command needs and records them as one vkCmdPipelineBarrier2.
