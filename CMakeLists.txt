@@ -28,6 +28,13 @@ find_package(Vulkan REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# OpenEXR reads .exr environments (DWAA/DWAB-compressed ones too, which tinyexr cannot); without it Facet
+# still reads Radiance .hdr files and says why an .exr cannot be loaded.
+find_package(OpenEXR CONFIG QUIET)
+if(NOT OpenEXR_FOUND)
+  message(WARNING "OpenEXR not found (Debian: libopenexr-dev, which scripts/install-deps installs): "
+                  "OpenEXR (.exr) environments cannot be loaded; Radiance (.hdr) ones can")
+endif()
 
 include(cmake/FacetWarnings.cmake)
 include(cmake/FacetGlad.cmake)

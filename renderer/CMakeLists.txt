@@ -3,6 +3,8 @@ find_package(glm CONFIG REQUIRED)
 add_library(facet_renderer STATIC
   src/default_scene.cpp
   src/draw_list.cpp
+  src/environment.cpp
+  src/environment_exr.cpp
   src/forward_targets.cpp
   src/gltf_loader.cpp
   src/gpu_scene.cpp
@@ -23,6 +25,12 @@ target_include_directories(facet_reference PUBLIC include)
 target_link_libraries(facet_reference PUBLIC facet_renderer glm::glm)
 target_compile_definitions(facet_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
 target_link_libraries(facet_renderer PUBLIC facet glm::glm PRIVATE PkgConfig::STB)
+if(OpenEXR_FOUND)
+  target_link_libraries(facet_renderer PRIVATE OpenEXR::OpenEXR)
+  target_compile_definitions(facet_renderer PRIVATE FACET_HAS_OPENEXR=1)
+else()
+  target_compile_definitions(facet_renderer PRIVATE FACET_HAS_OPENEXR=0)
+endif()
 # tinygltf's implementation is third-party code: its warnings are not ours to fix. Facet's glTF code is not
 # exempt: it includes only tinygltf's declarations, from a system header.
 set_source_files_properties(src/tinygltf_implementation.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-error")
