@@ -10,6 +10,7 @@ add_library(facet_renderer STATIC
   src/gpu_scene.cpp
   src/gltf_prechecks.cpp
   src/gpu_culling.cpp
+  src/image_based_lighting.cpp
   src/material_variant.cpp
   src/scene.cpp
   src/scene_lights.cpp

@@ -194,8 +194,11 @@ void main() {
 #ifdef HAS_OCCLUSION_MAP
     occlusion = 1.0 + material.factors.w * (texture(occlusionMap, uvFor(3, material.texCoordSets.w)).r - 1.0);
 #endif
-    // Occlusion applies to indirect light only, here the uniform ambient term.
+    // Occlusion applies to indirect light only: the environment's and the uniform ambient term.
     color += lighting.ambient.rgb * baseColor.rgb * occlusion;
+#ifdef IMAGE_BASED_LIGHTING
+    color += environmentLight(N, V, baseColor.rgb, metallic, roughness, occlusion);
+#endif
     vec3 emissive = material.emissive.rgb;
 #ifdef HAS_EMISSIVE_MAP
     emissive *= texture(emissiveMap, uvFor(4, material.texCoordSets2.x)).rgb;

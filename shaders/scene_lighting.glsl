@@ -4,6 +4,7 @@
 #pragma once
 #include "scene_interface.glsl"
 #feature LIGHT_COUNT
+#feature IMAGE_BASED_LIGHTING
 
 const int kMaxLights = 8;
 
@@ -15,9 +16,55 @@ struct LightData {
 };
 
 layout(set = 0, binding = 1) uniform Lighting {
-    vec4 ambient;  // rgb: uniform ambient radiance standing in for image-based lighting
+    vec4 ambient;      // rgb: a uniform ambient radiance, added to the image-based light (if any)
+    vec4 environment;  // x intensity, y the specular cube's last level, z and w cos and sin of its rotation
     LightData lights[kMaxLights];
 } lighting;
+
+#if defined(IMAGE_BASED_LIGHTING) && defined(FACET_STAGE_FRAGMENT)
+layout(set = 0, binding = 2) uniform samplerCube specularEnvironment;
+layout(set = 0, binding = 3) uniform samplerCube diffuseEnvironment;
+layout(set = 0, binding = 4) uniform sampler2D brdfLut;
+
+// The environment turned by its rotation about +Y: the world direction d sees the panorama at R^-1 d.
+vec3 environmentDirection(vec3 d) {
+    float c = lighting.environment.z, s = lighting.environment.w;
+    return vec3(c * d.x - s * d.z, d.y, s * d.x + c * d.z);
+}
+
+// The directional albedo of the specular lobe of reflectance f0, single scattering from the split-sum table
+// (f_ab) plus the multiple-scattering energy Fdez-Aguera (2019) derives from it, with the Khronos sample
+// renderer's roughness-dependent Fresnel: a white metal returns all the light it receives at any roughness.
+vec3 environmentFresnel(vec3 f0, float NdotV, float roughness, vec2 f_ab) {
+    vec3 fr = max(vec3(1.0 - roughness), f0) - f0;
+    vec3 kS = f0 + fr * pow(1.0 - NdotV, 5.0);
+    vec3 singleScatter = kS * f_ab.x + f_ab.y;
+    float ems = 1.0 - (f_ab.x + f_ab.y);
+    vec3 fAverage = f0 + (1.0 - f0) / 21.0;
+    vec3 multipleScatter = ems * singleScatter * fAverage / (1.0 - fAverage * ems);
+    return singleScatter + multipleScatter;
+}
+
+// Light from the environment leaving toward V, for the glTF metallic-roughness BRDF: the dielectric's
+// diffuse and specular mixed by its Fresnel albedo, the metal's specular coloured by its own, mixed by
+// metallic as the punctual BRDF is. Ambient occlusion darkens the diffuse part; the specular part gets
+// Lagarde's specular occlusion derived from it.
+vec3 environmentLight(vec3 N, vec3 V, vec3 baseColor, float metallic, float roughness, float occlusion) {
+    float NdotV = clamp(dot(N, V), 1e-4, 1.0);
+    float r = clamp(roughness, float(kMinRoughness), 1.0);
+    vec2 f_ab = textureLod(brdfLut, vec2(NdotV, r), 0.0).rg;
+    vec3 R = reflect(-V, N);
+    vec3 specular = textureLod(specularEnvironment, environmentDirection(R), r * lighting.environment.y).rgb;
+    vec3 diffuse = textureLod(diffuseEnvironment, environmentDirection(N), 0.0).rgb * baseColor;
+    float specularOcclusion =
+        clamp(pow(NdotV + occlusion, exp2(-16.0 * r - 1.0)) - 1.0 + occlusion, 0.0, 1.0);
+    vec3 dielectricF = environmentFresnel(vec3(0.04), NdotV, r, f_ab);
+    vec3 metalF = environmentFresnel(baseColor, NdotV, r, f_ab);
+    vec3 dielectric = diffuse * occlusion * (1.0 - dielectricF) + specular * specularOcclusion * dielectricF;
+    vec3 metal = specular * specularOcclusion * metalF;
+    return mix(dielectric, metal, metallic) * lighting.environment.x;
+}
+#endif
 
 #ifndef LIGHT_COUNT
 #define LIGHT_COUNT 0

@@ -1,5 +1,5 @@
 // The CPU mirrors of the blocks the scene shaders read (shaders/scene_interface.glsl, scene_lighting.glsl,
-// material_params.glsl, tonemap.glsl): std140 for uniform blocks, std430 for storage blocks.
+// material_params.glsl, sky.glsl, tonemap.glsl): std140 for uniform blocks, std430 for storage blocks.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -20,7 +20,12 @@ struct CameraData {
 };
 struct LightingData {
     glm::vec4 ambient;
+    glm::vec4 environment;
     LightData lights[kMaxLights];
+};
+struct SkyData {
+    glm::mat4 inverseViewProjection;
+    glm::vec4 params;
 };
 struct DisplayData {
     glm::vec4 exposure;

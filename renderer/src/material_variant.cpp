@@ -46,7 +46,7 @@ std::map<std::string, MaterialType>& registry() {
          {"pbr",
           "pbr.glsl",
           pbrFeatures,
-          {"FAST_VISIBILITY", "FRESNEL_POW", "SPECULAR_AA", "HALF_PRECISION"},
+          {"FAST_VISIBILITY", "FRESNEL_POW", "SPECULAR_AA", "HALF_PRECISION", "IMAGE_BASED_LIGHTING"},
           true}},
         {"unlit", {"unlit", "unlit.glsl", unlitFeatures}},
     };

@@ -17,6 +17,7 @@ void ScenePipelines::setTargets(Format color, Format depth, uint32_t samples) {
     if (color == color_ && depth == depth_ && samples == samples_) return;
     color_ = color, depth_ = depth, samples_ = samples;
     materials_.clear();
+    sky_.reset();
     ++generation_;
 }
 
@@ -77,6 +78,9 @@ const MaterialPipeline& ScenePipelines::material(const MaterialVariant& variant)
     p.instances = slotOf(r.findStorageBlock("Instances"));
     for (uint32_t slot = 0; slot < TextureSlotCount; ++slot)
         p.textures[slot] = slotOf(r.findSampledImage(kTextureSlots[slot].shaderName));
+    p.specularEnvironment = slotOf(r.findSampledImage("specularEnvironment"));
+    p.diffuseEnvironment = slotOf(r.findSampledImage("diffuseEnvironment"));
+    p.brdfLut = slotOf(r.findSampledImage("brdfLut"));
     return materials_.emplace(key, std::move(p)).first->second;
 }
 
@@ -99,6 +103,21 @@ const GraphicsPipeline& ScenePipelines::tonemap(ToneMapper mapper, Format output
     }
     lastTonemap_ = {mapper, output, &it->second};
     return it->second;
+}
+
+const GraphicsPipeline& ScenePipelines::sky() {
+    if (!sky_) {
+        GraphicsPipelineDesc d;
+        d.shader = &shader("sky.glsl", {});
+        // At the far plane, behind everything drawn after it; it writes no depth.
+        d.depth = {.testEnable = true, .writeEnable = false, .compare = CompareOp::LessOrEqual};
+        d.colorFormats = {color_};
+        d.depthFormat = depth_;
+        d.samples = samples_;
+        d.name = "sky";
+        sky_ = device_.createGraphicsPipeline(d);
+    }
+    return *sky_;
 }
 
 } // namespace facet::renderer::detail

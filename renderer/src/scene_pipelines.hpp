@@ -22,6 +22,7 @@ struct BindingSlot {
 struct MaterialPipeline {
     GraphicsPipeline pipeline;
     std::optional<BindingSlot> camera, lighting, material, objects, instances;
+    std::optional<BindingSlot> specularEnvironment, diffuseEnvironment, brdfLut; // IMAGE_BASED_LIGHTING
     std::array<std::optional<BindingSlot>, TextureSlotCount> textures;
     uint32_t streams = 0; // bit per Stream the shader reads
 };
@@ -40,6 +41,8 @@ public:
     void prepare(const std::vector<MaterialVariant>& variants);
     const MaterialPipeline& material(const MaterialVariant& variant);
     const GraphicsPipeline& tonemap(ToneMapper mapper, Format output);
+    // The background pass's, for the forward pass's targets.
+    const GraphicsPipeline& sky();
 
 private:
     static std::string shaderKey(const std::string& file, const std::vector<ShaderDefine>& defines);
@@ -53,6 +56,7 @@ private:
     std::map<std::string, Shader> shaders_;
     std::map<std::string, MaterialPipeline> materials_;
     std::map<std::string, GraphicsPipeline> tonemaps_;
+    std::optional<GraphicsPipeline> sky_;
     struct LastTonemap {
         ToneMapper mapper;
         Format output;

@@ -7,11 +7,13 @@
 #include "forward_targets.hpp"
 #include "gpu_culling.hpp"
 #include "gpu_scene.hpp"
+#include "image_based_lighting.hpp"
 #include "scene_pipelines.hpp"
 #include "visible_set.hpp"
 
 #include <algorithm>
 #include <cstring>
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace facet::renderer {
@@ -44,6 +46,13 @@ void bindStorage(CommandList& cmd, const std::optional<BindingSlot>& slot, const
 }
 
 } // namespace
+
+Background parseBackground(const std::string& name) {
+    if (name == "environment") return Background::Environment;
+    if (name == "blurred") return Background::Blurred;
+    if (name == "color" || name == "colour") return Background::Color;
+    fail(ErrorCode::InvalidArgument, "unknown background '" + name + "': use environment, blurred or color");
+}
 
 ToneMapper parseToneMapper(const std::string& name) {
     if (name == "none") return ToneMapper::None;
@@ -102,13 +111,21 @@ struct SceneRenderer::Impl {
     DrawList drawList;
     VisibleSet visible;
     ForwardTargets targets;
-    std::optional<GpuCulling> gpuCulling; // made on first use
+    std::optional<GpuCulling> gpuCulling;  // made on first use
+    std::optional<ImageBasedLighting> ibl; // made by the first setEnvironment
+    bool environmentSet = false;
+    double environmentPrefilterMs = 0;
+    // RenderSettings::shading, plus IMAGE_BASED_LIGHTING when the environment lights the frame; rebuilt only
+    // when either changes, so that a frame allocates nothing.
+    std::vector<ShaderDefine> frameShading, lastShading;
+    bool lastLitByEnvironment = false;
     bool lastFrameGpuCulled = false;
     const Scene* scene = nullptr;
 
     ChangedUniform<CameraData> cameraUniforms;
     ChangedUniform<LightingData> lightingUniforms;
     ChangedUniform<DisplayData> displayUniforms;
+    ChangedUniform<SkyData> skyUniforms;
     // The Instances block: the visible object ids, written where they differ from the last frame's.
     Buffer instances;
     std::vector<uint32_t> instanceShadow;
@@ -124,6 +141,7 @@ struct SceneRenderer::Impl {
         cameraUniforms.create(device, "camera uniforms");
         lightingUniforms.create(device, "lighting uniforms");
         displayUniforms.create(device, "display uniforms");
+        skyUniforms.create(device, "sky uniforms");
         nearest = device.createSampler({.minFilter = Filter::Nearest,
                                         .magFilter = Filter::Nearest,
                                         .mipFilter = MipFilter::None,
@@ -171,10 +189,37 @@ struct SceneRenderer::Impl {
         instanceShadow.assign(ids.begin(), ids.end());
     }
 
+    void setEnvironment(const Panorama& panorama, const IblSettings& settings) {
+        if (!ibl) ibl.emplace(device, shaderDir);
+        environmentPrefilterMs = ibl->set(panorama, settings) ? ibl->prefilterMs() : 0.0;
+        environmentSet = true;
+    }
+
+    bool litByEnvironment(const RenderSettings& settings) const {
+        return environmentSet && settings.imageBasedLighting;
+    }
+
+    const std::vector<ShaderDefine>& shadingFor(const RenderSettings& settings) {
+        const bool lit = litByEnvironment(settings);
+        if (settings.shading != lastShading || lit != lastLitByEnvironment || frameShading.empty()) {
+            lastShading = settings.shading;
+            lastLitByEnvironment = lit;
+            frameShading = settings.shading;
+            if (lit) frameShading.push_back({"IMAGE_BASED_LIGHTING"});
+        }
+        return frameShading;
+    }
+
+    glm::vec4 environmentParams(const RenderSettings& settings, float level) const {
+        const float angle = glm::radians(settings.environmentRotation);
+        return {settings.environmentIntensity, level, std::cos(angle), std::sin(angle)};
+    }
+
     uint32_t writeFrame(const View& view, const RenderSettings& settings) {
         cameraUniforms.write({view.projection * view.view, glm::vec4(view.position, 1.0f)});
         LightingData l{};
         l.ambient = glm::vec4(settings.ambient, 0.0f);
+        if (litByEnvironment(settings)) l.environment = environmentParams(settings, ibl->specularLastLevel());
         collectLights(*scene, view.view, settings.defaultLight, kMaxLights, frameLights);
         if (frameLights.dropped && !warnedLights) {
             log(LogLevel::Warning,
@@ -195,6 +240,28 @@ struct SceneRenderer::Impl {
         return uint32_t(count);
     }
 
+    void bindEnvironment(CommandList& cmd, const MaterialPipeline& p) {
+        cmd.bindTexture(p.specularEnvironment->set, p.specularEnvironment->binding, ibl->specular(),
+                        ibl->cubeSampler());
+        if (p.diffuseEnvironment)
+            cmd.bindTexture(p.diffuseEnvironment->set, p.diffuseEnvironment->binding, ibl->diffuse(),
+                            ibl->cubeSampler());
+        if (p.brdfLut) cmd.bindTexture(p.brdfLut->set, p.brdfLut->binding, ibl->brdfLut(), ibl->lutSampler());
+    }
+
+    // The environment behind the scene, drawn first at the far plane.
+    void recordBackground(CommandList& cmd, const View& view, const RenderSettings& settings) {
+        const bool blurred = settings.background == Background::Blurred;
+        // Halfway up the specular cube's roughness: the environment's shapes, not its detail.
+        const float level = blurred ? 0.5f * ibl->specularLastLevel() : 0.0f;
+        const glm::mat4 rotation = glm::mat4(glm::mat3(view.view));
+        skyUniforms.write({glm::inverse(view.projection * rotation), environmentParams(settings, level)});
+        cmd.bindPipeline(pipelines.sky());
+        cmd.bindTexture("environment", blurred ? ibl->specular() : ibl->environment(), ibl->cubeSampler());
+        cmd.bindUniformBuffer("Sky", skyUniforms.buffer);
+        cmd.draw(3);
+    }
+
     // Binds only what changes from one draw to the next: the pipeline's frame resources when the pipeline
     // changes, the material's block and maps when the material does, the vertex streams when the primitive
     // does, the instance list when the draws go from GPU-culled to CPU-culled ones.
@@ -212,6 +279,7 @@ struct SceneRenderer::Impl {
                 bindUniform(cmd, p.camera, cameraUniforms.buffer);
                 bindUniform(cmd, p.lighting, lightingUniforms.buffer);
                 bindStorage(cmd, p.objects, drawList.objects());
+                if (p.specularEnvironment) bindEnvironment(cmd, p);
                 boundPipeline = &p;
             }
             const Buffer& list = d.indirect ? gpuCulling->instances() : instances;
@@ -291,7 +359,7 @@ struct SceneRenderer::Impl {
         refreshScene();
         FrameStats stats;
         stats.lights = writeFrame(view, settings);
-        drawList.choosePipelines(*scene, pipelines, settings.shading, stats.lights);
+        drawList.choosePipelines(*scene, pipelines, shadingFor(settings), stats.lights);
         const bool gpuCulled = settings.gpuCulling && device.capabilities().indirectFirstInstance;
         visible.build(drawList, view, settings.frustumCulling, settings.instancing, gpuCulled);
         writeInstances();
@@ -307,13 +375,15 @@ struct SceneRenderer::Impl {
         }
 
         const uint32_t samples = targets.samples;
-        forwardPass.colors[0] = {.texture = linear && samples == 1 ? &output : &targets.hdr,
-                                 .store = samples > 1 ? StoreOp::DontCare : StoreOp::Store,
-                                 .clearColor = {0.02f, 0.02f, 0.025f, 1.0f},
-                                 .resolveTarget =
-                                     samples > 1 ? (linear ? &output : &targets.hdrResolved) : nullptr};
+        forwardPass.colors[0] = {
+            .texture = linear && samples == 1 ? &output : &targets.hdr,
+            .store = samples > 1 ? StoreOp::DontCare : StoreOp::Store,
+            .clearColor = {settings.clearColor.r, settings.clearColor.g, settings.clearColor.b, 1.0f},
+            .resolveTarget = samples > 1 ? (linear ? &output : &targets.hdrResolved) : nullptr};
         forwardPass.depth = {.texture = &targets.depth, .store = StoreOp::DontCare};
         cmd.beginRenderPass(forwardPass);
+        if (litByEnvironment(settings) && settings.background != Background::Color)
+            recordBackground(cmd, view, settings);
         recordDraws(cmd, stats);
         cmd.endRenderPass();
         stats.passes = 1;
@@ -346,6 +416,15 @@ void SceneRenderer::setScene(const Scene& scene) {
 FrameStats SceneRenderer::render(CommandList& commands, Texture& output, const View& view,
                                  const RenderSettings& settings) {
     return impl_->render(commands, output, view, settings);
+}
+void SceneRenderer::setEnvironment(const Panorama& panorama, const IblSettings& settings) {
+    impl_->setEnvironment(panorama, settings);
+}
+void SceneRenderer::clearEnvironment() {
+    impl_->environmentSet = false;
+}
+double SceneRenderer::environmentPrefilterMs() const {
+    return impl_->environmentPrefilterMs;
 }
 std::vector<std::pair<int, int>> SceneRenderer::visiblePrimitives() const {
     return impl_->visiblePrimitives();

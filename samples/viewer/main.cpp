@@ -1,9 +1,12 @@
 // facet-viewer: glTF 2.0 models (or a built-in scene) through Facet's PBR forward renderer.
 //   facet-viewer [FILE.gltf|FILE.glb] [--backend NAME] [--msaa N] [--size WxH] [--tonemap none|neutral|aces]
 //                [--exposure E] [--camera INDEX] [--headless] [--frames N] [--seconds S] [--out FILE.png]
+//                [--environment FILE|default|none] [--env-intensity K] [--env-rotation DEGREES]
+//                [--background environment|blurred|color] [--clear-color R,G,B] [--ambient K]
 // Without a display (or with --headless or --out) it renders to a PNG and prints its path.
 #include "facet/facet.hpp"
 #include "facet/renderer/default_scene.hpp"
+#include "facet/renderer/environment.hpp"
 #include "facet/renderer/gltf_loader.hpp"
 #include "facet/renderer/scene_renderer.hpp"
 #include "sample_support.hpp"
@@ -13,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
+#include <optional>
 #include <string>
 
 namespace {
@@ -33,10 +37,22 @@ struct Options {
     double seconds = 0;          // windowed: quit after this long (0: when the window closes)
     uint32_t framesInFlight = 2; // windowed: command lists the GPU may still be running when the next records
     std::string out = "facet-viewer.png";
+    std::string environment = "default"; // a panorama file, "default" (the built-in sky) or "none"
 };
+
+glm::vec3 parseColor(const std::string& flag, const std::string& value) {
+    glm::vec3 c;
+    char end = 0;
+    if (std::sscanf(value.c_str(), "%f,%f,%f%c", &c.r, &c.g, &c.b, &end) != 3 || c.r < 0 || c.g < 0 ||
+        c.b < 0)
+        facet::fail(facet::ErrorCode::InvalidArgument,
+                    flag + " takes three non-negative linear values R,G,B, not '" + value + "'");
+    return c;
+}
 
 Options parse(int argc, char** argv) {
     Options o;
+    std::optional<float> ambient;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         auto value = [&]() -> std::string {
@@ -66,12 +82,27 @@ Options parse(int argc, char** argv) {
             o.framesInFlight = facet::samples::parseCount(arg, value());
         else if (arg == "--out")
             o.out = value(), o.headless = true;
+        else if (arg == "--environment")
+            o.environment = value();
+        else if (arg == "--env-intensity")
+            o.settings.environmentIntensity = static_cast<float>(facet::samples::parseReal(arg, value()));
+        else if (arg == "--env-rotation")
+            o.settings.environmentRotation = static_cast<float>(facet::samples::parseReal(arg, value()));
+        else if (arg == "--background")
+            o.settings.background = facet::renderer::parseBackground(value());
+        else if (arg == "--clear-color")
+            o.settings.clearColor = parseColor(arg, value());
+        else if (arg == "--ambient")
+            ambient = static_cast<float>(facet::samples::parseReal(arg, value()));
         else if (arg == "--help" || arg == "-h") {
             std::printf(
                 "usage: facet-viewer [FILE.gltf|FILE.glb] [--backend opengl|vulkan] [--msaa N] [--size WxH]\n"
                 "                    [--tonemap none|neutral|aces] [--exposure E] [--camera INDEX] "
                 "[--headless]\n"
-                "                    [--frames N] [--seconds S] [--frames-in-flight 1-4] [--out FILE.png]\n");
+                "                    [--frames N] [--seconds S] [--frames-in-flight 1-4] [--out FILE.png]\n"
+                "                    [--environment FILE.hdr|FILE.exr|default|none] [--env-intensity K]\n"
+                "                    [--env-rotation DEGREES] [--background environment|blurred|color]\n"
+                "                    [--clear-color R,G,B] [--ambient K]\n");
             std::exit(0);
         } else if (!arg.empty() && arg[0] == '-')
             facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
@@ -79,6 +110,8 @@ Options parse(int argc, char** argv) {
             o.file = arg;
     }
     if (!o.headless && !facet::samples::displayAvailable()) o.headless = true;
+    // The flat ambient term stands in for an environment: with one, it is off unless asked for.
+    o.settings.ambient = glm::vec3(ambient.value_or(o.environment == "none" ? 0.08f : 0.0f));
     return o;
 }
 
@@ -89,6 +122,23 @@ facet::renderer::Scene loadScene(const Options& o) {
     return std::move(loaded.scene);
 }
 
+// Lights the renderer by the environment the options name; returns the milliseconds its prefiltering took.
+double applyEnvironment(facet::renderer::SceneRenderer& renderer, const Options& o) {
+    if (o.environment == "none") return 0.0;
+    facet::renderer::Panorama panorama;
+    if (o.environment == "default") {
+        panorama = facet::renderer::defaultSky();
+    } else {
+        facet::renderer::PanoramaLoad loaded = facet::renderer::loadPanorama(o.environment);
+        for (const std::string& w : loaded.warnings) facet::log(facet::LogLevel::Warning, w);
+        panorama = std::move(loaded.panorama);
+    }
+    renderer.setEnvironment(panorama);
+    std::printf("facet-viewer: environment %s (%ux%u) prefiltered in %.1f ms\n", panorama.name.c_str(),
+                panorama.width, panorama.height, renderer.environmentPrefilterMs());
+    return renderer.environmentPrefilterMs();
+}
+
 facet::renderer::View viewFor(const facet::renderer::Scene& scene, const Options& o, float aspect, float yaw,
                               float pitch, float zoom) {
     if (o.camera >= 0) return facet::renderer::sceneCameraView(scene, o.camera, aspect);
@@ -97,10 +147,11 @@ facet::renderer::View viewFor(const facet::renderer::Scene& scene, const Options
 
 // What the renderer skipped, in the last frame.
 void printCounters(const facet::renderer::FrameStats& s) {
-    std::printf("facet-viewer: %u of %u primitives drawn (%u culled) in %u draws, %u of %u binds issued, %llu "
-                "bytes uploaded\n",
-                s.instances, s.submitted, s.culled, s.draws, s.bindsIssued, s.bindsRequested,
-                static_cast<unsigned long long>(s.bytesUploaded));
+    std::printf(
+        "facet-viewer: %u of %u primitives drawn (%u culled) in %u draws, %u of %u binds issued, %llu "
+        "bytes uploaded\n",
+        s.instances, s.submitted, s.culled, s.draws, s.bindsIssued, s.bindsRequested,
+        static_cast<unsigned long long>(s.bytesUploaded));
 }
 
 int runHeadless(const Options& o) {
@@ -116,6 +167,7 @@ int runHeadless(const Options& o) {
     facet::renderer::SceneRenderer renderer(device, facet::samples::shaderDir());
     renderer.setScene(scene);
     const double uploadMs = msSince(uploadStart);
+    const double environmentMs = applyEnvironment(renderer, o);
     const facet::DeviceStats beforeFrame = device.stats();
     facet::Texture target =
         device.createTexture({.format = facet::Format::RGBA8_SRGB,
@@ -143,9 +195,9 @@ int runHeadless(const Options& o) {
                          pipelines = s.pipelineCreateMs - beforeFrame.pipelineCreateMs;
             std::printf(
                 "facet-viewer: first frame %.1f ms after launch: device %.1f, load %.1f, upload %.1f, "
-                "shaders %.1f (compiler %.1f, driver %.1f), pipelines %.1f, draw %.1f\n",
-                msSince(launched), deviceMs, loadMs, uploadMs, compile + driver, compile, driver, pipelines,
-                frameMs - compile - driver - pipelines);
+                "environment %.1f, shaders %.1f (compiler %.1f, driver %.1f), pipelines %.1f, draw %.1f\n",
+                msSince(launched), deviceMs, loadMs, uploadMs, environmentMs, compile + driver, compile,
+                driver, pipelines, frameMs - compile - driver - pipelines);
         }
     }
     facet::writePng(o.out, target.read());
@@ -175,6 +227,7 @@ int runWindowed(const Options& o) {
     facet::renderer::Scene scene = loadScene(o);
     facet::renderer::SceneRenderer renderer(device, facet::samples::shaderDir());
     renderer.setScene(scene);
+    applyEnvironment(renderer, o);
     std::printf("facet-viewer: loaded %s in %.1f ms\n", o.file.empty() ? "the default scene" : o.file.c_str(),
                 msSince(start));
 

@@ -4,7 +4,8 @@ target_link_libraries(facet-stability-tests PRIVATE facet_test_support facet_ref
 catch_discover_tests(facet-stability-tests TEST_PREFIX "stability." EXTRA_ARGS --warn NoTests PROPERTIES LABELS stability)
 
 # On both backends (the cross-backend runner: skipped unless both start).
-add_executable(facet-stability-gpu-tests ../cross_backend/main.cpp test_gpu_stability.cpp)
+add_executable(facet-stability-gpu-tests ../cross_backend/main.cpp test_gpu_stability.cpp
+  test_environment_stability.cpp)
 target_link_libraries(facet-stability-gpu-tests PRIVATE facet_test_rendering facet_reference)
 target_compile_definitions(facet-stability-gpu-tests PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(facet-stability-gpu-tests TEST_PREFIX "stability-gpu." EXTRA_ARGS --warn NoTests

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 namespace facet::test {
@@ -20,6 +21,20 @@ std::filesystem::path outputFolder() {
 
 Pixel pixelAt(const TextureData& data, uint32_t x, uint32_t y) {
     return toRGBA32F(data).at(x, y);
+}
+
+double psnr(const TextureData& a, const TextureData& b) {
+    const ImageRGBA32F x = toRGBA32F(a), y = toRGBA32F(b);
+    if (x.width != y.width || x.height != y.height)
+        fail(ErrorCode::InvalidArgument, "psnr of images of different sizes");
+    double squared = 0;
+    for (size_t i = 0; i < x.pixels.size(); ++i)
+        for (size_t c = 0; c < 3; ++c) {
+            const double d = double(x.pixels[i][c]) - double(y.pixels[i][c]);
+            squared += d * d;
+        }
+    if (squared == 0) return std::numeric_limits<double>::infinity();
+    return 10.0 * std::log10(double(x.pixels.size() * 3) / squared);
 }
 
 Mismatch compareImage(const TextureData& actual, const ExpectedPixel& expected, float tolerance,

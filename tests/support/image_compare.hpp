@@ -29,6 +29,10 @@ void requireImage(const TextureData& actual, const ExpectedPixel& expected, floa
 
 Pixel pixelAt(const TextureData& data, uint32_t x, uint32_t y);
 
+// Peak signal-to-noise ratio of the colour channels (not alpha) of two images of one size, in dB, with the
+// peak at 1 (8-bit images: 255); infinite for identical images.
+double psnr(const TextureData& a, const TextureData& b);
+
 // Pixel-centre coordinates to NDC for a target of the given size (row 0 at the top, NDC +y up).
 inline float ndcX(float px, uint32_t width) {
     return 2.0f * px / float(width) - 1.0f;

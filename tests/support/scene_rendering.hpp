@@ -12,8 +12,10 @@ struct RenderedScene {
     DeviceStats stats;  // after every object of the frame is gone
 };
 
+// With `environment`, the scene is lit by it (SceneRenderer::setEnvironment with default IblSettings).
 RenderedScene renderScene(Backend backend, const renderer::Scene& scene, const renderer::View& view,
-                          const renderer::RenderSettings& settings, uint32_t width, uint32_t height);
+                          const renderer::RenderSettings& settings, uint32_t width, uint32_t height,
+                          const renderer::Panorama* environment = nullptr);
 
 // Channels that are NaN or infinite.
 size_t nonFiniteCount(const TextureData& data);

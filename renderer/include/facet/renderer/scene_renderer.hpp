@@ -6,6 +6,7 @@
 #pragma once
 
 #include "facet/device.hpp"
+#include "facet/renderer/environment.hpp"
 #include "facet/renderer/material_variant.hpp"
 #include "facet/renderer/scene.hpp"
 
@@ -21,11 +22,31 @@ namespace facet::renderer {
 enum class ToneMapper : uint8_t { None, KhronosNeutral, Aces };
 ToneMapper parseToneMapper(const std::string& name); // "none", "neutral", "aces"
 
+// What lies behind the scene: the environment itself, a blurred level of it, or the clear colour.
+enum class Background : uint8_t { Environment, Blurred, Color };
+Background parseBackground(const std::string& name); // "environment", "blurred", "color"
+
+// How an environment is turned into light (docs/pbr.md; facet-bench measures what each costs and gains).
+struct IblSettings {
+    uint32_t cubeSize = 0;       // the environment cube's face; 0: a quarter of the panorama's width, 16-512
+    uint32_t specularSize = 128; // level 0 of the prefiltered specular cube, whose levels go down to 4 texels
+    uint32_t specularSamples = 64; // GGX samples per texel and level (filtered importance sampling)
+    uint32_t diffuseSize = 32;     // the diffuse (irradiance) cube's face
+    uint32_t diffuseSamples = 256; // cosine-weighted samples per texel
+};
+
 struct RenderSettings {
     uint32_t msaa = 4; // must be a count the device supports for RGBA16_FLOAT
     ToneMapper toneMapper = ToneMapper::KhronosNeutral;
     float exposure = 1.0f;
-    glm::vec3 ambient{0.08f};
+    glm::vec3 ambient{0.08f}; // a uniform ambient radiance, added to the environment's light; occluded
+    // The environment given to SceneRenderer::setEnvironment lights the scene (when there is one and this is
+    // on), scaled by `environmentIntensity` and turned by `environmentRotation` degrees about +Y.
+    bool imageBasedLighting = true;
+    float environmentIntensity = 1.0f;
+    float environmentRotation = 0.0f;
+    Background background = Background::Environment; // the clear colour when there is no environment
+    glm::vec3 clearColor{0.02f, 0.02f, 0.025f};      // linear
     bool defaultLight = true;                // scenes without lights of their own get a 3 lux key light
     Format hdrFormat = Format::RGBA16_FLOAT; // or RGBA32_FLOAT
     // Shading variants for the materials that accept them: FAST_VISIBILITY, FRESNEL_POW, SPECULAR_AA and
@@ -75,6 +96,13 @@ public:
     SceneRenderer& operator=(const SceneRenderer&) = delete;
 
     void setScene(const Scene& scene);
+    // Lights the following frames by `panorama`: converts it to cube maps and prefilters them on the GPU
+    // (recorded and submitted here, waited for), unless the last environment had the same texels and
+    // settings. clearEnvironment() goes back to punctual lights and the ambient term.
+    void setEnvironment(const Panorama& panorama, const IblSettings& settings = {});
+    void clearEnvironment();
+    // The wall time of the last setEnvironment's prefiltering, in milliseconds; 0 when it reused its cubes.
+    double environmentPrefilterMs() const;
     // Records the frame into `commands`; `output` is RGBA8_SRGB, RGBA8_UNORM or BGRA8_UNORM (encoded by
     // hand), or, for linear output, the HDR format itself: with ToneMapper::None and exposure 1 the frame is
     // then rendered (or resolved) straight into `output`, and the tone-mapping pass is skipped.

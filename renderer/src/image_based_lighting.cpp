@@ -1,0 +1,178 @@
+#include "image_based_lighting.hpp"
+
+#include "facet/error.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+namespace facet::renderer::detail {
+namespace {
+
+constexpr uint32_t kGroupSize = 8; // the compute shaders' local size in x and y
+constexpr uint32_t kLutSize = 128;
+constexpr uint32_t kLutSamples = 512;
+// The specular cube stops at 4 texels a side: below, a face is too coarse for any lobe.
+constexpr uint32_t kSmallestSpecularLevel = 4;
+
+uint32_t groups(uint32_t size) {
+    return (size + kGroupSize - 1) / kGroupSize;
+}
+
+uint64_t fnv1a(uint64_t hash, const void* data, size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) hash = (hash ^ bytes[i]) * 1099511628211ull;
+    return hash;
+}
+
+uint64_t contentKey(const Panorama& p, const IblSettings& s) {
+    uint64_t h = 14695981039346656037ull;
+    h = fnv1a(h, &p.width, sizeof p.width);
+    h = fnv1a(h, &p.height, sizeof p.height);
+    h = fnv1a(h, p.texels.data(), p.texels.size() * sizeof(glm::vec4));
+    const uint32_t fields[] = {s.cubeSize, s.specularSize, s.specularSamples, s.diffuseSize,
+                               s.diffuseSamples};
+    return fnv1a(h, fields, sizeof fields);
+}
+
+void requirePowerOfTwo(uint32_t size, const char* what) {
+    if (size < kSmallestSpecularLevel || size > 4096 || !std::has_single_bit(size))
+        fail(ErrorCode::InvalidArgument, std::string("IblSettings::") + what + " is " + std::to_string(size) +
+                                             "; it must be a power of two from 4 to 4096");
+}
+
+Texture makeCube(Device& device, uint32_t size, uint32_t levels, const char* name) {
+    return device.createTexture({.type = TextureType::Cube,
+                                 .format = Format::RGBA16_FLOAT,
+                                 .width = size,
+                                 .height = size,
+                                 .layers = 6,
+                                 .mipLevels = levels,
+                                 .usage = TextureUsage::Sampled | TextureUsage::Storage |
+                                          TextureUsage::TransferSrc | TextureUsage::TransferDst,
+                                 .name = name});
+}
+
+} // namespace
+
+ImageBasedLighting::ImageBasedLighting(Device& device, std::filesystem::path shaderDir) : device_(device) {
+    std::vector<Shader> shaders = device.loadShaders({{shaderDir / "ibl_panorama_to_cube.glsl", {}},
+                                                      {shaderDir / "ibl_prefilter_specular.glsl", {}},
+                                                      {shaderDir / "ibl_irradiance.glsl", {}},
+                                                      {shaderDir / "ibl_brdf_lut.glsl", {}}});
+    toCube_ = device.createComputePipeline({&shaders[0], "panorama to cube"});
+    prefilter_ = device.createComputePipeline({&shaders[1], "specular prefilter"});
+    irradiance_ = device.createComputePipeline({&shaders[2], "diffuse irradiance"});
+    lut_ = device.createComputePipeline({&shaders[3], "split-sum BRDF table"});
+    panoramaSampler_ = device.createSampler({.mipFilter = MipFilter::None,
+                                             .wrapU = WrapMode::Repeat,
+                                             .wrapV = WrapMode::ClampToEdge,
+                                             .name = "panorama"});
+    cubeSampler_ = device.createSampler({.wrapU = WrapMode::ClampToEdge,
+                                         .wrapV = WrapMode::ClampToEdge,
+                                         .wrapW = WrapMode::ClampToEdge,
+                                         .name = "environment cube"});
+    lutSampler_ = device.createSampler({.mipFilter = MipFilter::None,
+                                        .wrapU = WrapMode::ClampToEdge,
+                                        .wrapV = WrapMode::ClampToEdge,
+                                        .name = "BRDF table"});
+    brdfLut_ = device.createTexture(
+        {.format = Format::RGBA16_FLOAT,
+         .width = kLutSize,
+         .height = kLutSize,
+         .usage = TextureUsage::Sampled | TextureUsage::Storage | TextureUsage::TransferSrc,
+         .name = "split-sum BRDF table"});
+    CommandList commands = device.createCommandList("split-sum BRDF table");
+    makeBrdfLut(commands);
+    device.submit(commands);
+}
+
+void ImageBasedLighting::makeBrdfLut(CommandList& commands) {
+    commands.bindComputePipeline(lut_);
+    commands.bindStorageTexture("lut", brdfLut_);
+    const uint32_t params[] = {kLutSize, kLutSamples};
+    commands.pushConstants(params, sizeof params);
+    commands.dispatch(groups(kLutSize), groups(kLutSize));
+}
+
+bool ImageBasedLighting::set(const Panorama& panorama, const IblSettings& settings) {
+    if (panorama.width == 0 || panorama.height == 0 ||
+        panorama.texels.size() != size_t(panorama.width) * panorama.height)
+        fail(ErrorCode::InvalidArgument,
+             "panorama '" + panorama.name + "' has " + std::to_string(panorama.texels.size()) +
+                 " texels for " + std::to_string(panorama.width) + "x" + std::to_string(panorama.height));
+    for (size_t i = 0; i < panorama.texels.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+            if (!std::isfinite(panorama.texels[i][c]) || panorama.texels[i][c] < 0.0f)
+                fail(ErrorCode::InvalidArgument,
+                     "panorama '" + panorama.name + "' has a negative or non-finite texel at (" +
+                         std::to_string(i % panorama.width) + ", " + std::to_string(i / panorama.width) +
+                         "); loadPanorama replaces them");
+    const uint32_t cubeSize = settings.cubeSize
+                                  ? settings.cubeSize
+                                  : std::clamp(std::bit_ceil(std::max(panorama.width / 4, 1u)), 16u, 512u);
+    requirePowerOfTwo(cubeSize, "cubeSize");
+    requirePowerOfTwo(settings.specularSize, "specularSize");
+    requirePowerOfTwo(settings.diffuseSize, "diffuseSize");
+    if (settings.specularSamples == 0 || settings.diffuseSamples == 0)
+        fail(ErrorCode::InvalidArgument, "IblSettings: sample counts must be at least 1");
+    const uint64_t key = contentKey(panorama, settings);
+    if (key == key_ && environment_.valid()) return false;
+
+    const auto start = std::chrono::steady_clock::now();
+    panorama_ = device_.createTexture({.format = Format::RGBA32_FLOAT,
+                                       .width = panorama.width,
+                                       .height = panorama.height,
+                                       .usage = TextureUsage::Sampled | TextureUsage::TransferDst,
+                                       .name = "panorama " + panorama.name});
+    panorama_.upload(panorama.texels.data(), panorama.texels.size() * sizeof(glm::vec4));
+    environment_ = makeCube(device_, cubeSize, fullMipCount(cubeSize, cubeSize), "environment cube");
+    const uint32_t specularLevels =
+        uint32_t(std::countr_zero(settings.specularSize / kSmallestSpecularLevel)) + 1;
+    specular_ = makeCube(device_, settings.specularSize, specularLevels, "specular environment");
+    diffuse_ = makeCube(device_, settings.diffuseSize, 1, "diffuse environment");
+
+    CommandList commands = device_.createCommandList("environment prefiltering");
+    commands.pushDebugGroup("panorama to cube");
+    commands.bindComputePipeline(toCube_);
+    commands.bindTexture("panorama", panorama_, panoramaSampler_);
+    commands.bindStorageTexture("cube", environment_);
+    commands.pushConstants(cubeSize);
+    commands.dispatch(groups(cubeSize), groups(cubeSize), 6);
+    commands.popDebugGroup();
+    commands.generateMips(environment_);
+
+    commands.pushDebugGroup("specular prefilter");
+    commands.bindComputePipeline(prefilter_);
+    commands.bindTexture("source", environment_, cubeSampler_);
+    for (uint32_t level = 0; level < specularLevels; ++level) {
+        struct {
+            uint32_t size, sampleCount, sourceSize;
+            float roughness;
+        } params{mipExtent(settings.specularSize, level), settings.specularSamples, cubeSize,
+                 float(level) / float(std::max(specularLevels - 1, 1u))};
+        commands.bindStorageTexture("target", specular_, level);
+        commands.pushConstants(params);
+        commands.dispatch(groups(params.size), groups(params.size), 6);
+    }
+    commands.popDebugGroup();
+
+    commands.pushDebugGroup("diffuse irradiance");
+    commands.bindComputePipeline(irradiance_);
+    commands.bindTexture("source", environment_, cubeSampler_);
+    commands.bindStorageTexture("target", diffuse_);
+    const uint32_t params[] = {settings.diffuseSize, settings.diffuseSamples, cubeSize};
+    commands.pushConstants(params, sizeof params);
+    commands.dispatch(groups(settings.diffuseSize), groups(settings.diffuseSize), 6);
+    commands.popDebugGroup();
+    device_.submit(commands);
+    device_.waitIdle();
+    prefilterMs_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    key_ = key;
+    return true;
+}
+
+} // namespace facet::renderer::detail

@@ -1,0 +1,133 @@
+// Image-based lighting at its numerical limits on both backends: the white furnace, and environments built to
+// break the prefiltering (a sun far brighter than the sky, all black, a single texel).
+#include "facet/facet.hpp"
+#include "facet/renderer/default_scene.hpp"
+#include "facet/renderer/environment.hpp"
+#include "facet/renderer/scene_renderer.hpp"
+#include "scene_rendering.hpp"
+#include "test_context.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
+
+using namespace facet;
+using namespace facet::renderer;
+
+namespace {
+
+constexpr uint32_t kSpheres = 5, kWidth = 200, kHeight = 40;
+
+// A row of spheres of white base colour, `metallic`, roughness 0 to 1 from left to right.
+Scene sphereRow(float metallic) {
+    Scene s;
+    for (uint32_t i = 0; i < kSpheres; ++i) {
+        Material m;
+        m.baseColorFactor = glm::vec4(1.0f);
+        m.metallicFactor = metallic;
+        m.roughnessFactor = float(i) / float(kSpheres - 1);
+        s.materials.push_back(m);
+        Primitive sphere = makeSphere(0.18f, 48, 24);
+        sphere.material = int(i);
+        s.meshes.push_back({"sphere " + std::to_string(i), {std::move(sphere)}});
+        Node n;
+        n.mesh = int(i);
+        n.translation = {-0.8f + 0.4f * float(i), 0.0f, 0.0f};
+        s.nodes.push_back(n);
+        s.roots.push_back(int(i));
+    }
+    s.touch();
+    return s;
+}
+
+View rowView() {
+    View v;
+    v.position = {0, 0, 3};
+    v.view = glm::lookAt(v.position, glm::vec3(0), glm::vec3(0, 1, 0));
+    v.projection = glm::orthoRH_ZO(-1.0f, 1.0f, -0.2f, 0.2f, 0.5f, 6.0f);
+    return v;
+}
+
+// Lit by the environment alone, seen in linear HDR.
+RenderSettings environmentOnly() {
+    RenderSettings s;
+    s.msaa = 1;
+    s.ambient = glm::vec3(0.0f);
+    s.defaultLight = false;
+    s.background = Background::Color;
+    s.clearColor = glm::vec3(0.0f);
+    s.hdrFormat = Format::RGBA32_FLOAT;
+    return s;
+}
+
+struct Furnace {
+    float worst = 0;    // the largest |radiance - 1| over the spheres' pixels
+    size_t covered = 0; // pixels the spheres cover
+};
+
+Furnace furnace(Backend backend, float metallic) {
+    const Panorama white = uniformPanorama(glm::vec3(1.0f));
+    const test::RenderedScene r = test::renderScene(backend, sphereRow(metallic), rowView(),
+                                                    environmentOnly(), kWidth, kHeight, &white);
+    CHECK(r.stats.validationErrors + r.stats.validationWarnings == 0);
+    CHECK(r.stats.totalLiveObjects() == 0);
+    const ImageRGBA32F hdr = toRGBA32F(r.hdr);
+    Furnace f;
+    for (const auto& p : hdr.pixels) {
+        if (p[0] == 0.0f && p[1] == 0.0f && p[2] == 0.0f) continue; // the black background
+        ++f.covered;
+        for (int c = 0; c < 3; ++c) f.worst = std::max(f.worst, std::abs(p[size_t(c)] - 1.0f));
+    }
+    // Each sphere's centre is covered.
+    for (uint32_t i = 0; i < kSpheres; ++i) {
+        const auto& centre = hdr.pixels[size_t(kHeight / 2) * kWidth + (kWidth / 10) * (2 * i + 1)];
+        CHECK(centre[1] > 0.5f);
+    }
+    return f;
+}
+
+} // namespace
+
+TEST_CASE(
+    "white furnace: under a uniform environment of radiance 1 white spheres return 1 at every roughness",
+    "[renderer-gpu][ibl][stability]") {
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        const Furnace metal = furnace(backend, 1.0f);
+        const Furnace dielectric = furnace(backend, 0.0f);
+        std::printf("%s white furnace over %zu pixels: worst |L - 1| metal %.4f, dielectric %.4f\n",
+                    toString(backend), metal.covered, metal.worst, dielectric.worst);
+        // Five spheres of radius 0.18 in a 2 x 0.4 view of 200 x 40 pixels: about 5 pi 18^2 pixels.
+        CHECK(metal.covered > 4500);
+        CHECK(metal.worst <= 0.02f);
+        CHECK(dielectric.worst <= 0.02f);
+    }
+}
+
+TEST_CASE("environments with a 1e5 sun, no light at all or a single texel light the default scene finitely",
+          "[renderer-gpu][ibl][stability]") {
+    Panorama sun = uniformPanorama(glm::vec3(0.5f));
+    sun.name = "sun";
+    sun.width = 64, sun.height = 32;
+    sun.texels.assign(64 * 32, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+    sun.texels[5 * 64 + 20] = glm::vec4(1e5f, 1e5f, 1e5f, 1.0f);
+    Panorama black = uniformPanorama(glm::vec3(0.0f));
+    Panorama single;
+    single.name = "single texel";
+    single.width = single.height = 1;
+    single.texels = {glm::vec4(0.7f, 0.6f, 0.5f, 1.0f)};
+    const Scene scene = makeDefaultScene();
+    const View view = frameBounds(scene.worldBounds(), 1.0f);
+    RenderSettings settings;
+    settings.msaa = 1;
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan})
+        for (const Panorama* p : {&sun, &black, &single})
+            for (Background background : {Background::Environment, Background::Blurred}) {
+                INFO(toString(backend) << ", " << p->name << ", background " << int(background));
+                settings.background = background;
+                const test::RenderedScene r = test::renderScene(backend, scene, view, settings, 48, 48, p);
+                CHECK(test::nonFiniteCount(r.hdr) == 0);
+                CHECK(r.stats.validationErrors + r.stats.validationWarnings == 0);
+            }
+}
