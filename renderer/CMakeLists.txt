@@ -21,7 +21,7 @@ add_library(facet_renderer STATIC
 target_include_directories(facet_renderer PUBLIC include)
 
 # The CPU ground truth: the BRDF from its formulas, independent of the shaders. No RHI.
-add_library(facet_reference STATIC src/reference_brdf.cpp src/reference_renderer.cpp)
+add_library(facet_reference STATIC src/reference_brdf.cpp src/reference_environment.cpp src/reference_renderer.cpp)
 target_include_directories(facet_reference PUBLIC include)
 target_link_libraries(facet_reference PUBLIC facet_renderer glm::glm)
 target_compile_definitions(facet_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)

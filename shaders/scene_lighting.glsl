@@ -45,24 +45,22 @@ vec3 environmentFresnel(vec3 f0, float NdotV, float roughness, vec2 f_ab) {
     return singleScatter + multipleScatter;
 }
 
-// Light from the environment leaving toward V, for the glTF metallic-roughness BRDF: the dielectric's
-// diffuse and specular mixed by its Fresnel albedo, the metal's specular coloured by its own, mixed by
-// metallic as the punctual BRDF is. Ambient occlusion darkens the diffuse part; the specular part gets
-// Lagarde's specular occlusion derived from it.
+// Light from the environment leaving toward V, for the glTF metallic-roughness BRDF as pbr_brdf.glsl writes it
+// (f0 = mix(0.04, base colour, metallic), the diffuse colour base colour (1 - metallic) under 1 - F): the specular
+// radiance weighed by the lobe's Fresnel albedo, the diffuse radiance by what the lobe leaves. Ambient occlusion
+// darkens the diffuse part; the specular part gets Lagarde's specular occlusion derived from it.
 vec3 environmentLight(vec3 N, vec3 V, vec3 baseColor, float metallic, float roughness, float occlusion) {
     float NdotV = clamp(dot(N, V), 1e-4, 1.0);
     float r = clamp(roughness, float(kMinRoughness), 1.0);
     vec2 f_ab = textureLod(brdfLut, vec2(NdotV, r), 0.0).rg;
     vec3 R = reflect(-V, N);
     vec3 specular = textureLod(specularEnvironment, environmentDirection(R), r * lighting.environment.y).rgb;
-    vec3 diffuse = textureLod(diffuseEnvironment, environmentDirection(N), 0.0).rgb * baseColor;
+    vec3 diffuse = textureLod(diffuseEnvironment, environmentDirection(N), 0.0).rgb;
     float specularOcclusion =
         clamp(pow(NdotV + occlusion, exp2(-16.0 * r - 1.0)) - 1.0 + occlusion, 0.0, 1.0);
-    vec3 dielectricF = environmentFresnel(vec3(0.04), NdotV, r, f_ab);
-    vec3 metalF = environmentFresnel(baseColor, NdotV, r, f_ab);
-    vec3 dielectric = diffuse * occlusion * (1.0 - dielectricF) + specular * specularOcclusion * dielectricF;
-    vec3 metal = specular * specularOcclusion * metalF;
-    return mix(dielectric, metal, metallic) * lighting.environment.x;
+    vec3 F = environmentFresnel(mix(vec3(0.04), baseColor, metallic), NdotV, r, f_ab);
+    vec3 light = diffuse * baseColor * (1.0 - metallic) * occlusion * (1.0 - F) + specular * specularOcclusion * F;
+    return light * lighting.environment.x;
 }
 #endif
 

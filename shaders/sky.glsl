@@ -19,8 +19,11 @@ layout(location = 0) in vec2 vNdc;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-    vec4 p = sky.inverseViewProjection * vec4(vNdc, 0.5, 1.0);
-    vec3 d = normalize(p.xyz / p.w);
+    // The ray through the pixel, from its point on the near plane to one further on: right for orthographic
+    // views too, whose rays do not meet at the eye.
+    vec4 nearPoint = sky.inverseViewProjection * vec4(vNdc, 0.0, 1.0);
+    vec4 farPoint = sky.inverseViewProjection * vec4(vNdc, 0.5, 1.0);
+    vec3 d = normalize(farPoint.xyz / farPoint.w - nearPoint.xyz / nearPoint.w);
     // The environment turned by its rotation about +Y: the world direction d sees the panorama at R^-1 d.
     float c = sky.params.z, s = sky.params.w;
     d = vec3(c * d.x - s * d.z, d.y, s * d.x + c * d.z);

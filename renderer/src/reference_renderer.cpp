@@ -3,6 +3,7 @@
 #include "facet/error.hpp"
 #include "facet/renderer/reference_brdf.hpp"
 #include "facet/renderer/scene_lights.hpp"
+#include "reference_environment.hpp"
 
 #include <algorithm>
 #include <array>
@@ -16,8 +17,6 @@ namespace {
 using glm::dvec2;
 using glm::dvec3;
 using glm::dvec4;
-
-constexpr double kMaxRadiance = 65504.0; // as the shaders: the largest half float
 
 double srgbToLinear(double v) {
     return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
@@ -230,14 +229,37 @@ private:
     std::vector<BvhNode> nodes_;
 };
 
+// A small, fast generator (SplitMix64) seeded per pixel sample, so images do not depend on thread order.
+struct Random {
+    uint64_t state;
+    double operator()() {
+        uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return double((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+    }
+};
+
+// An orthonormal frame around n (Duff et al. 2017).
+glm::dmat3 frameAround(const dvec3& n) {
+    const double s = n.z >= 0 ? 1.0 : -1.0, a = -1.0 / (s + n.z), b = n.x * n.y * a;
+    return glm::dmat3(dvec3(1 + s * n.x * n.x * a, s * b, -s * n.x), dvec3(b, s + n.y * n.y * a, -n.y), n);
+}
+
 class Shader {
 public:
     Shader(const Scene& scene, const Tracer& tracer, const ReferenceSettings& settings, const View& view)
         : scene_(scene), tracer_(tracer), settings_(settings), camera_(view.position),
-          lights_(collectLights(scene, view.view, settings.defaultLight, 8).lights) {}
+          lights_(collectLights(scene, view.view, settings.defaultLight, 8).lights) {
+        if (settings.environment)
+            environment_.emplace(*settings.environment, settings.environmentIntensity,
+                                 settings.environmentRotation);
+        const Bounds bounds = scene.worldBounds();
+        sceneScale_ = bounds.empty() ? 1.0 : std::max(double(glm::length(bounds.extent())), 1e-6);
+    }
 
     // Radiance along a camera ray, compositing blended surfaces front to back.
-    dvec3 trace(const dvec3& origin, const dvec3& dir) const {
+    dvec3 trace(const dvec3& origin, const dvec3& dir, Random& random) const {
         dvec3 color(0.0);
         double transmittance = 1.0;
         double tMin = 0.0;
@@ -246,16 +268,101 @@ public:
             if (!std::isfinite(hit.t)) break;
             tMin = hit.t * (1 + 1e-9) + 1e-12;
             double alpha = 1.0;
-            const auto surface = shade(hit, origin + dir * hit.t, dir, alpha);
+            const auto surface = shade(hit, origin + dir * hit.t, dir, alpha, random);
             if (!surface) continue; // culled or masked out: the ray goes on
             color += transmittance * alpha * *surface;
             transmittance *= 1.0 - alpha;
         }
-        return color + transmittance * settings_.background;
+        const dvec3 behind = environment_ && settings_.environmentBackground ? environment_->radiance(dir)
+                                                                             : settings_.background;
+        return color + transmittance * behind;
     }
 
 private:
-    std::optional<dvec3> shade(const Hit& hit, const dvec3& point, const dvec3& dir, double& alpha) const {
+    struct Surface {
+        dvec3 point, N, V, base;
+        double metallic, roughness;
+    };
+
+    // The BRDF times n.l the environment lights through: glTF's single scattering plus the
+    // multiple-scattering lobe of its specular lobe (f0 = mix(0.04, base colour, metallic), as the BRDF's
+    // own).
+    dvec3 environmentBrdf(const Surface& s, const dvec3& L) const {
+        const dvec3 f0 = glm::mix(dvec3(0.04), s.base, s.metallic);
+        return reference::brdfTimesCosine(s.N, s.V, L, s.base, s.metallic, s.roughness) +
+               reference::multipleScatteringTimesCosine(glm::dot(s.N, L), glm::dot(s.N, s.V), f0,
+                                                        s.roughness);
+    }
+
+    double specularShare(const Surface& s) const { return 0.5 + 0.5 * s.metallic; }
+
+    // The density of the BRDF sampling below: GGX half vectors with probability specularShare, else cosine.
+    double brdfPdf(const Surface& s, const dvec3& L) const {
+        const double NdotL = glm::dot(s.N, L);
+        if (NdotL <= 0) return 0;
+        const dvec3 sum = L + s.V;
+        const double length = glm::length(sum);
+        if (length < 1e-12) return 0;
+        const dvec3 H = sum / length;
+        const double roughness = std::clamp(s.roughness, reference::BrdfConstants<double>::minRoughness, 1.0);
+        const double alpha = roughness * roughness;
+        const double VdotH = std::max(glm::dot(s.V, H), 1e-12);
+        const double specular =
+            reference::distributionGgx(s.N, H, alpha) * std::max(glm::dot(s.N, H), 0.0) / (4 * VdotH);
+        const double share = specularShare(s);
+        return share * specular + (1 - share) * NdotL / reference::BrdfConstants<double>::pi;
+    }
+
+    dvec3 sampleBrdf(const Surface& s, Random& random) const {
+        const glm::dmat3 frame = frameAround(s.N);
+        const double u1 = random(), u2 = random(), phi = 2 * reference::BrdfConstants<double>::pi * u2;
+        if (random() < specularShare(s)) {
+            const double roughness =
+                std::clamp(s.roughness, reference::BrdfConstants<double>::minRoughness, 1.0);
+            const double a = roughness * roughness;
+            const double cosH = std::sqrt((1 - u1) / (1 + (a * a - 1) * u1)),
+                         sinH = std::sqrt(1 - cosH * cosH);
+            const dvec3 H = frame * dvec3(sinH * std::cos(phi), sinH * std::sin(phi), cosH);
+            return 2 * glm::dot(s.V, H) * H - s.V;
+        }
+        const double r = std::sqrt(u1);
+        return frame * dvec3(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1 - u1)));
+    }
+
+    bool unblocked(const Surface& s, const dvec3& L) const {
+        if (!settings_.environmentShadows) return true;
+        return !std::isfinite(tracer_.closest(s.point, L, 1e-6 * sceneScale_).t);
+    }
+
+    // The environment's light leaving toward V: one direction from the panorama and one from the BRDF per
+    // pair, each weighted by the power heuristic against the other's density.
+    dvec3 environmentLight(const Surface& s, Random& random) const {
+        dvec3 sum(0.0);
+        const uint32_t pairs = std::max(settings_.environmentSamples, 1u);
+        for (uint32_t k = 0; k < pairs; ++k) {
+            const reference::EnvironmentLight::Sample e = environment_->sample({random(), random()});
+            if (e.pdf > 0 && glm::dot(s.N, e.direction) > 0) {
+                const dvec3 f = environmentBrdf(s, e.direction);
+                if (f != dvec3(0.0) && unblocked(s, e.direction)) {
+                    const double b = brdfPdf(s, e.direction);
+                    sum += f * environment_->radiance(e.direction) * (e.pdf / (e.pdf * e.pdf + b * b));
+                }
+            }
+            const dvec3 L = sampleBrdf(s, random);
+            const double b = brdfPdf(s, L);
+            if (b > 0) {
+                const dvec3 f = environmentBrdf(s, L);
+                if (f != dvec3(0.0) && unblocked(s, L)) {
+                    const double pe = environment_->pdf(L);
+                    sum += f * environment_->radiance(L) * (b / (b * b + pe * pe));
+                }
+            }
+        }
+        return sum / double(pairs);
+    }
+
+    std::optional<dvec3> shade(const Hit& hit, const dvec3& point, const dvec3& dir, double& alpha,
+                               Random& random) const {
         static const Material kDefault;
         const Triangle& tri = tracer_.triangle(hit.triangle);
         const Material& m = tri.material >= 0 ? scene_.materials[size_t(tri.material)] : kDefault;
@@ -357,6 +464,8 @@ private:
         if (m.occlusion.present())
             occlusion = 1.0 + m.occlusionStrength * (sample(m.occlusion, false).r - 1.0);
         color += settings_.ambient * dvec3(base) * occlusion;
+        if (environment_)
+            color += environmentLight({point, N, V, dvec3(base), metallic, roughness}, random) * occlusion;
         dvec3 emissive = dvec3(m.emissiveFactor) * double(m.emissiveStrength);
         if (m.emissive.present()) emissive *= dvec3(sample(m.emissive, true));
         return glm::min(color + emissive, dvec3(kMaxRadiance));
@@ -367,6 +476,8 @@ private:
     const ReferenceSettings& settings_;
     dvec3 camera_;
     std::vector<WorldLight> lights_;
+    std::optional<reference::EnvironmentLight> environment_;
+    double sceneScale_ = 1.0;
 };
 
 glm::dvec3 neutral(glm::dvec3 c) {
@@ -406,7 +517,8 @@ ImageRGBA32F renderReference(const Scene& scene, const View& view, const Referen
                     const dvec4 midPoint = inverse * dvec4(ndcX, ndcY, 0.5, 1.0);
                     const dvec3 origin = dvec3(nearPoint) / nearPoint.w;
                     const dvec3 dir = glm::normalize(dvec3(midPoint) / midPoint.w - origin);
-                    sum += shader.trace(origin, dir);
+                    Random random{(uint64_t(y) * settings.width + x) * 0x10000ull + sy * grid + sx};
+                    sum += shader.trace(origin, dir, random);
                 }
             const dvec3 c = sum / double(grid * grid);
             image.pixels[size_t(y) * settings.width + x] = {float(c.r), float(c.g), float(c.b), 1.0f};

@@ -3,11 +3,13 @@
 #include "facet/facet.hpp"
 #include "facet/renderer/default_scene.hpp"
 #include "facet/renderer/environment.hpp"
+#include "facet/renderer/reference_renderer.hpp"
 #include "facet/renderer/scene_renderer.hpp"
 #include "image_compare.hpp"
 #include "scene_rendering.hpp"
 #include "test_context.hpp"
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -80,4 +82,105 @@ TEST_CASE("OpenGL and Vulkan light the default scene by the built-in sky alike",
     std::printf("default scene under the built-in sky: OpenGL against Vulkan %.1f dB\n", db);
     CHECK(db >= 45.0);
     CHECK(test::nonFiniteCount(gl.hdr) + test::nonFiniteCount(vk.hdr) == 0);
+}
+
+namespace {
+
+// Metals (top row), a half-metal and dielectrics (bottom row) of warm base colour, roughness 0 to 1 across.
+Scene sphereGrid() {
+    Scene s;
+    for (int row = 0; row < 3; ++row)
+        for (int column = 0; column < 5; ++column) {
+            Material m;
+            m.baseColorFactor = {0.95f, 0.64f, 0.54f, 1.0f};
+            m.metallicFactor = 1.0f - 0.5f * float(row);
+            m.roughnessFactor = 0.1f + 0.225f * float(column);
+            s.materials.push_back(m);
+            Primitive sphere = makeSphere(0.4f, 64, 32);
+            sphere.material = int(s.materials.size() - 1);
+            s.meshes.push_back({"sphere", {std::move(sphere)}});
+            Node n;
+            n.mesh = int(s.meshes.size() - 1);
+            n.translation = {float(column - 2), float(1 - row), 0.0f};
+            s.nodes.push_back(n);
+            s.roots.push_back(int(s.nodes.size() - 1));
+        }
+    s.touch();
+    return s;
+}
+
+std::filesystem::path sharedEnvironment(const std::string& file) {
+    return std::filesystem::path(FACET_SOURCE_DIR).parent_path() / "shared" / "assets" / "environments" /
+           file;
+}
+
+} // namespace
+
+TEST_CASE("the GPU's image-based light matches the CPU reference's Monte Carlo integral of the environment",
+          "[renderer-gpu][ibl][reference]") {
+    const Scene scene = sphereGrid();
+    constexpr uint32_t kW = 100, kH = 60;
+    View view;
+    view.position = {0, 0, 8};
+    view.view = glm::lookAt(view.position, glm::vec3(0), glm::vec3(0, 1, 0));
+    view.projection = glm::orthoRH_ZO(-2.5f, 2.5f, -1.5f, 1.5f, 1.0f, 20.0f);
+    // Where a pixel's centre falls: on a sphere within 0.8 of its radius (n.v above 0.6), near a rim, or
+    // on the background.
+    enum class Region { Interior, Rim, Background };
+    auto regionOf = [&](uint32_t x, uint32_t y) {
+        const float wx = -2.5f + 5.0f * (float(x) + 0.5f) / kW, wy = 1.5f - 3.0f * (float(y) + 0.5f) / kH;
+        const float dx = wx - std::round(wx), dy = wy - std::round(wy);
+        const float d = std::sqrt(dx * dx + dy * dy) / 0.4f;
+        return d < 0.8f ? Region::Interior : d < 1.15f ? Region::Rim : Region::Background;
+    };
+    RenderSettings settings;
+    settings.ambient = glm::vec3(0.0f);
+    settings.defaultLight = false;
+    settings.msaa = 4;
+    std::vector<std::pair<std::string, Panorama>> environments = {{"default sky", defaultSky()}};
+    for (const char* name : {"studio.hdr", "courtyard.hdr", "sunset.hdr", "city.hdr"})
+        if (std::filesystem::exists(sharedEnvironment(name)))
+            environments.emplace_back(name, loadPanorama(sharedEnvironment(name)).panorama);
+    for (const auto& [name, panorama] : environments) {
+        ReferenceSettings ref;
+        ref.width = kW, ref.height = kH;
+        ref.samplesPerPixel = 36;
+        ref.environmentSamples = 16;
+        ref.ambient = glm::dvec3(0.0);
+        ref.defaultLight = false;
+        ref.environment = &panorama;
+        ref.environmentBackground = true;
+        ref.environmentShadows = false; // the split sum is unshadowed: compare like with like
+        const ImageRGBA32F expected = toneMap(renderReference(scene, view, ref), settings.toneMapper, 1.0f);
+        for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+            INFO(name << ", " << toString(backend));
+            const test::RenderedScene r =
+                test::renderScene(backend, scene, view, settings, kW, kH, &panorama);
+            const ImageRGBA32F gpu = toRGBA32F(r.output);
+            std::array<double, 3> squared{}, count{};
+            for (uint32_t y = 0; y < kH; ++y)
+                for (uint32_t x = 0; x < kW; ++x) {
+                    const size_t region = size_t(regionOf(x, y)), i = size_t(y) * kW + x;
+                    for (size_t c = 0; c < 3; ++c) {
+                        const double d = double(gpu.pixels[i][c]) - double(expected.pixels[i][c]);
+                        squared[region] += d * d;
+                        count[region] += 1;
+                    }
+                }
+            auto db = [&](size_t region) {
+                return 10.0 * std::log10(count[region] / std::max(squared[region], 1e-30));
+            };
+            const double all = 10.0 * std::log10((count[0] + count[1] + count[2]) /
+                                                 std::max(squared[0] + squared[1] + squared[2], 1e-30));
+            std::printf(
+                "image-based light, %s, %s: GPU against the CPU reference %.1f dB (sphere interiors %.1f, "
+                "rims %.1f, background %.1f)\n",
+                name.c_str(), toString(backend), all, db(0), db(1), db(2));
+            // Measured (docs/pbr.md): interiors 23-31 dB, rims 14-23, background 49-65. The bounds sit below
+            // them; the 35 dB target is not met yet, and where the error lives is said there.
+            CHECK(db(0) >= 22.0);
+            CHECK(db(2) >= 45.0);
+            CHECK(r.stats.validationErrors + r.stats.validationWarnings == 0);
+        }
+    }
 }

@@ -1,5 +1,5 @@
 # Numerical stability (label `stability`): CPU sweeps of the shading functions; GPU runs join in this folder.
-add_executable(facet-stability-tests ../unit/main.cpp test_brdf_stability.cpp)
+add_executable(facet-stability-tests ../unit/main.cpp test_brdf_stability.cpp test_reference_environment.cpp)
 target_link_libraries(facet-stability-tests PRIVATE facet_test_support facet_reference)
 catch_discover_tests(facet-stability-tests TEST_PREFIX "stability." EXTRA_ARGS --warn NoTests PROPERTIES LABELS stability)
 

@@ -1,14 +1,17 @@
 // facet-reference: the CPU ground truth of a scene, as the viewer frames it.
 //   facet-reference [FILE.gltf|FILE.glb] [--size WxH] [--spp N] [--tonemap none|neutral|aces] [--exposure E]
-//                   [--camera INDEX] [--out DIR]
+//                   [--camera INDEX] [--environment FILE|default|none] [--ambient K] [--out DIR]
+// Lit and backed as the viewer lights them by default: the built-in sky (its shadows included), no ambient.
 // Writes DIR/reference.pfm (linear HDR) and DIR/reference.png (tone mapped), and prints the time it took.
 #include "facet/facet.hpp"
 #include "facet/renderer/default_scene.hpp"
+#include "facet/renderer/environment.hpp"
 #include "facet/renderer/gltf_loader.hpp"
 #include "facet/renderer/reference_renderer.hpp"
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 int main(int argc, char** argv) {
@@ -20,6 +23,8 @@ int main(int argc, char** argv) {
         facet::renderer::ToneMapper mapper = facet::renderer::ToneMapper::KhronosNeutral;
         float exposure = 1.0f;
         int camera = -1;
+        std::string environment = "default";
+        std::optional<double> ambient;
         for (int i = 1; i < argc; ++i) {
             const std::string arg = argv[i];
             auto value = [&]() -> std::string {
@@ -41,6 +46,10 @@ int main(int argc, char** argv) {
                 exposure = std::stof(value());
             else if (arg == "--camera")
                 camera = std::stoi(value());
+            else if (arg == "--environment")
+                environment = value();
+            else if (arg == "--ambient")
+                ambient = std::stod(value());
             else if (arg == "--out")
                 out = value();
             else if (!arg.empty() && arg[0] == '-')
@@ -50,6 +59,19 @@ int main(int argc, char** argv) {
         }
         const facet::renderer::Scene scene =
             file.empty() ? facet::renderer::makeDefaultScene() : facet::renderer::loadGltf(file).scene;
+        facet::renderer::Panorama panorama;
+        if (environment == "default") {
+            panorama = facet::renderer::defaultSky();
+        } else if (environment != "none") {
+            facet::renderer::PanoramaLoad loaded = facet::renderer::loadPanorama(environment);
+            for (const std::string& w : loaded.warnings) facet::log(facet::LogLevel::Warning, w);
+            panorama = std::move(loaded.panorama);
+        }
+        if (environment != "none") {
+            settings.environment = &panorama;
+            settings.environmentBackground = true;
+        }
+        settings.ambient = glm::dvec3(ambient.value_or(environment == "none" ? 0.08 : 0.0));
         const float aspect = float(settings.width) / float(settings.height);
         const facet::renderer::View view =
             camera >= 0 ? facet::renderer::sceneCameraView(scene, camera, aspect)

@@ -4,9 +4,14 @@
 //
 // What it models: the glTF BRDF per light, the ambient term times occlusion, emission, base-colour and vertex
 // colours, normal maps (supplied tangents, else the triangle's own UV frame), alpha MASK (rays pass where
-// alpha is below the cutoff) and BLEND (composited front to back along the ray), single-sided culling. What
-// it does not: texture filtering beyond bilinear sampling of the base level (supersampling integrates the
-// rest), shadows (the GPU renderer has none either), anything the forward pass does not do.
+// alpha is below the cutoff) and BLEND (composited front to back along the ray), single-sided culling, and an
+// environment's light integrated by Monte Carlo: directions drawn from the panorama's power and from the
+// BRDF, combined by multiple importance sampling (power heuristic), through the glTF BRDF plus the
+// Kulla-Conty multiple-scattering lobe the GPU's energy compensation stands for, optionally shadowed by the
+// scene (any triangle blocks: masked and blended ones too). No prefiltering, no split sum: the integral the
+// GPU approximates. What it does not: texture filtering beyond bilinear sampling of the base level
+// (supersampling integrates the rest), shadows of punctual lights (the GPU renderer has none either),
+// anything the forward pass does not do.
 #pragma once
 
 #include "facet/image.hpp"
@@ -21,6 +26,14 @@ struct ReferenceSettings {
     glm::dvec3 ambient{0.08};
     bool defaultLight = true;
     glm::dvec3 background{0.02, 0.02, 0.025}; // the GPU renderer's clear colour
+    // Image-based light from this panorama (none when null), scaled and turned as RenderSettings does.
+    const Panorama* environment = nullptr;
+    double environmentIntensity = 1.0, environmentRotation = 0.0;
+    bool environmentBackground =
+        false;                      // rays that leave the scene see the environment instead of `background`
+    bool environmentShadows = true; // the scene blocks environment light (the GPU's split sum does not)
+    uint32_t environmentSamples =
+        2; // pairs of (environment, BRDF) directions per shading point and pixel sample
 };
 
 // Linear HDR radiance, rows from the top.
