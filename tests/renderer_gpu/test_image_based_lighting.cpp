@@ -18,22 +18,6 @@
 using namespace facet;
 using namespace facet::renderer;
 
-namespace {
-
-// Lit by the environment alone, seen in linear HDR.
-RenderSettings environmentOnly() {
-    RenderSettings s;
-    s.msaa = 1;
-    s.ambient = glm::vec3(0.0f);
-    s.defaultLight = false;
-    s.background = Background::Color;
-    s.clearColor = glm::vec3(0.0f);
-    s.hdrFormat = Format::RGBA32_FLOAT;
-    return s;
-}
-
-} // namespace
-
 TEST_CASE("the environment behind the scene is the panorama seen through the view, turned by its rotation",
           "[renderer-gpu][ibl]") {
     // Red toward +X, green toward -X, blue everywhere else.
@@ -54,7 +38,7 @@ TEST_CASE("the environment behind the scene is the panorama seen through the vie
     v.position = glm::vec3(0.0f);
     v.view = glm::lookAt(v.position, glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)); // looking down +X
     v.projection = glm::perspectiveRH_ZO(0.3f, 1.0f, 0.1f, 10.0f);
-    RenderSettings s = environmentOnly();
+    RenderSettings s = test::environmentOnlySettings();
     s.background = Background::Environment;
     for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
         INFO(toString(backend));

@@ -49,18 +49,6 @@ View rowView() {
     return v;
 }
 
-// Lit by the environment alone, seen in linear HDR.
-RenderSettings environmentOnly() {
-    RenderSettings s;
-    s.msaa = 1;
-    s.ambient = glm::vec3(0.0f);
-    s.defaultLight = false;
-    s.background = Background::Color;
-    s.clearColor = glm::vec3(0.0f);
-    s.hdrFormat = Format::RGBA32_FLOAT;
-    return s;
-}
-
 struct Furnace {
     float worst = 0;    // the largest |radiance - 1| over the spheres' pixels
     size_t covered = 0; // pixels the spheres cover
@@ -69,7 +57,7 @@ struct Furnace {
 Furnace furnace(Backend backend, float metallic) {
     const Panorama white = uniformPanorama(glm::vec3(1.0f));
     const test::RenderedScene r = test::renderScene(backend, sphereRow(metallic), rowView(),
-                                                    environmentOnly(), kWidth, kHeight, &white);
+                                                    test::environmentOnlySettings(), kWidth, kHeight, &white);
     CHECK(r.stats.validationErrors + r.stats.validationWarnings == 0);
     CHECK(r.stats.totalLiveObjects() == 0);
     const ImageRGBA32F hdr = toRGBA32F(r.hdr);

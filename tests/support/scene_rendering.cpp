@@ -34,6 +34,17 @@ RenderedScene renderScene(Backend backend, const renderer::Scene& scene, const r
     return result;
 }
 
+renderer::RenderSettings environmentOnlySettings() {
+    renderer::RenderSettings s;
+    s.msaa = 1;
+    s.ambient = glm::vec3(0.0f);
+    s.defaultLight = false;
+    s.background = renderer::Background::Color;
+    s.clearColor = glm::vec3(0.0f);
+    s.hdrFormat = Format::RGBA32_FLOAT;
+    return s;
+}
+
 size_t nonFiniteCount(const TextureData& data) {
     size_t bad = 0;
     for (const auto& p : toRGBA32F(data).pixels)

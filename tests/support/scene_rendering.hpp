@@ -17,6 +17,10 @@ RenderedScene renderScene(Backend backend, const renderer::Scene& scene, const r
                           const renderer::RenderSettings& settings, uint32_t width, uint32_t height,
                           const renderer::Panorama* environment = nullptr);
 
+// Settings that light a scene by its environment alone (no punctual lights, no ambient term, MSAA 1x) and
+// show it in linear RGBA32F HDR, against a black clear colour.
+renderer::RenderSettings environmentOnlySettings();
+
 // Channels that are NaN or infinite.
 size_t nonFiniteCount(const TextureData& data);
 
