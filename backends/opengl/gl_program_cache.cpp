@@ -24,6 +24,8 @@ GLProgramCache::GLProgramCache(const std::filesystem::path& cacheDir) {
     GLint formats = 0;
     glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &formats);
     if (cacheDir.empty() || formats == 0) return;
+    formats_.resize(static_cast<size_t>(formats));
+    glGetIntegerv(GL_PROGRAM_BINARY_FORMATS, formats_.data());
     dir_ = cacheDir / "opengl-programs";
     driver_ = glString(GL_VENDOR) + "|" + glString(GL_RENDERER) + "|" + glString(GL_VERSION);
 }
@@ -46,11 +48,7 @@ bool GLProgramCache::load(GLuint program, const std::string& key) const {
         GLenum format = 0;
         std::memcpy(&format, entry.payload.data(), 4);
         // Only a format the driver lists is handed to it: another one is GL_INVALID_ENUM, not a rejection.
-        GLint count = 0;
-        glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &count);
-        std::vector<GLint> formats(static_cast<size_t>(count));
-        glGetIntegerv(GL_PROGRAM_BINARY_FORMATS, formats.data());
-        if (std::find(formats.begin(), formats.end(), static_cast<GLint>(format)) != formats.end()) {
+        if (std::find(formats_.begin(), formats_.end(), static_cast<GLint>(format)) != formats_.end()) {
             glProgramBinary(program, format, entry.payload.data() + 4,
                             static_cast<GLsizei>(entry.payload.size() - 4));
             GLint ok = GL_FALSE;

@@ -10,6 +10,7 @@
 #include <glad/gl.h>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace facet::gl {
 
@@ -29,6 +30,7 @@ private:
     std::filesystem::path path(const std::string& key) const { return dir_ / (key + ".bin"); }
     std::filesystem::path dir_;
     std::string driver_;
+    std::vector<GLint> formats_; // GL_PROGRAM_BINARY_FORMATS
 };
 
 } // namespace facet::gl

@@ -2,6 +2,7 @@
 
 #include "environment_exr.hpp"
 #include "facet/error.hpp"
+#include "file_bytes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,16 +14,6 @@
 
 namespace facet::renderer {
 namespace {
-
-std::vector<uint8_t> readFile(const std::filesystem::path& file) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-        fail(ErrorCode::Io, file.string() + ": cannot open the file");
-    std::ifstream in(file, std::ios::binary);
-    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) fail(ErrorCode::Io, file.string() + ": cannot read the file");
-    return bytes;
-}
 
 bool startsWith(const std::vector<uint8_t>& bytes, std::string_view prefix) {
     return bytes.size() >= prefix.size() && std::memcmp(bytes.data(), prefix.data(), prefix.size()) == 0;
@@ -146,7 +137,7 @@ void requirePanoramaShape(const std::filesystem::path& file, const Panorama& p) 
 } // namespace
 
 PanoramaLoad loadPanorama(const std::filesystem::path& file) {
-    const std::vector<uint8_t> bytes = readFile(file);
+    const std::vector<uint8_t> bytes = detail::readFileBytes(file);
     PanoramaLoad load;
     if (startsWith(bytes, "#?RADIANCE") || startsWith(bytes, "#?RGBE")) {
         load = readRadiance(file, bytes);

@@ -6,6 +6,7 @@
 
 #include "facet/error.hpp"
 #include "facet/renderer/gltf_loader.hpp"
+#include "file_bytes.hpp"
 #include "gltf_prechecks.hpp"
 
 #include <fstream>
@@ -718,15 +719,7 @@ bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std:
 } // namespace
 
 GltfLoadResult loadGltf(const std::filesystem::path& file) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-        fail(ErrorCode::Io, file.string() + ": cannot open the file");
-    std::vector<uint8_t> bytes;
-    {
-        std::ifstream in(file, std::ios::binary);
-        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-        if (in.bad()) fail(ErrorCode::Io, file.string() + ": cannot read the file");
-    }
+    std::vector<uint8_t> bytes = detail::readFileBytes(file);
     auto malformed = [&](const std::string& problem) {
         fail(ErrorCode::InvalidArgument, file.string() + ": " + problem);
     };
@@ -754,6 +747,7 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
     parser.SetImageLoader(decodeImage, &model);
     parser.SetStoreOriginalJSONForExtrasAndExtensions(false);
     std::string err, warn;
+    std::error_code ec;
     const std::string baseDir = std::filesystem::absolute(file, ec).parent_path().string();
     bool ok = false;
     try {

@@ -42,9 +42,12 @@ struct AlbedoTable {
         return values[i] + (values[i + 1] - values[i]) * (t - i);
     }
     double albedo(double mu, double roughness) const {
-        std::array<double, kSize> column{};
-        for (int r = 0; r < kSize; ++r) column[size_t(r)] = lerp(e[size_t(r)].data(), mu, true);
-        return lerp(column.data(), roughness, false);
+        // Between the two roughness rows around `roughness`, each interpolated at mu.
+        const double t = std::clamp(roughness, 0.0, 1.0) * (kSize - 1);
+        const int r = std::min(int(t), kSize - 2);
+        const double below = lerp(e[size_t(r)].data(), mu, true),
+                     above = lerp(e[size_t(r + 1)].data(), mu, true);
+        return below + (above - below) * (t - r);
     }
     double averageAlbedo(double roughness) const { return lerp(average.data(), roughness, false); }
 };

@@ -201,7 +201,7 @@ struct SceneRenderer::Impl {
 
     const std::vector<ShaderDefine>& shadingFor(const RenderSettings& settings) {
         const bool lit = litByEnvironment(settings);
-        if (settings.shading != lastShading || lit != lastLitByEnvironment || frameShading.empty()) {
+        if (settings.shading != lastShading || lit != lastLitByEnvironment) {
             lastShading = settings.shading;
             lastLitByEnvironment = lit;
             frameShading = settings.shading;

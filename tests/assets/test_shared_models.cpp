@@ -3,6 +3,7 @@
 #include "facet/facet.hpp"
 #include "facet/renderer/gltf_loader.hpp"
 #include "facet/renderer/scene_renderer.hpp"
+#include "image_compare.hpp"
 #include "scene_rendering.hpp"
 #include "shared_assets.hpp"
 #include "test_context.hpp"
@@ -43,17 +44,6 @@ std::filesystem::path model(const std::string& entry) {
 test::RenderedScene render(Backend backend, const Scene& scene) {
     return test::renderScene(backend, scene, frameBounds(scene.worldBounds(), 160.0f / 120.0f),
                              RenderSettings{}, 160, 120);
-}
-
-double psnr(const TextureData& a, const TextureData& b) {
-    double sum = 0;
-    for (size_t i = 0; i < a.bytes.size(); ++i) {
-        if (i % 4 == 3) continue; // alpha is constant in the output
-        const double d = double(std::to_integer<int>(a.bytes[i])) - double(std::to_integer<int>(b.bytes[i]));
-        sum += d * d;
-    }
-    const double mse = sum / double(a.bytes.size() / 4 * 3);
-    return mse == 0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / mse);
 }
 
 size_t jsonCount(const nlohmann::json& j, const char* key) {
@@ -125,7 +115,7 @@ TEST_CASE("every shared model renders alike on OpenGL and Vulkan, with no NaN an
             CHECK(r->stats.totalLiveObjects() == 0);
             CHECK(test::nonFiniteCount(r->hdr) == 0);
         }
-        const double db = psnr(gl.output, vk.output);
+        const double db = test::psnr(gl.output, vk.output);
         std::printf("%-62s OpenGL vs Vulkan PSNR %s dB\n", entry,
                     std::isinf(db) ? "inf" : std::to_string(db).c_str());
         CHECK(db >= 45.0);
@@ -210,7 +200,7 @@ TEST_CASE("a normal-mapped model without its tangents falls back to a screen-spa
         CHECK(r->stats.validationErrors + r->stats.validationWarnings == 0);
         CHECK(test::nonFiniteCount(r->hdr) == 0);
     }
-    const double db = psnr(gl.output, vk.output);
+    const double db = test::psnr(gl.output, vk.output);
     std::printf("NormalTangentMirrorTest without tangents: OpenGL vs Vulkan PSNR %s dB\n",
                 std::isinf(db) ? "inf" : std::to_string(db).c_str());
     CHECK(db >= 45.0);

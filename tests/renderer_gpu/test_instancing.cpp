@@ -3,6 +3,7 @@
 #include "facet/facet.hpp"
 #include "facet/renderer/default_scene.hpp"
 #include "facet/renderer/scene_renderer.hpp"
+#include "image_compare.hpp"
 #include "test_context.hpp"
 
 #include <catch2/catch.hpp>
@@ -83,16 +84,6 @@ struct Harness {
     }
 };
 
-double psnr(const TextureData& a, const TextureData& b) {
-    REQUIRE(a.bytes.size() == b.bytes.size());
-    double squared = 0;
-    for (size_t i = 0; i < a.bytes.size(); ++i) {
-        const double d = (double(a.bytes[i]) - double(b.bytes[i])) / 255.0;
-        squared += d * d;
-    }
-    return squared == 0 ? INFINITY : 10 * std::log10(double(a.bytes.size()) / squared);
-}
-
 } // namespace
 
 TEST_CASE("instanced draws give the pixels of one draw per instance, and the counters are exact",
@@ -119,7 +110,7 @@ TEST_CASE("instanced draws give the pixels of one draw per instance, and the cou
         };
         const auto [plain, plainImage] = frame(false);
         const auto [instanced, instancedImage] = frame(true);
-        const double db = psnr(plainImage, instancedImage);
+        const double db = test::psnr(plainImage, instancedImage);
         std::printf("%s: %u instances in %u draws instanced, %u plain; PSNR %.1f dB\n", toString(backend),
                     instanced.instances, instanced.draws, plain.draws, db);
         CHECK(db >= 50.0);
@@ -158,7 +149,7 @@ TEST_CASE("GPU culling draws the CPU's visible set and the same pixels", "[rende
         };
         const auto [cpu, cpuImage, cpuVisible] = frame(false);
         const auto [gpu, gpuImage, gpuVisible] = frame(true);
-        const double db = psnr(cpuImage, gpuImage);
+        const double db = test::psnr(cpuImage, gpuImage);
         std::printf(
             "%s: %zu primitives visible of %u, %u culled on the CPU, %u handed to the GPU; PSNR %.1f dB\n",
             toString(backend), cpuVisible.size(), cpu.submitted, cpu.culled, gpu.gpuCulled, db);
