@@ -17,6 +17,7 @@ add_library(facet_renderer STATIC
   src/scene_pipelines.cpp
   src/scene_renderer.cpp
   src/tinygltf_implementation.cpp
+  src/shadow_maps.cpp
   src/visible_set.cpp)
 target_include_directories(facet_renderer PUBLIC include)
 

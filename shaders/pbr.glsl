@@ -125,6 +125,7 @@ void main() {
     vec3 V = safeNormalize(camera.cameraPosition.xyz - vWorldPosition, vec3(0.0, 0.0, 1.0));
     vec3 N = safeNormalize(vNormal, V);
     if (!gl_FrontFacing) N = -N;  // double-sided materials light their back faces with the flipped normal
+    vec3 surfaceNormal = N;       // before normal mapping: shadow lookups move off the surface along it
 #ifdef HAS_NORMAL_MAP
     vec2 normalUV = uvFor(2, material.texCoordSets.z);
 #ifdef HAS_TANGENTS
@@ -187,6 +188,9 @@ void main() {
             }
         }
         vec3 radiance = light.colorIntensity.rgb * light.colorIntensity.a * attenuation;
+#ifdef SHADOWS
+        if (light.cone.z >= 0.0 && dot(N, L) > 0.0) radiance *= shadowVisibility(light, vWorldPosition, surfaceNormal);
+#endif
         color += brdfTimesCosine(N, V, L, baseColor.rgb, metallic, roughness) * radiance;
     }
 
@@ -204,6 +208,12 @@ void main() {
     emissive *= texture(emissiveMap, uvFor(4, material.texCoordSets2.x)).rgb;
 #endif
     color += emissive;
+#if defined(SHADOWS) && defined(SHOW_SHADOW_CASCADES)
+    // Each cascade of the directional light tinted: red, green, blue, yellow.
+    const vec3 kCascadeTints[4] = vec3[4](vec3(1.0, 0.3, 0.3), vec3(0.3, 1.0, 0.3), vec3(0.3, 0.3, 1.0), vec3(1.0, 1.0, 0.3));
+    int cascade = shadowCascade(vWorldPosition);
+    if (cascade >= 0) color *= kCascadeTints[cascade];
+#endif
     // The largest half float: HDR targets of either precision never hold an infinity, whatever the lights.
     outColor = vec4(min(color, vec3(65504.0)), baseColor.a);
 }

@@ -5,6 +5,8 @@
 #include "scene_interface.glsl"
 #feature LIGHT_COUNT
 #feature IMAGE_BASED_LIGHTING
+#feature SHADOWS
+#feature SHOW_SHADOW_CASCADES
 
 const int kMaxLights = 8;
 
@@ -12,7 +14,7 @@ struct LightData {
     vec4 positionRange;   // xyz position, w range (0: infinite)
     vec4 directionType;   // xyz direction the light shines along, w: 0 directional, 1 point, 2 spot
     vec4 colorIntensity;  // rgb colour times intensity (lux or candela), a a further scale (the renderer writes 1)
-    vec4 cone;            // x angle scale, y angle offset (spot lights)
+    vec4 cone;            // x angle scale, y angle offset (spot lights), z first shadow layer (-1: none)
 };
 
 layout(set = 0, binding = 1) uniform Lighting {
@@ -61,6 +63,67 @@ vec3 environmentLight(vec3 N, vec3 V, vec3 baseColor, float metallic, float roug
     vec3 F = environmentFresnel(mix(vec3(0.04), baseColor, metallic), NdotV, r, f_ab);
     vec3 light = diffuse * baseColor * (1.0 - metallic) * occlusion * (1.0 - F) + specular * specularOcclusion * F;
     return light * lighting.environment.x;
+}
+#endif
+
+#if defined(SHADOWS) && defined(FACET_STAGE_FRAGMENT)
+const int kMaxShadowLayers = 16;
+
+// Mirrored by ShadowData in renderer/src/gpu_layouts.hpp.
+layout(set = 0, binding = 5) uniform Shadows {
+    mat4 matrices[kMaxShadowLayers];    // world -> the layer's clip space
+    vec4 layerTexel[kMaxShadowLayers];  // x texel size in world units (per unit distance if y = 1)
+    vec4 cascadeSplits;                 // far view depth of each cascade
+    vec4 viewDepthRow;
+    vec4 params;                        // x cascades, y 1 / map size, z normal offset in texels, w PCF radius
+} shadows;
+layout(set = 0, binding = 6) uniform sampler2DArrayShadow shadowMap;
+
+// The share of the light reaching P past the casters in `layer`: looked up from a point moved along the
+// normal by a few shadow texels (so that a surface never shadows itself at the texel's own depth), through
+// (2r+1)^2 bilinear comparisons a texel apart.
+float shadowLayerVisibility(int layer, vec3 P, vec3 N) {
+    vec4 texel = shadows.layerTexel[layer];
+    float w = (shadows.matrices[layer] * vec4(P, 1.0)).w;
+    float texelWorld = texel.x * (texel.y > 0.0 ? max(w, 0.0) : 1.0);
+    vec4 clip = shadows.matrices[layer] * vec4(P + N * (shadows.params.z * texelWorld), 1.0);
+    if (clip.w <= 0.0) return 1.0;
+    vec3 ndc = clip.xyz / clip.w;
+    if (ndc.z >= 1.0) return 1.0;  // beyond the layer's far plane: nothing there casts
+    vec2 uv = vec2(0.5 + 0.5 * ndc.x, 0.5 - 0.5 * ndc.y);  // NDC +y is row 0
+    int radius = int(shadows.params.w);
+    float step = shadows.params.y;
+    float sum = 0.0;
+    for (int y = -radius; y <= radius; ++y)
+        for (int x = -radius; x <= radius; ++x)
+            sum += texture(shadowMap, vec4(uv + vec2(x, y) * step, float(layer), ndc.z));
+    float taps = float((2 * radius + 1) * (2 * radius + 1));
+    return sum / taps;
+}
+
+// Which of the directional light's cascades covers P (cascades: -1 past the last).
+int shadowCascade(vec3 P) {
+    float depth = dot(shadows.viewDepthRow, vec4(P, 1.0));
+    int count = int(shadows.params.x);
+    for (int c = 0; c < count; ++c)
+        if (depth <= shadows.cascadeSplits[c]) return c;
+    return -1;
+}
+
+// The light of lighting.lights[i] that reaches P, for lights given shadow layers.
+float shadowVisibility(LightData light, vec3 P, vec3 N) {
+    int first = int(light.cone.z);
+    int type = int(light.directionType.w);
+    if (type == 0) {
+        int cascade = shadowCascade(P);
+        return cascade < 0 ? 1.0 : shadowLayerVisibility(first + cascade, P, N);
+    }
+    if (type == 2) return shadowLayerVisibility(first, P, N);
+    // A point light's six faces, +X -X +Y -Y +Z -Z, picked by the major axis as cube sampling does.
+    vec3 d = P - light.positionRange.xyz;
+    vec3 a = abs(d);
+    int face = a.x >= a.y && a.x >= a.z ? (d.x >= 0.0 ? 0 : 1) : a.y >= a.z ? (d.y >= 0.0 ? 2 : 3) : (d.z >= 0.0 ? 4 : 5);
+    return shadowLayerVisibility(first + face, P, N);
 }
 #endif
 

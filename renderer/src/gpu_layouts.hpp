@@ -2,6 +2,8 @@
 // material_params.glsl, sky.glsl, tonemap.glsl): std140 for uniform blocks, std430 for storage blocks.
 #pragma once
 
+#include "facet/renderer/scene_renderer.hpp"
+
 #include <glm/glm.hpp>
 
 namespace facet::renderer::detail {
@@ -22,6 +24,15 @@ struct LightingData {
     glm::vec4 ambient;
     glm::vec4 environment;
     LightData lights[kMaxLights];
+};
+struct ShadowData {
+    glm::mat4 matrices[kMaxShadowLayers]; // world -> the layer's clip space
+    // x: a shadow texel's size in world units (per unit of distance for perspective layers), y: 1 for
+    // perspective layers
+    glm::vec4 layerTexel[kMaxShadowLayers];
+    glm::vec4 cascadeSplits; // the far view depth of each cascade
+    glm::vec4 viewDepthRow;  // view depth = dot(viewDepthRow, (world position, 1))
+    glm::vec4 params;        // x cascades, y 1 / map size, z normal offset in texels, w filter radius
 };
 struct SkyData {
     glm::mat4 inverseViewProjection;

@@ -46,7 +46,8 @@ std::map<std::string, MaterialType>& registry() {
          {"pbr",
           "pbr.glsl",
           pbrFeatures,
-          {"FAST_VISIBILITY", "FRESNEL_POW", "SPECULAR_AA", "HALF_PRECISION", "IMAGE_BASED_LIGHTING"},
+          {"FAST_VISIBILITY", "FRESNEL_POW", "SPECULAR_AA", "HALF_PRECISION", "IMAGE_BASED_LIGHTING",
+           "SHADOWS", "SHOW_SHADOW_CASCADES"},
           true}},
         {"unlit", {"unlit", "unlit.glsl", unlitFeatures}},
     };

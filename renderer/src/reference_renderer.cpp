@@ -329,6 +329,43 @@ private:
         return frame * dvec3(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1 - u1)));
     }
 
+    // Whether a surface hit by a shadow ray stops the light, as the GPU's shadow maps decide: blended
+    // surfaces cast no shadow, masked ones only where their alpha reaches the cutoff, both faces cast.
+    bool castsShadow(const Hit& hit) const {
+        static const Material kDefault;
+        const Triangle& tri = tracer_.triangle(hit.triangle);
+        const Material& m = tri.material >= 0 ? scene_.materials[size_t(tri.material)] : kDefault;
+        if (m.alphaMode == AlphaMode::Blend) return false;
+        if (m.alphaMode == AlphaMode::Opaque) return true;
+        const Vertex& a = tracer_.vertex(tri.v[0]);
+        const Vertex& b = tracer_.vertex(tri.v[1]);
+        const Vertex& c = tracer_.vertex(tri.v[2]);
+        const double w0 = 1 - hit.u - hit.v, w1 = hit.u, w2 = hit.v;
+        double alpha = double(m.baseColorFactor.a) * (a.color.a * w0 + b.color.a * w1 + c.color.a * w2);
+        if (m.baseColor.present()) {
+            const dvec2 uv = m.baseColor.texCoord == 1 ? a.uv1 * w0 + b.uv1 * w1 + c.uv1 * w2
+                                                       : a.uv0 * w0 + b.uv0 * w1 + c.uv0 * w2;
+            const SceneTexture& t = scene_.textures[size_t(m.baseColor.texture)];
+            const glm::dmat3 transform(m.baseColor.transform.matrix());
+            alpha *= TextureSampler{&scene_.images[size_t(t.image)], t.sampler}
+                         .sample(dvec2(transform * dvec3(uv, 1.0)), true)
+                         .a;
+        }
+        return alpha >= m.alphaCutoff;
+    }
+
+    // Whether light from direction L reaches `point` from `distance` away (infinity: a directional light).
+    bool litBy(const dvec3& point, const dvec3& L, double distance) const {
+        double tMin = 1e-5 * sceneScale_;
+        for (int layer = 0; layer < 32; ++layer) {
+            const Hit hit = tracer_.closest(point, L, tMin);
+            if (!std::isfinite(hit.t) || hit.t >= distance) return true;
+            if (castsShadow(hit)) return false;
+            tMin = hit.t * (1 + 1e-9) + 1e-12;
+        }
+        return false;
+    }
+
     bool unblocked(const Surface& s, const dvec3& L) const {
         if (!settings_.environmentShadows) return true;
         return !std::isfinite(tracer_.closest(s.point, L, 1e-6 * sceneScale_).t);
@@ -441,12 +478,14 @@ private:
         for (const WorldLight& l : lights_) {
             dvec3 L;
             double attenuation = 1.0;
+            double distance = std::numeric_limits<double>::infinity();
             if (l.type == Light::Type::Directional) {
                 L = -dvec3(l.direction);
             } else {
                 const dvec3 toLight = dvec3(l.position) - point;
                 const double d2 = std::max(glm::dot(toLight, toLight), 1e-8);
-                L = toLight / std::sqrt(d2);
+                distance = std::sqrt(d2);
+                L = toLight / distance;
                 double window = 1.0;
                 if (l.range > 0)
                     window = std::clamp(1.0 - d2 * d2 / std::pow(double(l.range), 4.0), 0.0, 1.0);
@@ -457,6 +496,8 @@ private:
                     attenuation *= cone * cone;
                 }
             }
+            if (attenuation <= 0 || glm::dot(N, L) <= 0) continue;
+            if (settings_.shadows && !litBy(point, L, distance)) continue;
             color += reference::brdfTimesCosine(N, V, L, dvec3(base), metallic, roughness) *
                      dvec3(l.radiantColor) * attenuation;
         }

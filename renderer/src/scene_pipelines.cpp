@@ -11,6 +11,17 @@ std::optional<BindingSlot> slotOf(const Reflected* reflected) {
     return BindingSlot{reflected->set, reflected->binding};
 }
 
+// One vertex buffer per stream, bound only where the shader reads it; returns the streams it reads.
+uint32_t readStreams(const ShaderReflection& r, VertexLayout& layout) {
+    uint32_t streams = 0;
+    for (const StreamInfo& stream : kStreams) layout.buffers.push_back({stream.stride, false});
+    for (const VertexInput& input : r.vertexInputs) {
+        layout.attributes.push_back({input.location, input.location, kStreams[input.location].format, 0});
+        streams |= 1u << input.location;
+    }
+    return streams;
+}
+
 } // namespace
 
 void ScenePipelines::setTargets(Format color, Format depth, uint32_t samples) {
@@ -55,14 +66,8 @@ const MaterialPipeline& ScenePipelines::material(const MaterialVariant& variant)
     const ShaderReflection& r = s.reflection();
     GraphicsPipelineDesc d;
     d.shader = &s;
-    // One buffer per stream, bound only where the variant's shader reads it.
     MaterialPipeline p;
-    for (const StreamInfo& stream : kStreams) d.vertexLayout.buffers.push_back({stream.stride, false});
-    for (const VertexInput& input : r.vertexInputs) {
-        d.vertexLayout.attributes.push_back(
-            {input.location, input.location, kStreams[input.location].format, 0});
-        p.streams |= 1u << input.location;
-    }
+    p.streams = readStreams(r, d.vertexLayout);
     d.cullMode = variant.doubleSided ? CullMode::None : CullMode::Back;
     d.depth = {.testEnable = true, .writeEnable = !variant.blend, .compare = CompareOp::LessOrEqual};
     d.colorFormats = {color_};
@@ -81,6 +86,8 @@ const MaterialPipeline& ScenePipelines::material(const MaterialVariant& variant)
     p.specularEnvironment = slotOf(r.findSampledImage("specularEnvironment"));
     p.diffuseEnvironment = slotOf(r.findSampledImage("diffuseEnvironment"));
     p.brdfLut = slotOf(r.findSampledImage("brdfLut"));
+    p.shadows = slotOf(r.findUniformBlock("Shadows"));
+    p.shadowMap = slotOf(r.findSampledImage("shadowMap"));
     return materials_.emplace(key, std::move(p)).first->second;
 }
 
@@ -118,6 +125,35 @@ const GraphicsPipeline& ScenePipelines::sky() {
         sky_ = device_.createGraphicsPipeline(d);
     }
     return *sky_;
+}
+
+const ShadowPipeline& ScenePipelines::shadow(const std::vector<ShaderDefine>& defines, Format depth,
+                                             float biasConstant, float biasSlope) {
+    std::string key = shaderKey("shadow_depth.glsl", defines) + "|" + std::string(toString(depth)) + "|" +
+                      std::to_string(biasConstant) + "|" + std::to_string(biasSlope);
+    if (auto it = shadows_.find(key); it != shadows_.end()) return it->second;
+    const Shader& s = shader("shadow_depth.glsl", defines);
+    const ShaderReflection& r = s.reflection();
+    GraphicsPipelineDesc d;
+    d.shader = &s;
+    ShadowPipeline p;
+    p.streams = readStreams(r, d.vertexLayout);
+    // Both faces cast: open meshes and single planes have shadows too, and the bias keeps the lit side clean.
+    d.cullMode = CullMode::None;
+    d.depth = {.testEnable = true,
+               .writeEnable = true,
+               .compare = CompareOp::LessOrEqual,
+               .biasConstant = biasConstant,
+               .biasSlope = biasSlope};
+    d.depthFormat = depth;
+    d.name = key;
+    p.pipeline = device_.createGraphicsPipeline(d);
+    p.camera = slotOf(r.findUniformBlock("Camera"));
+    p.objects = slotOf(r.findStorageBlock("Objects"));
+    p.instances = slotOf(r.findStorageBlock("Instances"));
+    p.material = slotOf(r.findUniformBlock("MaterialParams"));
+    p.baseColorMap = slotOf(r.findSampledImage("baseColorMap"));
+    return shadows_.emplace(std::move(key), std::move(p)).first->second;
 }
 
 } // namespace facet::renderer::detail

@@ -23,8 +23,16 @@ struct MaterialPipeline {
     GraphicsPipeline pipeline;
     std::optional<BindingSlot> camera, lighting, material, objects, instances;
     std::optional<BindingSlot> specularEnvironment, diffuseEnvironment, brdfLut; // IMAGE_BASED_LIGHTING
+    std::optional<BindingSlot> shadows, shadowMap;                               // SHADOWS
     std::array<std::optional<BindingSlot>, TextureSlotCount> textures;
     uint32_t streams = 0; // bit per Stream the shader reads
+};
+
+// A shadow-map pass pipeline (shaders/shadow_depth.glsl): depth only, both faces, biased.
+struct ShadowPipeline {
+    GraphicsPipeline pipeline;
+    std::optional<BindingSlot> camera, objects, instances, material, baseColorMap;
+    uint32_t streams = 0;
 };
 
 class ScenePipelines {
@@ -43,6 +51,10 @@ public:
     const GraphicsPipeline& tonemap(ToneMapper mapper, Format output);
     // The background pass's, for the forward pass's targets.
     const GraphicsPipeline& sky();
+    // The shadow pass's for these shadow_depth.glsl defines and depth bias; the forward targets do not
+    // matter to it.
+    const ShadowPipeline& shadow(const std::vector<ShaderDefine>& defines, Format depth, float biasConstant,
+                                 float biasSlope);
 
 private:
     static std::string shaderKey(const std::string& file, const std::vector<ShaderDefine>& defines);
@@ -57,6 +69,7 @@ private:
     std::map<std::string, MaterialPipeline> materials_;
     std::map<std::string, GraphicsPipeline> tonemaps_;
     std::optional<GraphicsPipeline> sky_;
+    std::map<std::string, ShadowPipeline> shadows_;
     struct LastTonemap {
         ToneMapper mapper;
         Format output;

@@ -9,6 +9,7 @@
 #include "gpu_scene.hpp"
 #include "image_based_lighting.hpp"
 #include "scene_pipelines.hpp"
+#include "shadow_maps.hpp"
 #include "visible_set.hpp"
 
 #include <algorithm>
@@ -113,12 +114,15 @@ struct SceneRenderer::Impl {
     ForwardTargets targets;
     std::optional<GpuCulling> gpuCulling;  // made on first use
     std::optional<ImageBasedLighting> ibl; // made by the first setEnvironment
+    ShadowMaps shadowMaps;
+    uint32_t frameShadowLayers = 0;
     bool environmentSet = false;
     double environmentPrefilterMs = 0;
-    // RenderSettings::shading, plus IMAGE_BASED_LIGHTING when the environment lights the frame; rebuilt only
-    // when either changes, so that a frame allocates nothing.
+    // RenderSettings::shading, plus IMAGE_BASED_LIGHTING when the environment lights the frame and SHADOWS
+    // when a light has shadow layers; rebuilt only when any of them changes, so that a frame allocates
+    // nothing.
     std::vector<ShaderDefine> frameShading, lastShading;
-    bool lastLitByEnvironment = false;
+    bool lastLitByEnvironment = false, lastShadowed = false, lastShowCascades = false;
     bool lastFrameGpuCulled = false;
     const Scene* scene = nullptr;
 
@@ -127,8 +131,7 @@ struct SceneRenderer::Impl {
     ChangedUniform<DisplayData> displayUniforms;
     ChangedUniform<SkyData> skyUniforms;
     // The Instances block: the visible object ids, written where they differ from the last frame's.
-    Buffer instances;
-    std::vector<uint32_t> instanceShadow;
+    InstanceBuffer instances;
     FrameLights frameLights;
     RenderPassDesc forwardPass, tonemapPass;
     Sampler nearest;
@@ -137,7 +140,8 @@ struct SceneRenderer::Impl {
     std::filesystem::path shaderDir;
 
     Impl(Device& d, std::filesystem::path dir)
-        : device(d), pipelines(d, dir), gpu(d), drawList(d), shaderDir(std::move(dir)) {
+        : device(d), pipelines(d, dir), gpu(d), drawList(d), shadowMaps(d), instances(d, "visible instances"),
+          shaderDir(std::move(dir)) {
         cameraUniforms.create(device, "camera uniforms");
         lightingUniforms.create(device, "lighting uniforms");
         displayUniforms.create(device, "display uniforms");
@@ -158,14 +162,8 @@ struct SceneRenderer::Impl {
         scene = &s;
         gpu.upload(s);
         drawList.prepare(s, gpu, true);
-        sizeInstances();
-    }
-
-    void sizeInstances() {
-        const uint64_t bytes = std::max<size_t>(drawList.records().size(), 1) * sizeof(uint32_t);
-        if (instances.valid() && instances.size() == bytes) return;
-        instances = device.createBuffer({bytes, BufferUsage::Storage, "visible instances"});
-        instanceShadow.clear();
+        instances.reserve(drawList.records().size());
+        shadowMaps.forgetScene();
     }
 
     // After Scene::touch(): the records again, and only the object and material data that changed.
@@ -173,20 +171,7 @@ struct SceneRenderer::Impl {
         if (scene->revision() == drawList.revision()) return;
         gpu.refreshMaterials(*scene);
         drawList.prepare(*scene, gpu, false);
-        sizeInstances();
-    }
-
-    void writeInstances() {
-        const std::vector<uint32_t>& ids = visible.objectIds();
-        size_t first = 0, last = ids.size();
-        if (instanceShadow.size() == ids.size()) {
-            while (first < ids.size() && ids[first] == instanceShadow[first]) ++first;
-            while (last > first && ids[last - 1] == instanceShadow[last - 1]) --last;
-        }
-        if (first == last && instanceShadow.size() == ids.size()) return; // unchanged: no copy either
-        if (first < last)
-            instances.upload(ids.data() + first, (last - first) * sizeof(uint32_t), first * sizeof(uint32_t));
-        instanceShadow.assign(ids.begin(), ids.end());
+        instances.reserve(drawList.records().size());
     }
 
     void setEnvironment(const Panorama& panorama, const IblSettings& settings) {
@@ -201,11 +186,18 @@ struct SceneRenderer::Impl {
 
     const std::vector<ShaderDefine>& shadingFor(const RenderSettings& settings) {
         const bool lit = litByEnvironment(settings);
-        if (settings.shading != lastShading || lit != lastLitByEnvironment) {
+        const bool shadowed = frameShadowLayers > 0;
+        const bool showCascades = shadowed && settings.shadow.showCascades;
+        if (settings.shading != lastShading || lit != lastLitByEnvironment || shadowed != lastShadowed ||
+            showCascades != lastShowCascades) {
             lastShading = settings.shading;
             lastLitByEnvironment = lit;
+            lastShadowed = shadowed;
+            lastShowCascades = showCascades;
             frameShading = settings.shading;
             if (lit) frameShading.push_back({"IMAGE_BASED_LIGHTING"});
+            if (shadowed) frameShading.push_back({"SHADOWS"});
+            if (showCascades) frameShading.push_back({"SHOW_SHADOW_CASCADES"});
         }
         return frameShading;
     }
@@ -234,8 +226,12 @@ struct SceneRenderer::Impl {
                                : w.type == Light::Type::Point     ? 1.0f
                                                                   : 2.0f;
             l.lights[i] = {glm::vec4(w.position, w.range), glm::vec4(w.direction, type),
-                           glm::vec4(w.radiantColor, 1.0f), glm::vec4(w.coneScale, w.coneOffset, 0, 0)};
+                           glm::vec4(w.radiantColor, 1.0f), glm::vec4(w.coneScale, w.coneOffset, -1.0f, 0)};
         }
+        frameShadowLayers = settings.shadows
+                                ? shadowMaps.prepare(frameLights.lights, view, *scene, drawList,
+                                                     settings.shadow, settings.instancing, l.lights)
+                                : 0;
         lightingUniforms.write(l);
         return uint32_t(count);
     }
@@ -280,9 +276,13 @@ struct SceneRenderer::Impl {
                 bindUniform(cmd, p.lighting, lightingUniforms.buffer);
                 bindStorage(cmd, p.objects, drawList.objects());
                 if (p.specularEnvironment) bindEnvironment(cmd, p);
+                bindUniform(cmd, p.shadows, shadowMaps.uniforms());
+                if (p.shadowMap)
+                    cmd.bindTexture(p.shadowMap->set, p.shadowMap->binding, shadowMaps.map(),
+                                    shadowMaps.sampler());
                 boundPipeline = &p;
             }
-            const Buffer& list = d.indirect ? gpuCulling->instances() : instances;
+            const Buffer& list = d.indirect ? gpuCulling->instances() : instances.buffer();
             if (newPipeline || &list != boundInstances) {
                 bindStorage(cmd, p.instances, list);
                 boundInstances = &list;
@@ -348,6 +348,7 @@ struct SceneRenderer::Impl {
                 fail(ErrorCode::Unsupported,
                      "HALF_PRECISION shading needs 16-bit float arithmetic in shaders, which " +
                          device.capabilities().deviceName + " lacks (Capabilities::shaderFloat16)");
+        if (settings.shadows) checkShadowSettings(settings.shadow, device.capabilities());
         // Linear output asks for the HDR image as it is: the tone-mapping pass would only copy it.
         const bool linear = settings.toneMapper == ToneMapper::None && settings.exposure == 1.0f &&
                             output.format() == settings.hdrFormat;
@@ -362,7 +363,7 @@ struct SceneRenderer::Impl {
         drawList.choosePipelines(*scene, pipelines, shadingFor(settings), stats.lights);
         const bool gpuCulled = settings.gpuCulling && device.capabilities().indirectFirstInstance;
         visible.build(drawList, view, settings.frustumCulling, settings.instancing, gpuCulled);
-        writeInstances();
+        instances.write(visible.objectIds());
         stats.submitted = uint32_t(drawList.records().size());
         stats.culled = visible.culled();
         stats.gpuCulled = visible.gpuCulled();
@@ -372,6 +373,11 @@ struct SceneRenderer::Impl {
             gpuCulling->prepare(drawList);
             const std::array<glm::vec4, 6> planes = frustumPlanes(view.projection * view.view);
             gpuCulling->record(cmd, settings.frustumCulling ? &planes : nullptr);
+        }
+
+        if (frameShadowLayers) {
+            shadowMaps.choosePipelines(*scene, drawList, pipelines, settings.shadow);
+            shadowMaps.record(cmd, drawList, gpu, cameraUniforms.buffer, stats);
         }
 
         const uint32_t samples = targets.samples;
@@ -386,7 +392,7 @@ struct SceneRenderer::Impl {
             recordBackground(cmd, view, settings);
         recordDraws(cmd, stats);
         cmd.endRenderPass();
-        stats.passes = 1;
+        ++stats.passes;
 
         if (!linear) {
             tonemapPass.colors[0] = {.texture = &output, .load = LoadOp::DontCare};

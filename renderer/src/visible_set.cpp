@@ -80,4 +80,24 @@ void VisibleSet::build(const DrawList& list, const View& view, bool frustumCulli
     }
 }
 
+void InstanceBuffer::reserve(size_t count) {
+    const uint64_t bytes = std::max<size_t>(count, 1) * sizeof(uint32_t);
+    if (buffer_.valid() && buffer_.size() >= bytes) return;
+    buffer_ = device_.createBuffer({bytes, BufferUsage::Storage, name_});
+    written_.clear();
+}
+
+void InstanceBuffer::write(const std::vector<uint32_t>& ids) {
+    reserve(ids.size());
+    size_t first = 0, last = ids.size();
+    if (written_.size() == ids.size()) {
+        while (first < ids.size() && ids[first] == written_[first]) ++first;
+        while (last > first && ids[last - 1] == written_[last - 1]) --last;
+        if (first == last) return; // unchanged: no copy either
+    }
+    if (first < last)
+        buffer_.upload(ids.data() + first, (last - first) * sizeof(uint32_t), first * sizeof(uint32_t));
+    written_.assign(ids.begin(), ids.end());
+}
+
 } // namespace facet::renderer::detail

@@ -50,4 +50,21 @@ private:
     static constexpr uint32_t kBatchItem = 0x80000000u; // an Item standing for a whole batch
 };
 
+// A storage buffer of object ids (the Instances block) that writes only the range where the ids differ from
+// the last ones written, and makes a new buffer only when they outgrow it.
+class InstanceBuffer {
+public:
+    InstanceBuffer(Device& device, const char* name) : device_(device), name_(name) {}
+    // At least `count` ids' room, so that a buffer exists before the first write.
+    void reserve(size_t count);
+    void write(const std::vector<uint32_t>& ids);
+    const Buffer& buffer() const { return buffer_; }
+
+private:
+    Device& device_;
+    const char* name_;
+    Buffer buffer_;
+    std::vector<uint32_t> written_;
+};
+
 } // namespace facet::renderer::detail

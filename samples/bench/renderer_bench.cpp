@@ -113,6 +113,7 @@ RendererTimes measureLattice(Backend backend, const Scene& scene, Configuration 
     settings.toneMapper = ToneMapper::None;
     settings.instancing = c.instancing;
     settings.gpuCulling = c.gpuCulling;
+    settings.shadows = false; // the RHI's workload it is compared with draws no shadow maps
     Texture output = device.createTexture({.format = settings.hdrFormat,
                                            .width = DrawstressWorkload::kWidth,
                                            .height = DrawstressWorkload::kHeight,

@@ -3,6 +3,7 @@
 //                [--exposure E] [--camera INDEX] [--headless] [--frames N] [--seconds S] [--out FILE.png]
 //                [--environment FILE|default|none] [--env-intensity K] [--env-rotation DEGREES]
 //                [--background environment|blurred|color] [--clear-color R,G,B] [--ambient K]
+//                [--shadows on|off] [--shadow-size N] [--cascades N] [--shadow-filter R] [--show-cascades]
 // Without a display (or with --headless or --out) it renders to a PNG and prints its path.
 #include "facet/facet.hpp"
 #include "facet/renderer/default_scene.hpp"
@@ -50,6 +51,12 @@ glm::vec3 parseColor(const std::string& flag, const std::string& value) {
     return c;
 }
 
+bool parseOnOff(const std::string& flag, const std::string& value) {
+    if (value == "on") return true;
+    if (value == "off") return false;
+    facet::fail(facet::ErrorCode::InvalidArgument, flag + " takes on or off, not '" + value + "'");
+}
+
 Options parse(int argc, char** argv) {
     Options o;
     std::optional<float> ambient;
@@ -94,6 +101,16 @@ Options parse(int argc, char** argv) {
             o.settings.clearColor = parseColor(arg, value());
         else if (arg == "--ambient")
             ambient = static_cast<float>(facet::samples::parseReal(arg, value()));
+        else if (arg == "--shadows")
+            o.settings.shadows = parseOnOff(arg, value());
+        else if (arg == "--shadow-size")
+            o.settings.shadow.mapSize = facet::samples::parseCount(arg, value());
+        else if (arg == "--cascades")
+            o.settings.shadow.cascades = facet::samples::parseCount(arg, value());
+        else if (arg == "--shadow-filter")
+            o.settings.shadow.filterRadius = facet::samples::parseCount(arg, value());
+        else if (arg == "--show-cascades")
+            o.settings.shadow.showCascades = true;
         else if (arg == "--help" || arg == "-h") {
             std::printf(
                 "usage: facet-viewer [FILE.gltf|FILE.glb] [--backend opengl|vulkan] [--msaa N] [--size WxH]\n"
@@ -102,7 +119,9 @@ Options parse(int argc, char** argv) {
                 "                    [--frames N] [--seconds S] [--frames-in-flight 1-4] [--out FILE.png]\n"
                 "                    [--environment FILE.hdr|FILE.exr|default|none] [--env-intensity K]\n"
                 "                    [--env-rotation DEGREES] [--background environment|blurred|color]\n"
-                "                    [--clear-color R,G,B] [--ambient K]\n");
+                "                    [--clear-color R,G,B] [--ambient K] [--shadows on|off]\n"
+                "                    [--shadow-size N] [--cascades 1-4] [--shadow-filter 0-4] "
+                "[--show-cascades]\n");
             std::exit(0);
         } else if (!arg.empty() && arg[0] == '-')
             facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
@@ -152,6 +171,9 @@ void printCounters(const facet::renderer::FrameStats& s) {
         "bytes uploaded\n",
         s.instances, s.submitted, s.culled, s.draws, s.bindsIssued, s.bindsRequested,
         static_cast<unsigned long long>(s.bytesUploaded));
+    if (s.shadowLayers)
+        std::printf("facet-viewer: %u shadow-map layers, %u caster instances in %u draws\n", s.shadowLayers,
+                    s.shadowCasters, s.shadowDraws);
 }
 
 int runHeadless(const Options& o) {

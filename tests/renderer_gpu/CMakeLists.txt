@@ -1,6 +1,6 @@
 # The renderer on both backends (the cross-backend runner: skipped unless both start).
 add_executable(facet-renderer-gpu-tests ../cross_backend/main.cpp test_renderer_gpu.cpp test_skipping.cpp
-  test_instancing.cpp test_image_based_lighting.cpp)
+  test_instancing.cpp test_image_based_lighting.cpp test_shadows.cpp)
 target_link_libraries(facet-renderer-gpu-tests PRIVATE facet_test_rendering facet_reference)
 target_compile_definitions(facet-renderer-gpu-tests PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(facet-renderer-gpu-tests TEST_PREFIX "renderer-gpu." EXTRA_ARGS --warn NoTests

@@ -141,20 +141,24 @@ TEST_CASE("the renderer binds per change of state, not per draw, and the RHI dro
         INFO(toString(backend));
         Harness h(backend);
         h.renderer.setScene(shared);
-        RenderSettings plain;
+        // The forward pass's binds alone first; the default scene's frame below has its shadow passes too.
+        RenderSettings unshadowed;
+        unshadowed.shadows = false;
+        RenderSettings plain = unshadowed;
         plain.instancing = false;
         h.frame(orthographic(), plain);
         const FrameStats separate = h.frame(orthographic(), plain);
-        const FrameStats instanced = h.frame(orthographic());
+        const FrameStats instanced = h.frame(orthographic(), unshadowed);
         h.renderer.setScene(grid);
         const View view = frameBounds(grid.worldBounds(), 1.0f);
         h.frame(view);
         const FrameStats defaults = h.frame(view);
         std::printf(
             "%s: binds requested / issued per frame: one mesh x 20 instances %u / %u in 20 draws, %u / %u in "
-            "one, default scene (%u draws) %u / %u\n",
+            "one, default scene (%u draws, %u into shadow maps) %u / %u\n",
             toString(backend), separate.bindsRequested, separate.bindsIssued, instanced.bindsRequested,
-            instanced.bindsIssued, defaults.draws, defaults.bindsRequested, defaults.bindsIssued);
+            instanced.bindsIssued, defaults.draws, defaults.shadowDraws, defaults.bindsRequested,
+            defaults.bindsIssued);
         CHECK(separate.draws == 20);
         CHECK(separate.instances == 20);
         CHECK(instanced.draws == 1);
@@ -164,7 +168,8 @@ TEST_CASE("the renderer binds per change of state, not per draw, and the RHI dro
         // pass's pipeline, image and block.
         CHECK(separate.bindsRequested == 12);
         // Binding everything before every draw asked for about ten binds a draw.
-        CHECK(defaults.bindsRequested < 5 * defaults.draws);
+        CHECK(defaults.shadowDraws > 0);
+        CHECK(defaults.bindsRequested < 5 * (defaults.draws + defaults.shadowDraws));
         // OpenGL's binding cache can only drop binds; Vulkan writes a changed descriptor set whole, so that
         // its issued count is not comparable.
         if (backend == Backend::OpenGL) CHECK(defaults.bindsIssued < defaults.bindsRequested);

@@ -40,11 +40,12 @@ GridError brdfGridError(Device& device, const std::vector<ShaderDefine>& defines
         desc.colorFormats = {Format::RGBA32_FLOAT};
         desc.name = "brdf grid";
         GraphicsPipeline pipeline = device.createGraphicsPipeline(desc);
-        Texture target = device.createTexture({.format = Format::RGBA32_FLOAT,
-                                               .width = kWidth,
-                                               .height = kHeight,
-                                               .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
-                                               .name = "grid"});
+        Texture target =
+            device.createTexture({.format = Format::RGBA32_FLOAT,
+                                  .width = kWidth,
+                                  .height = kHeight,
+                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                  .name = "grid"});
         CommandList commands = device.createCommandList();
         RenderPassDesc pass;
         pass.colors.push_back({.texture = &target});
@@ -251,9 +252,46 @@ TEST_CASE("the HALF_PRECISION variant keeps the stress scene finite, and is refu
         }
         const test::RenderedScene rendered = test::renderScene(backend, scene, view, settings, 96, 64);
         const size_t bad = test::nonFiniteCount(rendered.hdr);
-        std::printf("%s, fp16 shading, stress scene: %zu of %u HDR pixels non-finite\n", toString(backend), bad,
-                    96u * 64u);
+        std::printf("%s, fp16 shading, stress scene: %zu of %u HDR pixels non-finite\n", toString(backend),
+                    bad, 96u * 64u);
         CHECK(bad == 0);
         CHECK(rendered.stats.validationErrors + rendered.stats.validationWarnings == 0);
+    }
+}
+
+TEST_CASE("shadow maps of parallel, enclosed and axis-aligned lights render finitely on both backends",
+          "[stability][gpu]") {
+    using namespace facet::renderer;
+    struct Case {
+        const char* name;
+        Light::Type type;
+        glm::vec3 position, direction;
+    };
+    // A sun grazing the floor exactly, one straight down (its light view's up vector must change), a point
+    // light inside the resting sphere, one on the floor itself and a spot light inside the floating sphere.
+    const Case cases[] = {
+        {"parallel sun", Light::Type::Directional, glm::vec3(0), glm::vec3(1, 0, 0)},
+        {"vertical sun", Light::Type::Directional, glm::vec3(0), glm::vec3(0, -1, 0)},
+        {"point inside a sphere", Light::Type::Point, glm::vec3(0, 0.5f, 0), glm::vec3(0, -1, 0)},
+        {"point on the floor", Light::Type::Point, glm::vec3(1, 0, 1), glm::vec3(0, -1, 0)},
+        {"spot inside a sphere", Light::Type::Spot, glm::vec3(1.2f, 1.1f, -0.8f), glm::vec3(0, -1, 0)}};
+    View view;
+    view.position = {0.5f, 2.0f, 3.5f};
+    view.view = glm::lookAt(view.position, glm::vec3(0, 0.3f, 0), glm::vec3(0, 1, 0));
+    view.projection = glm::perspectiveRH_ZO(0.9f, 1.5f, 0.1f, 20.0f);
+    for (const Case& c : cases) {
+        Scene scene = test::floorAndSpheres();
+        Light light;
+        light.type = c.type;
+        light.intensity = c.type == Light::Type::Directional ? 3.0f : 30.0f;
+        test::addLight(scene, light, c.position, c.direction);
+        RenderSettings settings;
+        settings.hdrFormat = Format::RGBA32_FLOAT;
+        for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+            INFO(c.name << ", " << toString(backend));
+            const test::RenderedScene rendered = test::renderScene(backend, scene, view, settings, 96, 64);
+            CHECK(test::nonFiniteCount(rendered.hdr) == 0);
+            CHECK(rendered.stats.validationErrors + rendered.stats.validationWarnings == 0);
+        }
     }
 }

@@ -21,6 +21,13 @@ RenderedScene renderScene(Backend backend, const renderer::Scene& scene, const r
 // show it in linear RGBA32F HDR, against a black clear colour.
 renderer::RenderSettings environmentOnlySettings();
 
+// A 6 x 6 floor at y = 0 (white, rough) with a sphere of radius 0.5 resting on it at the origin and a
+// smaller one floating at (1.2, 1.1, -0.8): shadows that touch their caster and shadows that do not. No
+// lights: addLight puts them in.
+renderer::Scene floorAndSpheres();
+// A light at `position` shining along `direction`, as a node of its own; touches the scene.
+void addLight(renderer::Scene& scene, const renderer::Light& light, glm::vec3 position, glm::vec3 direction);
+
 // Channels that are NaN or infinite.
 size_t nonFiniteCount(const TextureData& data);
 

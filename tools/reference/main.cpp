@@ -1,7 +1,9 @@
 // facet-reference: the CPU ground truth of a scene, as the viewer frames it.
 //   facet-reference [FILE.gltf|FILE.glb] [--size WxH] [--spp N] [--tonemap none|neutral|aces] [--exposure E]
-//                   [--camera INDEX] [--environment FILE|default|none] [--ambient K] [--out DIR]
-// Lit and backed as the viewer lights them by default: the built-in sky (its shadows included), no ambient.
+//                   [--camera INDEX] [--environment FILE|default|none] [--ambient K] [--shadows on|off]
+//                   [--out DIR]
+// Lit and backed as the viewer lights them by default: the built-in sky (its shadows included), no ambient,
+// shadow rays toward the punctual lights.
 // Writes DIR/reference.pfm (linear HDR) and DIR/reference.png (tone mapped), and prints the time it took.
 #include "facet/facet.hpp"
 #include "facet/renderer/default_scene.hpp"
@@ -50,7 +52,13 @@ int main(int argc, char** argv) {
                 environment = value();
             else if (arg == "--ambient")
                 ambient = std::stod(value());
-            else if (arg == "--out")
+            else if (arg == "--shadows") {
+                const std::string v = value();
+                if (v != "on" && v != "off")
+                    facet::fail(facet::ErrorCode::InvalidArgument,
+                                "--shadows takes on or off, not '" + v + "'");
+                settings.shadows = v == "on";
+            } else if (arg == "--out")
                 out = value();
             else if (!arg.empty() && arg[0] == '-')
                 facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "'");

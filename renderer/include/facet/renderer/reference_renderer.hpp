@@ -9,9 +9,10 @@
 // BRDF, combined by multiple importance sampling (power heuristic), through the glTF BRDF plus the
 // Kulla-Conty multiple-scattering lobe the GPU's energy compensation stands for, optionally shadowed by the
 // scene (any triangle blocks: masked and blended ones too). No prefiltering, no split sum: the integral the
-// GPU approximates. What it does not: texture filtering beyond bilinear sampling of the base level
-// (supersampling integrates the rest), shadows of punctual lights (the GPU renderer has none either),
-// anything the forward pass does not do.
+// GPU approximates; and shadow rays toward punctual lights, blocked as the GPU's shadow maps are (opaque and
+// masked surfaces above their cutoff, either face; blended ones cast none), but exactly: no map resolution,
+// bias or filter. What it does not: texture filtering beyond bilinear sampling of the base level
+// (supersampling integrates the rest), anything the forward pass does not do.
 #pragma once
 
 #include "facet/image.hpp"
@@ -25,6 +26,7 @@ struct ReferenceSettings {
     uint32_t samplesPerPixel = 64; // rounded down to a square: stratified in an n x n grid
     glm::dvec3 ambient{0.08};
     bool defaultLight = true;
+    bool shadows = true;                      // punctual lights cast shadows (RenderSettings::shadows)
     glm::dvec3 background{0.02, 0.02, 0.025}; // the GPU renderer's clear colour
     // Image-based light from this panorama (none when null), scaled and turned as RenderSettings does.
     const Panorama* environment = nullptr;

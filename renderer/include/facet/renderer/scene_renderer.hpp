@@ -35,6 +35,25 @@ struct IblSettings {
     uint32_t diffuseSamples = 256; // cosine-weighted samples per texel
 };
 
+// Shadow maps of the frame's punctual lights (docs/pbr.md, "Shadows"): the first directional light gets
+// cascades fitted to the view and the scene, each spot light one perspective map, each point light a cube
+// map of six faces; all of them layers of one depth array, in light order, while layers last.
+struct ShadowSettings {
+    uint32_t mapSize = 1024; // texels on a side of every layer; at most Limits::maxTextureSize2D
+    uint32_t cascades = 3;   // of the directional light, 1 to kMaxShadowCascades
+    // Percentage-closer filtering: (2 filterRadius + 1)^2 bilinear comparisons a texel apart, so radius 1 is
+    // a 4x4-texel footprint; 0 is one bilinear comparison.
+    uint32_t filterRadius = 1;
+    float depthBiasConstant = 2.0f;   // in the depth format's smallest step
+    float depthBiasSlope = 2.0f;      // times the polygon's depth slope
+    float normalOffset = 1.5f;        // receivers are looked up this many shadow texels along their normal
+    float cascadeSplitLambda = 0.75f; // 0: uniform splits, 1: logarithmic
+    float maxDistance = 0.0f;  // how far from the camera directional shadows reach; 0: the scene's depth
+    bool showCascades = false; // tint what each cascade covers (red, green, blue, yellow)
+};
+inline constexpr uint32_t kMaxShadowCascades = 4;
+inline constexpr uint32_t kMaxShadowLayers = 16;
+
 struct RenderSettings {
     uint32_t msaa = 4; // must be a count the device supports for RGBA16_FLOAT
     ToneMapper toneMapper = ToneMapper::KhronosNeutral;
@@ -60,6 +79,10 @@ struct RenderSettings {
     // the CPU; blended ones stay on the CPU, which keeps their back-to-front order. Needs
     // Capabilities::indirectFirstInstance; without it the CPU culls everything.
     bool gpuCulling = false;
+    // Opaque and alpha-masked primitives cast shadows from the lights ShadowSettings covers; blended ones
+    // cast none.
+    bool shadows = true;
+    ShadowSettings shadow;
 };
 
 struct View {
@@ -85,7 +108,10 @@ struct FrameStats {
     uint32_t bindsRequested = 0; // state binds the frame asked the RHI for
     uint32_t bindsIssued = 0;    // of those, the ones that changed something and reached the API
     uint64_t bytesUploaded = 0;  // host data written into GPU resources while recording the frame
-    uint32_t passes = 0;         // render passes: 2, or 1 when the tone mapping was skipped
+    uint32_t passes = 0;         // render passes: forward and tone mapping (1 when it was skipped), shadows
+    uint32_t shadowLayers = 0;   // shadow-map layers rendered (cascades, spot maps, six per point light)
+    uint32_t shadowDraws = 0;    // draw calls into them
+    uint32_t shadowCasters = 0;  // primitive instances drawn into them, summed over layers
 };
 
 class SceneRenderer {
