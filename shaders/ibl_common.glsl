@@ -47,6 +47,26 @@ vec3 sampleGgxHalfVector(vec2 xi, float a) {
     return vec3(sinTheta * cos(phi), sinTheta * sin(phi), cosTheta);
 }
 
+// A direction drawn with density cos(theta) / pi around the tangent-space normal +Z (Malley's method).
+vec3 sampleCosineDirection(vec2 xi) {
+    float r = sqrt(xi.y), phi = 2.0 * kPi * xi.x;
+    return vec3(r * cos(phi), r * sin(phi), sqrt(max(1.0 - xi.y, 0.0)));
+}
+
+// The nine real spherical harmonics of bands 0-2 at the unit direction d, in the order (l, m) = (0, 0), (1, -1),
+// (1, 0), (1, 1), (2, -2), (2, -1), (2, 0), (2, 1), (2, 2) (Ramamoorthi and Hanrahan 2001).
+void shBasis(vec3 d, out float y[9]) {
+    y[0] = 0.282095;
+    y[1] = 0.488603 * d.y;
+    y[2] = 0.488603 * d.z;
+    y[3] = 0.488603 * d.x;
+    y[4] = 1.092548 * d.x * d.y;
+    y[5] = 1.092548 * d.y * d.z;
+    y[6] = 0.315392 * (3.0 * d.z * d.z - 1.0);
+    y[7] = 1.092548 * d.x * d.z;
+    y[8] = 0.546274 * (d.x * d.x - d.y * d.y);
+}
+
 // The mip level of a source cube of `size` texels a side whose texels cover the solid angle one of `count`
 // samples drawn with density `pdf` stands for (Krivanek and Colbert's filtered importance sampling): sampling
 // that level instead of the top one averages what lies between samples, so a small bright source is spread

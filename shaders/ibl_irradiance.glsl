@@ -20,8 +20,7 @@ void main() {
     vec3 sum = vec3(0.0);
     for (uint i = 0u; i < params.sampleCount; ++i) {
         vec2 xi = hammersley(i, params.sampleCount);
-        float r = sqrt(xi.y), phi = 2.0 * kPi * xi.x;
-        vec3 l = vec3(r * cos(phi), r * sin(phi), sqrt(max(1.0 - xi.y, 0.0)));
+        vec3 l = sampleCosineDirection(xi);
         float lod = filteredSampleLod(l.z / kPi, params.sampleCount, params.sourceSize);
         sum += textureLod(source, frame * l, lod).rgb;
     }

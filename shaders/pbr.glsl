@@ -201,7 +201,11 @@ void main() {
     // Occlusion applies to indirect light only: the environment's and the uniform ambient term.
     color += lighting.ambient.rgb * baseColor.rgb * occlusion;
 #ifdef IMAGE_BASED_LIGHTING
+#ifdef IBL_BRUTE_FORCE
+    color += environmentLightBruteForce(N, V, baseColor.rgb, metallic, roughness, occlusion);
+#else
     color += environmentLight(N, V, baseColor.rgb, metallic, roughness, occlusion);
+#endif
 #endif
     vec3 emissive = material.emissive.rgb;
 #ifdef HAS_EMISSIVE_MAP

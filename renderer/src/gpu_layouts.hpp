@@ -23,6 +23,7 @@ struct CameraData {
 struct LightingData {
     glm::vec4 ambient;
     glm::vec4 environment;
+    glm::vec4 bruteForce;
     LightData lights[kMaxLights];
 };
 struct ShadowData {

@@ -16,9 +16,50 @@ constexpr uint32_t kLutSize = 128;
 constexpr uint32_t kLutSamples = 512;
 // The specular cube stops at 4 texels a side: below, a face is too coarse for any lobe.
 constexpr uint32_t kSmallestSpecularLevel = 4;
+constexpr uint32_t kHarmonicsFace = 64; // the largest cube mip the spherical-harmonic projection reads
+// The brute-force integration samples the environment from a grid of at most this many cells.
+constexpr uint32_t kDistributionWidth = 256, kDistributionHeight = 128;
 
 uint32_t groups(uint32_t size) {
     return (size + kGroupSize - 1) / kGroupSize;
+}
+
+// The panorama as a probability distribution over a grid of cells for the brute-force integration's
+// environment sampling: a cell's probability is its share of the radiance times sin(theta) (the solid angle
+// of its texels), as marginal (rows) and conditional (within a row) cumulative sums, laid out as
+// scene_lighting.glsl reads them. An all-black panorama is sampled by solid angle alone.
+std::vector<float> environmentDistribution(const Panorama& p, uint32_t width, uint32_t height) {
+    std::vector<double> weights(size_t(width) * height, 0.0);
+    double total = 0;
+    for (int pass = 0; pass < 2 && total <= 0; ++pass)
+        for (uint32_t y = 0; y < p.height; ++y) {
+            const double sinTheta = std::sin(3.14159265358979 * (y + 0.5) / p.height);
+            double* row = &weights[size_t(y * height / p.height) * width];
+            for (uint32_t x = 0; x < p.width; ++x) {
+                const glm::vec3 c = p.at(x, y);
+                const double w = (pass == 0 ? 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b : 1.0) * sinTheta;
+                row[x * width / p.width] += w;
+                total += w;
+            }
+        }
+    std::vector<float> cdf(size_t(height + 1) + size_t(height) * (width + 1));
+    float* marginal = cdf.data();
+    double rows = 0;
+    for (uint32_t y = 0; y < height; ++y) {
+        float* conditional = cdf.data() + (height + 1) + size_t(y) * (width + 1);
+        double sum = 0;
+        for (uint32_t x = 0; x < width; ++x) sum += weights[size_t(y) * width + x];
+        double running = 0;
+        for (uint32_t x = 0; x < width; ++x) {
+            conditional[x] = sum > 0 ? float(running / sum) : float(x) / float(width);
+            running += weights[size_t(y) * width + x];
+        }
+        conditional[width] = 1.0f;
+        marginal[y] = float(rows / total);
+        rows += sum;
+    }
+    marginal[height] = 1.0f;
+    return cdf;
 }
 
 uint64_t fnv1a(uint64_t hash, const void* data, size_t size) {
@@ -32,8 +73,8 @@ uint64_t contentKey(const Panorama& p, const IblSettings& s) {
     h = fnv1a(h, &p.width, sizeof p.width);
     h = fnv1a(h, &p.height, sizeof p.height);
     h = fnv1a(h, p.texels.data(), p.texels.size() * sizeof(glm::vec4));
-    const uint32_t fields[] = {s.cubeSize, s.specularSize, s.specularSamples, s.diffuseSize,
-                               s.diffuseSamples};
+    const uint32_t fields[] = {s.cubeSize,    s.specularSize,   s.specularSamples,
+                               s.diffuseSize, s.diffuseSamples, uint32_t(s.diffuse)};
     return fnv1a(h, fields, sizeof fields);
 }
 
@@ -61,11 +102,17 @@ ImageBasedLighting::ImageBasedLighting(Device& device, std::filesystem::path sha
     std::vector<Shader> shaders = device.loadShaders({{shaderDir / "ibl_panorama_to_cube.glsl", {}},
                                                       {shaderDir / "ibl_prefilter_specular.glsl", {}},
                                                       {shaderDir / "ibl_irradiance.glsl", {}},
-                                                      {shaderDir / "ibl_brdf_lut.glsl", {}}});
+                                                      {shaderDir / "ibl_brdf_lut.glsl", {}},
+                                                      {shaderDir / "ibl_sh_project.glsl", {}},
+                                                      {shaderDir / "ibl_sh_irradiance.glsl", {}}});
     toCube_ = device.createComputePipeline({&shaders[0], "panorama to cube"});
     prefilter_ = device.createComputePipeline({&shaders[1], "specular prefilter"});
     irradiance_ = device.createComputePipeline({&shaders[2], "diffuse irradiance"});
     lut_ = device.createComputePipeline({&shaders[3], "split-sum BRDF table"});
+    harmonics_ = device.createComputePipeline({&shaders[4], "spherical-harmonic projection"});
+    harmonicIrradiance_ = device.createComputePipeline({&shaders[5], "irradiance from spherical harmonics"});
+    harmonicCoefficients_ =
+        device.createBuffer({9 * sizeof(glm::vec4), BufferUsage::Storage, "spherical-harmonic coefficients"});
     panoramaSampler_ = device.createSampler({.mipFilter = MipFilter::None,
                                              .wrapU = WrapMode::Repeat,
                                              .wrapV = WrapMode::ClampToEdge,
@@ -160,19 +207,48 @@ bool ImageBasedLighting::set(const Panorama& panorama, const IblSettings& settin
     commands.popDebugGroup();
 
     commands.pushDebugGroup("diffuse irradiance");
-    commands.bindComputePipeline(irradiance_);
-    commands.bindTexture("source", environment_, cubeSampler_);
-    commands.bindStorageTexture("target", diffuse_);
-    const uint32_t params[] = {settings.diffuseSize, settings.diffuseSamples, cubeSize};
-    commands.pushConstants(params, sizeof params);
-    commands.dispatch(groups(settings.diffuseSize), groups(settings.diffuseSize), 6);
+    if (settings.diffuse == DiffuseIrradiance::SphericalHarmonics) {
+        projectHarmonics(commands, cubeSize, settings.diffuseSize);
+    } else {
+        commands.bindComputePipeline(irradiance_);
+        commands.bindTexture("source", environment_, cubeSampler_);
+        commands.bindStorageTexture("target", diffuse_);
+        const uint32_t params[] = {settings.diffuseSize, settings.diffuseSamples, cubeSize};
+        commands.pushConstants(params, sizeof params);
+        commands.dispatch(groups(settings.diffuseSize), groups(settings.diffuseSize), 6);
+    }
     commands.popDebugGroup();
     device_.submit(commands);
+    distributionWidth_ = std::min(panorama.width, kDistributionWidth);
+    distributionHeight_ = std::min(panorama.height, kDistributionHeight);
+    const std::vector<float> cdf = environmentDistribution(panorama, distributionWidth_, distributionHeight_);
+    distribution_ = device_.createBuffer(
+        {cdf.size() * sizeof(float), BufferUsage::Storage, "environment distribution"}, cdf.data());
     device_.waitIdle();
     prefilterMs_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     key_ = key;
     return true;
+}
+
+void ImageBasedLighting::projectHarmonics(CommandList& commands, uint32_t cubeSize, uint32_t diffuseSize) {
+    // A mip of at most 64 texels a side: bands 0-2 vary too slowly for more to matter.
+    const uint32_t lod =
+        cubeSize > kHarmonicsFace ? uint32_t(std::countr_zero(cubeSize / kHarmonicsFace)) : 0;
+    struct {
+        uint32_t size;
+        float lod;
+    } project{mipExtent(cubeSize, lod), float(lod)};
+    commands.bindComputePipeline(harmonics_);
+    commands.bindTexture("source", environment_, cubeSampler_);
+    commands.bindStorageBuffer("sh", harmonicCoefficients_);
+    commands.pushConstants(project);
+    commands.dispatch(1);
+    commands.bindComputePipeline(harmonicIrradiance_);
+    commands.bindStorageBuffer("sh", harmonicCoefficients_);
+    commands.bindStorageTexture("target", diffuse_);
+    commands.pushConstants(diffuseSize);
+    commands.dispatch(groups(diffuseSize), groups(diffuseSize), 6);
 }
 
 } // namespace facet::renderer::detail

@@ -26,6 +26,10 @@ public:
     const Texture& specular() const { return specular_; }
     const Texture& diffuse() const { return diffuse_; }
     const Texture& brdfLut() const { return brdfLut_; }
+    // The panorama's radiance as cumulative distributions over distributionSize() cells (for
+    // IblIntegration::BruteForce).
+    const Buffer& distribution() const { return distribution_; }
+    glm::uvec2 distributionSize() const { return {distributionWidth_, distributionHeight_}; }
     const Sampler& cubeSampler() const { return cubeSampler_; }
     const Sampler& lutSampler() const { return lutSampler_; }
     // The specular cube's last level, which roughness 1 reads.
@@ -34,8 +38,13 @@ public:
 private:
     void makeBrdfLut(CommandList& commands);
 
+    void projectHarmonics(CommandList& commands, uint32_t cubeSize, uint32_t diffuseSize);
+
     Device& device_;
-    ComputePipeline toCube_, prefilter_, irradiance_, lut_;
+    ComputePipeline toCube_, prefilter_, irradiance_, lut_, harmonics_, harmonicIrradiance_;
+    Buffer harmonicCoefficients_; // nine RGB coefficients, as vec4s
+    Buffer distribution_;
+    uint32_t distributionWidth_ = 0, distributionHeight_ = 0;
     Texture panorama_, environment_, specular_, diffuse_, brdfLut_;
     Sampler panoramaSampler_, cubeSampler_, lutSampler_;
     uint64_t key_ = 0;

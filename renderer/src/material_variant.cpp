@@ -47,7 +47,7 @@ std::map<std::string, MaterialType>& registry() {
           "pbr.glsl",
           pbrFeatures,
           {"FAST_VISIBILITY", "FRESNEL_POW", "SPECULAR_AA", "HALF_PRECISION", "IMAGE_BASED_LIGHTING",
-           "SHADOWS", "SHOW_SHADOW_CASCADES"},
+           "IBL_BRUTE_FORCE", "SHADOWS", "SHOW_SHADOW_CASCADES"},
           true}},
         {"unlit", {"unlit", "unlit.glsl", unlitFeatures}},
     };

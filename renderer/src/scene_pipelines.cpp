@@ -86,6 +86,8 @@ const MaterialPipeline& ScenePipelines::material(const MaterialVariant& variant)
     p.specularEnvironment = slotOf(r.findSampledImage("specularEnvironment"));
     p.diffuseEnvironment = slotOf(r.findSampledImage("diffuseEnvironment"));
     p.brdfLut = slotOf(r.findSampledImage("brdfLut"));
+    p.environmentCube = slotOf(r.findSampledImage("environmentCube"));
+    p.environmentDistribution = slotOf(r.findStorageBlock("EnvironmentDistribution"));
     p.shadows = slotOf(r.findUniformBlock("Shadows"));
     p.shadowMap = slotOf(r.findSampledImage("shadowMap"));
     return materials_.emplace(key, std::move(p)).first->second;

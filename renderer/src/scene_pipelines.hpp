@@ -23,6 +23,7 @@ struct MaterialPipeline {
     GraphicsPipeline pipeline;
     std::optional<BindingSlot> camera, lighting, material, objects, instances;
     std::optional<BindingSlot> specularEnvironment, diffuseEnvironment, brdfLut; // IMAGE_BASED_LIGHTING
+    std::optional<BindingSlot> environmentCube, environmentDistribution;         // IBL_BRUTE_FORCE
     std::optional<BindingSlot> shadows, shadowMap;                               // SHADOWS
     std::array<std::optional<BindingSlot>, TextureSlotCount> textures;
     uint32_t streams = 0; // bit per Stream the shader reads

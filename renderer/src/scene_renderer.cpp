@@ -55,6 +55,19 @@ Background parseBackground(const std::string& name) {
     fail(ErrorCode::InvalidArgument, "unknown background '" + name + "': use environment, blurred or color");
 }
 
+DiffuseIrradiance parseDiffuseIrradiance(const std::string& name) {
+    if (name == "cube") return DiffuseIrradiance::LambertCube;
+    if (name == "sh9") return DiffuseIrradiance::SphericalHarmonics;
+    fail(ErrorCode::InvalidArgument, "unknown diffuse irradiance '" + name + "': use cube or sh9");
+}
+
+IblIntegration parseIblIntegration(const std::string& name) {
+    if (name == "split-sum") return IblIntegration::SplitSum;
+    if (name == "brute-force") return IblIntegration::BruteForce;
+    fail(ErrorCode::InvalidArgument,
+         "unknown environment integration '" + name + "': use split-sum or brute-force");
+}
+
 ToneMapper parseToneMapper(const std::string& name) {
     if (name == "none") return ToneMapper::None;
     if (name == "neutral" || name == "khronos-neutral") return ToneMapper::KhronosNeutral;
@@ -122,7 +135,7 @@ struct SceneRenderer::Impl {
     // when a light has shadow layers; rebuilt only when any of them changes, so that a frame allocates
     // nothing.
     std::vector<ShaderDefine> frameShading, lastShading;
-    bool lastLitByEnvironment = false, lastShadowed = false, lastShowCascades = false;
+    bool lastLitByEnvironment = false, lastShadowed = false, lastShowCascades = false, lastBruteForce = false;
     bool lastFrameGpuCulled = false;
     const Scene* scene = nullptr;
 
@@ -188,14 +201,17 @@ struct SceneRenderer::Impl {
         const bool lit = litByEnvironment(settings);
         const bool shadowed = frameShadowLayers > 0;
         const bool showCascades = shadowed && settings.shadow.showCascades;
+        const bool bruteForce = lit && settings.iblIntegration == IblIntegration::BruteForce;
         if (settings.shading != lastShading || lit != lastLitByEnvironment || shadowed != lastShadowed ||
-            showCascades != lastShowCascades) {
+            showCascades != lastShowCascades || bruteForce != lastBruteForce) {
             lastShading = settings.shading;
             lastLitByEnvironment = lit;
             lastShadowed = shadowed;
             lastShowCascades = showCascades;
+            lastBruteForce = bruteForce;
             frameShading = settings.shading;
             if (lit) frameShading.push_back({"IMAGE_BASED_LIGHTING"});
+            if (bruteForce) frameShading.push_back({"IBL_BRUTE_FORCE"});
             if (shadowed) frameShading.push_back({"SHADOWS"});
             if (showCascades) frameShading.push_back({"SHOW_SHADOW_CASCADES"});
         }
@@ -211,7 +227,11 @@ struct SceneRenderer::Impl {
         cameraUniforms.write({view.projection * view.view, glm::vec4(view.position, 1.0f)});
         LightingData l{};
         l.ambient = glm::vec4(settings.ambient, 0.0f);
-        if (litByEnvironment(settings)) l.environment = environmentParams(settings, ibl->specularLastLevel());
+        if (litByEnvironment(settings)) {
+            l.environment = environmentParams(settings, ibl->specularLastLevel());
+            const glm::uvec2 cells = ibl->distributionSize();
+            l.bruteForce = {float(settings.bruteForceSamples), 0.0f, float(cells.x), float(cells.y)};
+        }
         collectLights(*scene, view.view, settings.defaultLight, kMaxLights, frameLights);
         if (frameLights.dropped && !warnedLights) {
             log(LogLevel::Warning,
@@ -243,6 +263,10 @@ struct SceneRenderer::Impl {
             cmd.bindTexture(p.diffuseEnvironment->set, p.diffuseEnvironment->binding, ibl->diffuse(),
                             ibl->cubeSampler());
         if (p.brdfLut) cmd.bindTexture(p.brdfLut->set, p.brdfLut->binding, ibl->brdfLut(), ibl->lutSampler());
+        if (p.environmentCube)
+            cmd.bindTexture(p.environmentCube->set, p.environmentCube->binding, ibl->environment(),
+                            ibl->cubeSampler());
+        bindStorage(cmd, p.environmentDistribution, ibl->distribution());
     }
 
     // The environment behind the scene, drawn first at the far plane.
@@ -349,6 +373,10 @@ struct SceneRenderer::Impl {
                      "HALF_PRECISION shading needs 16-bit float arithmetic in shaders, which " +
                          device.capabilities().deviceName + " lacks (Capabilities::shaderFloat16)");
         if (settings.shadows) checkShadowSettings(settings.shadow, device.capabilities());
+        if (settings.bruteForceSamples < 1 || settings.bruteForceSamples > 65536)
+            fail(ErrorCode::InvalidArgument, "RenderSettings::bruteForceSamples " +
+                                                 std::to_string(settings.bruteForceSamples) +
+                                                 " is outside 1..65536");
         // Linear output asks for the HDR image as it is: the tone-mapping pass would only copy it.
         const bool linear = settings.toneMapper == ToneMapper::None && settings.exposure == 1.0f &&
                             output.format() == settings.hdrFormat;

@@ -4,6 +4,7 @@
 //                [--environment FILE|default|none] [--env-intensity K] [--env-rotation DEGREES]
 //                [--background environment|blurred|color] [--clear-color R,G,B] [--ambient K]
 //                [--shadows on|off] [--shadow-size N] [--cascades N] [--shadow-filter R] [--show-cascades]
+//                [--ibl split-sum|brute-force] [--ibl-samples N] [--irradiance cube|sh9]
 // Without a display (or with --headless or --out) it renders to a PNG and prints its path.
 #include "facet/facet.hpp"
 #include "facet/renderer/default_scene.hpp"
@@ -31,6 +32,7 @@ struct Options {
     std::string file;
     facet::Backend backend = facet::Backend::OpenGL;
     facet::renderer::RenderSettings settings;
+    facet::renderer::IblSettings ibl;
     uint32_t width = 1280, height = 720;
     int camera = -1;
     bool headless = false;
@@ -111,6 +113,12 @@ Options parse(int argc, char** argv) {
             o.settings.shadow.filterRadius = facet::samples::parseCount(arg, value());
         else if (arg == "--show-cascades")
             o.settings.shadow.showCascades = true;
+        else if (arg == "--ibl")
+            o.settings.iblIntegration = facet::renderer::parseIblIntegration(value());
+        else if (arg == "--ibl-samples")
+            o.settings.bruteForceSamples = facet::samples::parseCount(arg, value());
+        else if (arg == "--irradiance")
+            o.ibl.diffuse = facet::renderer::parseDiffuseIrradiance(value());
         else if (arg == "--help" || arg == "-h") {
             std::printf(
                 "usage: facet-viewer [FILE.gltf|FILE.glb] [--backend opengl|vulkan] [--msaa N] [--size WxH]\n"
@@ -121,7 +129,9 @@ Options parse(int argc, char** argv) {
                 "                    [--env-rotation DEGREES] [--background environment|blurred|color]\n"
                 "                    [--clear-color R,G,B] [--ambient K] [--shadows on|off]\n"
                 "                    [--shadow-size N] [--cascades 1-4] [--shadow-filter 0-4] "
-                "[--show-cascades]\n");
+                "[--show-cascades]\n"
+                "                    [--ibl split-sum|brute-force] [--ibl-samples N] [--irradiance "
+                "cube|sh9]\n");
             std::exit(0);
         } else if (!arg.empty() && arg[0] == '-')
             facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
@@ -152,7 +162,7 @@ double applyEnvironment(facet::renderer::SceneRenderer& renderer, const Options&
         for (const std::string& w : loaded.warnings) facet::log(facet::LogLevel::Warning, w);
         panorama = std::move(loaded.panorama);
     }
-    renderer.setEnvironment(panorama);
+    renderer.setEnvironment(panorama, o.ibl);
     std::printf("facet-viewer: environment %s (%ux%u) prefiltered in %.1f ms\n", panorama.name.c_str(),
                 panorama.width, panorama.height, renderer.environmentPrefilterMs());
     return renderer.environmentPrefilterMs();

@@ -138,33 +138,49 @@ TEST_CASE("the GPU's image-based light matches the CPU reference's Monte Carlo i
         const ImageRGBA32F expected = toneMap(renderReference(scene, view, ref), settings.toneMapper, 1.0f);
         for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
             INFO(name << ", " << toString(backend));
-            const test::RenderedScene r =
-                test::renderScene(backend, scene, view, settings, kW, kH, &panorama);
-            const ImageRGBA32F gpu = toRGBA32F(r.output);
-            std::array<double, 3> squared{}, count{};
-            for (uint32_t y = 0; y < kH; ++y)
-                for (uint32_t x = 0; x < kW; ++x) {
-                    const size_t region = size_t(regionOf(x, y)), i = size_t(y) * kW + x;
-                    for (size_t c = 0; c < 3; ++c) {
-                        const double d = double(gpu.pixels[i][c]) - double(expected.pixels[i][c]);
-                        squared[region] += d * d;
-                        count[region] += 1;
+            // Per region: all pixels, sphere interiors, rims, background.
+            auto measure = [&](const RenderSettings& s, const IblSettings& ibl = {}) {
+                const test::RenderedScene r =
+                    test::renderScene(backend, scene, view, s, kW, kH, &panorama, ibl);
+                CHECK(r.stats.validationErrors + r.stats.validationWarnings == 0);
+                const ImageRGBA32F gpu = toRGBA32F(r.output);
+                std::array<double, 3> squared{}, count{};
+                for (uint32_t y = 0; y < kH; ++y)
+                    for (uint32_t x = 0; x < kW; ++x) {
+                        const size_t region = size_t(regionOf(x, y)), i = size_t(y) * kW + x;
+                        for (size_t c = 0; c < 3; ++c) {
+                            const double d = double(gpu.pixels[i][c]) - double(expected.pixels[i][c]);
+                            squared[region] += d * d;
+                            count[region] += 1;
+                        }
                     }
-                }
-            auto db = [&](size_t region) {
-                return 10.0 * std::log10(count[region] / std::max(squared[region], 1e-30));
+                auto db = [](double n, double sq) { return 10.0 * std::log10(n / std::max(sq, 1e-30)); };
+                return std::array<double, 4>{
+                    db(count[0] + count[1] + count[2], squared[0] + squared[1] + squared[2]),
+                    db(count[0], squared[0]), db(count[1], squared[1]), db(count[2], squared[2])};
             };
-            const double all = 10.0 * std::log10((count[0] + count[1] + count[2]) /
-                                                 std::max(squared[0] + squared[1] + squared[2], 1e-30));
+            const std::array<double, 4> splitSum = measure(settings);
+            RenderSettings bruteForce = settings;
+            bruteForce.iblIntegration = IblIntegration::BruteForce;
+            bruteForce.bruteForceSamples = 512;
+            const std::array<double, 4> brute = measure(bruteForce);
+            IblSettings lambert;
+            lambert.diffuse = DiffuseIrradiance::LambertCube;
+            const std::array<double, 4> cube = measure(settings, lambert);
             std::printf(
-                "image-based light, %s, %s: GPU against the CPU reference %.1f dB (sphere interiors %.1f, "
-                "rims %.1f, background %.1f)\n",
-                name.c_str(), toString(backend), all, db(0), db(1), db(2));
-            // Measured (docs/pbr.md): interiors 23-31 dB, rims 14-23, background 49-65. The bounds sit below
-            // them; the issue's 35 dB target is not met yet, and where the error lives is said there.
-            CHECK(db(0) >= 22.0);
-            CHECK(db(2) >= 45.0);
-            CHECK(r.stats.validationErrors + r.stats.validationWarnings == 0);
+                "image-based light, %s, %s: GPU against the CPU reference, split sum with SH9 irradiance "
+                "%.1f dB (sphere interiors %.1f, rims %.1f, background %.1f); with a Lambert cube %.1f dB "
+                "(%.1f, %.1f, %.1f); brute force (512 triples) %.1f dB (%.1f, %.1f, %.1f)\n",
+                name.c_str(), toString(backend), splitSum[0], splitSum[1], splitSum[2], splitSum[3], cube[0],
+                cube[1], cube[2], cube[3], brute[0], brute[1], brute[2], brute[3]);
+            // Measured (docs/pbr.md): split-sum interiors 23-31 dB, rims 14-23, background 49-65. The bounds
+            // sit below them; the issue's 35 dB target is not met by the split sum, and where the error lives
+            // is said there.
+            CHECK(splitSum[1] >= 22.0);
+            CHECK(splitSum[3] >= 45.0);
+            // Integrated per pixel the same BRDF comes closer: what remains of the split sum's error is the
+            // approximation itself.
+            CHECK(brute[1] >= splitSum[1]);
         }
     }
 }

@@ -52,12 +52,14 @@ View rowView() {
 struct Furnace {
     float worst = 0;    // the largest |radiance - 1| over the spheres' pixels
     size_t covered = 0; // pixels the spheres cover
+    double mean = 0;    // of the spheres' pixels' red channel
 };
 
-Furnace furnace(Backend backend, float metallic) {
+Furnace furnace(Backend backend, float metallic, const IblSettings& ibl = {},
+                const RenderSettings& settings = test::environmentOnlySettings()) {
     const Panorama white = uniformPanorama(glm::vec3(1.0f));
-    const test::RenderedScene r = test::renderScene(backend, sphereRow(metallic), rowView(),
-                                                    test::environmentOnlySettings(), kWidth, kHeight, &white);
+    const test::RenderedScene r =
+        test::renderScene(backend, sphereRow(metallic), rowView(), settings, kWidth, kHeight, &white, ibl);
     CHECK(r.stats.validationErrors + r.stats.validationWarnings == 0);
     CHECK(r.stats.totalLiveObjects() == 0);
     const ImageRGBA32F hdr = toRGBA32F(r.hdr);
@@ -66,7 +68,9 @@ Furnace furnace(Backend backend, float metallic) {
         if (p[0] == 0.0f && p[1] == 0.0f && p[2] == 0.0f) continue; // the black background
         ++f.covered;
         for (int c = 0; c < 3; ++c) f.worst = std::max(f.worst, std::abs(p[size_t(c)] - 1.0f));
+        f.mean += double(p[0]);
     }
+    f.mean /= double(std::max<size_t>(f.covered, 1));
     // Each sphere's centre is covered.
     for (uint32_t i = 0; i < kSpheres; ++i) {
         const auto& centre = hdr.pixels[size_t(kHeight / 2) * kWidth + (kWidth / 10) * (2 * i + 1)];
@@ -90,6 +94,27 @@ TEST_CASE(
         CHECK(metal.covered > 4500);
         CHECK(metal.worst <= 0.02f);
         CHECK(dielectric.worst <= 0.02f);
+        // The diffuse cube made by sampling (a Lambert cube), and the environment integrated per pixel.
+        IblSettings lambert;
+        lambert.diffuse = DiffuseIrradiance::LambertCube;
+        RenderSettings bruteForce = test::environmentOnlySettings();
+        bruteForce.iblIntegration = IblIntegration::BruteForce;
+        bruteForce.bruteForceSamples = 1024;
+        const Furnace cube = furnace(backend, 0.0f, lambert);
+        const Furnace bruteMetal = furnace(backend, 1.0f, {}, bruteForce);
+        const Furnace bruteDielectric = furnace(backend, 0.0f, {}, bruteForce);
+        std::printf("%s white furnace: dielectric with a Lambert irradiance cube %.4f; brute force (1024 "
+                    "triples) metal %.4f (mean %.4f), dielectric %.4f (mean %.4f)\n",
+                    toString(backend), cube.worst, bruteMetal.worst, bruteMetal.mean, bruteDielectric.worst,
+                    bruteDielectric.mean);
+        CHECK(cube.worst <= 0.02f);
+        // Integrated per pixel, a white metal's worst pixel is sampling noise (measured 0.068 at 64 triples,
+        // 0.033 at 256, 0.019 at 1024: as 1 / sqrt(n)), around a mean of 1. The glTF BRDF's dielectric is not
+        // energy-conserving at grazing angles (its diffuse lobe is weighed by 1 - F(v.h), not by what the
+        // specular lobe leaves): its rims exceed 1 there, as they do in the CPU reference, so its figure is
+        // printed, not bounded.
+        CHECK(bruteMetal.worst <= 0.03f);
+        CHECK(std::abs(bruteMetal.mean - 1.0) <= 0.005);
     }
 }
 

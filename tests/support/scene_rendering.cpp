@@ -10,7 +10,7 @@ namespace facet::test {
 
 RenderedScene renderScene(Backend backend, const renderer::Scene& scene, const renderer::View& view,
                           const renderer::RenderSettings& settings, uint32_t width, uint32_t height,
-                          const renderer::Panorama* environment) {
+                          const renderer::Panorama* environment, const renderer::IblSettings& ibl) {
     DeviceDesc desc = testDeviceDesc();
     desc.backend = backend;
     Device device = Device::create(desc);
@@ -19,7 +19,7 @@ RenderedScene renderScene(Backend backend, const renderer::Scene& scene, const r
         renderer::SceneRenderer sceneRenderer(device,
                                               std::filesystem::path(FACET_TEST_SOURCE_DIR) / "shaders");
         sceneRenderer.setScene(scene);
-        if (environment) sceneRenderer.setEnvironment(*environment);
+        if (environment) sceneRenderer.setEnvironment(*environment, ibl);
         Texture output =
             device.createTexture({.format = Format::RGBA8_SRGB,
                                   .width = width,

@@ -12,10 +12,11 @@ struct RenderedScene {
     DeviceStats stats;  // after every object of the frame is gone
 };
 
-// With `environment`, the scene is lit by it (SceneRenderer::setEnvironment with default IblSettings).
+// With `environment`, the scene is lit by it (SceneRenderer::setEnvironment with `ibl`).
 RenderedScene renderScene(Backend backend, const renderer::Scene& scene, const renderer::View& view,
                           const renderer::RenderSettings& settings, uint32_t width, uint32_t height,
-                          const renderer::Panorama* environment = nullptr);
+                          const renderer::Panorama* environment = nullptr,
+                          const renderer::IblSettings& ibl = {});
 
 // Settings that light a scene by its environment alone (no punctual lights, no ambient term, MSAA 1x) and
 // show it in linear RGBA32F HDR, against a black clear colour.

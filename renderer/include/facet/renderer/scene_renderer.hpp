@@ -26,13 +26,26 @@ ToneMapper parseToneMapper(const std::string& name); // "none", "neutral", "aces
 enum class Background : uint8_t { Environment, Blurred, Color };
 Background parseBackground(const std::string& name); // "environment", "blurred", "color"
 
+// How the environment's light is integrated per pixel: from the prefiltered cubes and the BRDF table (the
+// split-sum approximation, the default), or by sampling the environment per pixel (many times slower; for
+// measuring what the split sum costs in accuracy).
+enum class IblIntegration : uint8_t { SplitSum, BruteForce };
+IblIntegration parseIblIntegration(const std::string& name); // "split-sum", "brute-force"
+
+// How the diffuse cube is made: from the environment's projection onto nine spherical harmonics (the default:
+// as close to the CPU reference as the Lambert cube, within 0.2 dB on every shared environment, and cheaper
+// to make), or by cosine-weighted sampling of the environment (a prefiltered Lambert cube).
+enum class DiffuseIrradiance : uint8_t { LambertCube, SphericalHarmonics };
+DiffuseIrradiance parseDiffuseIrradiance(const std::string& name); // "cube", "sh9"
+
 // How an environment is turned into light (docs/pbr.md; facet-bench measures what each costs and gains).
 struct IblSettings {
     uint32_t cubeSize = 0;       // the environment cube's face; 0: a quarter of the panorama's width, 16-512
     uint32_t specularSize = 128; // level 0 of the prefiltered specular cube, whose levels go down to 4 texels
     uint32_t specularSamples = 64; // GGX samples per texel and level (filtered importance sampling)
     uint32_t diffuseSize = 32;     // the diffuse (irradiance) cube's face
-    uint32_t diffuseSamples = 256; // cosine-weighted samples per texel
+    uint32_t diffuseSamples = 256; // cosine-weighted samples per texel (LambertCube)
+    DiffuseIrradiance diffuse = DiffuseIrradiance::SphericalHarmonics;
 };
 
 // Shadow maps of the frame's punctual lights (docs/pbr.md, "Shadows"): the first directional light gets
@@ -64,6 +77,8 @@ struct RenderSettings {
     bool imageBasedLighting = true;
     float environmentIntensity = 1.0f;
     float environmentRotation = 0.0f;
+    IblIntegration iblIntegration = IblIntegration::SplitSum;
+    uint32_t bruteForceSamples = 256; // IblIntegration::BruteForce: direction triples per pixel, 1-65536
     Background background = Background::Environment; // the clear colour when there is no environment
     glm::vec3 clearColor{0.02f, 0.02f, 0.025f};      // linear
     bool defaultLight = true;                // scenes without lights of their own get a 3 lux key light
