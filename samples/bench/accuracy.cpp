@@ -1,8 +1,10 @@
 // The run-time-against-error section of facet-bench: each scene, backend, anti-aliasing mode and shading
-// variant is timed and compared with the CPU reference.
+// variant is timed and compared with the CPU reference; then each scene lit by each environment, with and
+// without shadows, and the default scene through the prefiltering and shadow configurations.
 #include "bench_options.hpp"
 #include "chart.hpp"
 #include "facet/renderer/default_scene.hpp"
+#include "facet/renderer/environment.hpp"
 #include "facet/renderer/gltf_loader.hpp"
 #include "facet/renderer/reference_renderer.hpp"
 #include "facet/renderer/scene_renderer.hpp"
@@ -37,8 +39,9 @@ struct Row {
     std::string scene, backend, aa, variant = "exact";
     uint32_t width = 0, height = 0;
     double cpuMedian = 0, cpuP95 = 0, gpuMedian = 0;
-    Errors mapped; // after tone mapping and sRGB encoding, channels in [0, 1]
-    Errors linear; // in linear HDR radiance
+    Errors mapped;          // after tone mapping and sRGB encoding, channels in [0, 1]
+    Errors linear;          // in linear HDR radiance
+    double prefilterMs = 0; // lit scenes: the environment's prefiltering for this configuration
 };
 
 ImageRGBA32F boxDown(const ImageRGBA32F& big, uint32_t scale) {
@@ -151,6 +154,109 @@ Scene manySpheres() {
     return s;
 }
 
+struct FrameMeasurement {
+    double cpuMedian = 0, cpuP95 = 0, gpuMedian = 0;
+    ImageRGBA32F hdr; // the last frame's, box-filtered down by `scale`
+};
+
+// `frames` timed frames after two warm-up frames that compile and cache everything.
+FrameMeasurement measureFrames(Device& device, SceneRenderer& renderer, Texture& output, const View& view,
+                               const RenderSettings& settings, uint32_t frames, uint32_t scale) {
+    GpuTimer timer = device.createGpuTimer("frame");
+    CommandList commands = device.createCommandList("frame");
+    std::vector<double> cpu, gpu;
+    for (uint32_t f = 0; f < frames + 2; ++f) {
+        const auto t = std::chrono::steady_clock::now();
+        if (f) commands.reset();
+        commands.beginTimer(timer);
+        renderer.render(commands, output, view, settings);
+        commands.endTimer(timer);
+        device.submit(commands);
+        device.waitIdle();
+        if (f < 2) continue;
+        cpu.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count());
+        gpu.push_back(timer.elapsedMilliseconds());
+    }
+    return {percentile(cpu, 0.5), percentile(cpu, 0.95), percentile(gpu, 0.5),
+            boxDown(toRGBA32F(renderer.hdrImage().read()), scale)};
+}
+
+// The reference image a scene is measured against, with what the comparisons need of it.
+struct Truth {
+    ImageRGBA32F hdr, mapped;
+    std::vector<bool> edges;
+    double radiancePeak = 0;
+};
+
+// Renders the reference of `scene` (timed, printed) and writes its PNG as DIR/images/NAME-reference.png.
+Truth renderTruth(const Options& o, const std::string& name, const Scene& scene, const View& view,
+                  const ReferenceSettings& rs) {
+    const auto start = std::chrono::steady_clock::now();
+    Truth t;
+    t.hdr = renderReference(scene, view, rs);
+    t.mapped = toneMap(t.hdr, ToneMapper::KhronosNeutral, 1.0f);
+    std::printf("facet-bench: %s: reference at %u spp in %.1f s\n", name.c_str(), rs.samplesPerPixel,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    writePng(o.out / "images" / (name + "-reference.png"), t.mapped);
+    t.edges = edgeMask(t.mapped);
+    t.radiancePeak = brightestChannel(t.hdr);
+    return t;
+}
+
+// The device a backend's rows were measured on, in results.json.
+void describe(nlohmann::json& devices, const Device& device) {
+    const Capabilities& c = device.capabilities();
+    devices[toString(device.backend())] = {
+        {"api", c.apiName + " " + c.apiVersion}, {"device", c.deviceName}, {"driver", c.driver}};
+}
+
+// A configuration of the lit scenes: how the environment is prefiltered and how shadows are drawn.
+struct LitConfig {
+    std::string variant;
+    IblSettings ibl;
+    bool shadows = true;
+    ShadowSettings shadow;
+    bool prefiltering = false; // varies the prefiltering: timed by its own cost, in a panel of its own
+    IblIntegration integration = IblIntegration::SplitSum;
+};
+
+std::vector<LitConfig> litConfigs(bool quick) {
+    std::vector<LitConfig> c;
+    c.push_back({"default", {}, true, {}, false});
+    auto ibl = [&](const char* name, auto change) {
+        LitConfig l{name, {}, true, {}, true};
+        change(l.ibl);
+        c.push_back(l);
+    };
+    auto shadow = [&](const char* name, auto change) {
+        LitConfig l{name, {}, true, {}, false};
+        change(l.shadow);
+        c.push_back(l);
+    };
+    ibl("prefilter-16", [](IblSettings& s) { s.specularSamples = 16; });
+    c.push_back({"no-shadows", {}, false, {}, false});
+    shadow("shadow-512", [](ShadowSettings& s) { s.mapSize = 512; });
+    if (quick) return c;
+    ibl("prefilter-256", [](IblSettings& s) { s.specularSamples = 256; });
+    ibl("cube-128", [](IblSettings& s) { s.cubeSize = 128; });
+    ibl("cube-512", [](IblSettings& s) { s.cubeSize = 512; });
+    ibl("specular-256", [](IblSettings& s) { s.specularSize = 256; });
+    ibl("irradiance-cube-64", [](IblSettings& s) {
+        s.diffuse = DiffuseIrradiance::LambertCube;
+        s.diffuseSamples = 64;
+    });
+    shadow("shadow-2048", [](ShadowSettings& s) { s.mapSize = 2048; });
+    shadow("pcf-0", [](ShadowSettings& s) { s.filterRadius = 0; });
+    shadow("pcf-2", [](ShadowSettings& s) { s.filterRadius = 2; });
+    shadow("cascades-1", [](ShadowSettings& s) { s.cascades = 1; });
+    shadow("cascades-4", [](ShadowSettings& s) { s.cascades = 4; });
+    ibl("irradiance-cube", [](IblSettings& s) { s.diffuse = DiffuseIrradiance::LambertCube; });
+    // The split sum's own cost in error: the same BRDF integrated per pixel, 256 direction triples.
+    c.push_back({"brute-force-256", {}, true, {}, false, IblIntegration::BruteForce});
+    return c;
+}
+
 } // namespace
 
 void runAccuracy(const Options& o) {
@@ -191,28 +297,19 @@ void runAccuracy(const Options& o) {
     nlohmann::json devices = nlohmann::json::object();
 
     for (const auto& [name, scene] : scenes) {
+        if (o.litOnly) break;
         const View view = frameBounds(scene.worldBounds(), float(width) / float(height), 0.3f, 0.3f, 0.75f);
         ReferenceSettings rs;
         rs.width = width;
         rs.height = height;
         rs.samplesPerPixel = spp;
-        const auto refStart = std::chrono::steady_clock::now();
-        const ImageRGBA32F hdrTruth = renderReference(scene, view, rs);
-        const ImageRGBA32F truth = toneMap(hdrTruth, ToneMapper::KhronosNeutral, 1.0f);
-        std::printf("facet-bench: %s: reference at %u spp in %.1f s\n", name.c_str(), spp,
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - refStart).count());
-        writePng(o.out / "images" / (name + "-reference.png"), truth);
-        const std::vector<bool> edges = edgeMask(truth);
-        const double radiancePeak = brightestChannel(hdrTruth);
+        const Truth truth = renderTruth(o, name, scene, view, rs);
         for (Backend backend : o.backends) {
             DeviceDesc desc;
             desc.backend = backend;
             desc.validation = false; // timing the renderer, not the validation layer
             Device device = Device::create(desc);
-            devices[toString(backend)] = {
-                {"api", device.capabilities().apiName + " " + device.capabilities().apiVersion},
-                {"device", device.capabilities().deviceName},
-                {"driver", device.capabilities().driver}};
+            describe(devices, device);
             SceneRenderer renderer(device, samples::shaderDir());
             renderer.setScene(scene);
             for (const Config& config : configs) {
@@ -234,36 +331,20 @@ void runAccuracy(const Options& o) {
                 settings.msaa = mode.msaa;
                 settings.hdrFormat = Format::RGBA32_FLOAT;
                 settings.shading = config.shading;
-                GpuTimer timer = device.createGpuTimer("frame");
-                CommandList commands = device.createCommandList("frame");
-                std::vector<double> cpu, gpu;
-                for (uint32_t f = 0; f < frames + 2; ++f) { // two warm-up frames compile and cache everything
-                    const auto t = std::chrono::steady_clock::now();
-                    if (f) commands.reset();
-                    commands.beginTimer(timer);
-                    renderer.render(commands, output, view, settings);
-                    commands.endTimer(timer);
-                    device.submit(commands);
-                    device.waitIdle();
-                    if (f < 2) continue;
-                    cpu.push_back(
-                        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t)
-                            .count());
-                    gpu.push_back(timer.elapsedMilliseconds());
-                }
-                const ImageRGBA32F hdr = boxDown(toRGBA32F(renderer.hdrImage().read()), mode.scale);
-                const ImageRGBA32F mapped = toneMap(hdr, ToneMapper::KhronosNeutral, 1.0f);
+                const FrameMeasurement m =
+                    measureFrames(device, renderer, output, view, settings, frames, mode.scale);
+                const ImageRGBA32F mapped = toneMap(m.hdr, ToneMapper::KhronosNeutral, 1.0f);
                 Row row{name,
                         toString(backend),
                         mode.name,
                         config.variant,
                         width,
                         height,
-                        percentile(cpu, 0.5),
-                        percentile(cpu, 0.95),
-                        percentile(gpu, 0.5),
-                        compare(mapped, truth, edges, 1.0),
-                        compare(hdr, hdrTruth, edges, radiancePeak)};
+                        m.cpuMedian,
+                        m.cpuP95,
+                        m.gpuMedian,
+                        compare(mapped, truth.mapped, truth.edges, 1.0),
+                        compare(m.hdr, truth.hdr, truth.edges, truth.radiancePeak)};
                 writePng(o.out / "images" /
                              (name + "-" + row.backend + "-" + mode.name + "-" + row.variant + ".png"),
                          mapped);
@@ -280,6 +361,101 @@ void runAccuracy(const Options& o) {
         }
     }
 
+    // Lit scenes: each under each environment, with and without shadows; the default scene also through every
+    // configuration that trades time for error.
+    std::vector<std::pair<std::string, Panorama>> environments;
+    environments.emplace_back("sky", defaultSky());
+    if (!o.quick && !o.assets.empty())
+        for (const char* name : {"studio", "courtyard", "sunset", "city"}) {
+            PanoramaLoad loaded = loadPanorama(o.assets / "environments" / (std::string(name) + ".hdr"));
+            environments.emplace_back(name, std::move(loaded.panorama));
+        }
+    const uint32_t litWidth = o.quick ? 96 : 320, litHeight = o.quick ? 54 : 180;
+    const std::vector<LitConfig> configsLit = litConfigs(o.quick);
+    for (const auto& [sceneName, scene] : scenes)
+        for (const auto& [environmentName, panorama] : environments) {
+            // Two models under every environment keep the run short; the cube and the mirror test add nothing
+            // lit.
+            if (sceneName == "Cube" || sceneName == "NormalTangentMirrorTest") continue;
+            const std::string name = sceneName + "+" + environmentName;
+            const bool sweep = sceneName == "default";
+            const View view =
+                frameBounds(scene.worldBounds(), float(litWidth) / float(litHeight), 0.3f, 0.3f, 0.75f);
+            ReferenceSettings rs;
+            rs.width = litWidth;
+            rs.height = litHeight;
+            rs.samplesPerPixel = o.quick ? 4 : spp;
+            rs.environmentSamples = o.quick ? 1 : 4;
+            rs.ambient = glm::dvec3(0.0);
+            rs.environment = &panorama;
+            rs.environmentBackground = true;
+            const Truth truth = renderTruth(o, name, scene, view, rs);
+            for (Backend backend : o.backends) {
+                DeviceDesc desc;
+                desc.backend = backend;
+                desc.validation = false;
+                Device device = Device::create(desc);
+                describe(devices, device);
+                SceneRenderer renderer(device, samples::shaderDir());
+                renderer.setScene(scene);
+                Texture output =
+                    device.createTexture({.format = Format::RGBA8_SRGB,
+                                          .width = litWidth,
+                                          .height = litHeight,
+                                          .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                          .name = "bench output"});
+                double prefilterMs = 0;
+                for (const LitConfig& config : configsLit) {
+                    if (!sweep && config.variant != "default" && config.variant != "no-shadows") continue;
+                    // Prefiltered again whenever the configuration's IblSettings differ from the last one's;
+                    // each row reports what its prefiltering cost.
+                    renderer.setEnvironment(panorama, config.ibl);
+                    if (renderer.environmentPrefilterMs() > 0)
+                        prefilterMs = renderer.environmentPrefilterMs();
+                    RenderSettings settings;
+                    settings.hdrFormat = Format::RGBA32_FLOAT;
+                    settings.ambient = glm::vec3(0.0f);
+                    settings.shadows = config.shadows;
+                    settings.shadow = config.shadow;
+                    settings.iblIntegration = config.integration;
+                    // The brute force takes seconds a frame here: three frames time it well enough.
+                    const uint32_t timed =
+                        config.integration == IblIntegration::BruteForce ? std::min(frames, 3u) : frames;
+                    const FrameMeasurement m =
+                        measureFrames(device, renderer, output, view, settings, timed, 1);
+                    const ImageRGBA32F mapped = toneMap(m.hdr, ToneMapper::KhronosNeutral, 1.0f);
+                    Row row{name,
+                            toString(backend),
+                            "msaa4",
+                            config.variant,
+                            litWidth,
+                            litHeight,
+                            m.cpuMedian,
+                            m.cpuP95,
+                            m.gpuMedian,
+                            compare(mapped, truth.mapped, truth.edges, 1.0),
+                            compare(m.hdr, truth.hdr, truth.edges, truth.radiancePeak),
+                            prefilterMs};
+                    writePng(o.out / "images" / (name + "-" + row.backend + "-" + row.variant + ".png"),
+                             mapped);
+                    std::printf(
+                        "facet-bench: %-22s %-7s %-18s gpu %8.2f ms  prefilter %7.1f ms  PSNR %6.2f dB  "
+                        "rmse %.5f\n",
+                        name.c_str(), row.backend.c_str(), row.variant.c_str(), row.gpuMedian,
+                        row.prefilterMs, row.mapped.psnr, row.mapped.rmse);
+                    // The prefiltering configurations change the one-time cost, not the frame's: their panel
+                    // plots that cost.
+                    if (config.prefiltering || config.variant == "default")
+                        points.push_back({name + " prefiltering", row.backend + " " + row.variant,
+                                          row.prefilterMs, row.mapped.rmse});
+                    if (!config.prefiltering)
+                        points.push_back(
+                            {name, row.backend + " " + row.variant, row.gpuMedian, row.mapped.rmse});
+                    rows.push_back(row);
+                }
+            }
+        }
+
     writeCsv(o.out / "results.csv", rows, &Row::mapped);
     writeCsv(o.out / "results-linear.csv", rows, &Row::linear);
     nlohmann::json results = nlohmann::json::array();
@@ -293,6 +469,7 @@ void runAccuracy(const Options& o) {
                            {"cpu_ms_median", r.cpuMedian},
                            {"cpu_ms_p95", r.cpuP95},
                            {"gpu_ms_median", r.gpuMedian},
+                           {"prefilter_ms", r.prefilterMs},
                            {"tone_mapped", toJson(r.mapped)},
                            {"linear", toJson(r.linear)}});
     const nlohmann::json document = {

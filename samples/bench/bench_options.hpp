@@ -13,8 +13,10 @@ struct Options {
     std::filesystem::path out = "bench";
     std::vector<Backend> backends{Backend::OpenGL, Backend::Vulkan};
     std::filesystem::path assets;
-    std::vector<uint32_t> objects; // the renderer section's object counts and the overhead section's draw counts
-    bool noFragmentsOnly = false;  // the renderer and overhead sections' cases without fragments alone
+    std::vector<uint32_t>
+        objects; // the renderer section's object counts and the overhead section's draw counts
+    bool noFragmentsOnly = false; // the renderer and overhead sections' cases without fragments alone
+    bool litOnly = false;         // the accuracy section's scenes lit by environments alone
     // The sections to run; none named on the command line runs every one.
     bool accuracy = false, overhead = false, skip = false, compute = false, renderer = false, soak = false;
 };

@@ -1,7 +1,7 @@
 // facet-bench: run time against error, the RHI's overhead against the raw APIs, and (with --skip) what
 // skipping unneeded work saves. docs/benchmarks.md describes every section and holds a full run.
 //   facet-bench [--quick] [--out DIR] [--backend opengl|vulkan] [--assets DIR] [--accuracy] [--overhead]
-//   [--skip] [--compute] [--renderer] [--soak] [--objects N]... [--nofrag]
+//   [--skip] [--compute] [--renderer] [--soak] [--objects N]... [--nofrag] [--lit-only]
 #include "bench_options.hpp"
 #include "sample_support.hpp"
 
@@ -42,12 +42,14 @@ int main(int argc, char** argv) {
                 o.objects.push_back(samples::parseCount(arg, value()));
             else if (arg == "--nofrag")
                 o.noFragmentsOnly = true;
+            else if (arg == "--lit-only")
+                o.accuracy = o.litOnly = true;
             else
                 fail(ErrorCode::InvalidArgument,
                      "unknown option '" + arg +
                          "' (facet-bench [--quick] [--out DIR] [--backend NAME] [--assets DIR] [--accuracy] "
                          "[--overhead] [--skip] [--compute] [--renderer] [--soak] [--objects N]... "
-                         "[--nofrag])");
+                         "[--nofrag] [--lit-only])");
         }
         // No section named: the accuracy, overhead, compute and renderer sections; --skip and --soak run only
         // when asked for.

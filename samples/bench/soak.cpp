@@ -50,6 +50,9 @@ std::vector<Checkpoint> soak(Backend backend, uint32_t frames, uint32_t framesIn
         FramesInFlight lists(device, framesInFlight, "soak frame");
         RenderSettings settings;
         settings.msaa = 1;
+        // Shadows stay on, so their resources go through the resizes and reloads too, in small maps: the soak
+        // watches what must stay flat, not the shadows' detail.
+        settings.shadow.mapSize = 256;
         const auto start = std::chrono::steady_clock::now();
         for (uint32_t f = 1; f <= frames; ++f) {
             window.pollEvents();
@@ -92,10 +95,11 @@ void runSoak(const Options& o) {
     if (!samples::displayAvailable())
         fail(ErrorCode::BackendUnavailable,
              "--soak draws into a window and needs an X display (run it under Xvfb)");
-    // The full run: 10,000 frames, a report every 1,000, a reload every 500; --quick: 1,200 frames, a report
-    // every 100, a reload every 300.
-    const uint32_t frames = o.quick ? 1200 : 10000, reportEvery = o.quick ? 100 : 1000,
-                   reloadEvery = o.quick ? 300 : 500;
+    // The full run: 10,000 frames, a report every 1,000, a reload every 500; --quick: 600 frames, a report
+    // every 50, a reload every 150 (as many reports and reloads as before shadows made each frame 9 depth
+    // passes dearer, in half the frames).
+    const uint32_t frames = o.quick ? 600 : 10000, reportEvery = o.quick ? 50 : 1000,
+                   reloadEvery = o.quick ? 150 : 500;
     std::filesystem::create_directories(o.out);
     std::ofstream csv(o.out / "soak.csv");
     csv << "backend,frame,live_objects,resident_kib\n";

@@ -122,15 +122,16 @@ add_test(NAME tools.bench-quick-output
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.py ${CMAKE_BINARY_DIR}/test-output/bench)
 set_tests_properties(tools.bench-quick-output PROPERTIES LABELS "tools;bench" FIXTURES_REQUIRED bench-output)
 
-# A short soak: 600 windowed frames with two in flight, a resize every 50 and a scene reload at 500; fails when
-# live objects change or resident memory ends higher than it began. One process per backend: under the
+# A short soak: 600 windowed frames with two in flight, a resize every 50 and a scene reload every 150; fails
+# when live objects change. Shadows make its frames dear (90 s for Vulkan in the dev build): the limit leaves
+# room for ASan. One process per backend: under the
 # sanitizers GLFW could not start a second time in one process.
 foreach(backend opengl vulkan)
   add_test(NAME tools.bench-soak-quick-${backend}
     COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
             ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_in_xvfb.py
             $<TARGET_FILE:facet-bench> --quick --soak --backend ${backend} --out ${CMAKE_BINARY_DIR}/test-output/bench-soak-${backend})
-  set_tests_properties(tools.bench-soak-quick-${backend} PROPERTIES LABELS "tools;bench;window" TIMEOUT 300
+  set_tests_properties(tools.bench-soak-quick-${backend} PROPERTIES LABELS "tools;bench;window" TIMEOUT 600
     PASS_REGULAR_EXPRESSION "soak flat" FAIL_REGULAR_EXPRESSION "grew")
 endforeach()
 

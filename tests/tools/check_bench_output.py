@@ -14,6 +14,7 @@ OVERHEAD_HEADER = "backend,draws,nofrag,variant,facet_ms,raw_ms,ratio"
 OVERHEAD_VARIANTS = {"opengl": {"gl-uniform", "gl-buffer-range"}, "vulkan": {"vk-push-constants"}}
 SKIP_HEADER = "case,backend,p,frame_ms,limit_ms,ratio,binds_per_frame,bytes_uploaded_per_frame"
 SKIP_CASES = {"cull", "nocull", "minimal_variant", "full_variant", "static_upload"}
+LIT_VARIANTS = {"default", "prefilter-16", "no-shadows", "shadow-512"}
 RENDERER_HEADER = ("case,backend,objects,unique_meshes,instanced,gpu_culling,cpu_ms_median,gpu_ms_median,draw_calls,"
                    "renderer_us_per_object,rhi_us_per_draw,ratio")
 
@@ -71,10 +72,16 @@ def main():
     for r in overhead:
         if float(r["raw_ms"]) <= 0 or abs(float(r["facet_ms"]) / float(r["raw_ms"]) - float(r["ratio"])) > 0.01:
             sys.exit(f"overhead.csv: inconsistent row {r}")
+    for backend in ("opengl", "vulkan"):
+        got = {r["variant"] for r in mapped if r["backend"] == backend and r["scene"] == "default+sky"}
+        if got != LIT_VARIANTS:
+            sys.exit(f"results.csv: default+sky on {backend} has {sorted(got)}, expected {sorted(LIT_VARIANTS)}")
     document = json.loads((out / "results.json").read_text())
     for r in document["results"]:
         if "tone_mapped" not in r or "linear" not in r:
             sys.exit("results.json: a row lacks its tone-mapped or linear errors")
+        if "+" in r["scene"] and not r.get("prefilter_ms", 0) > 0:
+            sys.exit(f"results.json: the lit row {r['scene']} {r['variant']} has no prefiltering time")
     if not (out / "chart.png").read_bytes().startswith(b"\x89PNG"):
         sys.exit("chart.png is not a PNG")
     if len(list((out / "images").glob("*.png"))) < len(mapped) + 1:
