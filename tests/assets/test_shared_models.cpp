@@ -1,6 +1,7 @@
 // Every real model loads, renders on both backends without a validation message or a NaN, and the two
 // backends' images agree; malformed files are rejected with their name, and valid odd files load.
 #include "facet/facet.hpp"
+#include "facet/renderer/environment.hpp"
 #include "facet/renderer/gltf_loader.hpp"
 #include "facet/renderer/scene_renderer.hpp"
 #include "image_compare.hpp"
@@ -41,9 +42,11 @@ std::filesystem::path model(const std::string& entry) {
     return test::sharedAssets() / "gltf" / entry;
 }
 
+// As the viewer draws a model by default: lit by the built-in sky, its punctual lights casting shadows.
 test::RenderedScene render(Backend backend, const Scene& scene) {
+    static const Panorama sky = defaultSky();
     return test::renderScene(backend, scene, frameBounds(scene.worldBounds(), 160.0f / 120.0f),
-                             RenderSettings{}, 160, 120);
+                             RenderSettings{}, 160, 120, &sky);
 }
 
 size_t jsonCount(const nlohmann::json& j, const char* key) {
