@@ -229,6 +229,7 @@ ShadowMaps::ShadowMaps(Device& device) : device_(device), instances_(device, "sh
 
 void ShadowMaps::ensureMap(uint32_t size, uint32_t layers) {
     if (map_.valid() && map_.width() == size && map_.desc().layers >= layers) return;
+    drawn_.fill(std::nullopt);
     map_ = device_.createTexture({.type = TextureType::Texture2DArray,
                                   .format = kDepthFormat,
                                   .width = size,
@@ -240,6 +241,7 @@ void ShadowMaps::ensureMap(uint32_t size, uint32_t layers) {
 
 void ShadowMaps::forgetScene() {
     chosenRevision_ = ~0ull;
+    drawn_.fill(std::nullopt);
 }
 
 uint32_t ShadowMaps::prepare(const std::vector<WorldLight>& lights, const View& view, const Scene& scene,
@@ -268,8 +270,12 @@ uint32_t ShadowMaps::prepare(const std::vector<WorldLight>& lights, const View& 
     }
     ids_.clear();
     for (size_t l = 0; l < layers_.size(); ++l) {
-        casters_[l].build(list, layers_[l].view, true, instancing, false);
+        pending_[l] = {layers_[l].viewProjection, list.revision(), settings.depthBiasConstant,
+                       settings.depthBiasSlope};
+        kept_[l] = settings.keepUnchangedLayers && drawn_[l] == pending_[l];
         firstId_[l] = uint32_t(ids_.size());
+        if (kept_[l]) continue;
+        casters_[l].build(list, layers_[l].view, true, instancing, false);
         ids_.insert(ids_.end(), casters_[l].objectIds().begin(), casters_[l].objectIds().end());
     }
     instances_.write(ids_);
@@ -315,6 +321,12 @@ void ShadowMaps::record(CommandList& cmd, const DrawList& list, const GpuScene& 
             cmd.bindUniformBuffer(slot->set, slot->binding, buffer);
     };
     for (size_t l = 0; l < layers_.size(); ++l) {
+        ++stats.shadowLayers;
+        if (kept_[l]) {
+            ++stats.shadowLayersKept;
+            continue;
+        }
+        drawn_[l] = pending_[l];
         pass_.depth = {.texture = &map_, .layer = uint32_t(l), .store = StoreOp::Store};
         cmd.beginRenderPass(pass_);
         const ShadowPipeline* bound = nullptr;
@@ -354,7 +366,6 @@ void ShadowMaps::record(CommandList& cmd, const DrawList& list, const GpuScene& 
         }
         cmd.endRenderPass();
         ++stats.passes;
-        ++stats.shadowLayers;
     }
 }
 

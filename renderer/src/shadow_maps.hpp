@@ -13,6 +13,7 @@
 #include "visible_set.hpp"
 
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace facet::renderer::detail {
@@ -73,6 +74,18 @@ private:
     std::array<uint32_t, kMaxShadowLayers> firstId_{}; // each layer's ids start here in `ids_`
     std::vector<uint32_t> ids_;
     InstanceBuffer instances_;
+    // What each layer holds: a layer whose matrix, scene revision and bias are those it was drawn with is
+    // kept (casters cannot move without a new revision), so that lights and scenes that stand still cost no
+    // depth pass. `pending_` is this frame's, committed as record() draws it.
+    struct LayerContent {
+        glm::mat4 viewProjection;
+        uint64_t revision;
+        float biasConstant, biasSlope;
+        bool operator==(const LayerContent&) const = default;
+    };
+    std::array<std::optional<LayerContent>, kMaxShadowLayers> drawn_;
+    std::array<LayerContent, kMaxShadowLayers> pending_{};
+    std::array<bool, kMaxShadowLayers> kept_{};
     RenderPassDesc pass_;
     // Chosen for this scene revision and bias.
     std::vector<const ShadowPipeline*> batchPipelines_;

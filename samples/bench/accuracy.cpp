@@ -417,6 +417,8 @@ void runAccuracy(const Options& o) {
                     settings.ambient = glm::vec3(0.0f);
                     settings.shadows = config.shadows;
                     settings.shadow = config.shadow;
+                    // Every frame draws its shadow maps, as one whose camera or lights move would.
+                    settings.shadow.keepUnchangedLayers = false;
                     settings.iblIntegration = config.integration;
                     // The brute force takes seconds a frame here: three frames time it well enough.
                     const uint32_t timed =

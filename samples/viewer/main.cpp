@@ -182,8 +182,10 @@ void printCounters(const facet::renderer::FrameStats& s) {
         s.instances, s.submitted, s.culled, s.draws, s.bindsIssued, s.bindsRequested,
         static_cast<unsigned long long>(s.bytesUploaded));
     if (s.shadowLayers)
-        std::printf("facet-viewer: %u shadow-map layers, %u caster instances in %u draws\n", s.shadowLayers,
-                    s.shadowCasters, s.shadowDraws);
+        std::printf(
+            "facet-viewer: %u shadow-map layers (%u kept from the last frame), %u caster instances in %u "
+            "draws\n",
+            s.shadowLayers, s.shadowLayersKept, s.shadowCasters, s.shadowDraws);
 }
 
 int runHeadless(const Options& o) {

@@ -13,6 +13,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
+#include <utility>
 
 using namespace facet;
 using namespace facet::renderer;
@@ -152,5 +154,78 @@ TEST_CASE("shadows of a sun, a spot and a point light fall where the reference's
                 CHECK(double(b.disagreeing) > 0.02 * double(b.lit));
             }
         }
+    }
+}
+
+TEST_CASE(
+    "shadow-map layers are kept while their light, the casters and the bias stand still, and drawn again "
+    "when any changes",
+    "[renderer-gpu][shadows][skip]") {
+    Light sun;
+    sun.type = Light::Type::Directional;
+    sun.intensity = 3.0f;
+    Light point;
+    point.type = Light::Type::Point;
+    point.intensity = 25.0f;
+    Scene scene = test::floorAndSpheres();
+    test::addLight(scene, sun, glm::vec3(0.0f), glm::vec3(0.4f, -1.0f, 0.6f));
+    test::addLight(scene, point, glm::vec3(-0.6f, 2.4f, -1.4f), glm::vec3(0, -1, 0));
+    View moved = shadowView();
+    moved.position += glm::vec3(0.4f, 0.0f, 0.0f);
+    moved.view = glm::lookAt(moved.position, glm::vec3(0.3f, 0.2f, 0.3f), glm::vec3(0, 1, 0));
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        DeviceDesc desc = test::testDeviceDesc();
+        desc.backend = backend;
+        Device device = Device::create(desc);
+        Texture output =
+            device.createTexture({.format = Format::RGBA8_SRGB,
+                                  .width = kWidth,
+                                  .height = kHeight,
+                                  .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                  .name = "output"});
+        auto frame = [&](SceneRenderer& renderer, const View& view, const RenderSettings& settings) {
+            CommandList commands = device.createCommandList("frame");
+            const FrameStats stats = renderer.render(commands, output, view, settings);
+            device.submit(commands);
+            device.waitIdle();
+            return std::pair(stats, output.read());
+        };
+        const std::filesystem::path shaders = std::filesystem::path(FACET_SOURCE_DIR) / "shaders";
+        SceneRenderer renderer(device, shaders);
+        renderer.setScene(scene);
+        const RenderSettings settings = directOnly(true);
+        const auto [first, firstImage] = frame(renderer, shadowView(), settings);
+        const auto [still, stillImage] = frame(renderer, shadowView(), settings);
+        const auto [turned, turnedImage] = frame(renderer, moved, settings);
+        std::printf("%s: layers kept of %u: still %u, camera moved %u (draws %u, %u, %u)\n",
+                    toString(backend), first.shadowLayers, still.shadowLayersKept, turned.shadowLayersKept,
+                    first.shadowDraws, still.shadowDraws, turned.shadowDraws);
+        // Three cascades and six point-light faces; nothing kept on the first frame.
+        CHECK(first.shadowLayers == 9);
+        CHECK(first.shadowLayersKept == 0);
+        CHECK(first.shadowDraws > 0);
+        // The same view: every layer kept, no depth pass, the same picture.
+        CHECK(still.shadowLayersKept == 9);
+        CHECK(still.shadowDraws == 0);
+        CHECK(test::psnr(firstImage, stillImage) == std::numeric_limits<double>::infinity());
+        // A moved camera refits the cascades; the point light's faces do not depend on it. The picture is the
+        // one a renderer that keeps nothing draws.
+        CHECK(turned.shadowLayersKept == 6);
+        SceneRenderer fresh(device, shaders);
+        fresh.setScene(scene);
+        const auto [freshStats, freshImage] = frame(fresh, moved, settings);
+        CHECK(freshStats.shadowLayersKept == 0);
+        CHECK(test::psnr(turnedImage, freshImage) == std::numeric_limits<double>::infinity());
+        // Another bias, or the scene handed over again, draws every layer.
+        RenderSettings biased = settings;
+        biased.shadow.depthBiasConstant += 1.0f;
+        CHECK(frame(renderer, moved, biased).first.shadowLayersKept == 0);
+        renderer.setScene(scene);
+        CHECK(frame(renderer, moved, biased).first.shadowLayersKept == 0);
+        CHECK(frame(renderer, moved, biased).first.shadowLayersKept == 9);
+        // Asked not to keep any, it keeps none.
+        biased.shadow.keepUnchangedLayers = false;
+        CHECK(frame(renderer, moved, biased).first.shadowLayersKept == 0);
     }
 }

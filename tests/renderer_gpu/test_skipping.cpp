@@ -151,8 +151,9 @@ TEST_CASE("the renderer binds per change of state, not per draw, and the RHI dro
         const FrameStats instanced = h.frame(orthographic(), unshadowed);
         h.renderer.setScene(grid);
         const View view = frameBounds(grid.worldBounds(), 1.0f);
-        h.frame(view);
+        // The first frame: the second would keep every shadow-map layer and draw none into them.
         const FrameStats defaults = h.frame(view);
+        h.frame(view);
         std::printf(
             "%s: binds requested / issued per frame: one mesh x 20 instances %u / %u in 20 draws, %u / %u in "
             "one, default scene (%u draws, %u into shadow maps) %u / %u\n",

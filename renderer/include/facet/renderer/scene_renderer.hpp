@@ -63,6 +63,10 @@ struct ShadowSettings {
     float cascadeSplitLambda = 0.75f; // 0: uniform splits, 1: logarithmic
     float maxDistance = 0.0f;  // how far from the camera directional shadows reach; 0: the scene's depth
     bool showCascades = false; // tint what each cascade covers (red, green, blue, yellow)
+    // Keep a layer from the last frame that drew it while its light's matrix, the scene and the bias are the
+    // same (a still light and scene cost no depth pass; a moving camera redraws only the cascades). Off,
+    // every layer is drawn every frame: facet-bench times the passes so.
+    bool keepUnchangedLayers = true;
 };
 inline constexpr uint32_t kMaxShadowCascades = 4;
 inline constexpr uint32_t kMaxShadowLayers = 16;
@@ -120,13 +124,14 @@ struct FrameStats {
     uint32_t gpuCulled =
         0; // handed to the GPU's culling, whose outcome only the GPU knows (visiblePrimitives)
     uint32_t lights = 0;
-    uint32_t bindsRequested = 0; // state binds the frame asked the RHI for
-    uint32_t bindsIssued = 0;    // of those, the ones that changed something and reached the API
-    uint64_t bytesUploaded = 0;  // host data written into GPU resources while recording the frame
-    uint32_t passes = 0;         // render passes: forward and tone mapping (1 when it was skipped), shadows
-    uint32_t shadowLayers = 0;   // shadow-map layers rendered (cascades, spot maps, six per point light)
-    uint32_t shadowDraws = 0;    // draw calls into them
-    uint32_t shadowCasters = 0;  // primitive instances drawn into them, summed over layers
+    uint32_t bindsRequested = 0;   // state binds the frame asked the RHI for
+    uint32_t bindsIssued = 0;      // of those, the ones that changed something and reached the API
+    uint64_t bytesUploaded = 0;    // host data written into GPU resources while recording the frame
+    uint32_t passes = 0;           // render passes: forward and tone mapping (1 when it was skipped), shadows
+    uint32_t shadowLayers = 0;     // shadow-map layers in use (cascades, spot maps, six per point light)
+    uint32_t shadowLayersKept = 0; // of those, kept from an earlier frame: same light, casters and bias
+    uint32_t shadowDraws = 0;      // draw calls into the others
+    uint32_t shadowCasters = 0;    // primitive instances drawn into them, summed over layers
 };
 
 class SceneRenderer {
