@@ -54,6 +54,12 @@ vec3 environmentFresnel(vec3 f0, float NdotV, float roughness, vec2 f_ab) {
     return singleScatter + multipleScatteringAlbedo(singleScatter, f0, f_ab);
 }
 
+// Lagarde's specular occlusion: how much of the specular lobe the ambient occlusion `ao` leaves, at perceptual
+// roughness r.
+float lagardeSpecularOcclusion(float NdotV, float r, float ao) {
+    return clamp(pow(NdotV + ao, exp2(-16.0 * r - 1.0)) - 1.0 + ao, 0.0, 1.0);
+}
+
 // Light from the environment leaving toward V, for the glTF metallic-roughness BRDF as pbr_brdf.glsl writes it
 // (f0 = mix(0.04, base colour, metallic), the diffuse colour base colour (1 - metallic) under 1 - F): the specular
 // radiance weighed by the lobe's Fresnel albedo, the diffuse radiance by what the lobe leaves. Ambient occlusion
@@ -65,8 +71,7 @@ vec3 environmentLight(vec3 N, vec3 V, vec3 baseColor, float metallic, float roug
     vec3 R = reflect(-V, N);
     vec3 specular = textureLod(specularEnvironment, environmentDirection(R), r * lighting.environment.y).rgb;
     vec3 diffuse = textureLod(diffuseEnvironment, environmentDirection(N), 0.0).rgb;
-    float specularOcclusion =
-        clamp(pow(NdotV + occlusion, exp2(-16.0 * r - 1.0)) - 1.0 + occlusion, 0.0, 1.0);
+    float specularOcclusion = lagardeSpecularOcclusion(NdotV, r, occlusion);
     vec3 F = environmentFresnel(mix(vec3(0.04), baseColor, metallic), NdotV, r, f_ab);
     vec3 light = diffuse * baseColor * (1.0 - metallic) * occlusion * (1.0 - F) + specular * specularOcclusion * F;
     return light * lighting.environment.x;
@@ -137,12 +142,6 @@ vec3 sampleEnvironment(vec2 xi) {
     return vec3(c * p.x + s * p.z, p.y, -s * p.x + c * p.z);
 }
 
-// environmentLight without the split sum: the BRDF integrated against the full-resolution environment cube per
-// pixel, from triples of directions drawn from the GGX lobe, the cosine lobe and the environment's radiance,
-// combined by the balance heuristic (Veach 1997), as the CPU reference does. The multiple-scattering energy is
-// the split sum's share of it times the cosine-weighted radiance the same samples estimate. What is left
-// between this and the CPU reference is sampling noise and the cube's resolution; between this and
-// environmentLight, the split sum itself.
 struct BruteForceSums {
     vec3 specular, diffuse, cosineRadiance;
 };
@@ -199,8 +198,7 @@ vec3 environmentLightBruteForce(vec3 N, vec3 V, vec3 baseColor, float metallic, 
     float scale = 1.0 / float(max(count, 1u));
     vec2 f_ab = textureLod(brdfLut, vec2(NdotV, r), 0.0).rg;
     vec3 multipleScatter = multipleScatteringAlbedo(singleScatteringAlbedo(f0, NdotV, r, f_ab), f0, f_ab);
-    float specularOcclusion =
-        clamp(pow(NdotV + occlusion, exp2(-16.0 * r - 1.0)) - 1.0 + occlusion, 0.0, 1.0);
+    float specularOcclusion = lagardeSpecularOcclusion(NdotV, r, occlusion);
     vec3 light = sums.diffuse * scale * occlusion +
                  (sums.specular * scale + multipleScatter * sums.cosineRadiance * scale) * specularOcclusion;
     return light * lighting.environment.x;

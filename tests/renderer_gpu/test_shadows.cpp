@@ -55,6 +55,20 @@ ReferenceSettings referenceDirectOnly(bool shadows) {
     return r;
 }
 
+Light sunLight() {
+    Light l;
+    l.type = Light::Type::Directional;
+    l.intensity = 3.0f;
+    return l;
+}
+
+Light pointLight() {
+    Light l;
+    l.type = Light::Type::Point;
+    l.intensity = 25.0f;
+    return l;
+}
+
 float luminance(const std::array<float, 4>& p) {
     return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
 }
@@ -91,17 +105,12 @@ TEST_CASE("shadows of a sun, a spot and a point light fall where the reference's
         Light light;
         glm::vec3 position, direction;
     };
-    Light sun;
-    sun.type = Light::Type::Directional;
-    sun.intensity = 3.0f;
+    const Light sun = sunLight(), point = pointLight();
     Light spot;
     spot.type = Light::Type::Spot;
     spot.intensity = 40.0f;
     spot.innerConeAngle = 0.5f;
     spot.outerConeAngle = 0.7f;
-    Light point;
-    point.type = Light::Type::Point;
-    point.intensity = 25.0f;
     // Each from behind the spheres, so that their shadows fall toward the camera.
     const Case cases[] = {{"sun", sun, glm::vec3(0.0f), glm::vec3(0.4f, -1.0f, 0.6f)},
                           {"spot", spot, glm::vec3(-1.2f, 3.0f, -1.8f), glm::vec3(1.2f, -3.0f, 1.8f)},
@@ -161,15 +170,9 @@ TEST_CASE(
     "shadow-map layers are kept while their light, the casters and the bias stand still, and drawn again "
     "when any changes",
     "[renderer-gpu][shadows][skip]") {
-    Light sun;
-    sun.type = Light::Type::Directional;
-    sun.intensity = 3.0f;
-    Light point;
-    point.type = Light::Type::Point;
-    point.intensity = 25.0f;
     Scene scene = test::floorAndSpheres();
-    test::addLight(scene, sun, glm::vec3(0.0f), glm::vec3(0.4f, -1.0f, 0.6f));
-    test::addLight(scene, point, glm::vec3(-0.6f, 2.4f, -1.4f), glm::vec3(0, -1, 0));
+    test::addLight(scene, sunLight(), glm::vec3(0.0f), glm::vec3(0.4f, -1.0f, 0.6f));
+    test::addLight(scene, pointLight(), glm::vec3(-0.6f, 2.4f, -1.4f), glm::vec3(0, -1, 0));
     View moved = shadowView();
     moved.position += glm::vec3(0.4f, 0.0f, 0.0f);
     moved.view = glm::lookAt(moved.position, glm::vec3(0.3f, 0.2f, 0.3f), glm::vec3(0, 1, 0));
