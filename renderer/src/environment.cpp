@@ -3,6 +3,7 @@
 #include "environment_exr.hpp"
 #include "facet/error.hpp"
 #include "file_bytes.hpp"
+#include "panorama_shape.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -38,9 +39,7 @@ std::string radianceProblem(const std::vector<uint8_t>& bytes, int& width, int& 
     if (at >= bytes.size()) return "ends inside its header";
     if (std::sscanf(line().c_str(), "-Y %d +X %d", &height, &width) != 2)
         return "has no '-Y height +X width' resolution line (other orientations are not read)";
-    if (width <= 0 || height <= 0 || uint32_t(width) > kMaxPanoramaWidth ||
-        uint32_t(height) > kMaxPanoramaWidth)
-        return "declares " + std::to_string(width) + "x" + std::to_string(height) + " texels";
+    if (std::string shape = panoramaShapeProblem(width, height); !shape.empty()) return shape;
     for (int y = 0; y < height; ++y) {
         const std::string truncated = "is truncated: scanline " + std::to_string(y) + " of " +
                                       std::to_string(height) + " is incomplete";
@@ -122,18 +121,6 @@ void sanitise(const std::filesystem::path& file, PanoramaLoad& load) {
     report(tooLarge, "above 65504, the largest half float, clamped to it");
 }
 
-void requirePanoramaShape(const std::filesystem::path& file, const Panorama& p) {
-    if (p.width == 0 || p.height == 0 || p.width > kMaxPanoramaWidth)
-        fail(ErrorCode::InvalidArgument, file.string() + ": is " + std::to_string(p.width) + "x" +
-                                             std::to_string(p.height) + "; Facet reads panoramas up to " +
-                                             std::to_string(kMaxPanoramaWidth) + " texels wide");
-    const bool uniform = p.width == 1 && p.height == 1;
-    if (!uniform && p.width != 2 * p.height)
-        fail(ErrorCode::InvalidArgument,
-             file.string() + ": is " + std::to_string(p.width) + "x" + std::to_string(p.height) +
-                 ", not an equirectangular panorama (twice as wide as it is high)");
-}
-
 } // namespace
 
 PanoramaLoad loadPanorama(const std::filesystem::path& file) {
@@ -150,7 +137,6 @@ PanoramaLoad loadPanorama(const std::filesystem::path& file) {
              file.string() + (image ? ": is a low-dynamic-range image" : ": is not an image") +
                  "; environments are HDR panoramas (Radiance .hdr or OpenEXR .exr)");
     }
-    requirePanoramaShape(file, load.panorama);
     load.panorama.name = file.filename().string();
     sanitise(file, load);
     return load;

@@ -5,6 +5,7 @@
 #include "facet/renderer/environment.hpp"
 #include "temp_dir.hpp"
 
+#include <algorithm>
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <random>
 
 #if FACET_HAS_OPENEXR
@@ -204,10 +206,11 @@ TEST_CASE("bad environment files are errors that name the file and the problem",
 
     std::string huge = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1000000 +X 2000000\n";
     writeBytes(dir.path / "huge.hdr", {huge.begin(), huge.end()});
-    requireRejected(dir.path / "huge.hdr", ErrorCode::InvalidArgument, "declares 2000000x1000000 texels");
+    requireRejected(dir.path / "huge.hdr", ErrorCode::InvalidArgument,
+                    "declares 2000000x1000000 texels; Facet reads panoramas up to 8192");
 
     // A run-length encoded scanline whose run overshoots the width.
-    std::string rle = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 8\n";
+    std::string rle = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 4 +X 8\n";
     std::vector<uint8_t> overrun(rle.begin(), rle.end());
     for (int b : {2, 2, 0, 8, 128 + 9, 7}) overrun.push_back(uint8_t(b));
     writeBytes(dir.path / "overrun.hdr", overrun);
@@ -220,7 +223,7 @@ TEST_CASE("bad environment files are errors that name the file and the problem",
         requireRejected(dir.path / "truncated.exr", ErrorCode::InvalidArgument,
                         "cannot be decoded as OpenEXR");
         writeBytes(dir.path / "header.exr", {exr.begin(), exr.begin() + 64});
-        requireRejected(dir.path / "header.exr", ErrorCode::InvalidArgument, "cannot be decoded as OpenEXR");
+        requireRejected(dir.path / "header.exr", ErrorCode::InvalidArgument, "beyond the end of the file");
     }
 }
 
@@ -239,6 +242,54 @@ TEST_CASE("texels too bright for a half float are clamped with a warning naming 
 }
 
 #if FACET_HAS_OPENEXR
+// The original's header with the four bytes after `attribute`'s name, type and size (its value) replaced
+// by `values`, or its size by `size`.
+std::vector<uint8_t> patchedHeader(std::vector<uint8_t> bytes, const std::string& attribute,
+                                   const std::vector<int32_t>& values, std::optional<int32_t> size = {}) {
+    const auto at = std::search(bytes.begin(), bytes.end(), attribute.begin(), attribute.end());
+    REQUIRE(at != bytes.end());
+    auto field = at + std::ptrdiff_t(attribute.size()) + 1;
+    field = std::find(field, bytes.end(), uint8_t(0)) + 1; // past the type name
+    if (size) std::memcpy(&*field, &*size, 4);
+    field += 4;
+    for (int32_t v : values) std::memcpy(&*field, &v, 4), field += 4;
+    return bytes;
+}
+
+TEST_CASE("OpenEXR headers that declare more than the file holds are refused before anything is allocated",
+          "[environment][errors]") {
+    test::TempDir dir("environment");
+    const std::vector<uint8_t> good = openExrFile(dir.path / "good.exr", Imf::ZIP_COMPRESSION);
+    // A corrupt attribute size once made OpenEXR allocate 1.7 GB; a square data window of 8192 texels, 1 GiB.
+    writeBytes(dir.path / "attribute.exr", patchedHeader(good, "compression", {}, 1701734764));
+    requireRejected(dir.path / "attribute.exr", ErrorCode::InvalidArgument,
+                    "its attribute 'compression' declares 1701734764 bytes, beyond the end of the file");
+    writeBytes(dir.path / "square.exr", patchedHeader(good, "dataWindow", {0, 0, 8191, 8191}));
+    requireRejected(dir.path / "square.exr", ErrorCode::InvalidArgument,
+                    "its data window is 8192x8192, not an equirectangular panorama");
+    writeBytes(dir.path / "wide.exr", patchedHeader(good, "dataWindow", {0, 0, 16383, 8191}));
+    requireRejected(
+        dir.path / "wide.exr", ErrorCode::InvalidArgument,
+        "its data window declares 16384x8192 texels; Facet reads panoramas up to 8192 texels wide");
+    // OpenEXR reads a box2i as 16 bytes and a channel list up to its empty name, whatever sizes they declare.
+    writeBytes(dir.path / "box.exr", patchedHeader(good, "displayWindow", {}, 6));
+    requireRejected(dir.path / "box.exr", ErrorCode::InvalidArgument,
+                    "its attribute 'displayWindow' of type box2i declares 6 bytes, not 16");
+    writeBytes(dir.path / "channels.exr", patchedHeader(good, "channels", {}, 30));
+    requireRejected(dir.path / "channels.exr", ErrorCode::InvalidArgument,
+                    "its channel list does not fill the 30 bytes it declares");
+    std::vector<uint8_t> multiPart = good;
+    multiPart[5] |= 0x10; // bit 12 of the version field
+    writeBytes(dir.path / "multi-part.exr", multiPart);
+    requireRejected(dir.path / "multi-part.exr", ErrorCode::InvalidArgument,
+                    "is a multi-part or deep OpenEXR file");
+    std::vector<uint8_t> renamed = good;
+    const std::string window = "dataWindow";
+    *std::search(renamed.begin(), renamed.end(), window.begin(), window.end()) = 'D';
+    writeBytes(dir.path / "no-window.exr", renamed);
+    requireRejected(dir.path / "no-window.exr", ErrorCode::InvalidArgument, "has no data window");
+}
+
 TEST_CASE("NaN, infinite and negative OpenEXR texels are replaced, with a warning naming the file",
           "[environment]") {
     test::TempDir dir("environment");

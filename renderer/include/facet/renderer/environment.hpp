@@ -22,8 +22,9 @@ struct Panorama {
 
 // The largest value a texel keeps: the largest half float, which the GPU's cube maps hold.
 constexpr float kMaxRadiance = 65504.0f;
-// Panoramas are at most this many texels wide (and half as high).
-constexpr uint32_t kMaxPanoramaWidth = 16384;
+// Panoramas are at most this many texels wide (and half as high): 512 MiB of float texels. Larger files are
+// refused from their header, before anything is allocated; downsample them first.
+constexpr uint32_t kMaxPanoramaWidth = 8192;
 
 struct PanoramaLoad {
     Panorama panorama;
