@@ -12,6 +12,7 @@ add_library(facet_renderer STATIC
   src/gpu_culling.cpp
   src/image_based_lighting.cpp
   src/material_variant.cpp
+  src/mip_chain.cpp
   src/scene.cpp
   src/scene_lights.cpp
   src/scene_pipelines.cpp

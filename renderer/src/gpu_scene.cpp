@@ -1,6 +1,7 @@
 #include "gpu_scene.hpp"
 
 #include "facet/error.hpp"
+#include "mip_chain.hpp"
 
 #include <cstring>
 
@@ -63,12 +64,6 @@ void GpuScene::upload(const Scene& scene) {
         materialShadow_.push_back(materialData(m));
     }
     defaultMaterial_ = makeMaterial(scene, Material{});
-    // Every texture a material uses, mipmapped by one command list.
-    if (!textures_.empty()) {
-        CommandList mips = device_.createCommandList("mip generation");
-        for (auto& [key, texture] : textures_) mips.generateMips(texture);
-        device_.submit(mips);
-    }
     for (const Mesh& mesh : scene.meshes) {
         std::vector<GpuPrimitive> prims;
         for (const Primitive& p : mesh.primitives) {
@@ -123,6 +118,11 @@ const Texture& GpuScene::texture(const Scene& scene, int index, bool srgb) {
                                          .mipLevels = kAllMips,
                                          .name = img.name + (srgb ? " (sRGB)" : " (linear)")});
     tex.upload(img.rgba.data(), img.rgba.size());
+    std::vector<uint8_t> level = img.rgba;
+    for (uint32_t mip = 1; mip < tex.desc().mipLevels; ++mip) {
+        level = detail::halveRgba8(level, tex.width(mip - 1), tex.height(mip - 1), srgb);
+        tex.upload(level.data(), level.size(), mip);
+    }
     return textures_.emplace(std::make_pair(index, srgb), std::move(tex)).first->second;
 }
 

@@ -104,13 +104,15 @@ ImageBasedLighting::ImageBasedLighting(Device& device, std::filesystem::path sha
                                                       {shaderDir / "ibl_irradiance.glsl", {}},
                                                       {shaderDir / "ibl_brdf_lut.glsl", {}},
                                                       {shaderDir / "ibl_sh_project.glsl", {}},
-                                                      {shaderDir / "ibl_sh_irradiance.glsl", {}}});
+                                                      {shaderDir / "ibl_sh_irradiance.glsl", {}},
+                                                      {shaderDir / "ibl_downsample.glsl", {}}});
     toCube_ = device.createComputePipeline({&shaders[0], "panorama to cube"});
     prefilter_ = device.createComputePipeline({&shaders[1], "specular prefilter"});
     irradiance_ = device.createComputePipeline({&shaders[2], "diffuse irradiance"});
     lut_ = device.createComputePipeline({&shaders[3], "split-sum BRDF table"});
     harmonics_ = device.createComputePipeline({&shaders[4], "spherical-harmonic projection"});
     harmonicIrradiance_ = device.createComputePipeline({&shaders[5], "irradiance from spherical harmonics"});
+    downsample_ = device.createComputePipeline({&shaders[6], "cube downsample"});
     harmonicCoefficients_ =
         device.createBuffer({9 * sizeof(glm::vec4), BufferUsage::Storage, "spherical-harmonic coefficients"});
     panoramaSampler_ = device.createSampler({.mipFilter = MipFilter::None,
@@ -189,7 +191,15 @@ bool ImageBasedLighting::set(const Panorama& panorama, const IblSettings& settin
     commands.pushConstants(cubeSize);
     commands.dispatch(groups(cubeSize), groups(cubeSize), 6);
     commands.popDebugGroup();
-    commands.generateMips(environment_);
+    commands.pushDebugGroup("environment cube mips");
+    commands.bindComputePipeline(downsample_);
+    for (uint32_t level = 1; level < environment_.desc().mipLevels; ++level) {
+        commands.bindStorageTexture("source", environment_, level - 1);
+        commands.bindStorageTexture("target", environment_, level);
+        commands.pushConstants(mipExtent(cubeSize, level));
+        commands.dispatch(groups(mipExtent(cubeSize, level)), groups(mipExtent(cubeSize, level)), 6);
+    }
+    commands.popDebugGroup();
 
     commands.pushDebugGroup("specular prefilter");
     commands.bindComputePipeline(prefilter_);

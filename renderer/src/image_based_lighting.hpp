@@ -41,7 +41,7 @@ private:
     void projectHarmonics(CommandList& commands, uint32_t cubeSize, uint32_t diffuseSize);
 
     Device& device_;
-    ComputePipeline toCube_, prefilter_, irradiance_, lut_, harmonics_, harmonicIrradiance_;
+    ComputePipeline toCube_, downsample_, prefilter_, irradiance_, lut_, harmonics_, harmonicIrradiance_;
     Buffer harmonicCoefficients_; // nine RGB coefficients, as vec4s
     Buffer distribution_;
     uint32_t distributionWidth_ = 0, distributionHeight_ = 0;

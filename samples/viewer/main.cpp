@@ -151,9 +151,9 @@ facet::renderer::Scene loadScene(const Options& o) {
     return std::move(loaded.scene);
 }
 
-// Lights the renderer by the environment the options name; returns the milliseconds its prefiltering took.
-double applyEnvironment(facet::renderer::SceneRenderer& renderer, const Options& o) {
-    if (o.environment == "none") return 0.0;
+// Lights the renderer by the environment the options name.
+void applyEnvironment(facet::renderer::SceneRenderer& renderer, const Options& o) {
+    if (o.environment == "none") return;
     facet::renderer::Panorama panorama;
     if (o.environment == "default") {
         panorama = facet::renderer::defaultSky();
@@ -165,7 +165,6 @@ double applyEnvironment(facet::renderer::SceneRenderer& renderer, const Options&
     renderer.setEnvironment(panorama, o.ibl);
     std::printf("facet-viewer: environment %s (%ux%u) prefiltered in %.1f ms\n", panorama.name.c_str(),
                 panorama.width, panorama.height, renderer.environmentPrefilterMs());
-    return renderer.environmentPrefilterMs();
 }
 
 facet::renderer::View viewFor(const facet::renderer::Scene& scene, const Options& o, float aspect, float yaw,
@@ -201,7 +200,10 @@ int runHeadless(const Options& o) {
     facet::renderer::SceneRenderer renderer(device, facet::samples::shaderDir());
     renderer.setScene(scene);
     const double uploadMs = msSince(uploadStart);
-    const double environmentMs = applyEnvironment(renderer, o);
+    // The whole of setEnvironment: the first call also makes the lighting's compute pipelines and BRDF table.
+    const auto environmentStart = Clock::now();
+    applyEnvironment(renderer, o);
+    const double environmentMs = msSince(environmentStart);
     const facet::DeviceStats beforeFrame = device.stats();
     facet::Texture target =
         device.createTexture({.format = facet::Format::RGBA8_SRGB,
