@@ -1,6 +1,7 @@
 # facet_renderer: scenes, materials, glTF import and the PBR forward pass, written against the public RHI only.
 find_package(glm CONFIG REQUIRED)
 add_library(facet_renderer STATIC
+  src/animator.cpp
   src/default_scene.cpp
   src/draw_list.cpp
   src/environment.cpp

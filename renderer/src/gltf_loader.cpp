@@ -79,6 +79,9 @@ private:
     TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
                           const std::string& where) const;
     void addGpuInstances(Scene& scene, size_t node, const tinygltf::Value& extension) const;
+    size_t morphTargetCount(int mesh) const;
+    std::vector<float> defaultWeights(const tinygltf::Node& node, size_t index) const;
+    Animation buildAnimation(const Scene& scene, size_t index) const;
 
     std::string file_;
     const tinygltf::Model& m_;
@@ -566,8 +569,10 @@ Scene Loader::build() {
             at(m_.lights, out.light, "light");
         }
         for (int c : n.children) at(m_.nodes, c, "node"), out.children.push_back(c);
+        out.weights = defaultWeights(n, i);
         scene.nodes.push_back(std::move(out));
     }
+    for (size_t i = 0; i < m_.animations.size(); ++i) scene.animations.push_back(buildAnimation(scene, i));
     // After every glTF node, so that node indices stay the file's.
     for (size_t i = 0; i < m_.nodes.size(); ++i)
         if (auto it = m_.nodes[i].extensions.find("EXT_mesh_gpu_instancing");
@@ -609,6 +614,128 @@ Scene Loader::build() {
     }
     scene.touch();
     return scene;
+}
+
+size_t Loader::morphTargetCount(int mesh) const {
+    const tinygltf::Mesh& m = at(m_.meshes, mesh, "mesh");
+    const size_t count = m.primitives.empty() ? 0 : m.primitives[0].targets.size();
+    for (size_t p = 1; p < m.primitives.size(); ++p)
+        if (m.primitives[p].targets.size() != count)
+            error("mesh " + std::to_string(mesh) + ": primitive " + std::to_string(p) + " has " +
+                  std::to_string(m.primitives[p].targets.size()) + " morph targets and primitive 0 has " +
+                  std::to_string(count) + " (they must agree)");
+    return count;
+}
+
+// The node's weights, else its mesh's, else zeros: one per morph target.
+std::vector<float> Loader::defaultWeights(const tinygltf::Node& node, size_t index) const {
+    if (node.mesh < 0) return {};
+    const size_t targets = morphTargetCount(node.mesh);
+    const std::vector<double>& mesh = m_.meshes[size_t(node.mesh)].weights;
+    const std::vector<double>& given = node.weights.empty() ? mesh : node.weights;
+    const std::string owner =
+        node.weights.empty() ? "mesh " + std::to_string(node.mesh) : "node " + std::to_string(index);
+    if (given.empty()) return std::vector<float>(targets, 0.0f);
+    if (given.size() != targets)
+        error(owner + " has " + std::to_string(given.size()) + " morph weights for " +
+              std::to_string(targets) + " morph targets");
+    std::vector<float> weights;
+    for (double w : given) {
+        if (!std::isfinite(w)) error(owner + ": a morph weight is NaN or infinite");
+        weights.push_back(float(w));
+    }
+    return weights;
+}
+
+Animation Loader::buildAnimation(const Scene& scene, size_t index) const {
+    const tinygltf::Animation& a = m_.animations[index];
+    const std::string where =
+        "animation " + std::to_string(index) + (a.name.empty() ? "" : " '" + printable(a.name) + "'");
+    Animation out;
+    out.name = a.name;
+    out.samplers.resize(a.samplers.size());
+    // A sampler's value size depends on the property its channels animate: read when a channel first uses it.
+    std::vector<int> readFor(a.samplers.size(), -1);
+    for (size_t c = 0; c < a.channels.size(); ++c) {
+        const tinygltf::AnimationChannel& ch = a.channels[c];
+        const std::string channel = where + " channel " + std::to_string(c);
+        // tinygltf drops channels whose target has no node (the specification: ignore them); one left
+        // without a node had no target at all.
+        if (ch.target_node < 0) error(channel + " has no target");
+        at(m_.nodes, ch.target_node, "node");
+        const tinygltf::AnimationSampler& sampler = at(a.samplers, ch.sampler, "animation sampler");
+        AnimationChannel result{uint32_t(ch.sampler), ch.target_node};
+        const Node& node = scene.nodes[size_t(ch.target_node)];
+        if (node.matrix)
+            error(channel + " animates node " + std::to_string(ch.target_node) +
+                  ", which has a matrix (animated nodes must use translation, rotation and scale)");
+        uint32_t components = 0;
+        if (ch.target_path == "translation") {
+            result.property = AnimatedProperty::Translation, components = 3;
+        } else if (ch.target_path == "rotation") {
+            result.property = AnimatedProperty::Rotation, components = 4;
+        } else if (ch.target_path == "scale") {
+            result.property = AnimatedProperty::Scale, components = 3;
+        } else if (ch.target_path == "weights") {
+            result.property = AnimatedProperty::Weights, components = uint32_t(node.weights.size());
+            if (components == 0)
+                error(channel + " animates the morph weights of node " + std::to_string(ch.target_node) +
+                      ", whose mesh has no morph targets");
+        } else {
+            error(channel + " animates '" + printable(ch.target_path) + "', which is not a node property");
+        }
+        out.channels.push_back(result);
+        AnimationSampler& samples = out.samplers[size_t(ch.sampler)];
+        if (readFor[size_t(ch.sampler)] >= 0) {
+            if (samples.components != components)
+                error(channel + " uses sampler " + std::to_string(ch.sampler) + " for " + ch.target_path +
+                      ", and another channel uses it for values of another size");
+            continue;
+        }
+        readFor[size_t(ch.sampler)] = int(c);
+        const std::string what = where + " sampler " + std::to_string(ch.sampler);
+        if (sampler.interpolation == "LINEAR") {
+            samples.interpolation = Interpolation::Linear;
+        } else if (sampler.interpolation == "STEP") {
+            samples.interpolation = Interpolation::Step;
+        } else if (sampler.interpolation == "CUBICSPLINE") {
+            samples.interpolation = Interpolation::CubicSpline;
+        } else {
+            error(what + ": unknown interpolation '" + printable(sampler.interpolation) + "'");
+        }
+        if (at(m_.accessors, sampler.input, "accessor").componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+            error(what + ": keyframe times must be floats");
+        samples.times = readFloats(sampler.input, 1, what + " input");
+        if (samples.times.empty()) error(what + ": has no keyframes");
+        // The specification asks for strictly increasing times; the glTF validator accepts an input accessor
+        // without a bufferView (all zeros), and exporters repeat a time to make a jump. A repeated time is
+        // taken as that: the later key holds from that time on, and no interval of zero length is used.
+        size_t repeated = 0;
+        for (size_t k = 1; k < samples.times.size(); ++k) {
+            if (samples.times[k] < samples.times[k - 1])
+                error(what + ": keyframe times decrease (key " + std::to_string(k) + " at " +
+                      std::to_string(samples.times[k]) + " s follows " + std::to_string(samples.times[k - 1]) +
+                      " s)");
+            repeated += samples.times[k] == samples.times[k - 1];
+        }
+        if (repeated)
+            warnings_.push_back(file_ + ": " + what + ": " + std::to_string(repeated) +
+                                " keyframe time(s) repeat the one before; the value jumps there");
+        const bool cubic = samples.interpolation == Interpolation::CubicSpline;
+        if (cubic && samples.times.size() < 2) error(what + ": CUBICSPLINE needs at least two keyframes");
+        const bool weights = result.property == AnimatedProperty::Weights;
+        samples.values = readFloats(sampler.output, weights ? 1 : int(components), what + " output");
+        samples.components = components;
+        const size_t expected = samples.times.size() * (cubic ? 3 : 1) * components;
+        if (samples.values.size() != expected)
+            error(what + ": has " + std::to_string(samples.values.size() / components) +
+                  " output values for " + std::to_string(samples.times.size()) + " keyframes" +
+                  (cubic ? " (CUBICSPLINE needs three a key)" : "") +
+                  (weights ? " of " + std::to_string(components) + " morph targets" : ""));
+        out.duration = std::max(out.duration, samples.times.back());
+    }
+    // Samplers no channel uses stay empty; no channel refers to them.
+    return out;
 }
 
 // EXT_mesh_gpu_instancing: the node's mesh drawn once per instance, each instance's TRS applied before the

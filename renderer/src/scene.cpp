@@ -43,8 +43,10 @@ void Scene::update() const {
     if (!dirty_ && world_.size() == nodes.size()) return;
     world_.assign(nodes.size(), glm::mat4(1.0f));
     bounds_ = Bounds();
-    // Parents before children: walk down from the roots (the loader has rejected cycles).
-    std::vector<std::pair<int, glm::mat4>> stack;
+    // Parents before children: walk down from the roots (the loader has rejected cycles). The stack is kept
+    // between updates, so that an animated scene allocates nothing per frame.
+    std::vector<std::pair<int, glm::mat4>>& stack = walk_;
+    stack.clear();
     for (int r : roots) stack.emplace_back(r, glm::mat4(1.0f));
     while (!stack.empty()) {
         auto [index, parent] = stack.back();

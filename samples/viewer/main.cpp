@@ -5,8 +5,10 @@
 //                [--background environment|blurred|color] [--clear-color R,G,B] [--ambient K]
 //                [--shadows on|off] [--shadow-size N] [--cascades N] [--shadow-filter R] [--show-cascades]
 //                [--ibl split-sum|brute-force] [--ibl-samples N] [--irradiance cube|sh9]
+//                [--animation N|none|all] [--time SECONDS]
 // Without a display (or with --headless or --out) it renders to a PNG and prints its path.
 #include "facet/facet.hpp"
+#include "facet/renderer/animator.hpp"
 #include "facet/renderer/default_scene.hpp"
 #include "facet/renderer/environment.hpp"
 #include "facet/renderer/gltf_loader.hpp"
@@ -14,7 +16,9 @@
 #include "sample_support.hpp"
 
 #include <GLFW/glfw3.h>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
@@ -41,6 +45,8 @@ struct Options {
     uint32_t framesInFlight = 2; // windowed: command lists the GPU may still be running when the next records
     std::string out = "facet-viewer.png";
     std::string environment = "default"; // a panorama file, "default" (the built-in sky) or "none"
+    std::string animation = "0";         // an index, "none" or "all"; 0 plays nothing in a file without any
+    std::optional<double> time;          // headless: the animation's time in seconds (0 when not given)
 };
 
 glm::vec3 parseColor(const std::string& flag, const std::string& value) {
@@ -119,6 +125,10 @@ Options parse(int argc, char** argv) {
             o.settings.bruteForceSamples = facet::samples::parseCount(arg, value());
         else if (arg == "--irradiance")
             o.ibl.diffuse = facet::renderer::parseDiffuseIrradiance(value());
+        else if (arg == "--animation")
+            o.animation = value();
+        else if (arg == "--time")
+            o.time = facet::samples::parseReal(arg, value());
         else if (arg == "--help" || arg == "-h") {
             std::printf(
                 "usage: facet-viewer [FILE.gltf|FILE.glb] [--backend opengl|vulkan] [--msaa N] [--size WxH]\n"
@@ -131,7 +141,8 @@ Options parse(int argc, char** argv) {
                 "                    [--shadow-size N] [--cascades 1-4] [--shadow-filter 0-4] "
                 "[--show-cascades]\n"
                 "                    [--ibl split-sum|brute-force] [--ibl-samples N] [--irradiance "
-                "cube|sh9]\n");
+                "cube|sh9]\n"
+                "                    [--animation N|none|all] [--time SECONDS]\n");
             std::exit(0);
         } else if (!arg.empty() && arg[0] == '-')
             facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
@@ -151,6 +162,57 @@ facet::renderer::Scene loadScene(const Options& o) {
     return std::move(loaded.scene);
 }
 
+// The animation the options choose, played at `seconds`: all of them, one, or none.
+class Playback {
+public:
+    Playback(facet::renderer::Scene& scene, const Options& o) : animator_(scene) {
+        const size_t count = scene.animations.size();
+        if (o.animation == "none" || (o.animation == "0" && count == 0)) return;
+        if (o.animation == "all") {
+            all_ = count > 0;
+            return;
+        }
+        const uint32_t index = facet::samples::parseCount("--animation", o.animation);
+        if (index >= count)
+            facet::fail(facet::ErrorCode::InvalidArgument,
+                        "--animation " + o.animation + ": " +
+                            (o.file.empty() ? "the default scene" : o.file) + " has " +
+                            std::to_string(count) + " animation(s)");
+        index_ = index;
+    }
+    bool playing() const { return all_ || index_.has_value(); }
+
+    void apply(facet::renderer::Scene& scene, double seconds) {
+        if (all_) {
+            animator_.applyAll(scene, float(seconds));
+        } else if (index_) {
+            const float duration = scene.animations[*index_].duration;
+            animator_.apply(scene, *index_, duration > 0 ? std::fmod(float(seconds), duration) : 0.0f);
+        }
+    }
+
+    // The scene's bounds over the whole animation, so that the framing camera stays where it is while it
+    // plays; the scene is left at `seconds`.
+    facet::renderer::Bounds bounds(facet::renderer::Scene& scene, double seconds) {
+        facet::renderer::Bounds all = scene.worldBounds();
+        if (!playing()) return all;
+        float longest = 0;
+        for (const facet::renderer::Animation& a : scene.animations) longest = std::max(longest, a.duration);
+        constexpr int kSamples = 64;
+        for (int i = 0; i <= kSamples; ++i) {
+            apply(scene, longest * float(i) / kSamples);
+            all.add(scene.worldBounds());
+        }
+        apply(scene, seconds);
+        return all;
+    }
+
+private:
+    facet::renderer::Animator animator_;
+    std::optional<size_t> index_;
+    bool all_ = false;
+};
+
 // Lights the renderer by the environment the options name.
 void applyEnvironment(facet::renderer::SceneRenderer& renderer, const Options& o) {
     if (o.environment == "none") return;
@@ -167,10 +229,10 @@ void applyEnvironment(facet::renderer::SceneRenderer& renderer, const Options& o
                 panorama.width, panorama.height, renderer.environmentPrefilterMs());
 }
 
-facet::renderer::View viewFor(const facet::renderer::Scene& scene, const Options& o, float aspect, float yaw,
-                              float pitch, float zoom) {
+facet::renderer::View viewFor(const facet::renderer::Scene& scene, const facet::renderer::Bounds& framed,
+                              const Options& o, float aspect, float yaw, float pitch, float zoom) {
     if (o.camera >= 0) return facet::renderer::sceneCameraView(scene, o.camera, aspect);
-    return facet::renderer::frameBounds(scene.worldBounds(), aspect, yaw, pitch, zoom);
+    return facet::renderer::frameBounds(framed, aspect, yaw, pitch, zoom);
 }
 
 // What the renderer skipped, in the last frame.
@@ -195,6 +257,8 @@ int runHeadless(const Options& o) {
     const double deviceMs = msSince(launched);
     const auto start = Clock::now();
     facet::renderer::Scene scene = loadScene(o);
+    Playback playback(scene, o);
+    const facet::renderer::Bounds framed = playback.bounds(scene, o.time.value_or(0.0));
     const double loadMs = msSince(start);
     const auto uploadStart = Clock::now();
     facet::renderer::SceneRenderer renderer(device, facet::samples::shaderDir());
@@ -211,7 +275,8 @@ int runHeadless(const Options& o) {
                               .height = o.height,
                               .usage = facet::TextureUsage::RenderTarget | facet::TextureUsage::TransferSrc,
                               .name = "viewer output"});
-    const facet::renderer::View view = viewFor(scene, o, float(o.width) / float(o.height), 0.3f, 0.3f, 0.75f);
+    const facet::renderer::View view =
+        viewFor(scene, framed, o, float(o.width) / float(o.height), 0.3f, 0.3f, 0.75f);
     facet::CommandList commands = device.createCommandList("frame");
     facet::renderer::FrameStats stats;
     double frameMs = 0;
@@ -261,6 +326,8 @@ int runWindowed(const Options& o) {
     facet::Device device = facet::Device::create(desc);
     const auto start = Clock::now();
     facet::renderer::Scene scene = loadScene(o);
+    Playback playback(scene, o);
+    const facet::renderer::Bounds framed = playback.bounds(scene, 0.0);
     facet::renderer::SceneRenderer renderer(device, facet::samples::shaderDir());
     renderer.setScene(scene);
     applyEnvironment(renderer, o);
@@ -283,12 +350,14 @@ int runWindowed(const Options& o) {
     facet::FramesInFlight frameLists(device, o.framesInFlight);
     int frames = 0;
     auto reportAt = Clock::now(), lastDraw = Clock::now();
-    // On demand: with nothing changed the loop sleeps in the event queue and draws nothing. --frames N draws
-    // N frames back to back instead, and --seconds S quits after S seconds.
+    // On demand: with nothing changed the loop sleeps in the event queue and draws nothing (a playing
+    // animation changes every frame). --frames N draws N frames back to back instead, and --seconds S quits
+    // after S seconds.
     const auto launched = Clock::now();
     int idleReported = 0;
     while (!window.shouldClose() && (o.frames == 0 || frames < o.frames)) {
         if (o.seconds > 0 && msSince(launched) > o.seconds * 1000.0) break;
+        if (playback.playing()) input.redraw = true;
         if (o.frames == 0 && !input.redraw)
             window.waitEvents(0.25);
         else
@@ -317,12 +386,13 @@ int runWindowed(const Options& o) {
         }
         input.redraw = false;
         const auto t = Clock::now();
+        playback.apply(scene, msSince(launched) / 1000.0);
         facet::Texture& target = device.acquireSwapchainTexture();
         facet::CommandList& commands = frameLists.next();
-        facet::renderer::View view = viewFor(scene, o, float(target.width()) / float(target.height()),
+        facet::renderer::View view = viewFor(scene, framed, o, float(target.width()) / float(target.height()),
                                              input.yaw, input.pitch, input.zoom);
         // Panning slides the camera in its own plane, by a share of its distance to the framed centre.
-        const float distance = glm::length(scene.worldBounds().center() - view.position);
+        const float distance = glm::length(framed.center() - view.position);
         view.view = glm::translate(glm::mat4(1.0f), -glm::vec3(input.pan * distance, 0.0f)) * view.view;
         view.position = glm::vec3(glm::inverse(view.view)[3]);
         const facet::renderer::FrameStats stats = renderer.render(commands, target, view, o.settings);

@@ -1,6 +1,7 @@
 // Every real model loads, renders on both backends without a validation message or a NaN, and the two
 // backends' images agree; malformed files are rejected with their name, and valid odd files load.
 #include "facet/facet.hpp"
+#include "facet/renderer/animator.hpp"
 #include "facet/renderer/environment.hpp"
 #include "facet/renderer/gltf_loader.hpp"
 #include "facet/renderer/scene_renderer.hpp"
@@ -128,6 +129,35 @@ TEST_CASE("every shared model renders alike on OpenGL and Vulkan, with no NaN an
             if (ch == '/') ch = '_';
         writePng(out / (name + "-opengl.png"), gl.output);
         writePng(out / (name + "-vulkan.png"), vk.output);
+    }
+}
+
+TEST_CASE("every shared animated model renders alike on OpenGL and Vulkan at three times of its animation",
+          "[assets][render][animation]") {
+    const char* animated[] = {"AnimatedTriangle/glTF/AnimatedTriangle.gltf",
+                              "AnimatedCube/glTF/AnimatedCube.gltf", "BoxAnimated/glTF/BoxAnimated.gltf",
+                              "InterpolationTest/glTF/InterpolationTest.gltf"};
+    for (const char* entry : animated) {
+        Scene scene = loadGltf(model(entry)).scene;
+        REQUIRE(!scene.animations.empty());
+        Animator animator(scene);
+        float longest = 0;
+        for (const Animation& a : scene.animations) longest = std::max(longest, a.duration);
+        for (const float t : {0.0f, longest / 3, longest * 2 / 3}) {
+            INFO(entry << " at " << t << " s");
+            animator.applyAll(scene, t);
+            const test::RenderedScene gl = render(Backend::OpenGL, scene);
+            const test::RenderedScene vk = render(Backend::Vulkan, scene);
+            for (const test::RenderedScene* r : {&gl, &vk}) {
+                CHECK(r->stats.validationErrors == 0);
+                CHECK(r->stats.validationWarnings == 0);
+                CHECK(test::nonFiniteCount(r->hdr) == 0);
+            }
+            const double db = test::psnr(gl.output, vk.output);
+            std::printf("%-50s at %5.2f s: OpenGL vs Vulkan PSNR %s dB\n", entry, t,
+                        std::isinf(db) ? "inf" : std::to_string(db).c_str());
+            CHECK(db >= 45.0);
+        }
     }
 }
 

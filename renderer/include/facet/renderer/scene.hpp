@@ -1,5 +1,5 @@
-// The CPU-side scene: nodes with transforms, meshes, materials, images, cameras and lights (glTF's model).
-// World transforms and bounds are recomputed only after something changed.
+// The CPU-side scene: nodes with transforms, meshes, materials, images, cameras, lights and animations (glTF's
+// model). World transforms and bounds are recomputed only after something changed.
 #pragma once
 
 #include "facet/descriptions.hpp"
@@ -8,6 +8,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace facet::renderer {
@@ -107,6 +108,33 @@ struct Light {
     float outerConeAngle = 0.78539816f;
 };
 
+// glTF animation: a sampler maps times (seconds, strictly increasing) to keyframe values; a channel applies
+// one sampler to one property of one node.
+enum class Interpolation : uint8_t { Linear, Step, CubicSpline };
+enum class AnimatedProperty : uint8_t { Translation, Rotation, Scale, Weights };
+
+struct AnimationSampler {
+    Interpolation interpolation = Interpolation::Linear;
+    std::vector<float> times;
+    // `components` floats per key (3, 4 for a rotation quaternion as x, y, z, w, or the morph target count);
+    // CUBICSPLINE keys hold an in-tangent, the value and an out-tangent, in that order.
+    std::vector<float> values;
+    uint32_t components = 0;
+};
+
+struct AnimationChannel {
+    uint32_t sampler = 0;
+    int node = -1;
+    AnimatedProperty property = AnimatedProperty::Translation;
+};
+
+struct Animation {
+    std::string name;
+    std::vector<AnimationSampler> samplers;
+    std::vector<AnimationChannel> channels;
+    float duration = 0.0f; // the last key's time over all samplers: animations start at t = 0
+};
+
 struct Node {
     std::string name;
     int parent = -1;
@@ -115,6 +143,7 @@ struct Node {
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
     glm::vec3 scale{1.0f};
     std::optional<glm::mat4> matrix; // set when the node gives a matrix instead of TRS
+    std::vector<float> weights;      // morph target weights: the node's, else its mesh's defaults
     int mesh = -1, camera = -1, light = -1;
     glm::mat4 local() const;
 };
@@ -129,6 +158,7 @@ public:
     std::vector<SceneTexture> textures;
     std::vector<Camera> cameras;
     std::vector<Light> lights;
+    std::vector<Animation> animations;
 
     // Call after changing nodes, roots or materials: transforms are recomputed, and renderers upload what
     // changed. Without it a renderer treats the scene as static and uploads nothing for it.
@@ -144,6 +174,7 @@ public:
 private:
     void update() const;
     mutable std::vector<glm::mat4> world_;
+    mutable std::vector<std::pair<int, glm::mat4>> walk_;
     mutable Bounds bounds_;
     mutable bool dirty_ = true;
     mutable uint64_t updates_ = 0;
