@@ -85,6 +85,12 @@ add_test(NAME tools.viewer-rejects-a-malformed-number
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-viewer>;--headless;--frames;3x"
           "-DEXPECT=--frames wants a whole number, got '3x'" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 set_tests_properties(tools.viewer-rejects-a-malformed-number PROPERTIES LABELS tools)
+# An animation the scene does not have is an error naming it and what the scene has.
+add_test(NAME tools.viewer-rejects-an-animation-the-scene-lacks
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-viewer>;--headless;--animation;2;--size;64x64;--out;${CMAKE_BINARY_DIR}/test-output/animation2.png"
+          "-DEXPECT=--animation 2: the default scene has 0 animation" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+set_tests_properties(tools.viewer-rejects-an-animation-the-scene-lacks PROPERTIES LABELS tools
+  ENVIRONMENT "${tool_environment}")
 add_test(NAME tools.bench-rejects-a-malformed-number
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-bench>;--renderer;--objects;-5"
           "-DEXPECT=--objects wants a whole number, got '-5'" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
