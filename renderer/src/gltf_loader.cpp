@@ -75,6 +75,11 @@ private:
     void readElements(const tinygltf::Accessor& a, int components, std::vector<float>& out,
                       const std::string& what) const;
     Primitive buildPrimitive(const tinygltf::Primitive& p, const std::string& where) const;
+    void readSkinning(int joints, int weights, int set, const std::string& where, size_t count,
+                      std::vector<glm::uvec4>& jointsOut, std::vector<glm::vec4>& weightsOut) const;
+    void normaliseWeights(Primitive& p, const std::string& where) const;
+    Skin buildSkin(size_t index) const;
+    void checkSkinnedNode(const Scene& scene, size_t node) const;
     Material buildMaterial(const tinygltf::Material& m, size_t index) const;
     TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
                           const std::string& where) const;
@@ -292,6 +297,9 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, const std::string
             stream("COLOR_0", 4, out.colors);
         }
     }
+    readSkinning(attribute("JOINTS_0"), attribute("WEIGHTS_0"), 0, where, count, out.joints0, out.weights0);
+    readSkinning(attribute("JOINTS_1"), attribute("WEIGHTS_1"), 1, where, count, out.joints1, out.weights1);
+    normaliseWeights(out, where);
     std::vector<uint32_t> indices;
     if (p.indices >= 0) {
         indices = readIndices(p.indices, count);
@@ -337,6 +345,10 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, const std::string
                 if (!out.uv0.empty()) flat.uv0.push_back(out.uv0[v]);
                 if (!out.uv1.empty()) flat.uv1.push_back(out.uv1[v]);
                 if (!out.colors.empty()) flat.colors.push_back(out.colors[v]);
+                if (!out.joints0.empty())
+                    flat.joints0.push_back(out.joints0[v]), flat.weights0.push_back(out.weights0[v]);
+                if (!out.joints1.empty())
+                    flat.joints1.push_back(out.joints1[v]), flat.weights1.push_back(out.weights1[v]);
                 flat.indices.push_back(static_cast<uint32_t>(flat.indices.size()));
             }
         }
@@ -570,8 +582,11 @@ Scene Loader::build() {
         }
         for (int c : n.children) at(m_.nodes, c, "node"), out.children.push_back(c);
         out.weights = defaultWeights(n, i);
+        if (n.skin >= 0) at(m_.skins, n.skin, "skin"), out.skin = n.skin;
         scene.nodes.push_back(std::move(out));
     }
+    for (size_t i = 0; i < m_.skins.size(); ++i) scene.skins.push_back(buildSkin(i));
+    for (size_t i = 0; i < scene.nodes.size(); ++i) checkSkinnedNode(scene, i);
     for (size_t i = 0; i < m_.animations.size(); ++i) scene.animations.push_back(buildAnimation(scene, i));
     // After every glTF node, so that node indices stay the file's.
     for (size_t i = 0; i < m_.nodes.size(); ++i)
@@ -614,6 +629,108 @@ Scene Loader::build() {
     }
     scene.touch();
     return scene;
+}
+
+void Loader::readSkinning(int joints, int weights, int set, const std::string& where, size_t count,
+                          std::vector<glm::uvec4>& jointsOut, std::vector<glm::vec4>& weightsOut) const {
+    const std::string jointsName = "JOINTS_" + std::to_string(set),
+                      weightsName = "WEIGHTS_" + std::to_string(set);
+    if ((joints < 0) != (weights < 0))
+        error(where + " has " +
+              (joints < 0 ? weightsName + " without " + jointsName : jointsName + " without " + weightsName));
+    if (joints < 0) return;
+    const tinygltf::Accessor& j = at(m_.accessors, joints, "accessor");
+    if (j.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        j.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+        error(where + " " + jointsName + " must be unsigned bytes or shorts, not component type " +
+              std::to_string(j.componentType));
+    const tinygltf::Accessor& w = at(m_.accessors, weights, "accessor");
+    if (w.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !w.normalized)
+        error(where + " " + weightsName + " must be floats or normalised integers");
+    const std::vector<float> jv = readFloats(joints, 4, where + " " + jointsName);
+    const std::vector<float> wv = readFloats(weights, 4, where + " " + weightsName);
+    if (jv.size() / 4 != count || wv.size() / 4 != count)
+        error(where + " " + jointsName + " or " + weightsName + " has a different count than POSITION");
+    jointsOut.resize(count);
+    weightsOut.resize(count);
+    for (size_t v = 0; v < count; ++v)
+        for (int c = 0; c < 4; ++c) {
+            jointsOut[v][c] = uint32_t(jv[v * 4 + size_t(c)]);
+            const float weight = wv[v * 4 + size_t(c)];
+            if (weight < 0.0f)
+                error(where + " " + weightsName + ": vertex " + std::to_string(v) + " has a negative weight");
+            weightsOut[v][c] = weight;
+        }
+}
+
+// Each vertex's weights over both sets sum to one. A vertex whose weights are all zero follows its first
+// joint alone (glTF leaves it undefined; the skinned position would otherwise collapse to the origin).
+void Loader::normaliseWeights(Primitive& p, const std::string& where) const {
+    if (p.weights0.empty()) return;
+    size_t unweighted = 0;
+    for (size_t v = 0; v < p.weights0.size(); ++v) {
+        float sum = p.weights0[v].x + p.weights0[v].y + p.weights0[v].z + p.weights0[v].w;
+        if (!p.weights1.empty()) sum += p.weights1[v].x + p.weights1[v].y + p.weights1[v].z + p.weights1[v].w;
+        if (sum > 0.0f) {
+            p.weights0[v] /= sum;
+            if (!p.weights1.empty()) p.weights1[v] /= sum;
+            continue;
+        }
+        ++unweighted;
+        p.weights0[v] = glm::vec4(1, 0, 0, 0);
+    }
+    if (unweighted)
+        warnings_.push_back(file_ + ": " + where + ": " + std::to_string(unweighted) +
+                            " vertices have joint weights summing to zero; each follows its first joint");
+}
+
+Skin Loader::buildSkin(size_t index) const {
+    const tinygltf::Skin& s = m_.skins[index];
+    const std::string where =
+        "skin " + std::to_string(index) + (s.name.empty() ? "" : " '" + printable(s.name) + "'");
+    Skin out;
+    out.name = s.name;
+    if (s.joints.empty()) error(where + " has no joints");
+    for (int j : s.joints) at(m_.nodes, j, "node"), out.joints.push_back(j);
+    if (s.inverseBindMatrices < 0) {
+        out.inverseBindMatrices.assign(out.joints.size(), glm::mat4(1.0f));
+        return out;
+    }
+    const std::vector<float> m = readFloats(s.inverseBindMatrices, 16, where + " inverse bind matrices");
+    if (m.size() / 16 < out.joints.size())
+        error(where + " has " + std::to_string(m.size() / 16) + " inverse bind matrices for " +
+              std::to_string(out.joints.size()) + " joints");
+    out.inverseBindMatrices.resize(out.joints.size());
+    for (size_t j = 0; j < out.joints.size(); ++j)
+        std::memcpy(glm::value_ptr(out.inverseBindMatrices[j]), m.data() + j * 16, 16 * sizeof(float));
+    return out;
+}
+
+// A skinned node's joint indices all name joints of its skin; a mesh with joints drawn by a node without a
+// skin is drawn unskinned, with a warning.
+void Loader::checkSkinnedNode(const Scene& scene, size_t node) const {
+    const Node& n = scene.nodes[node];
+    if (n.mesh < 0) return;
+    const Mesh& mesh = scene.meshes[size_t(n.mesh)];
+    for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+        const Primitive& prim = mesh.primitives[p];
+        if (prim.joints0.empty()) continue;
+        if (n.skin < 0) {
+            warnings_.push_back(file_ + ": node " + std::to_string(node) + " draws mesh " +
+                                std::to_string(n.mesh) + ", whose primitive " + std::to_string(p) +
+                                " has joints, without a skin; it is drawn unskinned");
+            continue;
+        }
+        const size_t joints = scene.skins[size_t(n.skin)].joints.size();
+        for (const auto* set : {&prim.joints0, &prim.joints1})
+            for (size_t v = 0; v < set->size(); ++v)
+                for (int c = 0; c < 4; ++c)
+                    if ((*set)[v][c] >= joints)
+                        error("node " + std::to_string(node) + " (skin " + std::to_string(n.skin) + ", " +
+                              std::to_string(joints) + " joints) draws mesh " + std::to_string(n.mesh) +
+                              " primitive " + std::to_string(p) + ", whose vertex " + std::to_string(v) +
+                              " names joint " + std::to_string((*set)[v][c]));
+    }
 }
 
 size_t Loader::morphTargetCount(int mesh) const {
@@ -714,8 +831,8 @@ Animation Loader::buildAnimation(const Scene& scene, size_t index) const {
         for (size_t k = 1; k < samples.times.size(); ++k) {
             if (samples.times[k] < samples.times[k - 1])
                 error(what + ": keyframe times decrease (key " + std::to_string(k) + " at " +
-                      std::to_string(samples.times[k]) + " s follows " + std::to_string(samples.times[k - 1]) +
-                      " s)");
+                      std::to_string(samples.times[k]) + " s follows " +
+                      std::to_string(samples.times[k - 1]) + " s)");
             repeated += samples.times[k] == samples.times[k - 1];
         }
         if (repeated)

@@ -34,6 +34,14 @@ const glm::mat4& Scene::world(int node) const {
     return world_.at(static_cast<size_t>(node));
 }
 
+void Scene::jointMatrices(int skin, std::vector<glm::mat4>& out) const {
+    update();
+    const Skin& s = skins.at(size_t(skin));
+    out.resize(s.joints.size());
+    for (size_t j = 0; j < s.joints.size(); ++j)
+        out[j] = world_[size_t(s.joints[j])] * s.inverseBindMatrices[j];
+}
+
 Bounds Scene::worldBounds() const {
     update();
     return bounds_;
@@ -47,16 +55,29 @@ void Scene::update() const {
     // between updates, so that an animated scene allocates nothing per frame.
     std::vector<std::pair<int, glm::mat4>>& stack = walk_;
     stack.clear();
+    meshNodes_.clear();
     for (int r : roots) stack.emplace_back(r, glm::mat4(1.0f));
     while (!stack.empty()) {
         auto [index, parent] = stack.back();
         stack.pop_back();
         const Node& n = nodes[static_cast<size_t>(index)];
         world_[static_cast<size_t>(index)] = parent * n.local();
-        if (n.mesh >= 0)
-            for (const Primitive& p : meshes[static_cast<size_t>(n.mesh)].primitives)
-                bounds_.add(p.bounds.transformed(world_[static_cast<size_t>(index)]));
+        if (n.mesh >= 0) meshNodes_.push_back(index);
         for (int c : n.children) stack.emplace_back(c, world_[static_cast<size_t>(index)]);
+    }
+    // After every world transform: a skinned instance's bounds come from its joints, wherever they are.
+    for (const int self : meshNodes_) {
+        const Node& n = nodes[size_t(self)];
+        for (const Primitive& p : meshes[static_cast<size_t>(n.mesh)].primitives) {
+            if (n.skin < 0 || p.joints0.empty()) {
+                bounds_.add(p.bounds.transformed(world_[size_t(self)]));
+                continue;
+            }
+            const Skin& skin = skins[size_t(n.skin)];
+            for (size_t j = 0; j < skin.joints.size(); ++j)
+                bounds_.add(
+                    p.bounds.transformed(world_[size_t(skin.joints[j])] * skin.inverseBindMatrices[j]));
+        }
     }
     dirty_ = false;
     ++updates_;

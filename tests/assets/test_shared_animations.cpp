@@ -164,3 +164,33 @@ TEST_CASE("BoxAnimated's two channels, with keys that start after zero, hold the
     CHECK(scene.nodes[0].translation.y == Approx(0.0f).margin(1e-6));
     CHECK(scene.world(0)[3].y == Approx(0.0f).margin(1e-6));
 }
+
+TEST_CASE("SimpleSkin's joint matrices bend its upper half about the second joint", "[assets][skin]") {
+    Scene scene = loadGltf(model("SimpleSkin/glTF/SimpleSkin.gltf")).scene;
+    REQUIRE(scene.skins.size() == 1);
+    REQUIRE(scene.skins[0].joints == std::vector<int>{1, 2});
+    // Node 2, the second joint, sits at y = 1; turned 90 degrees about +Z, it takes the top corner (0.5, 2)
+    // to
+    // (-1, 1.5) by hand: (0.5, 1) from the joint, turned, is (-1, 0.5).
+    scene.nodes[2].rotation = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 0, 1));
+    scene.touch();
+    std::vector<glm::mat4> joints;
+    scene.jointMatrices(0, joints);
+    const glm::vec3 corner = glm::vec3(joints[1] * glm::vec4(0.5f, 2.0f, 0.0f, 1.0f));
+    CHECK(glm::length(corner - glm::vec3(-1.0f, 1.5f, 0.0f)) < 1e-5f);
+    // Every skinned vertex, weighted here from the imported joints and weights, lies within the scene's
+    // bounds.
+    const Primitive& p = scene.meshes[0].primitives[0];
+    const Bounds bounds = scene.worldBounds();
+    for (size_t v = 0; v < p.positions.size(); ++v) {
+        glm::vec4 skinned(0.0f);
+        for (int c = 0; c < 4; ++c)
+            skinned += p.weights0[v][c] * (joints[p.joints0[v][c]] * glm::vec4(p.positions[v], 1.0f));
+        INFO("vertex " << v);
+        for (int c = 0; c < 3; ++c) {
+            CHECK(skinned[c] >= bounds.min[c] - 1e-5f);
+            CHECK(skinned[c] <= bounds.max[c] + 1e-5f);
+        }
+    }
+    CHECK(bounds.min.x <= -1.0f + 1e-5f);
+}

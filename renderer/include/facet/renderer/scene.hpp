@@ -1,5 +1,5 @@
-// The CPU-side scene: nodes with transforms, meshes, materials, images, cameras, lights and animations (glTF's
-// model). World transforms and bounds are recomputed only after something changed.
+// The CPU-side scene: nodes with transforms, meshes, materials, images, cameras, lights and animations
+// (glTF's model). World transforms and bounds are recomputed only after something changed.
 #pragma once
 
 #include "facet/descriptions.hpp"
@@ -77,6 +77,10 @@ struct Primitive {
     std::vector<glm::vec4> tangents; // xyz and handedness in w; empty: the shader derives a frame
     std::vector<glm::vec2> uv0, uv1;
     std::vector<glm::vec4> colors;
+    // Skinning: up to eight joints a vertex, indices into the skin's joints with normalised weights (empty
+    // when the primitive is not skinned; the second set only when the file gives JOINTS_1).
+    std::vector<glm::uvec4> joints0, joints1;
+    std::vector<glm::vec4> weights0, weights1;
     std::vector<uint32_t> indices; // triangle list
     int material = -1;             // -1: the default material
     Bounds bounds;                 // local
@@ -135,6 +139,14 @@ struct Animation {
     float duration = 0.0f; // the last key's time over all samplers: animations start at t = 0
 };
 
+// glTF skins: the joints are nodes; a joint's matrix, world(joint) x inverse bind matrix, takes a vertex from
+// the mesh's bind space to world space (the skinned node's own transform is not used, as glTF specifies).
+struct Skin {
+    std::string name;
+    std::vector<int> joints;
+    std::vector<glm::mat4> inverseBindMatrices; // one per joint; identities when the file gives none
+};
+
 struct Node {
     std::string name;
     int parent = -1;
@@ -144,7 +156,7 @@ struct Node {
     glm::vec3 scale{1.0f};
     std::optional<glm::mat4> matrix; // set when the node gives a matrix instead of TRS
     std::vector<float> weights;      // morph target weights: the node's, else its mesh's defaults
-    int mesh = -1, camera = -1, light = -1;
+    int mesh = -1, camera = -1, light = -1, skin = -1;
     glm::mat4 local() const;
 };
 
@@ -159,6 +171,7 @@ public:
     std::vector<Camera> cameras;
     std::vector<Light> lights;
     std::vector<Animation> animations;
+    std::vector<Skin> skins;
 
     // Call after changing nodes, roots or materials: transforms are recomputed, and renderers upload what
     // changed. Without it a renderer treats the scene as static and uploads nothing for it.
@@ -168,13 +181,18 @@ public:
     }
     uint64_t revision() const { return revision_; }
     const glm::mat4& world(int node) const;
-    Bounds worldBounds() const; // of every mesh instance
+    // Skin `skin`'s joint matrices as the scene is posed now: world(joint) x its inverse bind matrix.
+    void jointMatrices(int skin, std::vector<glm::mat4>& out) const;
+    // Of every mesh instance; a skinned one's as the union of its bind-space bounds under each of its joint
+    // matrices (a skinned vertex is a weighted mean of its joints' images, so it lies within them).
+    Bounds worldBounds() const;
     uint64_t transformUpdates() const { return updates_; }
 
 private:
     void update() const;
     mutable std::vector<glm::mat4> world_;
     mutable std::vector<std::pair<int, glm::mat4>> walk_;
+    mutable std::vector<int> meshNodes_; // the nodes with a mesh the walk from the roots reached
     mutable Bounds bounds_;
     mutable bool dirty_ = true;
     mutable uint64_t updates_ = 0;
