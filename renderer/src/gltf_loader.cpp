@@ -69,11 +69,18 @@ private:
         return list[static_cast<size_t>(index)];
     }
 
+    template <class T>
+    using Decoder = T (*)(const unsigned char* p, int componentType, bool normalized);
     // Reads `components` floats per element (normalised integers converted as the spec says), sparse applied.
     std::vector<float> readFloats(int accessorIndex, int components, const std::string& what) const;
     std::vector<uint32_t> readIndices(int accessorIndex, size_t vertexCount) const;
-    void readElements(const tinygltf::Accessor& a, int components, std::vector<float>& out,
-                      const std::string& what) const;
+    // An accessor's elements through `decode`, sparse substitution applied.
+    template <class T>
+    std::vector<T> readAccessor(int accessorIndex, int components, const std::string& what,
+                                Decoder<T> decode) const;
+    template <class T>
+    void readElements(const tinygltf::Accessor& a, int components, std::vector<T>& out,
+                      const std::string& what, Decoder<T> decode) const;
     Primitive buildPrimitive(const tinygltf::Primitive& p, const std::string& where) const;
     void readSkinning(int joints, int weights, int set, const std::string& where, size_t count,
                       std::vector<glm::uvec4>& jointsOut, std::vector<glm::vec4>& weightsOut) const;
@@ -163,8 +170,34 @@ float decode(const unsigned char* p, int type, bool normalized) {
     }
 }
 
-void Loader::readElements(const tinygltf::Accessor& a, int components, std::vector<float>& out,
-                          const std::string& what) const {
+// Unsigned integer components exactly (indices above 2^24 do not survive a float).
+uint32_t decodeUnsigned(const unsigned char* p, int type, bool) {
+    switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+    }
+    default:
+        return 0;
+    }
+}
+
+bool isUnsignedInteger(int type) {
+    return type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
+           type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+}
+
+template <class T>
+void Loader::readElements(const tinygltf::Accessor& a, int components, std::vector<T>& out,
+                          const std::string& what, Decoder<T> decodeElement) const {
     const size_t csize = componentSize(a.componentType);
     if (csize == 0) error(what + ": unknown component type " + std::to_string(a.componentType));
     if (componentCount(a.type) != components)
@@ -174,7 +207,7 @@ void Loader::readElements(const tinygltf::Accessor& a, int components, std::vect
         if (a.count > kMaxElementsWithoutData)
             error(what + ": accessor without a bufferView declares " + std::to_string(a.count) +
                   " elements; Facet allows " + std::to_string(kMaxElementsWithoutData));
-        out.assign(a.count * size_t(components), 0.0f);
+        out.assign(a.count * size_t(components), T(0));
         return;
     }
     const tinygltf::BufferView& view = at(m_.bufferViews, a.bufferView, "bufferView");
@@ -195,18 +228,20 @@ void Loader::readElements(const tinygltf::Accessor& a, int components, std::vect
         error(what + ": accessor of " + std::to_string(a.count) + " elements reaches beyond bufferView " +
               std::to_string(a.bufferView) + " (" + std::to_string(last) + " > " +
               std::to_string(view.byteLength) + " bytes)");
-    out.assign(a.count * size_t(components), 0.0f);
+    out.assign(a.count * size_t(components), T(0));
     const unsigned char* base = buffer.data.data() + view.byteOffset + a.byteOffset;
     for (size_t i = 0; i < a.count; ++i)
         for (int c = 0; c < components; ++c)
             out[i * size_t(components) + size_t(c)] =
-                decode(base + i * stride + size_t(c) * csize, a.componentType, a.normalized);
+                decodeElement(base + i * stride + size_t(c) * csize, a.componentType, a.normalized);
 }
 
-std::vector<float> Loader::readFloats(int accessorIndex, int components, const std::string& what) const {
+template <class T>
+std::vector<T> Loader::readAccessor(int accessorIndex, int components, const std::string& what,
+                                    Decoder<T> decodeElement) const {
     const tinygltf::Accessor& a = at(m_.accessors, accessorIndex, "accessor");
-    std::vector<float> values;
-    readElements(a, components, values, what);
+    std::vector<T> values;
+    readElements(a, components, values, what, decodeElement);
     if (a.sparse.isSparse) {
         const auto& s = a.sparse;
         tinygltf::Accessor indices;
@@ -222,17 +257,26 @@ std::vector<float> Loader::readFloats(int accessorIndex, int components, const s
         replacement.sparse = {};
         if (s.count < 0 || size_t(s.count) > a.count)
             error(what + ": sparse count " + std::to_string(s.count) + " is out of range");
-        std::vector<float> where, with;
-        readElements(indices, 1, where, what + " (sparse indices)");
-        readElements(replacement, components, with, what + " (sparse values)");
+        if (!isUnsignedInteger(s.indices.componentType))
+            error(what + ": sparse indices have component type " + std::to_string(s.indices.componentType) +
+                  " (unsigned integers only)");
+        std::vector<uint32_t> where;
+        std::vector<T> with;
+        readElements<uint32_t>(indices, 1, where, what + " (sparse indices)", decodeUnsigned);
+        readElements(replacement, components, with, what + " (sparse values)", decodeElement);
         for (size_t i = 0; i < where.size(); ++i) {
-            const auto target = static_cast<size_t>(where[i]);
+            const size_t target = where[i];
             if (target >= a.count)
                 error(what + ": sparse index " + std::to_string(target) + " is out of range");
             for (int c = 0; c < components; ++c)
                 values[target * size_t(components) + size_t(c)] = with[i * size_t(components) + size_t(c)];
         }
     }
+    return values;
+}
+
+std::vector<float> Loader::readFloats(int accessorIndex, int components, const std::string& what) const {
+    std::vector<float> values = readAccessor<float>(accessorIndex, components, what, decode);
     for (float v : values)
         if (!std::isfinite(v)) error(what + ": contains NaN or infinity");
     return values;
@@ -240,16 +284,12 @@ std::vector<float> Loader::readFloats(int accessorIndex, int components, const s
 
 std::vector<uint32_t> Loader::readIndices(int accessorIndex, size_t vertexCount) const {
     const tinygltf::Accessor& a = at(m_.accessors, accessorIndex, "accessor");
-    if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+    if (!isUnsignedInteger(a.componentType))
         error("index accessor " + std::to_string(accessorIndex) + " has component type " +
               std::to_string(a.componentType));
-    const std::vector<float> raw =
-        readFloats(accessorIndex, 1, "index accessor " + std::to_string(accessorIndex));
-    std::vector<uint32_t> indices(raw.size());
-    for (size_t i = 0; i < raw.size(); ++i) {
-        indices[i] = static_cast<uint32_t>(raw[i]);
+    std::vector<uint32_t> indices = readAccessor<uint32_t>(
+        accessorIndex, 1, "index accessor " + std::to_string(accessorIndex), decodeUnsigned);
+    for (size_t i = 0; i < indices.size(); ++i) {
         if (indices[i] >= vertexCount)
             error("index accessor " + std::to_string(accessorIndex) + ": index " +
                   std::to_string(indices[i]) + " is out of range for " + std::to_string(vertexCount) +

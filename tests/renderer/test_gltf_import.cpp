@@ -113,6 +113,25 @@ TEST_CASE("interleaved, normalised and small-integer accessors decode as the spe
     CHECK(r.scene.worldBounds().max == glm::vec3(1, 1, 0));
 }
 
+TEST_CASE("32-bit indices are read exactly, beyond what a float holds", "[gltf]") {
+    test::TempDir dir("gltf-test");
+    Bytes bin;
+    for (float c : {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f}) bin.put(c);
+    for (uint32_t i : {0u, 1u, 16777217u}) bin.put(i); // 2^24 + 1: a float rounds it to 2^24
+    const std::string json = R"({
+  "asset": {"version": "2.0"},
+  "buffers": [{"uri": "big-index.bin", "byteLength": 48}],
+  "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 12}],
+  "accessors": [
+    {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0,0,0], "max": [1,1,0]},
+    {"bufferView": 1, "componentType": 5125, "count": 3, "type": "SCALAR"}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+  "nodes": [{"mesh": 0}]
+})";
+    CHECK(errorOf(write(dir, "big-index", json, bin)).find("index 16777217 is out of range for 3 vertices") !=
+          std::string::npos);
+}
+
 TEST_CASE("a data URI buffer loads like an external one", "[gltf]") {
     test::TempDir dir("gltf-test");
     const Bytes bin = triangleBytes();
