@@ -85,6 +85,8 @@ private:
     void readSkinning(int joints, int weights, int set, const std::string& where, size_t count,
                       std::vector<glm::uvec4>& jointsOut, std::vector<glm::vec4>& weightsOut) const;
     void normaliseWeights(Primitive& p, const std::string& where) const;
+    void readMorphTargets(const tinygltf::Primitive& p, const std::string& where, size_t count,
+                          Primitive& out) const;
     Skin buildSkin(size_t index) const;
     void checkSkinnedNode(const Scene& scene, size_t node) const;
     Material buildMaterial(const tinygltf::Material& m, size_t index) const;
@@ -340,6 +342,7 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, const std::string
     readSkinning(attribute("JOINTS_0"), attribute("WEIGHTS_0"), 0, where, count, out.joints0, out.weights0);
     readSkinning(attribute("JOINTS_1"), attribute("WEIGHTS_1"), 1, where, count, out.joints1, out.weights1);
     normaliseWeights(out, where);
+    readMorphTargets(p, where, count, out);
     std::vector<uint32_t> indices;
     if (p.indices >= 0) {
         indices = readIndices(p.indices, count);
@@ -370,6 +373,10 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, const std::string
         // Flat normals: every triangle gets its own three vertices and its face normal.
         Primitive flat;
         flat.material = out.material;
+        // Normal displacements would morph normals the flat ones replace: only positions and tangents follow.
+        flat.targets.resize(out.targets.size());
+        for (size_t t = 0; t < out.targets.size(); ++t)
+            flat.targets[t].positionBounds = out.targets[t].positionBounds;
         for (size_t t = 0; t < out.indices.size(); t += 3) {
             const glm::vec3 a = out.positions[out.indices[t]], b = out.positions[out.indices[t + 1]],
                             c = out.positions[out.indices[t + 2]];
@@ -389,6 +396,12 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, const std::string
                     flat.joints0.push_back(out.joints0[v]), flat.weights0.push_back(out.weights0[v]);
                 if (!out.joints1.empty())
                     flat.joints1.push_back(out.joints1[v]), flat.weights1.push_back(out.weights1[v]);
+                for (size_t m = 0; m < out.targets.size(); ++m) {
+                    if (!out.targets[m].positions.empty())
+                        flat.targets[m].positions.push_back(out.targets[m].positions[v]);
+                    if (!out.targets[m].tangents.empty())
+                        flat.targets[m].tangents.push_back(out.targets[m].tangents[v]);
+                }
                 flat.indices.push_back(static_cast<uint32_t>(flat.indices.size()));
             }
         }
@@ -722,6 +735,33 @@ void Loader::normaliseWeights(Primitive& p, const std::string& where) const {
     if (unweighted)
         warnings_.push_back(file_ + ": " + where + ": " + std::to_string(unweighted) +
                             " vertices have joint weights summing to zero; each follows its first joint");
+}
+
+void Loader::readMorphTargets(const tinygltf::Primitive& p, const std::string& where, size_t count,
+                              Primitive& out) const {
+    for (size_t t = 0; t < p.targets.size(); ++t) {
+        MorphTarget target;
+        const std::string name = where + " morph target " + std::to_string(t);
+        for (const auto& [attribute, accessor] : p.targets[t]) {
+            std::vector<glm::vec3>* into = attribute == "POSITION"  ? &target.positions
+                                           : attribute == "NORMAL"  ? &target.normals
+                                           : attribute == "TANGENT" ? &target.tangents
+                                                                    : nullptr;
+            if (!into) {
+                warnings_.push_back(file_ + ": " + name + " displaces " + printable(attribute) +
+                                    ", which Facet does not morph; ignored");
+                continue;
+            }
+            const std::vector<float> v = readFloats(accessor, 3, name + " " + attribute);
+            if (v.size() / 3 != count)
+                error(name + " " + attribute + " has " + std::to_string(v.size() / 3) +
+                      " displacements for " + std::to_string(count) + " vertices");
+            into->resize(count);
+            std::memcpy(into->data(), v.data(), v.size() * sizeof(float));
+        }
+        for (const glm::vec3& d : target.positions) target.positionBounds.add(d);
+        out.targets.push_back(std::move(target));
+    }
 }
 
 Skin Loader::buildSkin(size_t index) const {

@@ -4,6 +4,20 @@
 
 namespace facet::renderer {
 
+Bounds morphedBounds(const Primitive& p, const std::vector<float>& weights) {
+    Bounds out = p.bounds;
+    if (out.empty()) return out;
+    for (size_t t = 0; t < p.targets.size() && t < weights.size(); ++t) {
+        const Bounds& d = p.targets[t].positionBounds;
+        if (d.empty() || weights[t] == 0.0f) continue;
+        // p + w d over d in [min, max]: a negative weight swaps the ends.
+        const glm::vec3 a = weights[t] * d.min, b = weights[t] * d.max;
+        out.min += glm::min(a, b);
+        out.max += glm::max(a, b);
+    }
+    return out;
+}
+
 Bounds Bounds::transformed(const glm::mat4& m) const {
     Bounds out;
     if (empty()) return out;
@@ -69,14 +83,14 @@ void Scene::update() const {
     for (const int self : meshNodes_) {
         const Node& n = nodes[size_t(self)];
         for (const Primitive& p : meshes[static_cast<size_t>(n.mesh)].primitives) {
+            const Bounds local = morphedBounds(p, n.weights);
             if (n.skin < 0 || p.joints0.empty()) {
-                bounds_.add(p.bounds.transformed(world_[size_t(self)]));
+                bounds_.add(local.transformed(world_[size_t(self)]));
                 continue;
             }
             const Skin& skin = skins[size_t(n.skin)];
             for (size_t j = 0; j < skin.joints.size(); ++j)
-                bounds_.add(
-                    p.bounds.transformed(world_[size_t(skin.joints[j])] * skin.inverseBindMatrices[j]));
+                bounds_.add(local.transformed(world_[size_t(skin.joints[j])] * skin.inverseBindMatrices[j]));
         }
     }
     dirty_ = false;

@@ -194,3 +194,29 @@ TEST_CASE("SimpleSkin's joint matrices bend its upper half about the second join
     }
     CHECK(bounds.min.x <= -1.0f + 1e-5f);
 }
+
+TEST_CASE("SimpleMorph's two targets are imported and its animation drives their weights",
+          "[assets][morph]") {
+    Scene scene = loadGltf(model("SimpleMorph/glTF/SimpleMorph.gltf")).scene;
+    const Primitive& p = scene.meshes.at(0).primitives.at(0);
+    REQUIRE(p.targets.size() == 2);
+    for (const MorphTarget& t : p.targets) CHECK(t.positions.size() == p.positions.size());
+    const int node = [&] {
+        for (size_t n = 0; n < scene.nodes.size(); ++n)
+            if (scene.nodes[n].mesh == 0) return int(n);
+        return -1;
+    }();
+    REQUIRE(node >= 0);
+    REQUIRE(scene.nodes[size_t(node)].weights.size() == 2);
+    REQUIRE(scene.animations.size() == 1);
+    Animator animator(scene);
+    const Bounds rest = scene.worldBounds();
+    // Somewhere along the animation a target is fully on: the bounds grow by its displacement then.
+    bool grew = false;
+    for (float t = 0; t <= scene.animations[0].duration; t += 0.1f) {
+        animator.apply(scene, 0, t);
+        const Bounds b = scene.worldBounds();
+        grew = grew || glm::length(b.extent() - rest.extent()) > 0.1f;
+    }
+    CHECK(grew);
+}

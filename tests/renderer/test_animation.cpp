@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <glm/gtc/quaternion.hpp>
+#include <iterator>
 #include <limits>
 
 using namespace facet;
@@ -390,4 +391,45 @@ TEST_CASE("a channel whose target names no node is ignored, as the specification
         R"([{"samplers": [{"input": 3, "output": 4}], "channels": [{"sampler": 0}]}])";
     const std::filesystem::path file = writeAnimated(dir, "no-target", keys, accessors, noTarget);
     CHECK(errorOf(file) == file.string() + ": animation 0 channel 0 has no target");
+}
+
+TEST_CASE("morph targets are imported, and the bounds follow their weights", "[gltf][animation][morph]") {
+    test::TempDir dir("animation");
+    Scene scene = translated(dir, "LINEAR");
+    const Primitive& p = scene.meshes[0].primitives[0];
+    REQUIRE(p.targets.size() == 2);
+    CHECK(p.targets[1].positions == std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    CHECK(p.targets[1].normals.empty());
+    CHECK(p.targets[0].positionBounds.max == glm::vec3(1, 1, 0));
+    // The mesh's default weights (0.25, 0.5): (1, 1, 0) + 0.75 (1, 1, 0).
+    scene.nodes[0].translation = {};
+    scene.touch();
+    CHECK(scene.worldBounds().max == glm::vec3(1.75f, 1.75f, 0));
+    // A negative weight pulls the bounds the other way.
+    scene.nodes[0].weights = {-1.0f, 0.0f};
+    scene.touch();
+    CHECK(scene.worldBounds().min == glm::vec3(-1, -1, 0));
+    CHECK(scene.worldBounds().max == glm::vec3(1, 1, 0));
+}
+
+TEST_CASE("a morph target of the wrong size is an error naming the primitive and target",
+          "[gltf][animation][morph][errors]") {
+    test::TempDir dir("animation");
+    Keys keys;
+    const size_t times = keys.add({0, 1});
+    const size_t values = keys.add({0, 0, 0, 1, 1, 1});
+    const std::filesystem::path file =
+        writeAnimated(dir, "short-target", keys, accessor(times, 2, "SCALAR") + accessor(values, 2, "VEC3"),
+                      oneChannel("LINEAR", "translation"));
+    std::string json;
+    {
+        std::ifstream in(file);
+        json.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const std::string targets = R"("targets": [{"POSITION": 1}, {"POSITION": 2}])";
+    REQUIRE(json.find(targets) != std::string::npos);
+    json.replace(json.find(targets), targets.size(), R"("targets": [{"POSITION": 1}, {"POSITION": 4}])");
+    std::ofstream(file) << json;
+    CHECK(errorOf(file) ==
+          file.string() + ": mesh 0 primitive 0 morph target 1 POSITION has 2 displacements for 3 vertices");
 }

@@ -71,6 +71,12 @@ struct SceneTexture {
     SamplerDesc sampler;
 };
 
+// A morph target: per-vertex displacements added, scaled by the node's weight for it, to the base mesh.
+struct MorphTarget {
+    std::vector<glm::vec3> positions, normals, tangents; // empty where the target displaces nothing
+    Bounds positionBounds; // of the position displacements, for the bounds of any weighting
+};
+
 struct Primitive {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;  // empty only before the loader fills flat normals
@@ -81,6 +87,7 @@ struct Primitive {
     // when the primitive is not skinned; the second set only when the file gives JOINTS_1).
     std::vector<glm::uvec4> joints0, joints1;
     std::vector<glm::vec4> weights0, weights1;
+    std::vector<MorphTarget> targets;
     std::vector<uint32_t> indices; // triangle list
     int material = -1;             // -1: the default material
     Bounds bounds;                 // local
@@ -160,6 +167,9 @@ struct Node {
     glm::mat4 local() const;
 };
 
+// `p`'s bind-space bounds under morph `weights` (one per target; missing ones count as zero).
+Bounds morphedBounds(const Primitive& p, const std::vector<float>& weights);
+
 class Scene {
 public:
     std::vector<Node> nodes;
@@ -183,8 +193,9 @@ public:
     const glm::mat4& world(int node) const;
     // Skin `skin`'s joint matrices as the scene is posed now: world(joint) x its inverse bind matrix.
     void jointMatrices(int skin, std::vector<glm::mat4>& out) const;
-    // Of every mesh instance; a skinned one's as the union of its bind-space bounds under each of its joint
-    // matrices (a skinned vertex is a weighted mean of its joints' images, so it lies within them).
+    // Of every mesh instance; a morphed one's grown by each target's displacements under its weight, a
+    // skinned one's as the union of those bounds under each of its joint matrices (a skinned vertex is a
+    // weighted mean of its joints' images, so it lies within them).
     Bounds worldBounds() const;
     uint64_t transformUpdates() const { return updates_; }
 
