@@ -36,12 +36,13 @@ void DrawList::prepare(const Scene& scene, const GpuScene& gpu, bool newScene) {
         const std::vector<GpuPrimitive>& primitives = gpu.mesh(mesh);
         for (uint32_t k = 0; k < primitives.size(); ++k) {
             const GpuPrimitive& p = primitives[k];
-            const auto [it, added] =
-                batchOf.emplace(std::make_pair(&p, p.material), uint32_t(batches_.size()));
+            // The scene's material, not the one at upload: a material variant may have switched it since.
+            const int material = scene.meshes[size_t(mesh)].primitives[k].material;
+            const auto [it, added] = batchOf.emplace(std::make_pair(&p, material), uint32_t(batches_.size()));
             if (added) {
                 const AlphaMode alpha =
-                    p.material >= 0 ? scene.materials[size_t(p.material)].alphaMode : AlphaMode::Opaque;
-                batches_.push_back({&p, k, p.material,
+                    material >= 0 ? scene.materials[size_t(material)].alphaMode : AlphaMode::Opaque;
+                batches_.push_back({&p, k, material,
                                     alpha == AlphaMode::Opaque ? Pass::Opaque
                                     : alpha == AlphaMode::Mask ? Pass::Mask
                                                                : Pass::Blend});

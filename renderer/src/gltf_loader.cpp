@@ -23,7 +23,8 @@ constexpr uint32_t kMaxImageExtent = 16384;
 constexpr size_t kMaxElementsWithoutData = size_t(1) << 24;
 const std::set<std::string> kSupportedExtensions = {
     "KHR_lights_punctual",   "KHR_materials_emissive_strength", "KHR_materials_unlit",
-    "KHR_texture_transform", "KHR_mesh_quantization",           "EXT_mesh_gpu_instancing"};
+    "KHR_texture_transform", "KHR_mesh_quantization",           "EXT_mesh_gpu_instancing",
+    "KHR_materials_variants"};
 
 // The parser quotes the bytes it choked on; a corrupt file must not put invalid UTF-8 or control characters
 // into a message that terminals and logs print. Everything outside printable ASCII becomes \xNN.
@@ -85,6 +86,9 @@ private:
     void readSkinning(int joints, int weights, int set, const std::string& where, size_t count,
                       std::vector<glm::uvec4>& jointsOut, std::vector<glm::vec4>& weightsOut) const;
     void normaliseWeights(Primitive& p, const std::string& where) const;
+    std::vector<VariantMaterial> variantMaterials(const tinygltf::Primitive& p,
+                                                  const std::string& where) const;
+    std::vector<std::string> variantNames() const;
     void readMorphTargets(const tinygltf::Primitive& p, const std::string& where, size_t count,
                           Primitive& out) const;
     Skin buildSkin(size_t index) const;
@@ -98,6 +102,7 @@ private:
     Animation buildAnimation(const Scene& scene, size_t index) const;
 
     std::string file_;
+    size_t variantCount_ = 0; // KHR_materials_variants' names, known before any primitive is read
     const tinygltf::Model& m_;
     std::vector<std::string>& warnings_;
 };
@@ -407,8 +412,9 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, const std::string
         }
         out = std::move(flat);
     }
-    out.material = p.material;
+    out.material = out.baseMaterial = p.material;
     if (p.material >= 0) at(m_.materials, p.material, "material");
+    out.variantMaterials = variantMaterials(p, where);
     for (const glm::vec3& v : out.positions) out.bounds.add(v);
     return out;
 }
@@ -534,8 +540,9 @@ Scene Loader::build() {
     for (const std::string& e : m_.extensionsUsed)
         if (!kSupportedExtensions.count(e))
             warnings_.push_back(file_ + ": uses the extension " + e + ", which is ignored");
-
     Scene scene;
+    scene.materialVariants = variantNames();
+    variantCount_ = scene.materialVariants.size();
     for (size_t i = 0; i < m_.images.size(); ++i) {
         const tinygltf::Image& img = m_.images[i];
         Image out;
@@ -762,6 +769,54 @@ void Loader::readMorphTargets(const tinygltf::Primitive& p, const std::string& w
         for (const glm::vec3& d : target.positions) target.positionBounds.add(d);
         out.targets.push_back(std::move(target));
     }
+}
+
+// KHR_materials_variants' names, from the file's root extension.
+std::vector<std::string> Loader::variantNames() const {
+    std::vector<std::string> names;
+    const auto it = m_.extensions.find("KHR_materials_variants");
+    if (it == m_.extensions.end()) return names;
+    if (!it->second.Has("variants") || !it->second.Get("variants").IsArray())
+        error("KHR_materials_variants has no variants array");
+    const tinygltf::Value& variants = it->second.Get("variants");
+    for (size_t i = 0; i < variants.ArrayLen(); ++i) {
+        const tinygltf::Value& v = variants.Get(int(i));
+        if (!v.IsObject() || !v.Has("name") || !v.Get("name").IsString())
+            error("KHR_materials_variants variant " + std::to_string(i) + " has no name");
+        names.push_back(v.Get("name").Get<std::string>());
+    }
+    return names;
+}
+
+std::vector<VariantMaterial> Loader::variantMaterials(const tinygltf::Primitive& p,
+                                                      const std::string& where) const {
+    std::vector<VariantMaterial> out;
+    const auto it = p.extensions.find("KHR_materials_variants");
+    if (it == p.extensions.end()) return out;
+    const std::string what = where + " KHR_materials_variants";
+    if (!it->second.Has("mappings") || !it->second.Get("mappings").IsArray())
+        error(what + " has no mappings array");
+    const tinygltf::Value& mappings = it->second.Get("mappings");
+    for (size_t i = 0; i < mappings.ArrayLen(); ++i) {
+        const tinygltf::Value& m = mappings.Get(int(i));
+        const std::string mapping = what + " mapping " + std::to_string(i);
+        if (!m.IsObject() || !m.Has("material") || !m.Get("material").IsInt() || !m.Has("variants") ||
+            !m.Get("variants").IsArray())
+            error(mapping + " needs a material and a variants array");
+        const int material = m.Get("material").GetNumberAsInt();
+        at(m_.materials, material, "material");
+        const tinygltf::Value& variants = m.Get("variants");
+        for (size_t v = 0; v < variants.ArrayLen(); ++v) {
+            const tinygltf::Value& index = variants.Get(int(v));
+            if (!index.IsInt() || index.GetNumberAsInt() < 0 ||
+                size_t(index.GetNumberAsInt()) >= variantCount_)
+                error(mapping + " names variant " +
+                      (index.IsInt() ? std::to_string(index.GetNumberAsInt()) : "?") + " (the file has " +
+                      std::to_string(variantCount_) + ")");
+            out.push_back({uint32_t(index.GetNumberAsInt()), material});
+        }
+    }
+    return out;
 }
 
 Skin Loader::buildSkin(size_t index) const {

@@ -77,7 +77,6 @@ void GpuScene::upload(const Scene& scene) {
             g.indices = device_.createBuffer(
                 {p.indices.size() * 4, BufferUsage::Index, mesh.name + " indices"}, p.indices.data());
             g.indexCount = static_cast<uint32_t>(p.indices.size());
-            g.material = p.material;
             g.bounds = p.bounds;
             prims.push_back(std::move(g));
         }

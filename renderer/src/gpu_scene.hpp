@@ -16,7 +16,6 @@ struct GpuPrimitive {
     std::array<Buffer, StreamCount> streams; // invalid where the primitive lacks the stream
     Buffer indices;                          // uint32
     uint32_t indexCount = 0;
-    int material = -1; // -1: the default material
     Bounds bounds;     // local
     bool has(Stream s) const { return streams[s].valid(); }
 };

@@ -1,8 +1,35 @@
 #include "facet/renderer/scene.hpp"
 
+#include "facet/error.hpp"
+
+#include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace facet::renderer {
+
+void selectMaterialVariant(Scene& scene, const std::string& name) {
+    uint32_t variant = 0;
+    if (!name.empty()) {
+        const auto it = std::find(scene.materialVariants.begin(), scene.materialVariants.end(), name);
+        if (it == scene.materialVariants.end()) {
+            std::string known;
+            for (const std::string& v : scene.materialVariants)
+                known += (known.empty() ? "'" : ", '") + v + "'";
+            fail(ErrorCode::InvalidArgument, "no material variant '" + name + "'; the scene has " +
+                                                 (known.empty() ? std::string("none") : known));
+        }
+        variant = uint32_t(it - scene.materialVariants.begin());
+    }
+    for (Mesh& mesh : scene.meshes)
+        for (Primitive& p : mesh.primitives) {
+            if (p.variantMaterials.empty()) continue;
+            p.material = p.baseMaterial;
+            if (name.empty()) continue;
+            for (const VariantMaterial& m : p.variantMaterials)
+                if (m.variant == variant) p.material = m.material;
+        }
+    scene.touch();
+}
 
 Bounds morphedBounds(const Primitive& p, const std::vector<float>& weights) {
     Bounds out = p.bounds;

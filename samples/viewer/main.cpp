@@ -5,7 +5,7 @@
 //                [--background environment|blurred|color] [--clear-color R,G,B] [--ambient K]
 //                [--shadows on|off] [--shadow-size N] [--cascades N] [--shadow-filter R] [--show-cascades]
 //                [--ibl split-sum|brute-force] [--ibl-samples N] [--irradiance cube|sh9]
-//                [--animation N|none|all] [--time SECONDS]
+//                [--animation N|none|all] [--time SECONDS] [--variant NAME]
 // Without a display (or with --headless or --out) it renders to a PNG and prints its path.
 #include "facet/facet.hpp"
 #include "facet/renderer/animator.hpp"
@@ -47,6 +47,7 @@ struct Options {
     std::string environment = "default"; // a panorama file, "default" (the built-in sky) or "none"
     std::string animation = "0";         // an index, "none" or "all"; 0 plays nothing in a file without any
     std::optional<double> time;          // headless: the animation's time in seconds (0 when not given)
+    std::string variant;                 // a KHR_materials_variants name; empty: the file's own materials
 };
 
 glm::vec3 parseColor(const std::string& flag, const std::string& value) {
@@ -129,6 +130,8 @@ Options parse(int argc, char** argv) {
             o.animation = value();
         else if (arg == "--time")
             o.time = facet::samples::parseReal(arg, value());
+        else if (arg == "--variant")
+            o.variant = value();
         else if (arg == "--help" || arg == "-h") {
             std::printf(
                 "usage: facet-viewer [FILE.gltf|FILE.glb] [--backend opengl|vulkan] [--msaa N] [--size WxH]\n"
@@ -142,7 +145,7 @@ Options parse(int argc, char** argv) {
                 "[--show-cascades]\n"
                 "                    [--ibl split-sum|brute-force] [--ibl-samples N] [--irradiance "
                 "cube|sh9]\n"
-                "                    [--animation N|none|all] [--time SECONDS]\n");
+                "                    [--animation N|none|all] [--time SECONDS] [--variant NAME]\n");
             std::exit(0);
         } else if (!arg.empty() && arg[0] == '-')
             facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
@@ -156,10 +159,24 @@ Options parse(int argc, char** argv) {
 }
 
 facet::renderer::Scene loadScene(const Options& o) {
-    if (o.file.empty()) return facet::renderer::makeDefaultScene();
-    facet::renderer::GltfLoadResult loaded = facet::renderer::loadGltf(o.file);
-    for (const std::string& w : loaded.warnings) facet::log(facet::LogLevel::Warning, w);
-    return std::move(loaded.scene);
+    facet::renderer::Scene scene;
+    if (o.file.empty()) {
+        scene = facet::renderer::makeDefaultScene();
+    } else {
+        facet::renderer::GltfLoadResult loaded = facet::renderer::loadGltf(o.file);
+        for (const std::string& w : loaded.warnings) facet::log(facet::LogLevel::Warning, w);
+        scene = std::move(loaded.scene);
+    }
+    if (!o.variant.empty()) {
+        try {
+            facet::renderer::selectMaterialVariant(scene, o.variant);
+        } catch (const facet::Error& e) {
+            facet::fail(e.code(),
+                        "--variant: " + (o.file.empty() ? std::string("the default scene") : o.file) + ": " +
+                            e.what());
+        }
+    }
+    return scene;
 }
 
 // The animation the options choose, played at `seconds`: all of them, one, or none.

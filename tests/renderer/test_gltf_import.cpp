@@ -132,6 +132,41 @@ TEST_CASE("32-bit indices are read exactly, beyond what a float holds", "[gltf]"
           std::string::npos);
 }
 
+TEST_CASE("KHR_materials_variants maps each variant to a material, and unknown names are errors", "[gltf]") {
+    test::TempDir dir("gltf-test");
+    std::string json = triangleJson("variants");
+    substitute(json, R"("indices": 3}]}])",
+               R"("indices": 3, "material": 0, "extensions": {"KHR_materials_variants": {"mappings": [
+                   {"material": 1, "variants": [0]}, {"material": 2, "variants": [1, 2]}]}}}]}],
+  "materials": [{"name": "plain"}, {"name": "red"}, {"name": "blue"}],
+  "extensionsUsed": ["KHR_materials_variants"],
+  "extensions": {"KHR_materials_variants": {"variants": [{"name": "red"}, {"name": "blue"}, {"name": "navy"}]}})");
+    GltfLoadResult r = loadGltf(write(dir, "variants", json, triangleBytes()));
+    CHECK(r.warnings.empty());
+    Scene& scene = r.scene;
+    CHECK(scene.materialVariants == std::vector<std::string>{"red", "blue", "navy"});
+    Primitive& p = scene.meshes[0].primitives[0];
+    CHECK(p.material == 0);
+    selectMaterialVariant(scene, "navy");
+    CHECK(p.material == 2);
+    selectMaterialVariant(scene, "red");
+    CHECK(p.material == 1);
+    selectMaterialVariant(scene, "");
+    CHECK(p.material == 0);
+    try {
+        selectMaterialVariant(scene, "green");
+        FAIL("an unknown variant was accepted");
+    } catch (const Error& e) {
+        CHECK(std::string(e.what()) == "no material variant 'green'; the scene has 'red', 'blue', 'navy'");
+    }
+    std::string wrong = json;
+    substitute(wrong, R"("variants": [1, 2])", R"("variants": [1, 7])");
+    const std::filesystem::path file = write(dir, "wrong-variant", wrong, triangleBytes());
+    CHECK(errorOf(file) ==
+          file.string() +
+              ": mesh 0 primitive 0 KHR_materials_variants mapping 1 names variant 7 (the file has 3)");
+}
+
 TEST_CASE("a data URI buffer loads like an external one", "[gltf]") {
     test::TempDir dir("gltf-test");
     const Bytes bin = triangleBytes();

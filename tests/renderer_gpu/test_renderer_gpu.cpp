@@ -201,3 +201,65 @@ TEST_CASE("a second scene on the same renderer uses its own samplers", "[rendere
         CHECK(reused.bytes == fresh.bytes);
     }
 }
+
+TEST_CASE("selecting a material variant recolours the next frame of the same renderer, on both backends",
+          "[renderer-gpu][variants]") {
+    Material red, blue;
+    red.type = blue.type = "unlit";
+    red.baseColorFactor = {1, 0, 0, 1};
+    blue.baseColorFactor = {0, 0, 1, 1};
+    Scene scene = quadScene(red);
+    scene.materials.push_back(blue);
+    scene.materialVariants = {"blue"};
+    Primitive& quad = scene.meshes[0].primitives[0];
+    quad.baseMaterial = 0;
+    quad.variantMaterials = {{0, 1}};
+    RenderSettings settings;
+    settings.toneMapper = ToneMapper::None;
+    settings.msaa = 1;
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        DeviceDesc desc = test::testDeviceDesc();
+        desc.backend = backend;
+        Device device = Device::create(desc);
+        {
+            SceneRenderer renderer(device, std::filesystem::path(FACET_SOURCE_DIR) / "shaders");
+            renderer.setScene(scene);
+            Texture output =
+                device.createTexture({.format = Format::RGBA8_SRGB,
+                                      .width = 8,
+                                      .height = 8,
+                                      .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
+                                      .name = "output"});
+            auto frame = [&] {
+                CommandList commands = device.createCommandList("frame");
+                renderer.render(commands, output, orthographic(), settings);
+                device.submit(commands);
+                return output.read();
+            };
+            test::requireImage(
+                frame(),
+                [](uint32_t, uint32_t) {
+                    return Pixel{1, 0, 0, 1};
+                },
+                1.0f / 255);
+            selectMaterialVariant(scene, "blue");
+            test::requireImage(
+                frame(),
+                [](uint32_t, uint32_t) {
+                    return Pixel{0, 0, 1, 1};
+                },
+                1.0f / 255);
+            selectMaterialVariant(scene, "");
+            test::requireImage(
+                frame(),
+                [](uint32_t, uint32_t) {
+                    return Pixel{1, 0, 0, 1};
+                },
+                1.0f / 255);
+        }
+        CHECK(device.stats().validationErrors + device.stats().validationWarnings == 0);
+        CHECK(device.stats().totalLiveObjects() == 0);
+        selectMaterialVariant(scene, "");
+    }
+}

@@ -91,6 +91,11 @@ add_test(NAME tools.viewer-rejects-an-animation-the-scene-lacks
           "-DEXPECT=--animation 2: the default scene has 0 animation" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 set_tests_properties(tools.viewer-rejects-an-animation-the-scene-lacks PROPERTIES LABELS tools
   ENVIRONMENT "${tool_environment}")
+add_test(NAME tools.viewer-rejects-a-variant-the-scene-lacks
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-viewer>;--headless;--variant;blue;--size;64x64;--out;${CMAKE_BINARY_DIR}/test-output/variant.png"
+          "-DEXPECT=--variant: the default scene: no material variant 'blue'; the scene has none" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+set_tests_properties(tools.viewer-rejects-a-variant-the-scene-lacks PROPERTIES LABELS tools
+  ENVIRONMENT "${tool_environment}")
 add_test(NAME tools.bench-rejects-a-malformed-number
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-bench>;--renderer;--objects;-5"
           "-DEXPECT=--objects wants a whole number, got '-5'" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)

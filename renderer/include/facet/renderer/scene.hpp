@@ -77,6 +77,12 @@ struct MorphTarget {
     Bounds positionBounds; // of the position displacements, for the bounds of any weighting
 };
 
+// KHR_materials_variants: the material a primitive takes under a named variant of the file.
+struct VariantMaterial {
+    uint32_t variant = 0; // index into Scene::materialVariants
+    int material = -1;
+};
+
 struct Primitive {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;  // empty only before the loader fills flat normals
@@ -90,7 +96,9 @@ struct Primitive {
     std::vector<MorphTarget> targets;
     std::vector<uint32_t> indices; // triangle list
     int material = -1;             // -1: the default material
-    Bounds bounds;                 // local
+    int baseMaterial = -1;         // with variantMaterials: the material under no variant, or an unmapped one
+    std::vector<VariantMaterial> variantMaterials;
+    Bounds bounds; // local
 };
 
 struct Mesh {
@@ -182,6 +190,7 @@ public:
     std::vector<Light> lights;
     std::vector<Animation> animations;
     std::vector<Skin> skins;
+    std::vector<std::string> materialVariants; // KHR_materials_variants' names, in the file's order
 
     // Call after changing nodes, roots or materials: transforms are recomputed, and renderers upload what
     // changed. Without it a renderer treats the scene as static and uploads nothing for it.
@@ -209,5 +218,10 @@ private:
     mutable uint64_t updates_ = 0;
     uint64_t revision_ = 0;
 };
+
+// Gives every primitive with variantMaterials its material under the KHR_materials_variants variant `name`
+// (its baseMaterial where it maps none, or for ""), and touches the scene; primitives without mappings keep
+// theirs. Throws Error(InvalidArgument) naming the variants there are for an unknown name.
+void selectMaterialVariant(Scene& scene, const std::string& name);
 
 } // namespace facet::renderer
