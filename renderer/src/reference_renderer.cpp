@@ -79,7 +79,7 @@ struct Triangle {
     std::array<uint32_t, 3> v;
     int material;
     bool hasTangents;
-    bool mirrored; // the node's transform flips winding
+    bool mirrored; // the transform of its first vertex (its node's, or its skinning) flips winding
 };
 
 struct BvhNode {
@@ -97,23 +97,45 @@ struct Hit {
 class Tracer {
 public:
     Tracer(const Scene& scene) : scene_(scene) {
+        std::vector<glm::mat4> joints;
         for (size_t n = 0; n < scene.nodes.size(); ++n) {
-            const int mesh = scene.nodes[n].mesh;
-            if (mesh < 0) continue;
+            const Node& node = scene.nodes[n];
+            if (node.mesh < 0) continue;
             const glm::dmat4 world(scene.world(int(n)));
-            const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(world)));
-            const bool mirrored = glm::determinant(glm::dmat3(world)) < 0;
-            for (const Primitive& p : scene.meshes[size_t(mesh)].primitives) {
+            if (node.skin >= 0) scene.jointMatrices(node.skin, joints);
+            for (const Primitive& p : scene.meshes[size_t(node.mesh)].primitives) {
                 const auto base = uint32_t(vertices_.size());
+                const bool skinned = node.skin >= 0 && !p.joints0.empty();
+                std::vector<bool> flips(p.positions.size());
                 for (size_t i = 0; i < p.positions.size(); ++i) {
+                    // Morph in bind space, then skin (or place) the result: glTF's order.
+                    dvec3 position(p.positions[i]), normal(p.normals[i]);
+                    dvec3 tangent = p.tangents.empty() ? dvec3(0.0) : dvec3(p.tangents[i]);
+                    for (size_t t = 0; t < p.targets.size() && t < node.weights.size(); ++t) {
+                        const double w = node.weights[t];
+                        const MorphTarget& target = p.targets[t];
+                        if (!target.positions.empty()) position += w * dvec3(target.positions[i]);
+                        if (!target.normals.empty()) normal += w * dvec3(target.normals[i]);
+                        if (!target.tangents.empty()) tangent += w * dvec3(target.tangents[i]);
+                    }
+                    glm::dmat4 m = world;
+                    if (skinned) {
+                        m = glm::dmat4(0.0);
+                        for (int c = 0; c < 4; ++c) {
+                            m += double(p.weights0[i][c]) * glm::dmat4(joints[p.joints0[i][c]]);
+                            if (!p.joints1.empty())
+                                m += double(p.weights1[i][c]) * glm::dmat4(joints[p.joints1[i][c]]);
+                        }
+                    }
+                    const glm::dmat3 linear(m);
                     Vertex v;
-                    v.position = dvec3(world * dvec4(dvec3(p.positions[i]), 1.0));
-                    v.normal = normalMatrix * dvec3(p.normals[i]);
-                    if (!p.tangents.empty())
-                        v.tangent = dvec4(glm::dmat3(world) * dvec3(p.tangents[i]), p.tangents[i].w);
+                    v.position = dvec3(m * dvec4(position, 1.0));
+                    v.normal = glm::transpose(glm::inverse(linear)) * normal;
+                    if (!p.tangents.empty()) v.tangent = dvec4(linear * tangent, p.tangents[i].w);
                     if (!p.uv0.empty()) v.uv0 = dvec2(p.uv0[i]);
                     if (!p.uv1.empty()) v.uv1 = dvec2(p.uv1[i]);
                     if (!p.colors.empty()) v.color = dvec4(p.colors[i]);
+                    flips[i] = glm::determinant(linear) < 0;
                     vertices_.push_back(v);
                 }
                 for (size_t t = 0; t + 2 < p.indices.size(); t += 3)
@@ -121,7 +143,7 @@ public:
                         {{base + p.indices[t], base + p.indices[t + 1], base + p.indices[t + 2]},
                          p.material,
                          !p.tangents.empty(),
-                         mirrored});
+                         bool(flips[p.indices[t]])});
             }
         }
         order_.resize(triangles_.size());

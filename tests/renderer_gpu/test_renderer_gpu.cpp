@@ -263,3 +263,62 @@ TEST_CASE("selecting a material variant recolours the next frame of the same ren
         selectMaterialVariant(scene, "");
     }
 }
+
+TEST_CASE("the CPU reference morphs, then skins, each vertex as glTF defines", "[reference][skin][morph]") {
+    // A lit quad whose corners a morph target pushes toward the camera and two joints then move apart; and
+    // the same quad with those positions worked out here, drawn without either.
+    Material m;
+    m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
+    Scene posed = quadScene(m);
+    Primitive& quad = posed.meshes[0].primitives[0];
+    quad.joints0.assign(4, glm::uvec4(0, 1, 0, 0));
+    quad.weights0 = {{1, 0, 0, 0}, {0.25f, 0.75f, 0, 0}, {0, 1, 0, 0}, {0.5f, 0.5f, 0, 0}};
+    MorphTarget forward;
+    forward.positions = {{0, 0, 0.5f}, {0, 0.2f, 0}, {0.1f, 0, 0}, {0, 0, 0.3f}};
+    quad.targets = {forward};
+    posed.nodes[0].weights = {0.6f};
+    posed.nodes[0].skin = 0;
+    for (const glm::vec3& t : {glm::vec3(-0.2f, 0, 0), glm::vec3(0.3f, 0.1f, -0.5f)}) {
+        Node joint;
+        joint.translation = t;
+        posed.nodes.push_back(joint);
+        posed.roots.push_back(int(posed.nodes.size() - 1));
+    }
+    const glm::mat4 inverseBind = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.1f));
+    posed.skins.push_back({"pair", {1, 2}, {glm::mat4(1.0f), inverseBind}});
+    posed.touch();
+
+    Scene worked = quadScene(m);
+    Primitive& plain = worked.meshes[0].primitives[0];
+    const glm::mat4 joints[2] = {glm::translate(glm::mat4(1.0f), glm::vec3(-0.2f, 0, 0)),
+                                 glm::translate(glm::mat4(1.0f), glm::vec3(0.3f, 0.1f, -0.5f)) * inverseBind};
+    for (size_t v = 0; v < 4; ++v) {
+        const glm::vec4 morphed(quad.positions[v] + 0.6f * forward.positions[v], 1.0f);
+        plain.positions[v] = glm::vec3(quad.weights0[v].x * (joints[0] * morphed) +
+                                       quad.weights0[v].y * (joints[1] * morphed));
+    }
+    plain.bounds = {};
+    for (const glm::vec3& p : plain.positions) plain.bounds.add(p);
+    worked.touch();
+
+    ReferenceSettings reference;
+    reference.width = reference.height = 24;
+    reference.samplesPerPixel = 4;
+    View view = orthographic();
+    view.projection = glm::orthoRH_ZO(-1.6f, 1.6f, -1.6f, 1.6f, 0.1f, 10.0f);
+    const ImageRGBA32F a = renderReference(posed, view, reference);
+    const ImageRGBA32F b = renderReference(worked, view, reference);
+    REQUIRE(a.pixels.size() == b.pixels.size());
+    // The same triangles up to float rounding of the positions: identical pixels except where a sample lands
+    // within rounding of an edge. The posed quad's normals are skinned too; a translation-only skin keeps
+    // them.
+    auto rgb = [](const std::array<float, 4>& p) { return glm::vec3(p[0], p[1], p[2]); };
+    size_t differing = 0, covered = 0;
+    for (size_t i = 0; i < a.pixels.size(); ++i) {
+        differing += glm::length(rgb(a.pixels[i]) - rgb(b.pixels[i])) > 1e-3f;
+        covered += glm::length(rgb(b.pixels[i]) - glm::vec3(0.02f, 0.02f, 0.025f)) > 0.01f;
+    }
+    INFO(differing << " of " << a.pixels.size() << " pixels differ; the quad covers " << covered);
+    CHECK(covered > a.pixels.size() / 4);
+    CHECK(differing <= 2);
+}

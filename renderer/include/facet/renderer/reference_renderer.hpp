@@ -3,15 +3,16 @@
 // shaded with reference_brdf.hpp — no code shared with the shaders.
 //
 // What it models: the glTF BRDF per light, the ambient term times occlusion, emission, base-colour and vertex
-// colours, normal maps (supplied tangents, else the triangle's own UV frame), alpha MASK (rays pass where
-// alpha is below the cutoff) and BLEND (composited front to back along the ray), single-sided culling, and an
-// environment's light integrated by Monte Carlo: directions drawn from the panorama's power and from the
-// BRDF, combined by multiple importance sampling (power heuristic), through the glTF BRDF plus the
-// Kulla-Conty multiple-scattering lobe the GPU's energy compensation stands for, optionally shadowed by the
-// scene (any triangle blocks: masked and blended ones too). No prefiltering, no split sum: the integral the
-// GPU approximates; and shadow rays toward punctual lights, blocked as the GPU's shadow maps are (opaque and
-// masked surfaces above their cutoff, either face; blended ones cast none), but exactly: no map resolution,
-// bias or filter. What it does not: texture filtering beyond bilinear sampling of the base level
+// colours, morph targets and skins (each vertex morphed in bind space, then moved by its weighted joint
+// matrices, in double), normal maps (supplied tangents, else the triangle's own UV frame), alpha MASK (rays
+// pass where alpha is below the cutoff) and BLEND (composited front to back along the ray), single-sided
+// culling, and an environment's light integrated by Monte Carlo: directions drawn from the panorama's power
+// and from the BRDF, combined by multiple importance sampling (power heuristic), through the glTF BRDF plus
+// the Kulla-Conty multiple-scattering lobe the GPU's energy compensation stands for, optionally shadowed by
+// the scene (any triangle blocks: masked and blended ones too). No prefiltering, no split sum: the integral
+// the GPU approximates; and shadow rays toward punctual lights, blocked as the GPU's shadow maps are (opaque
+// and masked surfaces above their cutoff, either face; blended ones cast none), but exactly: no map
+// resolution, bias or filter. What it does not: texture filtering beyond bilinear sampling of the base level
 // (supersampling integrates the rest), anything the forward pass does not do.
 #pragma once
 
