@@ -11,6 +11,7 @@
 
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
+#include <iterator>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -1095,6 +1096,23 @@ bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std:
     return true;
 }
 
+// tinygltf's own reader sizes its buffer by seeking to the end of the stream: for a folder (a buffer URI that
+// percent-decodes to nothing names the model's own folder) that gives -1, and a request for 2^63 bytes.
+bool readExternalFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        if (err) *err += "not a regular file\n";
+        return false;
+    }
+    std::ifstream in(path, std::ios::binary);
+    out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (in.bad()) {
+        if (err) *err += "cannot be read\n";
+        return false;
+    }
+    return true;
+}
+
 } // namespace
 
 GltfLoadResult loadGltf(const std::filesystem::path& file) {
@@ -1124,6 +1142,8 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
     tinygltf::TinyGLTF parser;
     tinygltf::Model model;
     parser.SetImageLoader(decodeImage, &model);
+    parser.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &readExternalFile,
+                           &tinygltf::WriteWholeFile, nullptr});
     parser.SetStoreOriginalJSONForExtrasAndExtensions(false);
     std::string err, warn;
     std::error_code ec;

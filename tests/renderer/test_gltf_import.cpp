@@ -167,6 +167,21 @@ TEST_CASE("KHR_materials_variants maps each variant to a material, and unknown n
               ": mesh 0 primitive 0 KHR_materials_variants mapping 1 names variant 7 (the file has 3)");
 }
 
+TEST_CASE("a buffer URI that names a folder is an error, not a read of 2^63 bytes", "[gltf][errors]") {
+    test::TempDir dir("gltf-test");
+    // tinygltf's reader takes a folder's size as -1. "%00" percent-decodes to a NUL, which ends the path at
+    // the model's own folder (the fuzzer's "%ormals..." did the same).
+    for (const char* uri : {".", "%00"}) {
+        INFO(uri);
+        std::string json = triangleJson("folder");
+        substitute(json, "folder.bin", uri);
+        const std::filesystem::path file = write(dir, "folder", json);
+        const std::string message = errorOf(file);
+        CHECK(message.rfind(file.string() + ": ", 0) == 0);
+        CHECK(message.find("not a regular file") != std::string::npos);
+    }
+}
+
 TEST_CASE("a data URI buffer loads like an external one", "[gltf]") {
     test::TempDir dir("gltf-test");
     const Bytes bin = triangleBytes();
