@@ -39,9 +39,8 @@ float keyValue(const AnimationSampler& s, size_t key, uint32_t c, uint32_t part 
     return s.values[(key * stride + offset) * s.components + c];
 }
 
-// The sampler's value at `seconds`, component by component, into out[0 .. components).
-void sample(const AnimationSampler& s, float seconds, size_t& cursor, float* out) {
-    const KeyInterval at = locate(s.times, seconds, cursor);
+// The sampler's value in the key interval `at`, component by component, into out[0 .. components).
+void sample(const AnimationSampler& s, const KeyInterval& at, float* out) {
     const uint32_t n = s.components;
     if (at.single || s.interpolation == Interpolation::Step) {
         for (uint32_t c = 0; c < n; ++c) out[c] = keyValue(s, at.key, c);
@@ -64,8 +63,7 @@ void sample(const AnimationSampler& s, float seconds, size_t& cursor, float* out
     }
 }
 
-glm::quat rotationAt(const AnimationSampler& s, float seconds, size_t& cursor) {
-    const KeyInterval at = locate(s.times, seconds, cursor);
+glm::quat rotationAt(const AnimationSampler& s, const KeyInterval& at) {
     auto key = [&](size_t k) {
         return glm::quat(keyValue(s, k, 3), keyValue(s, k, 0), keyValue(s, k, 1), keyValue(s, k, 2));
     };
@@ -81,7 +79,7 @@ glm::quat rotationAt(const AnimationSampler& s, float seconds, size_t& cursor) {
                b * (std::sin(at.fraction * angle) / sine);
     }
     float v[4];
-    sample(s, seconds, cursor, v);
+    sample(s, at, v);
     const glm::quat q(v[3], v[0], v[1], v[2]);
     const float length = glm::length(q);
     return length > 0.0f ? q / length : glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
@@ -99,20 +97,20 @@ void Animator::evaluate(Scene& scene, size_t index, float seconds) {
     std::vector<size_t>& cursors = cursors_.at(index);
     for (const AnimationChannel& channel : animation.channels) {
         const AnimationSampler& s = animation.samplers[channel.sampler];
-        size_t& cursor = cursors[channel.sampler];
+        const KeyInterval at = locate(s.times, seconds, cursors[channel.sampler]);
         Node& node = scene.nodes[size_t(channel.node)];
         switch (channel.property) {
         case AnimatedProperty::Translation:
-            sample(s, seconds, cursor, glm::value_ptr(node.translation));
+            sample(s, at, glm::value_ptr(node.translation));
             break;
         case AnimatedProperty::Scale:
-            sample(s, seconds, cursor, glm::value_ptr(node.scale));
+            sample(s, at, glm::value_ptr(node.scale));
             break;
         case AnimatedProperty::Rotation:
-            node.rotation = rotationAt(s, seconds, cursor);
+            node.rotation = rotationAt(s, at);
             break;
         case AnimatedProperty::Weights:
-            sample(s, seconds, cursor, node.weights.data());
+            sample(s, at, node.weights.data());
             break;
         }
     }

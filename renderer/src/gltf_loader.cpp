@@ -11,7 +11,6 @@
 
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
-#include <iterator>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -1099,18 +1098,14 @@ bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std:
 // tinygltf's own reader sizes its buffer by seeking to the end of the stream: for a folder (a buffer URI that
 // percent-decodes to nothing names the model's own folder) that gives -1, and a request for 2^63 bytes.
 bool readExternalFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
-        if (err) *err += "not a regular file\n";
+    try {
+        *out = detail::readFileBytes(path);
+        return true;
+    } catch (const Error&) {
+        // Not e.what(): the path may hold a NUL, which would end the message there.
+        if (err) *err += "not a regular file, or unreadable\n";
         return false;
     }
-    std::ifstream in(path, std::ios::binary);
-    out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (in.bad()) {
-        if (err) *err += "cannot be read\n";
-        return false;
-    }
-    return true;
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 #include "facet/error.hpp"
 #include "facet/renderer/animator.hpp"
 #include "facet/renderer/gltf_loader.hpp"
+#include "gltf_test_files.hpp"
 #include "temp_dir.hpp"
 
 #include <catch2/catch.hpp>
@@ -79,15 +80,6 @@ std::string oneChannel(const std::string& interpolation, const std::string& path
     return R"([{"samplers": [{"input": 3, "output": 4, "interpolation": ")" + interpolation +
            R"("}], "channels": [{"sampler": 0, "target": {"node": )" + std::to_string(node) +
            R"(, "path": ")" + path + R"("}}]}])";
-}
-
-std::string errorOf(const std::filesystem::path& file) {
-    try {
-        loadGltf(file);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "loaded";
 }
 
 // A translation sampler of keys at 1, 2 and 4 s.
@@ -323,7 +315,7 @@ TEST_CASE("malformed animations are errors that name the file, the animation and
             accessor(values, c.values.size() / components, components == 1 ? "SCALAR" : "VEC3");
         const std::filesystem::path file = writeAnimated(
             dir, c.name, keys, accessors, oneChannel(c.interpolation, c.path, c.node), c.nodeExtra);
-        const std::string message = errorOf(file);
+        const std::string message = test::gltfError(file);
         INFO(message);
         CHECK(message.rfind(file.string() + ": ", 0) == 0);
         CHECK(message.find(c.problem) != std::string::npos);
@@ -361,17 +353,18 @@ TEST_CASE(
     integerTimes.replace(integerTimes.find("5126"), 4, "5125");
     const std::filesystem::path integers =
         writeAnimated(dir, "integer-times", keys, integerTimes, oneChannel("LINEAR", "translation"));
-    CHECK(errorOf(integers) == integers.string() + ": animation 0 sampler 0: keyframe times must be floats");
+    CHECK(test::gltfError(integers) ==
+          integers.string() + ": animation 0 sampler 0: keyframe times must be floats");
     const std::string shared = R"([{"samplers": [{"input": 3, "output": 4}],
       "channels": [{"sampler": 0, "target": {"node": 0, "path": "translation"}},
                    {"sampler": 0, "target": {"node": 1, "path": "rotation"}}]}])";
     const std::filesystem::path twoSizes = writeAnimated(dir, "two-sizes", keys, accessors, shared);
-    CHECK(errorOf(twoSizes).find(
+    CHECK(test::gltfError(twoSizes).find(
               "animation 0 channel 1 uses sampler 0 for rotation, and another channel uses it "
               "for values of another size") != std::string::npos);
     const std::filesystem::path weights = writeAnimated(
         dir, "weights", keys, accessors, oneChannel("LINEAR", "translation"), R"(, "weights": [1])");
-    CHECK(errorOf(weights) == weights.string() + ": node 0 has 1 morph weights for 2 morph targets");
+    CHECK(test::gltfError(weights) == weights.string() + ": node 0 has 1 morph weights for 2 morph targets");
 }
 
 TEST_CASE("a channel whose target names no node is ignored, as the specification says", "[gltf][animation]") {
@@ -390,7 +383,7 @@ TEST_CASE("a channel whose target names no node is ignored, as the specification
     const std::string noTarget =
         R"([{"samplers": [{"input": 3, "output": 4}], "channels": [{"sampler": 0}]}])";
     const std::filesystem::path file = writeAnimated(dir, "no-target", keys, accessors, noTarget);
-    CHECK(errorOf(file) == file.string() + ": animation 0 channel 0 has no target");
+    CHECK(test::gltfError(file) == file.string() + ": animation 0 channel 0 has no target");
 }
 
 TEST_CASE("morph targets are imported, and the bounds follow their weights", "[gltf][animation][morph]") {
@@ -430,6 +423,6 @@ TEST_CASE("a morph target of the wrong size is an error naming the primitive and
     REQUIRE(json.find(targets) != std::string::npos);
     json.replace(json.find(targets), targets.size(), R"("targets": [{"POSITION": 1}, {"POSITION": 4}])");
     std::ofstream(file) << json;
-    CHECK(errorOf(file) ==
+    CHECK(test::gltfError(file) ==
           file.string() + ": mesh 0 primitive 0 morph target 1 POSITION has 2 displacements for 3 vertices");
 }

@@ -1,6 +1,7 @@
 // glTF import features, on small files each test writes itself.
 #include "facet/error.hpp"
 #include "facet/renderer/gltf_loader.hpp"
+#include "gltf_test_files.hpp"
 #include "temp_dir.hpp"
 
 #include <algorithm>
@@ -14,19 +15,8 @@ using namespace facet::renderer;
 
 namespace {
 
-// A little-endian byte buffer built field by field.
-struct Bytes {
-    std::vector<uint8_t> data;
-    template <class T>
-    Bytes& put(T v) {
-        const auto* p = reinterpret_cast<const uint8_t*>(&v);
-        data.insert(data.end(), p, p + sizeof(T));
-        return *this;
-    }
-};
-
 std::filesystem::path write(const test::TempDir& dir, const std::string& name, const std::string& json,
-                            const Bytes& bin = {}) {
+                            const test::Bytes& bin = {}) {
     if (!bin.data.empty()) {
         std::ofstream out(dir.path / (name + ".bin"), std::ios::binary);
         out.write(reinterpret_cast<const char*>(bin.data.data()),
@@ -37,19 +27,10 @@ std::filesystem::path write(const test::TempDir& dir, const std::string& name, c
     return file;
 }
 
-std::string errorOf(const std::filesystem::path& file) {
-    try {
-        loadGltf(file);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "loaded";
-}
-
 // One triangle: positions (float) interleaved with UVs (normalised ushort), colours (normalised ubyte),
 // indices.
-Bytes triangleBytes() {
-    Bytes b;
+test::Bytes triangleBytes() {
+    test::Bytes b;
     const float p[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     const uint16_t uv[3][2] = {{0, 0}, {65535, 0}, {0, 32768}};
     for (int i = 0; i < 3; ++i) { // 12 bytes position + 4 bytes uv: stride 16
@@ -115,7 +96,7 @@ TEST_CASE("interleaved, normalised and small-integer accessors decode as the spe
 
 TEST_CASE("32-bit indices are read exactly, beyond what a float holds", "[gltf]") {
     test::TempDir dir("gltf-test");
-    Bytes bin;
+    test::Bytes bin;
     for (float c : {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f}) bin.put(c);
     for (uint32_t i : {0u, 1u, 16777217u}) bin.put(i); // 2^24 + 1: a float rounds it to 2^24
     const std::string json = R"({
@@ -128,8 +109,8 @@ TEST_CASE("32-bit indices are read exactly, beyond what a float holds", "[gltf]"
   "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
   "nodes": [{"mesh": 0}]
 })";
-    CHECK(errorOf(write(dir, "big-index", json, bin)).find("index 16777217 is out of range for 3 vertices") !=
-          std::string::npos);
+    CHECK(test::gltfError(write(dir, "big-index", json, bin))
+              .find("index 16777217 is out of range for 3 vertices") != std::string::npos);
 }
 
 TEST_CASE("KHR_materials_variants maps each variant to a material, and unknown names are errors", "[gltf]") {
@@ -162,7 +143,7 @@ TEST_CASE("KHR_materials_variants maps each variant to a material, and unknown n
     std::string wrong = json;
     substitute(wrong, R"("variants": [1, 2])", R"("variants": [1, 7])");
     const std::filesystem::path file = write(dir, "wrong-variant", wrong, triangleBytes());
-    CHECK(errorOf(file) ==
+    CHECK(test::gltfError(file) ==
           file.string() +
               ": mesh 0 primitive 0 KHR_materials_variants mapping 1 names variant 7 (the file has 3)");
 }
@@ -176,7 +157,7 @@ TEST_CASE("a buffer URI that names a folder is an error, not a read of 2^63 byte
         std::string json = triangleJson("folder");
         substitute(json, "folder.bin", uri);
         const std::filesystem::path file = write(dir, "folder", json);
-        const std::string message = errorOf(file);
+        const std::string message = test::gltfError(file);
         CHECK(message.rfind(file.string() + ": ", 0) == 0);
         CHECK(message.find("not a regular file") != std::string::npos);
     }
@@ -184,7 +165,7 @@ TEST_CASE("a buffer URI that names a folder is an error, not a read of 2^63 byte
 
 TEST_CASE("a data URI buffer loads like an external one", "[gltf]") {
     test::TempDir dir("gltf-test");
-    const Bytes bin = triangleBytes();
+    const test::Bytes bin = triangleBytes();
     static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string base64;
     for (size_t i = 0; i < bin.data.size(); i += 3) {
@@ -207,7 +188,7 @@ TEST_CASE("a data URI buffer loads like an external one", "[gltf]") {
 
 TEST_CASE("sparse accessors replace the listed elements", "[gltf]") {
     test::TempDir dir("gltf-test");
-    Bytes b;
+    test::Bytes b;
     for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) b.put(v); // 36 bytes of base positions
     b.put(uint16_t(2)).put(uint16_t(0));                                    // sparse index 2, padding
     for (float v : {5.f, 6.f, 7.f}) b.put(v);                               // its replacement
@@ -300,26 +281,26 @@ TEST_CASE("malformed files are errors that name the file and the problem", "[glt
         json.replace(at, from.size(), to);
         return write(dir, name, json, triangleBytes());
     };
-    CHECK_THAT(errorOf(dir.path / "absent.gltf"),
+    CHECK_THAT(test::gltfError(dir.path / "absent.gltf"),
                Catch::Matchers::Contains("absent.gltf: cannot open the file"));
     std::ofstream(dir.path / "empty.gltf") << "";
-    CHECK_THAT(errorOf(dir.path / "empty.gltf"), Catch::Matchers::Contains("empty.gltf:"));
+    CHECK_THAT(test::gltfError(dir.path / "empty.gltf"), Catch::Matchers::Contains("empty.gltf:"));
     CHECK_THAT(
-        errorOf(variant(
+        test::gltfError(variant(
             "required", R"("asset": {"version": "2.0"},)",
             R"("asset": {"version": "2.0"}, "extensionsRequired": ["KHR_draco_mesh_compression"], "extensionsUsed": ["KHR_draco_mesh_compression"],)")),
         Catch::Matchers::Contains("requires the extension KHR_draco_mesh_compression"));
-    CHECK_THAT(errorOf(variant("overrun", R"("count": 3, "type": "VEC3", "min")",
-                               R"("count": 4, "type": "VEC3", "min")")),
+    CHECK_THAT(test::gltfError(variant("overrun", R"("count": 3, "type": "VEC3", "min")",
+                                       R"("count": 4, "type": "VEC3", "min")")),
                Catch::Matchers::Contains("reaches beyond bufferView 0"));
-    CHECK_THAT(errorOf(variant("badindex", R"("indices": 3)", R"("indices": 7)")),
+    CHECK_THAT(test::gltfError(variant("badindex", R"("indices": 3)", R"("indices": 7)")),
                Catch::Matchers::Contains("badindex.gltf: ") && Catch::Matchers::Contains("accessor"));
-    CHECK_THAT(errorOf(variant("cycle", R"("nodes": [{"mesh": 0}])",
-                               R"("nodes": [{"mesh": 0, "children": [1]}, {"children": [0]}])")),
+    CHECK_THAT(test::gltfError(variant("cycle", R"("nodes": [{"mesh": 0}])",
+                                       R"("nodes": [{"mesh": 0, "children": [1]}, {"children": [0]}])")),
                Catch::Matchers::Contains("the node hierarchy has a cycle"));
     // Bytes the parser quotes from a corrupt file come back escaped, never as raw invalid UTF-8.
     std::ofstream(dir.path / "bytes.gltf", std::ios::binary) << "{\"asset\": {\"ver\xfe\x01sion\": \"2.0\"}}";
-    const std::string quoted = errorOf(dir.path / "bytes.gltf");
+    const std::string quoted = test::gltfError(dir.path / "bytes.gltf");
     CHECK_THAT(quoted, Catch::Matchers::Contains("bytes.gltf: ") && Catch::Matchers::Contains("\\xfe"));
     CHECK(std::none_of(quoted.begin(), quoted.end(),
                        [](char c) { return (unsigned char)c >= 0x80 || c == 1; }));
@@ -330,15 +311,15 @@ TEST_CASE("malformed files are errors that name the file and the problem", "[glt
     CHECK_THAT(noPositions.warnings[0],
                Catch::Matchers::Contains("has no POSITION attribute and is skipped"));
     // An index beyond the vertices: the byte 2 of the last index becomes 9.
-    Bytes bad = triangleBytes();
+    test::Bytes bad = triangleBytes();
     bad.data[62] = 9;
-    CHECK_THAT(errorOf(write(dir, "outofrange", triangleJson("outofrange"), bad)),
+    CHECK_THAT(test::gltfError(write(dir, "outofrange", triangleJson("outofrange"), bad)),
                Catch::Matchers::Contains("index 9 is out of range for 3 vertices"));
 }
 
 TEST_CASE("byte, short and unsigned-int accessors (KHR_mesh_quantization style) decode", "[gltf]") {
     test::TempDir dir("gltf-test");
-    Bytes b;
+    test::Bytes b;
     // Positions as normalised shorts (x, y, z, pad), normals as normalised bytes (x, y, z, pad), UINT
     // indices.
     const int16_t positions[3][4] = {{0, 0, 0, 0}, {32767, 0, 0, 0}, {0, -32767, 0, 0}};
@@ -371,7 +352,7 @@ TEST_CASE("byte, short and unsigned-int accessors (KHR_mesh_quantization style) 
 TEST_CASE("EXT_mesh_gpu_instancing draws the node's mesh once per instance, each TRS before the node's",
           "[gltf]") {
     test::TempDir dir("gltf-test");
-    Bytes bin = triangleBytes();
+    test::Bytes bin = triangleBytes();
     // Three instances: translations (float VEC3), rotations (normalised short VEC4), scales (float VEC3).
     for (float t : {1.f, 0.f, 0.f, 0.f, 2.f, 0.f, 0.f, 0.f, 3.f}) bin.put(t); // offset 64
     const int16_t identity[4] = {0, 0, 0, 32767}, quarterTurnY[4] = {0, 23170, 0, 23170};
@@ -411,6 +392,6 @@ TEST_CASE("EXT_mesh_gpu_instancing draws the node's mesh once per instance, each
     substitute(mismatched, R"({"bufferView": 5, "componentType": 5126, "count": 3)",
                R"({"bufferView": 5, "componentType": 5126, "count": 2)");
     CHECK_THAT(
-        errorOf(write(dir, "instanced", mismatched, bin)),
+        test::gltfError(write(dir, "instanced", mismatched, bin)),
         Catch::Matchers::Contains("EXT_mesh_gpu_instancing: attribute SCALE has 2 instances, the others 3"));
 }

@@ -2,6 +2,7 @@
 // each test writes itself.
 #include "facet/error.hpp"
 #include "facet/renderer/gltf_loader.hpp"
+#include "gltf_test_files.hpp"
 #include "temp_dir.hpp"
 
 #include <catch2/catch.hpp>
@@ -13,20 +14,6 @@ using namespace facet;
 using namespace facet::renderer;
 
 namespace {
-
-// A little-endian byte buffer built field by field.
-struct Bytes {
-    std::vector<uint8_t> data;
-    template <class T>
-    size_t put(std::initializer_list<T> values) {
-        const size_t offset = data.size();
-        for (T v : values) {
-            const auto* p = reinterpret_cast<const uint8_t*>(&v);
-            data.insert(data.end(), p, p + sizeof(T));
-        }
-        return offset;
-    }
-};
 
 struct SkinFile {
     std::vector<float> weights = {1, 0, 0, 0, 0.5f, 0.25f, 0, 0, 0, 1, 0, 0};
@@ -40,15 +27,18 @@ struct SkinFile {
 // Node 0 draws a three-vertex mesh with skin 0, whose joints are nodes 1 (at the origin) and 2 (at x = 1, its
 // inverse bind matrix translating by -1 along x).
 std::filesystem::path writeSkinned(const test::TempDir& dir, const std::string& name, const SkinFile& f) {
-    Bytes b;
-    const size_t positions = b.put<float>({0, 0, 0, 1, 0, 0, 2, 0, 0});
+    test::Bytes b;
+    const size_t positions = b.data.size();
+    for (float c : std::initializer_list<float>{0, 0, 0, 1, 0, 0, 2, 0, 0}) b.put(c);
     const size_t joints = b.data.size();
-    b.data.insert(b.data.end(), f.joints.begin(), f.joints.end());
-    while (b.data.size() % 4) b.data.push_back(0);
-    const size_t weights = b.put<float>(std::initializer_list<float>{});
-    for (float w : f.weights) b.put<float>({w});
-    const size_t inverseBind = b.put<float>({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0,  0, 0, 1, //
-                                             1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1});
+    for (uint8_t j : f.joints) b.put(j);
+    while (b.data.size() % 4) b.put(uint8_t(0));
+    const size_t weights = b.data.size();
+    for (float w : f.weights) b.put(w);
+    const size_t inverseBind = b.data.size();
+    for (float m : std::initializer_list<float>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0,  0, 0, 1, //
+                                                1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1})
+        b.put(m);
     {
         std::ofstream out(dir.path / (name + ".bin"), std::ios::binary);
         out.write(reinterpret_cast<const char*>(b.data.data()), std::streamsize(b.data.size()));
@@ -83,15 +73,6 @@ std::filesystem::path writeSkinned(const test::TempDir& dir, const std::string& 
     const std::filesystem::path file = dir.path / (name + ".gltf");
     std::ofstream(file) << json;
     return file;
-}
-
-std::string errorOf(const std::filesystem::path& file) {
-    try {
-        loadGltf(file);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "loaded";
 }
 
 } // namespace
@@ -192,7 +173,7 @@ TEST_CASE("malformed skins are errors that name the file, the object and the pro
     for (const Case& c : cases) {
         INFO(c.name);
         const std::filesystem::path file = writeSkinned(dir, c.name, c.file);
-        const std::string message = errorOf(file);
+        const std::string message = test::gltfError(file);
         INFO(message);
         CHECK(message.rfind(file.string() + ": ", 0) == 0);
         CHECK(message.find(c.problem) != std::string::npos);
