@@ -13,6 +13,7 @@ add_library(facet_renderer STATIC
   src/gpu_culling.cpp
   src/image_based_lighting.cpp
   src/material_variant.cpp
+  src/mesh_deformer.cpp
   src/mip_chain.cpp
   src/scene.cpp
   src/scene_lights.cpp

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <map>
+#include <optional>
+#include <tuple>
 
 namespace facet::renderer::detail {
 namespace {
@@ -16,7 +18,7 @@ constexpr size_t kUploadMergeGap = 32;
 
 } // namespace
 
-void DrawList::prepare(const Scene& scene, const GpuScene& gpu, bool newScene) {
+void DrawList::prepare(const Scene& scene, const GpuScene& gpu, const MeshDeformer& deformer, bool newScene) {
     if (!newScene && scene.revision() == revision_) return;
     revision_ = scene.revision();
     if (newScene) objectShadow_.clear();
@@ -24,7 +26,7 @@ void DrawList::prepare(const Scene& scene, const GpuScene& gpu, bool newScene) {
     batches_.clear();
     objectNodes_.clear();
     pipelinesChosen_ = false;
-    std::map<std::pair<const GpuPrimitive*, int>, uint32_t> batchOf;
+    std::map<std::tuple<const GpuPrimitive*, int, const DeformedInstance*>, uint32_t> batchOf;
     std::vector<ObjectData> objects;
     for (size_t n = 0; n < scene.nodes.size(); ++n) {
         const int mesh = scene.nodes[n].mesh;
@@ -33,24 +35,50 @@ void DrawList::prepare(const Scene& scene, const GpuScene& gpu, bool newScene) {
         const auto objectId = uint32_t(objects.size());
         objects.push_back({world, glm::mat4(glm::inverseTranspose(glm::mat3(world)))});
         objectNodes_.push_back(int(n));
+        // Skinned vertices are deformed into world space: their draws place them by an identity.
+        std::optional<uint32_t> skinnedObjectId;
         const std::vector<GpuPrimitive>& primitives = gpu.mesh(mesh);
         for (uint32_t k = 0; k < primitives.size(); ++k) {
             const GpuPrimitive& p = primitives[k];
+            const DeformedInstance* deformed = deformer.instance(int(n), k);
+            uint32_t id = objectId;
+            if (deformed && deformed->skinned) {
+                if (!skinnedObjectId) {
+                    skinnedObjectId = uint32_t(objects.size());
+                    objects.push_back({glm::mat4(1.0f), glm::mat4(1.0f)});
+                    objectNodes_.push_back(int(n));
+                }
+                id = *skinnedObjectId;
+            }
             // The scene's material, not the one at upload: a material variant may have switched it since.
             const int material = scene.meshes[size_t(mesh)].primitives[k].material;
-            const auto [it, added] = batchOf.emplace(std::make_pair(&p, material), uint32_t(batches_.size()));
+            const auto [it, added] =
+                batchOf.emplace(std::make_tuple(&p, material, deformed), uint32_t(batches_.size()));
             if (added) {
                 const AlphaMode alpha =
                     material >= 0 ? scene.materials[size_t(material)].alphaMode : AlphaMode::Opaque;
                 batches_.push_back({&p, k, material,
                                     alpha == AlphaMode::Opaque ? Pass::Opaque
                                     : alpha == AlphaMode::Mask ? Pass::Mask
-                                                               : Pass::Blend});
+                                                               : Pass::Blend,
+                                    deformed});
             }
-            records_.push_back({it->second, objectId, p.bounds.transformed(world)});
+            records_.push_back({it->second, id, scene.instanceBounds(int(n), k)});
         }
     }
     writeObjects(objects);
+}
+
+void bindGeometry(CommandList& cmd, const Batch& b, uint32_t mask) {
+    const GpuPrimitive& p = *b.primitive;
+    for (uint32_t s = 0; s < StreamCount; ++s) {
+        if (!(mask >> s & 1)) continue;
+        if (b.deformed && (s == Position || s == Normal || s == Tangent))
+            cmd.bindVertexBuffer(s, b.deformed->vertices, b.deformed->streamOffset(Stream(s)));
+        else
+            cmd.bindVertexBuffer(s, p.streams[s]);
+    }
+    cmd.bindIndexBuffer(p.indices, IndexType::UInt32);
 }
 
 void DrawList::writeObjects(const std::vector<ObjectData>& objects) {

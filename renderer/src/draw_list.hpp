@@ -1,11 +1,13 @@
 // The scene prepared for drawing: one record per (mesh instance, primitive), records grouped into batches
-// that share a primitive and a material (each batch one instanced draw), every instance's transform in one
+// that share a primitive and a material (each batch one instanced draw; a skinned or morphed instance, whose
+// vertices are its own, a batch of its own), every instance's transform in one
 // storage buffer, and each batch's pipeline. Rebuilt only when the scene's revision or the shading options
 // change.
 #pragma once
 
 #include "facet/renderer/scene.hpp"
 #include "gpu_scene.hpp"
+#include "mesh_deformer.hpp"
 #include "scene_pipelines.hpp"
 
 #include <vector>
@@ -19,9 +21,15 @@ struct Batch {
     uint32_t primitiveIndex; // within its mesh
     int material;            // -1: the default material
     Pass pass;
+    // The one mesh instance a deformed batch draws, whose positions, normals and tangents replace the
+    // primitive's; null for batches that draw the primitive's own streams, instanced.
+    const DeformedInstance* deformed = nullptr;
     const MaterialPipeline* pipeline = nullptr;
     uint32_t order = 0; // rank by (pass, pipeline, material, primitive): the order that changes least state
 };
+
+// Binds the vertex streams in `mask` (bit per Stream) and the index buffer a batch's draws read.
+void bindGeometry(CommandList& commands, const Batch& batch, uint32_t mask);
 
 struct DrawRecord {
     uint32_t batch;
@@ -34,8 +42,8 @@ public:
     explicit DrawList(Device& device) : device_(device) {}
 
     // After Scene::touch(), or with a new scene: the records again, and the object slots whose transforms
-    // changed written to the GPU. `gpu` must hold this scene's resources.
-    void prepare(const Scene& scene, const GpuScene& gpu, bool newScene);
+    // changed written to the GPU. `gpu` and `deformer` must hold this scene's resources and pose.
+    void prepare(const Scene& scene, const GpuScene& gpu, const MeshDeformer& deformer, bool newScene);
     // Each batch's pipeline for these options; recomputed only when they, the light count or the pipelines'
     // targets change.
     void choosePipelines(const Scene& scene, ScenePipelines& pipelines,

@@ -88,6 +88,22 @@ Bounds Scene::worldBounds() const {
     return bounds_;
 }
 
+Bounds Scene::instanceBounds(int node, uint32_t primitive) const {
+    update();
+    const Node& n = nodes.at(size_t(node));
+    return boundsOf(n, meshes.at(size_t(n.mesh)).primitives.at(primitive), world_[size_t(node)]);
+}
+
+Bounds Scene::boundsOf(const Node& n, const Primitive& p, const glm::mat4& world) const {
+    const Bounds local = morphedBounds(p, n.weights);
+    if (n.skin < 0 || p.joints0.empty()) return local.transformed(world);
+    const Skin& skin = skins[size_t(n.skin)];
+    Bounds out;
+    for (size_t j = 0; j < skin.joints.size(); ++j)
+        out.add(local.transformed(world_[size_t(skin.joints[j])] * skin.inverseBindMatrices[j]));
+    return out;
+}
+
 void Scene::update() const {
     if (!dirty_ && world_.size() == nodes.size()) return;
     world_.assign(nodes.size(), glm::mat4(1.0f));
@@ -109,16 +125,8 @@ void Scene::update() const {
     // After every world transform: a skinned instance's bounds come from its joints, wherever they are.
     for (const int self : meshNodes_) {
         const Node& n = nodes[size_t(self)];
-        for (const Primitive& p : meshes[static_cast<size_t>(n.mesh)].primitives) {
-            const Bounds local = morphedBounds(p, n.weights);
-            if (n.skin < 0 || p.joints0.empty()) {
-                bounds_.add(local.transformed(world_[size_t(self)]));
-                continue;
-            }
-            const Skin& skin = skins[size_t(n.skin)];
-            for (size_t j = 0; j < skin.joints.size(); ++j)
-                bounds_.add(local.transformed(world_[size_t(skin.joints[j])] * skin.inverseBindMatrices[j]));
-        }
+        for (const Primitive& p : meshes[static_cast<size_t>(n.mesh)].primitives)
+            bounds_.add(boundsOf(n, p, world_[size_t(self)]));
     }
     dirty_ = false;
     ++updates_;

@@ -116,12 +116,13 @@ View sceneCameraView(const Scene& scene, int index, float aspect) {
          "camera " + std::to_string(index) + " is not placed by any node of the scene");
 }
 
-// scene -> GpuScene (resources) -> DrawList (records, batches, pipelines) -> VisibleSet (culled, ordered,
-// merged into draws) -> the commands recorded here.
+// scene -> GpuScene (resources), MeshDeformer (skinned and morphed vertices) -> DrawList (records, batches,
+// pipelines) -> VisibleSet (culled, ordered, merged into draws) -> the commands recorded here.
 struct SceneRenderer::Impl {
     Device& device;
     ScenePipelines pipelines;
     GpuScene gpu;
+    MeshDeformer deformer;
     DrawList drawList;
     VisibleSet visible;
     ForwardTargets targets;
@@ -153,8 +154,8 @@ struct SceneRenderer::Impl {
     std::filesystem::path shaderDir;
 
     Impl(Device& d, std::filesystem::path dir)
-        : device(d), pipelines(d, dir), gpu(d), drawList(d), shadowMaps(d), instances(d, "visible instances"),
-          shaderDir(std::move(dir)) {
+        : device(d), pipelines(d, dir), gpu(d), deformer(d, dir), drawList(d), shadowMaps(d),
+          instances(d, "visible instances"), shaderDir(std::move(dir)) {
         cameraUniforms.create(device, "camera uniforms");
         lightingUniforms.create(device, "lighting uniforms");
         displayUniforms.create(device, "display uniforms");
@@ -174,7 +175,8 @@ struct SceneRenderer::Impl {
     void setScene(const Scene& s) {
         scene = &s;
         gpu.upload(s);
-        drawList.prepare(s, gpu, true);
+        deformer.upload(s);
+        drawList.prepare(s, gpu, deformer, true);
         instances.reserve(drawList.records().size());
         shadowMaps.forgetScene();
     }
@@ -183,7 +185,8 @@ struct SceneRenderer::Impl {
     void refreshScene() {
         if (scene->revision() == drawList.revision()) return;
         gpu.refreshMaterials(*scene);
-        drawList.prepare(*scene, gpu, false);
+        deformer.pose(*scene);
+        drawList.prepare(*scene, gpu, deformer, false);
         instances.reserve(drawList.records().size());
     }
 
@@ -288,6 +291,7 @@ struct SceneRenderer::Impl {
     void recordDraws(CommandList& cmd, FrameStats& stats) {
         const MaterialPipeline* boundPipeline = nullptr;
         const GpuPrimitive* boundPrimitive = nullptr;
+        const DeformedInstance* boundDeformed = nullptr;
         const Buffer* boundInstances = nullptr;
         int boundMaterial = 0;
         for (const DrawCall& d : visible.draws()) {
@@ -321,11 +325,10 @@ struct SceneRenderer::Impl {
                 boundMaterial = b.material;
             }
             const GpuPrimitive& prim = *b.primitive;
-            if (newPipeline || &prim != boundPrimitive) {
-                for (uint32_t s = 0; s < StreamCount; ++s)
-                    if (p.streams >> s & 1) cmd.bindVertexBuffer(s, prim.streams[s]);
-                cmd.bindIndexBuffer(prim.indices, IndexType::UInt32);
+            if (newPipeline || &prim != boundPrimitive || b.deformed != boundDeformed) {
+                bindGeometry(cmd, b, p.streams);
                 boundPrimitive = &prim;
+                boundDeformed = b.deformed;
             }
             if (d.indirect)
                 cmd.drawIndexedIndirect(gpuCulling->draws(), GpuCulling::drawOffset(d.batch));
@@ -387,6 +390,7 @@ struct SceneRenderer::Impl {
         const CommandStats commandsBefore = cmd.stats();
         refreshScene();
         FrameStats stats;
+        stats.deformed = deformer.record(cmd);
         stats.lights = writeFrame(view, settings);
         drawList.choosePipelines(*scene, pipelines, shadingFor(settings), stats.lights);
         const bool gpuCulled = settings.gpuCulling && device.capabilities().indirectFirstInstance;

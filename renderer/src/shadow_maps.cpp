@@ -331,6 +331,7 @@ void ShadowMaps::record(CommandList& cmd, const DrawList& list, const GpuScene& 
         cmd.beginRenderPass(pass_);
         const ShadowPipeline* bound = nullptr;
         const GpuPrimitive* boundPrimitive = nullptr;
+        const DeformedInstance* boundDeformed = nullptr;
         int boundMaterial = 0;
         for (const DrawCall& d : casters_[l].draws()) {
             const ShadowPipeline* p = batchPipelines_[d.batch];
@@ -354,11 +355,10 @@ void ShadowMaps::record(CommandList& cmd, const DrawList& list, const GpuScene& 
                 boundMaterial = b.material;
             }
             const GpuPrimitive& prim = *b.primitive;
-            if (newPipeline || &prim != boundPrimitive) {
-                for (uint32_t s = 0; s < StreamCount; ++s)
-                    if (p->streams >> s & 1) cmd.bindVertexBuffer(s, prim.streams[s]);
-                cmd.bindIndexBuffer(prim.indices, IndexType::UInt32);
+            if (newPipeline || &prim != boundPrimitive || b.deformed != boundDeformed) {
+                bindGeometry(cmd, b, p->streams);
                 boundPrimitive = &prim;
+                boundDeformed = b.deformed;
             }
             cmd.drawIndexed(prim.indexCount, d.instanceCount, 0, 0, firstId_[l] + d.firstInstance);
             ++stats.shadowDraws;

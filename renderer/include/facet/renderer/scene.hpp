@@ -206,10 +206,13 @@ public:
     // skinned one's as the union of those bounds under each of its joint matrices (a skinned vertex is a
     // weighted mean of its joints' images, so it lies within them).
     Bounds worldBounds() const;
+    // Of one mesh instance's primitive (`node`'s mesh's primitive `primitive`), in the same way.
+    Bounds instanceBounds(int node, uint32_t primitive) const;
     uint64_t transformUpdates() const { return updates_; }
 
 private:
     void update() const;
+    Bounds boundsOf(const Node& node, const Primitive& primitive, const glm::mat4& world) const;
     mutable std::vector<glm::mat4> world_;
     mutable std::vector<std::pair<int, glm::mat4>> walk_;
     mutable std::vector<int> meshNodes_; // the nodes with a mesh the walk from the roots reached

@@ -132,6 +132,7 @@ struct FrameStats {
     uint32_t shadowLayersKept = 0; // of those, kept from an earlier frame: same light, casters and bias
     uint32_t shadowDraws = 0;      // draw calls into the others
     uint32_t shadowCasters = 0;    // primitive instances drawn into them, summed over layers
+    uint32_t deformed = 0; // skinned or morphed primitive instances deformed on the GPU for this frame
 };
 
 class SceneRenderer {
