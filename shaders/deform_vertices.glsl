@@ -1,7 +1,8 @@
-// Skinning and morph targets for the scene renderer (renderer/src/mesh_deformer.cpp): one invocation per vertex
-// of one mesh instance's primitive morphs it in bind space by the instance's active targets, then skins it by
-// its weighted joint matrices (glTF's order), and writes position, normal and tangent where the draws read
-// them as vertex streams. Mirrored by the CPU reference (reference_renderer.cpp), which does the same in double.
+// Skinning and morph targets for the scene renderer (renderer/src/mesh_deformer.cpp): one dispatch per
+// primitive, one invocation per vertex (x) and mesh instance of that primitive (y), which morphs the vertex in
+// bind space by the instance's active targets, then skins it by its weighted joint matrices (glTF's order), and
+// writes position, normal and tangent where the draws read them as vertex streams. The CPU reference
+// (reference_renderer.cpp) does the same in double.
 #shader comp
 layout(local_size_x = 64) in;
 
@@ -46,37 +47,47 @@ layout(std430, set = 0, binding = 4) readonly buffer ActiveTargets {
     ActiveTarget targets[];
 } activeTargets;
 
-// The instance's vertex streams, tightly packed one after another: vec3 positions from float 0, vec3 normals
-// from 3 * vertexCount, vec4 tangents from 6 * vertexCount.
+// Every instance's vertex streams, each instance's from its firstFloat, tightly packed one after another:
+// vec3 positions, then vec3 normals from 3 * vertexCount, then vec4 tangents from 6 * vertexCount.
 layout(std430, set = 0, binding = 5) writeonly buffer DeformedVertices {
     float values[];
 } deformed;
 
-const uint kSkinned = 1u;
+struct Instance {
+    uint skinned; // 0: morphed only, in the node's space; else skinned into world space
+    uint jointOffset;
+    uint jointCount;
+    uint targetOffset;
+    uint targetCount;
+    uint firstFloat; // where its streams start in DeformedVertices
+};
+layout(std430, set = 0, binding = 6) readonly buffer Instances {
+    Instance instances[];
+} instances;
+
 const uint kSecondJointSet = 2u;
 const uint kTangents = 4u;
 const uint kMorphPositions = 8u;
 const uint kMorphNormals = 16u;
 const uint kMorphTangents = 32u;
 
+// The primitive's, shared by its instances.
 layout(push_constant) uniform Deformation {
     uint vertexCount;
     uint flags;
-    uint jointOffset;
-    uint jointCount;
-    uint targetOffset;
-    uint targetCount;
     uint displacedAttributes;
+    uint firstInstance; // of this primitive's instances in Instances
+    uint instanceCount;
 } deformation;
 
-mat4 joint(uint index) {
+mat4 joint(Instance instance, uint index) {
     // The loader rejects indices past the skin's joints; the clamp keeps a read inside this instance's.
-    return joints.matrices[deformation.jointOffset + min(index, deformation.jointCount - 1)];
+    return joints.matrices[instance.jointOffset + min(index, instance.jointCount - 1)];
 }
 
-mat4 weightedJoints(uvec4 indices, vec4 weights) {
-    return weights.x * joint(indices.x) + weights.y * joint(indices.y) + weights.z * joint(indices.z) +
-           weights.w * joint(indices.w);
+mat4 weightedJoints(Instance instance, uvec4 indices, vec4 weights) {
+    return weights.x * joint(instance, indices.x) + weights.y * joint(instance, indices.y) +
+           weights.z * joint(instance, indices.z) + weights.w * joint(instance, indices.w);
 }
 
 vec3 normalisedOr(vec3 v, vec3 fallback) {
@@ -91,24 +102,25 @@ vec3 displacement(uint target, uint slot, uint v) {
 
 void main() {
     const uint v = gl_GlobalInvocationID.x;
-    if (v >= deformation.vertexCount) return;
+    if (v >= deformation.vertexCount || gl_GlobalInvocationID.y >= deformation.instanceCount) return;
+    const Instance instance = instances.instances[deformation.firstInstance + gl_GlobalInvocationID.y];
     const uint flags = deformation.flags;
     const SourceVertex s = source.vertices[v];
     vec3 position = s.position.xyz, normal = s.normal.xyz;
     vec4 tangent = s.tangent;
 
-    for (uint k = 0; k < deformation.targetCount; ++k) {
-        const ActiveTarget t = activeTargets.targets[deformation.targetOffset + k];
+    for (uint k = 0; k < instance.targetCount; ++k) {
+        const ActiveTarget t = activeTargets.targets[instance.targetOffset + k];
         uint slot = 0; // of the displaced attributes
         if ((flags & kMorphPositions) != 0u) position += t.weight * displacement(t.target, slot++, v);
         if ((flags & kMorphNormals) != 0u) normal += t.weight * displacement(t.target, slot++, v);
         if ((flags & kMorphTangents) != 0u) tangent.xyz += t.weight * displacement(t.target, slot, v);
     }
 
-    if ((flags & kSkinned) != 0u) {
+    if (instance.skinned != 0u) {
         const SkinVertex j = skin.vertices[v];
-        mat4 m = weightedJoints(j.joints0, j.weights0);
-        if ((flags & kSecondJointSet) != 0u) m += weightedJoints(j.joints1, j.weights1);
+        mat4 m = weightedJoints(instance, j.joints0, j.weights0);
+        if ((flags & kSecondJointSet) != 0u) m += weightedJoints(instance, j.joints1, j.weights1);
         position = (m * vec4(position, 1.0)).xyz;
         // Normals by the inverse transpose, as its cofactor matrix (det x inverse transpose: no division,
         // defined for singular blends) with det's sign, so that a mirroring blend keeps them outward.
@@ -118,14 +130,14 @@ void main() {
         tangent.xyz = l * tangent.xyz;
     }
 
-    const uint n = deformation.vertexCount;
+    const uint n = deformation.vertexCount, first = instance.firstFloat;
     normal = normalisedOr(normal, vec3(0.0, 0.0, 1.0));
     for (uint c = 0; c < 3; ++c) {
-        deformed.values[3 * v + c] = position[c];
-        deformed.values[3 * (n + v) + c] = normal[c];
+        deformed.values[first + 3 * v + c] = position[c];
+        deformed.values[first + 3 * (n + v) + c] = normal[c];
     }
     if ((flags & kTangents) != 0u) {
         tangent.xyz = normalisedOr(tangent.xyz, vec3(1.0, 0.0, 0.0));
-        for (uint c = 0; c < 4; ++c) deformed.values[6 * n + 4 * v + c] = tangent[c];
+        for (uint c = 0; c < 4; ++c) deformed.values[first + 6 * n + 4 * v + c] = tangent[c];
     }
 }

@@ -74,7 +74,7 @@ void bindGeometry(CommandList& cmd, const Batch& b, uint32_t mask) {
     for (uint32_t s = 0; s < StreamCount; ++s) {
         if (!(mask >> s & 1)) continue;
         if (b.deformed && (s == Position || s == Normal || s == Tangent))
-            cmd.bindVertexBuffer(s, b.deformed->vertices, b.deformed->streamOffset(Stream(s)));
+            cmd.bindVertexBuffer(s, *b.deformed->vertices, b.deformed->streamOffset(Stream(s)));
         else
             cmd.bindVertexBuffer(s, p.streams[s]);
     }

@@ -2,7 +2,8 @@
 
 #include "facet/error.hpp"
 
-#include <cstring>
+#include <algorithm>
+#include <functional>
 
 namespace facet::renderer::detail {
 namespace {
@@ -20,9 +21,9 @@ struct ActiveTarget {
     float weight;
 };
 struct Deformation {
-    uint32_t vertexCount, flags, jointOffset, jointCount, targetOffset, targetCount, displacedAttributes;
+    uint32_t vertexCount, flags, displacedAttributes, firstInstance, instanceCount;
 };
-constexpr uint32_t kSkinned = 1, kSecondJointSet = 2, kTangents = 4, kMorphPositions = 8, kMorphNormals = 16,
+constexpr uint32_t kSecondJointSet = 2, kTangents = 4, kMorphPositions = 8, kMorphNormals = 16,
                    kMorphTangents = 32;
 constexpr uint32_t kGroupSize = 64;
 
@@ -98,11 +99,11 @@ uint64_t DeformedInstance::streamOffset(Stream stream) const {
     const uint64_t n = source->vertexCount;
     switch (stream) {
     case Position:
-        return 0;
+        return firstByte;
     case Normal:
-        return 12 * n;
+        return firstByte + 12 * n;
     case Tangent:
-        return 24 * n;
+        return firstByte + 24 * n;
     default:
         fail(ErrorCode::InvalidArgument, std::string("a deformed instance has no ") + kStreams[stream].name);
     }
@@ -126,9 +127,18 @@ void MeshDeformer::upload(const Scene& scene) {
 
 void MeshDeformer::makeInstances(const Scene& scene) {
     instances_.clear();
+    dispatches_.clear();
     firstInstance_.assign(scene.nodes.size(), -1);
     instanceOf_.clear();
     shape_.clear();
+    // Every (node, primitive) that deforms, then side by side by primitive: one dispatch covers them.
+    struct Found {
+        const DeformSource* source;
+        int node;
+        uint32_t primitive;
+        size_t slot; // in instanceOf_
+    };
+    std::vector<Found> found;
     for (size_t n = 0; n < scene.nodes.size(); ++n) {
         const Node& node = scene.nodes[n];
         shape_.emplace_back(node.mesh, node.skin);
@@ -136,27 +146,39 @@ void MeshDeformer::makeInstances(const Scene& scene) {
         firstInstance_[n] = int(instanceOf_.size());
         const std::vector<Primitive>& prims = scene.meshes[size_t(node.mesh)].primitives;
         for (uint32_t k = 0; k < prims.size(); ++k) {
-            if (!deforms(node, prims[k])) {
-                instanceOf_.push_back(-1);
-                continue;
-            }
-            instanceOf_.push_back(int(instances_.size()));
-            DeformedInstance& d = instances_.emplace_back();
-            d.node = int(n);
-            d.primitive = k;
-            d.skinned = node.skin >= 0 && !prims[k].joints0.empty();
-            d.source = &*sources_[size_t(node.mesh)][k];
-            // Positions and normals 12 bytes a vertex each, tangents 16.
-            const uint64_t bytes = uint64_t(d.source->vertexCount) * (d.source->tangents ? 40 : 24);
-            d.vertices = device_.createBuffer(
-                {std::max<uint64_t>(bytes, 16), BufferUsage::Storage | BufferUsage::Vertex,
-                 "deformed " + scene.meshes[size_t(node.mesh)].name + " of node " + std::to_string(n)});
+            if (deforms(node, prims[k]))
+                found.push_back({&*sources_[size_t(node.mesh)][k], int(n), k, instanceOf_.size()});
+            instanceOf_.push_back(-1);
         }
     }
-    if (!instances_.empty() && !pipeline_) {
-        shader_.emplace(device_.loadShader(shaderDir_ / "deform_vertices.glsl"));
-        pipeline_.emplace(device_.createComputePipeline({&*shader_, "vertex deformation"}));
-        unused_ = device_.createBuffer({64, BufferUsage::Storage, "deformation input not used"});
+    std::stable_sort(found.begin(), found.end(),
+                     [](const Found& a, const Found& b) { return std::less<>()(a.source, b.source); });
+    uint64_t bytes = 0;
+    for (const Found& f : found) {
+        const Node& node = scene.nodes[size_t(f.node)];
+        instanceOf_[f.slot] = int(instances_.size());
+        if (dispatches_.empty() || dispatches_.back().source != f.source)
+            dispatches_.push_back({f.source, uint32_t(instances_.size()), 0});
+        ++dispatches_.back().instanceCount;
+        DeformedInstance& d = instances_.emplace_back();
+        d.node = f.node;
+        d.primitive = f.primitive;
+        d.skinned =
+            node.skin >= 0 && !scene.meshes[size_t(node.mesh)].primitives[f.primitive].joints0.empty();
+        d.source = f.source;
+        d.vertices = &vertices_;
+        d.firstByte = bytes;
+        // Positions and normals 12 bytes a vertex each, tangents 16; every instance's start 16-aligned.
+        bytes += (uint64_t(f.source->vertexCount) * (f.source->tangents ? 40 : 24) + 15) / 16 * 16;
+    }
+    if (!instances_.empty()) {
+        vertices_ =
+            device_.createBuffer({bytes, BufferUsage::Storage | BufferUsage::Vertex, "deformed vertices"});
+        if (!pipeline_) {
+            shader_.emplace(device_.loadShader(shaderDir_ / "deform_vertices.glsl"));
+            pipeline_.emplace(device_.createComputePipeline({&*shader_, "vertex deformation"}));
+            unused_ = device_.createBuffer({64, BufferUsage::Storage, "deformation input not used"});
+        }
     }
     pose(scene);
 }
@@ -187,44 +209,46 @@ void MeshDeformer::pose(const Scene& scene) {
             if (node.weights[t] != 0.0f) targets_.emplace_back(t, node.weights[t]);
         d.targetCount = uint32_t(targets_.size()) - d.targetOffset;
     }
+    instanceData_.clear();
+    for (const DeformedInstance& d : instances_)
+        instanceData_.push_back({uint32_t(d.skinned), d.jointOffset, d.jointCount, d.targetOffset,
+                                 d.targetCount, uint32_t(d.firstByte / 4)});
     write(device_, jointBuffer_, joints_, "joint matrices");
     static_assert(sizeof(std::pair<uint32_t, float>) == sizeof(ActiveTarget));
     write(device_, targetBuffer_, targets_, "active morph targets");
+    write(device_, instanceBuffer_, instanceData_, "deformed instances");
     pending_ = !instances_.empty();
 }
 
 uint32_t MeshDeformer::record(CommandList& cmd) {
     if (!pending_) return 0;
     pending_ = false;
-    const uint32_t maxGroups = device_.capabilities().limits.maxComputeWorkGroupCount[0];
+    const std::array<uint32_t, 3>& maxGroups = device_.capabilities().limits.maxComputeWorkGroupCount;
     cmd.pushDebugGroup("vertex deformation");
     cmd.bindComputePipeline(*pipeline_);
     cmd.bindStorageBuffer(0, 3, joints_.empty() ? unused_ : jointBuffer_);
     cmd.bindStorageBuffer(0, 4, targets_.empty() ? unused_ : targetBuffer_);
-    for (const DeformedInstance& d : instances_) {
+    cmd.bindStorageBuffer(0, 5, vertices_);
+    cmd.bindStorageBuffer(0, 6, instanceBuffer_);
+    for (const Dispatch& d : dispatches_) {
         const DeformSource& s = *d.source;
         const uint32_t groups = (s.vertexCount + kGroupSize - 1) / kGroupSize;
         if (groups == 0) continue;
-        if (groups > maxGroups)
-            fail(ErrorCode::Unsupported,
-                 "node " + std::to_string(d.node) + "'s primitive " + std::to_string(d.primitive) + " has " +
-                     std::to_string(s.vertexCount) + " vertices, more than " +
-                     std::to_string(maxGroups * kGroupSize) + " the device can deform in one dispatch");
+        if (groups > maxGroups[0] || d.instanceCount > maxGroups[1])
+            fail(ErrorCode::Unsupported, std::to_string(d.instanceCount) + " instances of a primitive of " +
+                                             std::to_string(s.vertexCount) +
+                                             " vertices are more than the device deforms in one dispatch (" +
+                                             std::to_string(maxGroups[0] * kGroupSize) + " vertices, " +
+                                             std::to_string(maxGroups[1]) + " instances)");
         const Deformation params{s.vertexCount,
-                                 (d.skinned ? kSkinned : 0) |
-                                     (d.skinned && s.secondJointSet ? kSecondJointSet : 0) |
-                                     (s.tangents ? kTangents : 0) | s.displaced,
-                                 d.jointOffset,
-                                 d.jointCount,
-                                 d.targetOffset,
-                                 d.targetCount,
-                                 s.displacedAttributes};
+                                 (s.secondJointSet ? kSecondJointSet : 0) | (s.tangents ? kTangents : 0) |
+                                     s.displaced,
+                                 s.displacedAttributes, d.firstInstance, d.instanceCount};
         cmd.bindStorageBuffer(0, 0, s.vertices);
         cmd.bindStorageBuffer(0, 1, s.skin.valid() ? s.skin : unused_);
         cmd.bindStorageBuffer(0, 2, s.displacements.valid() ? s.displacements : unused_);
-        cmd.bindStorageBuffer(0, 5, d.vertices);
         cmd.pushConstants(params);
-        cmd.dispatch(groups);
+        cmd.dispatch(groups, d.instanceCount);
     }
     cmd.popDebugGroup();
     return uint32_t(instances_.size());

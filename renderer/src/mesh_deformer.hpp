@@ -1,6 +1,7 @@
-// Skinning and morph targets on the GPU, once per pose: a compute pass (shaders/deform_vertices.glsl) writes
-// each skinned or morphed mesh instance's positions, normals and tangents into a buffer of its own, which the
-// forward and shadow draws bind in place of the primitive's streams. Deforming before the passes rather than
+// Skinning and morph targets on the GPU, once per pose: a compute pass (shaders/deform_vertices.glsl), one
+// dispatch per deformable primitive covering all its instances, writes each skinned or morphed mesh
+// instance's positions, normals and tangents into a range of its own, which the forward and shadow draws bind
+// in place of the primitive's streams. Deforming before the passes rather than
 // in their vertex shaders skins a vertex once however many shadow layers draw it, and keeps skinning out of
 // the material variants: a scene without skins or targets records nothing here.
 #pragma once
@@ -35,7 +36,10 @@ struct DeformedInstance {
     // in the node's.
     bool skinned = false;
     const DeformSource* source = nullptr;
-    Buffer vertices; // positions, then normals, then tangents, tightly packed
+    // The buffer of every instance's deformed streams, and where this one's start: positions, then normals,
+    // then tangents, tightly packed.
+    const Buffer* vertices = nullptr;
+    uint64_t firstByte = 0;
     uint32_t jointOffset = 0, jointCount = 0, targetOffset = 0, targetCount = 0;
 
     // Where a draw finds the stream in `vertices`; only Position, Normal and Tangent are deformed.
@@ -67,13 +71,22 @@ private:
     std::optional<Shader> shader_; // made for the first scene that deforms
     std::optional<ComputePipeline> pipeline_;
     std::vector<std::vector<std::optional<DeformSource>>> sources_; // by mesh, then primitive
-    std::vector<DeformedInstance> instances_;
+    std::vector<DeformedInstance> instances_; // the instances of one primitive side by side
+    struct Dispatch {
+        const DeformSource* source;
+        uint32_t firstInstance, instanceCount;
+    };
+    std::vector<Dispatch> dispatches_;
     std::vector<int> firstInstance_; // by node: the index of its first primitive's entry in instanceOf_
     std::vector<int> instanceOf_;    // per (node with a mesh, primitive): index into instances_, or -1
     std::vector<std::pair<int, int>> shape_; // (mesh, skin) of each node the instances were made for
     std::vector<glm::mat4> joints_, jointScratch_;
     std::vector<std::pair<uint32_t, float>> targets_;
-    Buffer jointBuffer_, targetBuffer_, unused_;
+    struct InstanceData {
+        uint32_t skinned, jointOffset, jointCount, targetOffset, targetCount, firstFloat;
+    };
+    std::vector<InstanceData> instanceData_;
+    Buffer vertices_, jointBuffer_, targetBuffer_, instanceBuffer_, unused_;
     bool pending_ = false;
 };
 

@@ -13,12 +13,13 @@ struct Options {
     std::filesystem::path out = "bench";
     std::vector<Backend> backends{Backend::OpenGL, Backend::Vulkan};
     std::filesystem::path assets;
-    std::vector<uint32_t>
-        objects; // the renderer section's object counts and the overhead section's draw counts
-    bool noFragmentsOnly = false; // the renderer and overhead sections' cases without fragments alone
-    bool litOnly = false;         // the accuracy section's scenes lit by environments alone
+    std::vector<uint32_t> objects; // the renderer section's object counts, the overhead section's draw
+                                   // counts, the skinning section's characters
+    bool noFragmentsOnly = false;  // the renderer and overhead sections' cases without fragments alone
+    bool litOnly = false;          // the accuracy section's scenes lit by environments alone
     // The sections to run; none named on the command line runs every one.
-    bool accuracy = false, overhead = false, skip = false, compute = false, renderer = false, soak = false;
+    bool accuracy = false, overhead = false, skip = false, compute = false, renderer = false, soak = false,
+         skinning = false;
 };
 
 // Run time against error: DIR/results.csv, results-linear.csv, results.json, chart.png and images/.
@@ -31,6 +32,8 @@ void runCompute(const Options& options);
 void runSkip(const Options& options);
 // SceneRenderer's cost per object beside the RHI's per draw: DIR/renderer.csv and renderer.json.
 void runRenderer(const Options& options);
+// A crowd of skinned characters animated, paused and unskinned: DIR/skinning.csv and skinning.json.
+void runSkinning(const Options& options);
 // Windowed frames with frames in flight, resizes and scene reloads; fails when live objects or memory grow:
 // DIR/soak.csv. Needs a display (Xvfb).
 void runSoak(const Options& options);

@@ -1,7 +1,7 @@
 // facet-bench: run time against error, the RHI's overhead against the raw APIs, and (with --skip) what
 // skipping unneeded work saves. docs/benchmarks.md describes every section and holds a full run.
 //   facet-bench [--quick] [--out DIR] [--backend opengl|vulkan] [--assets DIR] [--accuracy] [--overhead]
-//   [--skip] [--compute] [--renderer] [--soak] [--objects N]... [--nofrag] [--lit-only]
+//   [--skip] [--compute] [--renderer] [--skinning] [--soak] [--objects N]... [--nofrag] [--lit-only]
 #include "bench_options.hpp"
 #include "sample_support.hpp"
 
@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
                 o.compute = true;
             else if (arg == "--renderer")
                 o.renderer = true;
+            else if (arg == "--skinning")
+                o.skinning = true;
             else if (arg == "--soak")
                 o.soak = true;
             else if (arg == "--objects")
@@ -48,18 +50,20 @@ int main(int argc, char** argv) {
                 fail(ErrorCode::InvalidArgument,
                      "unknown option '" + arg +
                          "' (facet-bench [--quick] [--out DIR] [--backend NAME] [--assets DIR] [--accuracy] "
-                         "[--overhead] [--skip] [--compute] [--renderer] [--soak] [--objects N]... "
+                         "[--overhead] [--skip] [--compute] [--renderer] [--skinning] [--soak] [--objects "
+                         "N]... "
                          "[--nofrag] [--lit-only])");
         }
-        // No section named: the accuracy, overhead, compute and renderer sections; --skip and --soak run only
-        // when asked for.
-        if (!o.accuracy && !o.overhead && !o.skip && !o.compute && !o.renderer && !o.soak)
-            o.accuracy = o.overhead = o.compute = o.renderer = true;
+        // No section named: the accuracy, overhead, compute, renderer and skinning sections; --skip and
+        // --soak run only when asked for.
+        if (!o.accuracy && !o.overhead && !o.skip && !o.compute && !o.renderer && !o.skinning && !o.soak)
+            o.accuracy = o.overhead = o.compute = o.renderer = o.skinning = true;
         if (o.accuracy) bench::runAccuracy(o);
         if (o.overhead) bench::runOverhead(o);
         if (o.compute) bench::runCompute(o);
         if (o.skip) bench::runSkip(o);
         if (o.renderer) bench::runRenderer(o);
+        if (o.skinning) bench::runSkinning(o);
         if (o.soak) bench::runSoak(o);
         return 0;
     } catch (const Error& e) {

@@ -142,10 +142,10 @@ Expected deformOnCpu(const Scene& scene, int node) {
 // The largest distance between the GPU's vertices and the expected ones, over positions, normals and
 // tangents (each a unit vector, or positions of about unit size).
 double largestError(const renderer::detail::DeformedInstance& d, const Expected& e) {
-    const std::vector<std::byte> bytes = d.vertices.read();
-    REQUIRE(bytes.size() >= kVertices * 40);
-    std::vector<float> f(bytes.size() / 4);
-    std::memcpy(f.data(), bytes.data(), f.size() * 4);
+    const std::vector<std::byte> bytes = d.vertices->read();
+    REQUIRE(bytes.size() >= d.firstByte + kVertices * 40);
+    std::vector<float> f(kVertices * 10);
+    std::memcpy(f.data(), bytes.data() + d.firstByte, f.size() * 4);
     double largest = 0;
     for (uint32_t v = 0; v < kVertices; ++v) {
         const glm::dvec3 position(f[3 * v], f[3 * v + 1], f[3 * v + 2]);
@@ -183,6 +183,8 @@ TEST_CASE("GPU skinning and morphing match the vertices deformed on the CPU in d
         auto deform = [&] {
             CommandList commands = device.createCommandList("deformation");
             const uint32_t count = deformer.record(commands);
+            // The skinned and the morphed instance of one primitive: one dispatch.
+            CHECK(commands.stats().dispatches == (count ? 1u : 0u));
             device.submit(commands);
             device.waitIdle();
             return count;
@@ -229,9 +231,10 @@ TEST_CASE("morphing with weights (1, 0, ...) reproduces the target exactly", "[r
             deformer.record(commands);
             device.submit(commands);
             device.waitIdle();
-            const std::vector<std::byte> bytes = deformer.instance(4, 0)->vertices.read();
+            const auto* morphed = deformer.instance(4, 0);
+            const std::vector<std::byte> bytes = morphed->vertices->read();
             std::vector<glm::vec3> positions(kVertices);
-            std::memcpy(positions.data(), bytes.data(), kVertices * sizeof(glm::vec3));
+            std::memcpy(positions.data(), bytes.data() + morphed->firstByte, kVertices * sizeof(glm::vec3));
             uint32_t exact = 0;
             for (uint32_t v = 0; v < kVertices; ++v)
                 exact += positions[v] == p.positions[v] + p.targets[chosen].positions[v];
