@@ -134,9 +134,15 @@ TEST_CASE("every shared model renders alike on OpenGL and Vulkan, with no NaN an
 
 TEST_CASE("every shared animated model renders alike on OpenGL and Vulkan at three times of its animation",
           "[assets][render][animation]") {
+    // Rigid, skinned (deformed on the GPU) and morphed.
     const char* animated[] = {"AnimatedTriangle/glTF/AnimatedTriangle.gltf",
-                              "AnimatedCube/glTF/AnimatedCube.gltf", "BoxAnimated/glTF/BoxAnimated.gltf",
-                              "InterpolationTest/glTF/InterpolationTest.gltf"};
+                              "AnimatedCube/glTF/AnimatedCube.gltf",
+                              "BoxAnimated/glTF/BoxAnimated.gltf",
+                              "InterpolationTest/glTF/InterpolationTest.gltf",
+                              "RiggedSimple/glTF/RiggedSimple.gltf",
+                              "SimpleSkin/glTF/SimpleSkin.gltf",
+                              "AnimatedMorphCube/glTF/AnimatedMorphCube.gltf",
+                              "SimpleMorph/glTF/SimpleMorph.gltf"};
     for (const char* entry : animated) {
         Scene scene = loadGltf(model(entry)).scene;
         REQUIRE(!scene.animations.empty());

@@ -264,9 +264,11 @@ TEST_CASE("selecting a material variant recolours the next frame of the same ren
     }
 }
 
-TEST_CASE("the CPU reference morphs, then skins, each vertex as glTF defines", "[reference][skin][morph]") {
-    // A lit quad whose corners a morph target pushes toward the camera and two joints then move apart; and
-    // the same quad with those positions worked out here, drawn without either.
+namespace {
+
+// A lit quad whose corners a morph target pushes toward the camera and two joints then move apart; and the
+// same quad with those positions worked out here, drawn without either.
+std::pair<Scene, Scene> posedAndWorkedQuads() {
     Material m;
     m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
     Scene posed = quadScene(m);
@@ -301,17 +303,29 @@ TEST_CASE("the CPU reference morphs, then skins, each vertex as glTF defines", "
     for (const glm::vec3& p : plain.positions) plain.bounds.add(p);
     worked.touch();
 
+    return {std::move(posed), std::move(worked)};
+}
+
+View wideOrthographic() {
+    View view = orthographic();
+    view.projection = glm::orthoRH_ZO(-1.6f, 1.6f, -1.6f, 1.6f, 0.1f, 10.0f);
+    return view;
+}
+
+} // namespace
+
+TEST_CASE("the CPU reference morphs, then skins, each vertex as glTF defines", "[reference][skin][morph]") {
+    const auto [posed, worked] = posedAndWorkedQuads();
     ReferenceSettings reference;
     reference.width = reference.height = 24;
     reference.samplesPerPixel = 4;
-    View view = orthographic();
-    view.projection = glm::orthoRH_ZO(-1.6f, 1.6f, -1.6f, 1.6f, 0.1f, 10.0f);
+    const View view = wideOrthographic();
     const ImageRGBA32F a = renderReference(posed, view, reference);
     const ImageRGBA32F b = renderReference(worked, view, reference);
     REQUIRE(a.pixels.size() == b.pixels.size());
     // The same triangles up to float rounding of the positions: identical pixels except where a sample lands
     // within rounding of an edge. The posed quad's normals are skinned too; a translation-only skin keeps
-    // them.
+    // them (and the morph has no normal displacements).
     auto rgb = [](const std::array<float, 4>& p) { return glm::vec3(p[0], p[1], p[2]); };
     size_t differing = 0, covered = 0;
     for (size_t i = 0; i < a.pixels.size(); ++i) {
@@ -321,4 +335,21 @@ TEST_CASE("the CPU reference morphs, then skins, each vertex as glTF defines", "
     INFO(differing << " of " << a.pixels.size() << " pixels differ; the quad covers " << covered);
     CHECK(covered > a.pixels.size() / 4);
     CHECK(differing <= 2);
+}
+
+TEST_CASE("the GPU renderer morphs, then skins, each vertex as glTF defines, on both backends",
+          "[renderer-gpu][skin][morph]") {
+    // The same pair of quads as above, through the whole renderer: deformed on the GPU, or placed where the
+    // test worked the vertices out.
+    const auto [posed, worked] = posedAndWorkedQuads();
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        const test::RenderedScene a = test::renderScene(backend, posed, wideOrthographic(), {}, 48, 48);
+        const test::RenderedScene b = test::renderScene(backend, worked, wideOrthographic(), {}, 48, 48);
+        CHECK(a.stats.validationErrors + a.stats.validationWarnings == 0);
+        const double db = test::psnr(a.output, b.output);
+        std::printf("%s: the quad skinned and morphed on the GPU against its worked-out positions: %.1f dB\n",
+                    toString(backend), db);
+        CHECK(db >= 45.0);
+    }
 }
