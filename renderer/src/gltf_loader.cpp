@@ -8,6 +8,7 @@
 #include "facet/renderer/gltf_loader.hpp"
 #include "file_bytes.hpp"
 #include "gltf_prechecks.hpp"
+#include "tangent_generation.hpp"
 
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
@@ -86,6 +87,7 @@ private:
     void readSkinning(int joints, int weights, int set, const std::string& where, size_t count,
                       std::vector<glm::uvec4>& jointsOut, std::vector<glm::vec4>& weightsOut) const;
     void normaliseWeights(Primitive& p, const std::string& where) const;
+    void generateMissingTangents(Primitive& p, const std::string& where) const;
     std::vector<VariantMaterial> variantMaterials(const tinygltf::Primitive& p,
                                                   const std::string& where) const;
     std::vector<std::string> variantNames() const;
@@ -415,6 +417,7 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, const std::string
     out.material = out.baseMaterial = p.material;
     if (p.material >= 0) at(m_.materials, p.material, "material");
     out.variantMaterials = variantMaterials(p, where);
+    generateMissingTangents(out, where);
     for (const glm::vec3& v : out.positions) out.bounds.add(v);
     return out;
 }
@@ -786,6 +789,26 @@ std::vector<std::string> Loader::variantNames() const {
         names.push_back(v.Get("name").Get<std::string>());
     }
     return names;
+}
+
+// Only for primitives some of whose materials (the base one or a variant's) have a normal map: MikkTSpace's
+// frames from the map's texture coordinates, as the specification asks.
+void Loader::generateMissingTangents(Primitive& p, const std::string& where) const {
+    if (!p.tangents.empty()) return;
+    std::vector<int> materials{p.baseMaterial};
+    for (const VariantMaterial& v : p.variantMaterials) materials.push_back(v.material);
+    for (const int m : materials) {
+        if (m < 0) continue;
+        const tinygltf::NormalTextureInfo& normal = at(m_.materials, m, "material").normalTexture;
+        if (normal.index < 0) continue;
+        const auto texCoord = uint32_t(normal.texCoord);
+        if (texCoord > 1 || !detail::generateTangents(p, texCoord).generated)
+            warnings_.push_back(
+                file_ + ": " + where + " has a normal map but no TANGENT, and TEXCOORD_" +
+                std::to_string(normal.texCoord) +
+                " gives no usable frame; the shader derives one from screen-space derivatives");
+        return;
+    }
 }
 
 std::vector<VariantMaterial> Loader::variantMaterials(const tinygltf::Primitive& p,
