@@ -1,4 +1,4 @@
-// The material block every scene shader reads; mirrored by renderer/src/scene_renderer.cpp.
+// The material block every scene shader reads; mirrored by MaterialData in renderer/src/gpu_layouts.hpp.
 #pragma once
 
 layout(set = 1, binding = 0) uniform MaterialParams {
@@ -7,6 +7,7 @@ layout(set = 1, binding = 0) uniform MaterialParams {
     vec4 factors;            // metallic, roughness, normal scale, occlusion strength
     vec4 alpha;              // x: cutoff
     ivec4 texCoordSets;      // per map: base colour, metallic-roughness, normal, occlusion
-    ivec4 texCoordSets2;     // x: emissive
-    mat4 uvTransforms[5];    // KHR_texture_transform per map (upper 3x3), same order
+    ivec4 texCoordSets2;     // emissive, specular, specular colour
+    vec4 dielectric;         // rgb: F0 from the ior times the specular colour factor (unclamped), a: specular factor
+    mat4 uvTransforms[7];    // KHR_texture_transform per map (upper 3x3), same order
 } material;

@@ -9,13 +9,18 @@
 #feature HAS_UV1
 #feature ALPHA_MASK
 #feature SPECULAR_AA
+// KHR_materials_ior and KHR_materials_specular: the dielectric lobe's F0 and strength from the material.
+#feature CUSTOM_DIELECTRIC
+#feature HAS_SPECULAR_MAP
+#feature HAS_SPECULAR_COLOR_MAP
 
 // [[dont_unroll]] on the light loop: see there.
 #extension GL_EXT_control_flow_attributes : require
 #include "pbr_brdf.glsl"
 
 #if defined(HAS_BASE_COLOR_MAP) || defined(HAS_METALLIC_ROUGHNESS_MAP) || defined(HAS_NORMAL_MAP) || \
-    defined(HAS_OCCLUSION_MAP) || defined(HAS_EMISSIVE_MAP)
+    defined(HAS_OCCLUSION_MAP) || defined(HAS_EMISSIVE_MAP) || defined(HAS_SPECULAR_MAP) ||                 \
+    defined(HAS_SPECULAR_COLOR_MAP)
 #define HAS_TEXTURES 1
 #endif
 
@@ -85,6 +90,12 @@ layout(set = 1, binding = 4) uniform sampler2D occlusionMap;
 #endif
 #ifdef HAS_EMISSIVE_MAP
 layout(set = 1, binding = 5) uniform sampler2D emissiveMap;
+#endif
+#ifdef HAS_SPECULAR_MAP
+layout(set = 1, binding = 6) uniform sampler2D specularMap;
+#endif
+#ifdef HAS_SPECULAR_COLOR_MAP
+layout(set = 1, binding = 7) uniform sampler2D specularColorMap;
 #endif
 
 layout(location = 0) in vec3 vWorldPosition;
@@ -159,6 +170,18 @@ void main() {
     float r = clamp(roughness, float(kMinRoughness), 1.0);
     roughness = sqrt(sqrt(clamp(r * r * r * r + min(2.0 * variance, 0.18), 0.0, 1.0)));
 #endif
+    Surface surface = coreSurface(baseColor.rgb, metallic, roughness);
+#ifdef CUSTOM_DIELECTRIC
+    vec3 specularColor = material.dielectric.rgb;
+#ifdef HAS_SPECULAR_COLOR_MAP
+    specularColor *= texture(specularColorMap, uvFor(6, material.texCoordSets2.z)).rgb;
+#endif
+    surface.dielectricF0 = min(specularColor, vec3(1.0));
+    surface.specularWeight = material.dielectric.a;
+#ifdef HAS_SPECULAR_MAP
+    surface.specularWeight *= texture(specularMap, uvFor(5, material.texCoordSets2.y)).a;
+#endif
+#endif
     vec3 color = vec3(0.0);
     // A fixed trip count, but not unrolled: unrolled, every light's fields become constant-offset uniform reads,
     // which lavapipe specialises the shader on (a JIT compile per draw, 15x slower on the default scene).
@@ -191,7 +214,7 @@ void main() {
 #ifdef SHADOWS
         if (light.cone.z >= 0.0 && dot(N, L) > 0.0) radiance *= shadowVisibility(light, vWorldPosition, surfaceNormal);
 #endif
-        color += brdfTimesCosine(N, V, L, baseColor.rgb, metallic, roughness) * radiance;
+        color += brdfTimesCosine(N, V, L, surface) * radiance;
     }
 
     float occlusion = 1.0;
@@ -202,9 +225,9 @@ void main() {
     color += lighting.ambient.rgb * baseColor.rgb * occlusion;
 #ifdef IMAGE_BASED_LIGHTING
 #ifdef IBL_BRUTE_FORCE
-    color += environmentLightBruteForce(N, V, baseColor.rgb, metallic, roughness, occlusion);
+    color += environmentLightBruteForce(N, V, surface, occlusion);
 #else
-    color += environmentLight(N, V, baseColor.rgb, metallic, roughness, occlusion);
+    color += environmentLight(N, V, surface, occlusion);
 #endif
 #endif
     vec3 emissive = material.emissive.rgb;

@@ -65,12 +65,26 @@ real3 fresnelSchlick(real3 f0, real VdotH) {
 #endif
 }
 
-// Outgoing radiance per unit incoming radiance times N.L for one light direction. Fresnel weighs the specular
-// lobe and, as (1 - F), the diffuse one: once each. The terms are products of saturated factors, formed in
-// fp32 so that a half-precision D * V cannot overflow.
-vec3 brdfTimesCosine(vec3 n, vec3 v, vec3 l, vec3 baseColorIn, float metallicIn, float perceptualRoughness) {
-    real3 N = real3(n), V = real3(v), L = real3(l), baseColor = real3(baseColorIn);
-    real metallic = real(metallicIn);
+// What the BRDF needs of a shaded point.
+struct Surface {
+    vec3 baseColor;
+    float metallic;
+    float roughness;    // perceptual
+    vec3 dielectricF0;  // the dielectric lobe's F0: 0.04 (ior 1.5) unless KHR_materials_ior or _specular say
+    float specularWeight; // KHR_materials_specular's strength of the dielectric lobe: 1 unless it says
+};
+
+Surface coreSurface(vec3 baseColor, float metallic, float roughness) {
+    return Surface(baseColor, metallic, roughness, vec3(0.04), 1.0);
+}
+
+// Outgoing radiance per unit incoming radiance times N.L for one light direction, glTF's mix of a dielectric
+// and a metal lobe by metallic. The dielectric's Fresnel (from its F0, scaled by its specular weight) weighs
+// its specular lobe and, as (1 - F), its diffuse one: once each; the metal's Fresnel starts from the base
+// colour. The terms are products of saturated factors, formed in fp32 so that a half-precision D * V cannot
+// overflow.
+vec3 brdfTimesCosine(vec3 n, vec3 v, vec3 l, Surface s) {
+    real3 N = real3(n), V = real3(v), L = real3(l), baseColor = real3(s.baseColor);
     real NdotL = dot(N, L);
     if (NdotL <= real(0.0)) return vec3(0.0);
     real NdotV = max(dot(N, V), kMinNdotV);
@@ -79,13 +93,11 @@ vec3 brdfTimesCosine(vec3 n, vec3 v, vec3 l, vec3 baseColorIn, float metallicIn,
     // L = -V has no half vector; N stands in, and N.L <= 0 already returned for a front-facing V.
     real3 H = halfLength > kMinHalfLength ? halfway / halfLength : N;
     real VdotH = clamp(dot(V, H), real(0.0), real(1.0));
-    real roughness = clamp(real(perceptualRoughness), kMinRoughness, real(1.0));
+    real roughness = clamp(real(s.roughness), kMinRoughness, real(1.0));
     real alpha = roughness * roughness;
-    real3 f0 = mix(real3(0.04), baseColor, metallic);
-    real3 F = fresnelSchlick(f0, VdotH);
-    real3 diffuseColor = baseColor * (real(1.0) - metallic);
-    vec3 diffuse = vec3((real3(1.0) - F) * diffuseColor * (real(1.0) / kPi));
-    vec3 specular = vec3(F) * float(distributionGgx(N, H, alpha)) *
-                    float(visibilitySmithGgxCorrelated(NdotL, NdotV, alpha));
-    return (diffuse + specular) * float(NdotL);
+    vec3 dielectricFresnel = vec3(fresnelSchlick(real3(s.dielectricF0), VdotH)) * s.specularWeight;
+    vec3 metalFresnel = vec3(fresnelSchlick(baseColor, VdotH));
+    float lobe = float(distributionGgx(N, H, alpha)) * float(visibilitySmithGgxCorrelated(NdotL, NdotV, alpha));
+    vec3 dielectric = (vec3(1.0) - dielectricFresnel) * s.baseColor * (1.0 / float(kPi)) + dielectricFresnel * lobe;
+    return mix(dielectric, metalFresnel * lobe, s.metallic) * float(NdotL);
 }

@@ -60,21 +60,23 @@ float lagardeSpecularOcclusion(float NdotV, float r, float ao) {
     return clamp(pow(NdotV + ao, exp2(-16.0 * r - 1.0)) - 1.0 + ao, 0.0, 1.0);
 }
 
-// Light from the environment leaving toward V, for the glTF metallic-roughness BRDF as pbr_brdf.glsl writes it
-// (f0 = mix(0.04, base colour, metallic), the diffuse colour base colour (1 - metallic) under 1 - F): the specular
-// radiance weighed by the lobe's Fresnel albedo, the diffuse radiance by what the lobe leaves. Ambient occlusion
-// darkens the diffuse part; the specular part gets Lagarde's specular occlusion derived from it.
-vec3 environmentLight(vec3 N, vec3 V, vec3 baseColor, float metallic, float roughness, float occlusion) {
+// Light from the environment leaving toward V, for the BRDF as pbr_brdf.glsl writes it (glTF's mix of a
+// dielectric and a metal lobe): each lobe's specular radiance weighed by its Fresnel albedo, the dielectric's
+// diffuse radiance by what its specular lobe leaves. Ambient occlusion darkens the diffuse part; the specular
+// part gets Lagarde's specular occlusion derived from it.
+vec3 environmentLight(vec3 N, vec3 V, Surface s, float occlusion) {
     float NdotV = clamp(dot(N, V), 1e-4, 1.0);
-    float r = clamp(roughness, float(kMinRoughness), 1.0);
+    float r = clamp(s.roughness, float(kMinRoughness), 1.0);
     vec2 f_ab = textureLod(brdfLut, vec2(NdotV, r), 0.0).rg;
     vec3 R = reflect(-V, N);
     vec3 specular = textureLod(specularEnvironment, environmentDirection(R), r * lighting.environment.y).rgb;
     vec3 diffuse = textureLod(diffuseEnvironment, environmentDirection(N), 0.0).rgb;
     float specularOcclusion = lagardeSpecularOcclusion(NdotV, r, occlusion);
-    vec3 F = environmentFresnel(mix(vec3(0.04), baseColor, metallic), NdotV, r, f_ab);
-    vec3 light = diffuse * baseColor * (1.0 - metallic) * occlusion * (1.0 - F) + specular * specularOcclusion * F;
-    return light * lighting.environment.x;
+    vec3 dielectricFresnel = s.specularWeight * environmentFresnel(s.dielectricF0, NdotV, r, f_ab);
+    vec3 metalFresnel = environmentFresnel(s.baseColor, NdotV, r, f_ab);
+    vec3 dielectric = diffuse * s.baseColor * occlusion * (1.0 - dielectricFresnel) +
+                      specular * specularOcclusion * dielectricFresnel;
+    return mix(dielectric, specular * specularOcclusion * metalFresnel, s.metallic) * lighting.environment.x;
 }
 
 #ifdef IBL_BRUTE_FORCE
@@ -148,8 +150,7 @@ struct BruteForceSums {
 
 // Adds the environment's light from direction L, drawn by one of the three strategies, weighed by the balance
 // heuristic: the BRDF times the radiance over the sum of the three densities of L.
-void addEnvironmentSample(inout BruteForceSums sums, vec3 L, vec3 N, vec3 V, float NdotV, float alpha, vec3 f0,
-                          vec3 diffuseColor) {
+void addEnvironmentSample(inout BruteForceSums sums, vec3 L, vec3 N, vec3 V, float NdotV, float alpha, Surface s) {
     float NdotL = dot(N, L);
     // At a rim, a GGX sample can leave L = -V, which has no half vector (and no BRDF).
     vec3 halfway = L + V;
@@ -160,10 +161,11 @@ void addEnvironmentSample(inout BruteForceSums sums, vec3 L, vec3 N, vec3 V, flo
     float D = float(distributionGgx(real3(N), real3(H), real(alpha)));
     float pdfSum = D * NdotH / (4.0 * VdotH) + NdotL / kPi + environmentPdf(L);
     vec3 radiance = textureLod(environmentCube, environmentDirection(L), 0.0).rgb * (NdotL / pdfSum);
-    vec3 F = vec3(fresnelSchlick(real3(f0), real(VdotH)));
+    vec3 dielectricFresnel = vec3(fresnelSchlick(real3(s.dielectricF0), real(VdotH))) * s.specularWeight;
+    vec3 F = mix(dielectricFresnel, vec3(fresnelSchlick(real3(s.baseColor), real(VdotH))), s.metallic);
     float visibility = float(visibilitySmithGgxCorrelated(real(NdotL), real(NdotV), real(alpha)));
     sums.specular += radiance * F * (D * visibility);
-    sums.diffuse += radiance * (1.0 - F) * diffuseColor / kPi;
+    sums.diffuse += radiance * (1.0 - dielectricFresnel) * s.baseColor * (1.0 - s.metallic) / kPi;
     sums.cosineRadiance += radiance / kPi;
 }
 
@@ -173,31 +175,31 @@ void addEnvironmentSample(inout BruteForceSums sums, vec3 L, vec3 N, vec3 V, flo
 // the split sum's share of it times the cosine-weighted radiance the same samples estimate. What is left
 // between this and the CPU reference is sampling noise and the cube's resolution; between this and
 // environmentLight, the split sum itself.
-vec3 environmentLightBruteForce(vec3 N, vec3 V, vec3 baseColor, float metallic, float roughness, float occlusion) {
+vec3 environmentLightBruteForce(vec3 N, vec3 V, Surface s, float occlusion) {
     // An interpolated normal can face away from V at a silhouette, where no direction the BRDF is defined for
     // exists: V is moved just above the horizon, as the split sum's clamped n.v does.
     const float kMinNdotVBrute = 1e-2;
     if (dot(N, V) < kMinNdotVBrute) V = normalize(V + (kMinNdotVBrute - dot(N, V)) * N);
     float NdotV = clamp(dot(N, V), 1e-4, 1.0);
-    float r = clamp(roughness, float(kMinRoughness), 1.0);
+    float r = clamp(s.roughness, float(kMinRoughness), 1.0);
     float alpha = r * r;
-    vec3 f0 = mix(vec3(0.04), baseColor, metallic);
-    vec3 diffuseColor = baseColor * (1.0 - metallic);
     mat3 frame = frameAround(N);
     uint count = uint(lighting.bruteForce.x);
     vec2 jitter = pixelJitter();
     BruteForceSums sums = BruteForceSums(vec3(0.0), vec3(0.0), vec3(0.0));
     for (uint i = 0u; i < count; ++i) {
         vec2 xi = fract(hammersley(i, count) + jitter);
-        addEnvironmentSample(sums, reflect(-V, frame * sampleGgxHalfVector(xi, alpha)), N, V, NdotV, alpha, f0,
-                             diffuseColor);
-        addEnvironmentSample(sums, frame * sampleCosineDirection(xi.yx), N, V, NdotV, alpha, f0, diffuseColor);
-        addEnvironmentSample(sums, sampleEnvironment(fract(xi + vec2(0.7548777, 0.5698403))), N, V, NdotV, alpha,
-                             f0, diffuseColor);
+        addEnvironmentSample(sums, reflect(-V, frame * sampleGgxHalfVector(xi, alpha)), N, V, NdotV, alpha, s);
+        addEnvironmentSample(sums, frame * sampleCosineDirection(xi.yx), N, V, NdotV, alpha, s);
+        addEnvironmentSample(sums, sampleEnvironment(fract(xi + vec2(0.7548777, 0.5698403))), N, V, NdotV, alpha, s);
     }
     float scale = 1.0 / float(max(count, 1u));
     vec2 f_ab = textureLod(brdfLut, vec2(NdotV, r), 0.0).rg;
-    vec3 multipleScatter = multipleScatteringAlbedo(singleScatteringAlbedo(f0, NdotV, r, f_ab), f0, f_ab);
+    vec3 dielectricScatter =
+        s.specularWeight *
+        multipleScatteringAlbedo(singleScatteringAlbedo(s.dielectricF0, NdotV, r, f_ab), s.dielectricF0, f_ab);
+    vec3 metalScatter = multipleScatteringAlbedo(singleScatteringAlbedo(s.baseColor, NdotV, r, f_ab), s.baseColor, f_ab);
+    vec3 multipleScatter = mix(dielectricScatter, metalScatter, s.metallic);
     float specularOcclusion = lagardeSpecularOcclusion(NdotV, r, occlusion);
     vec3 light = sums.diffuse * scale * occlusion +
                  (sums.specular * scale + multipleScatter * sums.cosineRadiance * scale) * specularOcclusion;

@@ -10,6 +10,7 @@
 #include "gltf_prechecks.hpp"
 #include "tangent_generation.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
 #include <limits>
@@ -23,9 +24,11 @@ namespace {
 constexpr uint32_t kMaxImageExtent = 16384;
 constexpr size_t kMaxElementsWithoutData = size_t(1) << 24;
 const std::set<std::string> kSupportedExtensions = {
-    "KHR_lights_punctual",   "KHR_materials_emissive_strength", "KHR_materials_unlit",
-    "KHR_texture_transform", "KHR_mesh_quantization",           "EXT_mesh_gpu_instancing",
-    "KHR_materials_variants"};
+    "KHR_lights_punctual",    "KHR_materials_emissive_strength",
+    "KHR_materials_unlit",    "KHR_texture_transform",
+    "KHR_mesh_quantization",  "EXT_mesh_gpu_instancing",
+    "KHR_materials_variants", "KHR_materials_ior",
+    "KHR_materials_specular"};
 
 // The parser quotes the bytes it choked on; a corrupt file must not put invalid UTF-8 or control characters
 // into a message that terminals and logs print. Everything outside printable ASCII becomes \xNN.
@@ -96,6 +99,13 @@ private:
     Skin buildSkin(size_t index) const;
     void checkSkinnedNode(const Scene& scene, size_t node) const;
     Material buildMaterial(const tinygltf::Material& m, size_t index) const;
+    // A textureInfo inside an extension's JSON, which Debian's tinygltf leaves unparsed.
+    TextureRef extensionTextureRef(const tinygltf::Value& info, const std::string& where) const;
+    // A number inside an extension's JSON: `fallback` when absent, an error naming `where` when it is not a
+    // finite number within [low, high].
+    float extensionNumber(const tinygltf::Value& object, const char* name, float fallback, float low,
+                          float high, const std::string& where) const;
+    void readDielectricExtensions(const tinygltf::Material& m, Material& out, const std::string& where) const;
     TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
                           const std::string& where) const;
     void addGpuInstances(Scene& scene, size_t node, const tinygltf::Value& extension) const;
@@ -426,7 +436,10 @@ TextureRef Loader::textureRef(int index, int texCoord, const tinygltf::Extension
                               const std::string& where) const {
     TextureRef ref;
     if (index < 0) return ref;
-    const tinygltf::Texture& t = at(m_.textures, index, "texture");
+    if (size_t(index) >= m_.textures.size())
+        error(where + " uses texture " + std::to_string(index) + ", which does not exist (there are " +
+              std::to_string(m_.textures.size()) + ")");
+    const tinygltf::Texture& t = m_.textures[size_t(index)];
     if (t.source < 0) {
         warnings_.push_back(file_ + ": " + where + " uses texture " + std::to_string(index) +
                             " without an image; ignored");
@@ -494,7 +507,67 @@ Material Loader::buildMaterial(const tinygltf::Material& m, size_t index) const 
     out.occlusionStrength = float(m.occlusionTexture.strength);
     out.emissive =
         textureRef(m.emissiveTexture.index, m.emissiveTexture.texCoord, m.emissiveTexture.extensions, where);
+    readDielectricExtensions(m, out, where);
     return out;
+}
+
+float Loader::extensionNumber(const tinygltf::Value& object, const char* name, float fallback, float low,
+                              float high, const std::string& where) const {
+    if (!object.Has(name)) return fallback;
+    const tinygltf::Value& v = object.Get(name);
+    if (!v.IsNumber()) error(where + "." + name + " is not a number");
+    const double x = v.GetNumberAsDouble();
+    if (!std::isfinite(x) || x < low || x > high)
+        error(where + "." + name + " is " + std::to_string(x) + ", outside [" + std::to_string(low) + ", " +
+              (std::isinf(high) ? "infinity" : std::to_string(high)) + "]");
+    return float(x);
+}
+
+TextureRef Loader::extensionTextureRef(const tinygltf::Value& info, const std::string& where) const {
+    if (!info.IsObject()) error(where + " is not a textureInfo object");
+    if (!info.Has("index") || !info.Get("index").IsInt()) error(where + " has no texture index");
+    const int texCoord =
+        info.Has("texCoord") && info.Get("texCoord").IsInt() ? info.Get("texCoord").GetNumberAsInt() : 0;
+    tinygltf::ExtensionMap extensions;
+    if (info.Has("extensions") && info.Get("extensions").IsObject())
+        for (const std::string& key : info.Get("extensions").Keys())
+            extensions[key] = info.Get("extensions").Get(key);
+    return textureRef(info.Get("index").GetNumberAsInt(), texCoord, extensions, where);
+}
+
+// KHR_materials_ior and KHR_materials_specular: the dielectric lobe's F0, colour and strength.
+void Loader::readDielectricExtensions(const tinygltf::Material& m, Material& out,
+                                      const std::string& where) const {
+    constexpr float kInfinity = std::numeric_limits<float>::infinity();
+    if (auto it = m.extensions.find("KHR_materials_ior"); it != m.extensions.end()) {
+        const std::string what = where + " KHR_materials_ior";
+        out.ior = extensionNumber(it->second, "ior", 1.5f, 0.0f, kInfinity, what);
+        // The schema allows 0 (F0 = 1) and indices from 1 up: none between, which would be a medium faster
+        // than light.
+        if (out.ior > 0.0f && out.ior < 1.0f)
+            error(what + ".ior is " + std::to_string(out.ior) + ": it must be 0 or at least 1");
+    }
+    if (auto it = m.extensions.find("KHR_materials_specular"); it != m.extensions.end()) {
+        const std::string what = where + " KHR_materials_specular";
+        const tinygltf::Value& e = it->second;
+        out.specularFactor = extensionNumber(e, "specularFactor", 1.0f, 0.0f, 1.0f, what);
+        if (e.Has("specularColorFactor")) {
+            const tinygltf::Value& c = e.Get("specularColorFactor");
+            if (!c.IsArray() || c.ArrayLen() != 3) error(what + ".specularColorFactor is not three numbers");
+            for (int i = 0; i < 3; ++i) {
+                const tinygltf::Value& x = c.Get(i);
+                if (!x.IsNumber() || !std::isfinite(x.GetNumberAsDouble()) || x.GetNumberAsDouble() < 0)
+                    error(what + ".specularColorFactor[" + std::to_string(i) +
+                          "] is not a finite number >= 0");
+                out.specularColorFactor[i] = float(x.GetNumberAsDouble());
+            }
+        }
+        if (e.Has("specularTexture"))
+            out.specular = extensionTextureRef(e.Get("specularTexture"), what + ".specularTexture");
+        if (e.Has("specularColorTexture"))
+            out.specularColor =
+                extensionTextureRef(e.Get("specularColorTexture"), what + ".specularColorTexture");
+    }
 }
 
 SamplerDesc samplerDesc(const tinygltf::Sampler& s) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "facet/renderer/scene_renderer.hpp"
+#include "material_slots.hpp"
 
 #include <glm/glm.hpp>
 
@@ -49,7 +50,8 @@ struct MaterialData {
     glm::vec4 alpha;
     glm::ivec4 texCoordSets;
     glm::ivec4 texCoordSets2;
-    glm::mat4 uvTransforms[5];
+    glm::vec4 dielectric; // rgb: F0 before the colour map (Material::dielectricF0Factor), a: specular factor
+    glm::mat4 uvTransforms[TextureSlotCount];
 };
 // One per mesh instance, in the Objects storage block.
 struct ObjectData {

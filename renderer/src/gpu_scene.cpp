@@ -41,6 +41,7 @@ MaterialData materialData(const Material& m) {
     data.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, 0.0f);
     data.factors = {m.metallicFactor, m.roughnessFactor, m.normalScale, m.occlusionStrength};
     data.alpha = {m.alphaCutoff, 0, 0, 0};
+    data.dielectric = glm::vec4(m.dielectricF0Factor(), m.specularFactor);
     for (uint32_t slot = 0; slot < TextureSlotCount; ++slot) {
         const TextureRef& ref = m.*kTextureSlots[slot].ref;
         data.uvTransforms[slot] = glm::mat4(ref.transform.matrix());
@@ -48,7 +49,7 @@ MaterialData materialData(const Material& m) {
         if (slot < 4)
             data.texCoordSets[int(slot)] = set;
         else
-            data.texCoordSets2.x = set;
+            data.texCoordSets2[int(slot) - 4] = set;
     }
     return data;
 }

@@ -16,7 +16,7 @@ struct GpuPrimitive {
     std::array<Buffer, StreamCount> streams; // invalid where the primitive lacks the stream
     Buffer indices;                          // uint32
     uint32_t indexCount = 0;
-    Bounds bounds;     // local
+    Bounds bounds; // local
     bool has(Stream s) const { return streams[s].valid(); }
 };
 

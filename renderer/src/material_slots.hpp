@@ -36,6 +36,8 @@ enum TextureSlot : uint32_t {
     NormalMap,
     OcclusionMap,
     EmissiveMap,
+    SpecularMap,      // KHR_materials_specular: strength in alpha
+    SpecularColorMap, // KHR_materials_specular: F0's colour
     TextureSlotCount
 };
 
@@ -49,6 +51,8 @@ inline constexpr std::array<TextureSlotInfo, TextureSlotCount> kTextureSlots{
      {"metallicRoughnessMap", false, &Material::metallicRoughness},
      {"normalMap", false, &Material::normal},
      {"occlusionMap", false, &Material::occlusion},
-     {"emissiveMap", true, &Material::emissive}}};
+     {"emissiveMap", true, &Material::emissive},
+     {"specularMap", false, &Material::specular},
+     {"specularColorMap", true, &Material::specularColor}}};
 
 } // namespace facet::renderer::detail

@@ -9,7 +9,8 @@ namespace facet::renderer {
 namespace {
 
 bool usesSet1(const Material& m) {
-    for (const TextureRef* t : {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive})
+    for (const TextureRef* t : {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive,
+                                &m.specular, &m.specularColor})
         if (t->present() && t->texCoord == 1) return true;
     return false;
 }
@@ -24,6 +25,12 @@ std::vector<ShaderDefine> pbrFeatures(const Material& m, const PrimitiveTraits& 
     }
     if (m.occlusion.present()) d.push_back({"HAS_OCCLUSION_MAP"});
     if (m.emissive.present()) d.push_back({"HAS_EMISSIVE_MAP"});
+    // KHR_materials_ior and KHR_materials_specular: a dielectric lobe of its own only where they change it.
+    if (m.customDielectric()) {
+        d.push_back({"CUSTOM_DIELECTRIC"});
+        if (m.specular.present()) d.push_back({"HAS_SPECULAR_MAP"});
+        if (m.specularColor.present()) d.push_back({"HAS_SPECULAR_COLOR_MAP"});
+    }
     if (p.vertexColors) d.push_back({"HAS_VERTEX_COLOR"});
     if (usesSet1(m) && p.uv1) d.push_back({"HAS_UV1"});
     if (m.alphaMode == AlphaMode::Mask) d.push_back({"ALPHA_MASK"});

@@ -3,13 +3,18 @@
 namespace facet::renderer::reference {
 
 Albedo directionalAlbedo(double NdotV, double perceptualRoughness, const glm::dvec3& baseColor,
-                         double metallic, int samplesPerAxis) {
+                         double metallic, int samplesPerAxis, const glm::dvec3& dielectricF0,
+                         double specularWeight) {
     const double pi = BrdfConstants<double>::pi;
     const double roughness = std::clamp(perceptualRoughness, BrdfConstants<double>::minRoughness, 1.0);
     const double alpha = roughness * roughness;
     const glm::dvec3 n(0, 0, 1), v(std::sqrt(std::max(0.0, 1 - NdotV * NdotV)), 0, NdotV);
-    const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), baseColor, metallic);
     const glm::dvec3 diffuseColor = baseColor * (1 - metallic);
+    // The specular lobe's Fresnel, glTF's mix of the dielectric's and the metal's.
+    auto fresnel = [&](double VdotH) {
+        return glm::mix(fresnelSchlick(dielectricF0, VdotH) * specularWeight,
+                        fresnelSchlick(baseColor, VdotH), metallic);
+    };
     Albedo a;
     const double count = double(samplesPerAxis) * samplesPerAxis;
     for (int i = 0; i < samplesPerAxis; ++i)
@@ -23,7 +28,7 @@ Albedo directionalAlbedo(double NdotV, double perceptualRoughness, const glm::dv
             const double VdotH = glm::dot(v, h);
             const glm::dvec3 l = 2 * VdotH * h - v;
             if (l.z > 0 && VdotH > 0) {
-                const glm::dvec3 F = fresnelSchlick(f0, VdotH);
+                const glm::dvec3 F = fresnel(VdotH);
                 const double weight = 4 *
                                       visibilitySmithGgxCorrelated(
                                           l.z, std::max(NdotV, BrdfConstants<double>::minNdotV), alpha) *
@@ -36,7 +41,8 @@ Albedo directionalAlbedo(double NdotV, double perceptualRoughness, const glm::dv
             const glm::dvec3 sum = ld + v;
             const double length = glm::length(sum);
             const glm::dvec3 hd = length > 1e-12 ? sum / length : n;
-            const glm::dvec3 F = fresnelSchlick(f0, std::clamp(glm::dot(v, hd), 0.0, 1.0));
+            const glm::dvec3 F =
+                fresnelSchlick(dielectricF0, std::clamp(glm::dot(v, hd), 0.0, 1.0)) * specularWeight;
             a.diffuse += (1 - F.x) * diffuseColor.x / count;
         }
     return a;

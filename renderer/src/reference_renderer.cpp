@@ -304,16 +304,22 @@ private:
     struct Surface {
         dvec3 point, N, V, base;
         double metallic, roughness;
+        dvec3 dielectricF0; // KHR_materials_ior and _specular's F0 (0.04 without them)
+        double specularWeight;
     };
 
     // The BRDF times n.l the environment lights through: glTF's single scattering plus the
-    // multiple-scattering lobe of its specular lobe (f0 = mix(0.04, base colour, metallic), as the BRDF's
-    // own).
+    // multiple-scattering lobe of each specular lobe (the dielectric's from its F0, scaled by its weight, the
+    // metal's from the base colour), mixed by metallic as the lobes are.
     dvec3 environmentBrdf(const Surface& s, const dvec3& L) const {
-        const dvec3 f0 = glm::mix(dvec3(0.04), s.base, s.metallic);
-        return reference::brdfTimesCosine(s.N, s.V, L, s.base, s.metallic, s.roughness) +
-               reference::multipleScatteringTimesCosine(glm::dot(s.N, L), glm::dot(s.N, s.V), f0,
-                                                        s.roughness);
+        const double NdotL = glm::dot(s.N, L), NdotV = glm::dot(s.N, s.V);
+        const dvec3 scattered =
+            glm::mix(s.specularWeight *
+                         reference::multipleScatteringTimesCosine(NdotL, NdotV, s.dielectricF0, s.roughness),
+                     reference::multipleScatteringTimesCosine(NdotL, NdotV, s.base, s.roughness), s.metallic);
+        return reference::brdfTimesCosine(s.N, s.V, L, s.base, s.metallic, s.roughness, s.dielectricF0,
+                                          s.specularWeight) +
+               scattered;
     }
 
     double specularShare(const Surface& s) const { return 0.5 + 0.5 * s.metallic; }
@@ -454,6 +460,15 @@ private:
             metallic *= mr.b;
         }
         metallic = std::clamp(metallic, 0.0, 1.0);
+        // KHR_materials_ior and KHR_materials_specular, from their specifications: F0 from the index of
+        // refraction times the specular colour (factor and sRGB map), clamped to 1; the strength from the
+        // factor times the specular map's alpha.
+        const double r = (double(m.ior) - 1.0) / (double(m.ior) + 1.0);
+        dvec3 specularColor = r * r * dvec3(m.specularColorFactor);
+        if (m.specularColor.present()) specularColor *= dvec3(sample(m.specularColor, true));
+        const dvec3 dielectricF0 = glm::min(specularColor, dvec3(1.0));
+        double specularWeight = m.specularFactor;
+        if (m.specular.present()) specularWeight *= sample(m.specular, false).a;
         const dvec3 V = glm::normalize(camera_ - point);
         dvec3 N = lerp(&Vertex::normal);
         N = glm::dot(N, N) > 1e-40 ? glm::normalize(N) : V;
@@ -520,7 +535,8 @@ private:
             }
             if (attenuation <= 0 || glm::dot(N, L) <= 0) continue;
             if (settings_.shadows && !litBy(point, L, distance)) continue;
-            color += reference::brdfTimesCosine(N, V, L, dvec3(base), metallic, roughness) *
+            color += reference::brdfTimesCosine(N, V, L, dvec3(base), metallic, roughness, dielectricF0,
+                                                specularWeight) *
                      dvec3(l.radiantColor) * attenuation;
         }
         double occlusion = 1.0;
@@ -528,7 +544,10 @@ private:
             occlusion = 1.0 + m.occlusionStrength * (sample(m.occlusion, false).r - 1.0);
         color += settings_.ambient * dvec3(base) * occlusion;
         if (environment_)
-            color += environmentLight({point, N, V, dvec3(base), metallic, roughness}, random) * occlusion;
+            color +=
+                environmentLight(
+                    {point, N, V, dvec3(base), metallic, roughness, dielectricF0, specularWeight}, random) *
+                occlusion;
         dvec3 emissive = dvec3(m.emissiveFactor) * double(m.emissiveStrength);
         if (m.emissive.present()) emissive *= dvec3(sample(m.emissive, true));
         return glm::min(color + emissive, dvec3(kMaxRadiance));

@@ -31,6 +31,16 @@ void selectMaterialVariant(Scene& scene, const std::string& name) {
     scene.touch();
 }
 
+bool Material::customDielectric() const {
+    return ior != 1.5f || specularFactor != 1.0f || specularColorFactor != glm::vec3(1.0f) ||
+           specular.present() || specularColor.present();
+}
+
+glm::vec3 Material::dielectricF0Factor() const {
+    const float r = (ior - 1.0f) / (ior + 1.0f);
+    return r * r * specularColorFactor;
+}
+
 Bounds morphedBounds(const Primitive& p, const std::vector<float>& weights) {
     Bounds out = p.bounds;
     if (out.empty()) return out;

@@ -37,6 +37,8 @@ const char* kEntryFiles[] = {
     "Cameras/glTF/Cameras.gltf",
     "Cameras/glTF-Embedded/Cameras.gltf",
     "CesiumMilkTruck/CesiumMilkTruck.gltf",
+    "SpecularTest/glTF/SpecularTest.gltf", // KHR_materials_specular
+    "ClearCoatTest/glTF/ClearCoatTest.gltf", // normal maps without TANGENT: MikkTSpace's made at import
 };
 
 std::filesystem::path model(const std::string& entry) {

@@ -114,6 +114,68 @@ TEST_CASE("a lit Lambertian plane facing a head-on sun reflects E c (1 - F) / pi
     }
 }
 
+TEST_CASE(
+    "KHR_materials_ior and _specular set the dielectric lobe's F0 and strength, and metallic mixes lobes",
+    "[renderer-gpu][materials]") {
+    // The plane above under the same sun, with the dielectric lobe changed: ior 2.4 gives F0 = ((2.4 - 1) /
+    // (2.4 + 1))^2, the specular colour scales it per channel (clamped to 1), the specular factor scales the
+    // lobe: F = w Schlick(F0). glTF's material = mix(dielectric, metal, metallic), the metal's Fresnel from
+    // the base colour. With this lobe's larger share the view's slant off the axis at each pixel counts (the
+    // orthographic camera's V is toward its position): D = 1 / pi at roughness 1, V = 0.5 / (1 + N.V).
+    const float pi = 3.14159265f;
+    struct Case {
+        float metallic, ior, specular;
+        glm::vec3 specularColor;
+    };
+    for (const Case& k :
+         {Case{0.0f, 2.4f, 0.5f, {1.0f, 0.5f, 8.0f}}, Case{0.5f, 2.4f, 0.5f, {1.0f, 0.5f, 8.0f}},
+          Case{0.5f, 1.5f, 1.0f, {1.0f, 1.0f, 1.0f}}}) {
+        Material m;
+        m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
+        m.metallicFactor = k.metallic;
+        m.roughnessFactor = 1.0f;
+        m.ior = k.ior;
+        m.specularFactor = k.specular;
+        m.specularColorFactor = k.specularColor;
+        Scene scene = quadScene(m);
+        Light sun;
+        scene.lights.push_back(sun);
+        Node light;
+        light.light = 0;
+        scene.nodes.push_back(light);
+        scene.roots.push_back(1);
+        scene.touch();
+        RenderSettings settings;
+        settings.toneMapper = ToneMapper::None;
+        settings.ambient = glm::vec3(0.0f);
+        settings.msaa = 1;
+        const float r = (k.ior - 1) / (k.ior + 1);
+        auto expected = [&](uint32_t x, uint32_t y) {
+            const glm::vec3 position(-1.0f + (float(x) + 0.5f) / 8.0f, 1.0f - (float(y) + 0.5f) / 8.0f, 0.0f);
+            const glm::vec3 V = glm::normalize(glm::vec3(0, 0, 2) - position), L(0, 0, 1);
+            const float VdotH = glm::dot(V, glm::normalize(V + L)), lobe = 0.5f / (1.0f + V.z) / pi;
+            const float schlick = std::pow(1.0f - VdotH, 5.0f);
+            Pixel p;
+            for (int c = 0; c < 3; ++c) {
+                const float base = m.baseColorFactor[c], f0 = std::min(r * r * k.specularColor[c], 1.0f);
+                const float F = k.specular * (f0 + (1 - f0) * schlick), metalF = base + (1 - base) * schlick;
+                const float dielectric = (1 - F) * base / pi + F * lobe, metal = metalF * lobe;
+                p[c] = srgb((1 - k.metallic) * dielectric + k.metallic * metal);
+            }
+            p[3] = 1.0f;
+            return p;
+        };
+        INFO("metallic " << k.metallic << ", ior " << k.ior << ", F0 " << r * r);
+        for (Backend b : {Backend::OpenGL, Backend::Vulkan}) {
+            INFO(toString(b));
+            DeviceStats stats;
+            const TextureData image = render(b, scene, settings, stats);
+            test::requireImage(image, expected, 1.0f / 255 + 1e-4f);
+            CHECK(stats.validationErrors + stats.validationWarnings == 0);
+        }
+    }
+}
+
 TEST_CASE("the GPU renderer agrees with the CPU reference on the default scene",
           "[renderer-gpu][reference]") {
     const Scene scene = makeDefaultScene();

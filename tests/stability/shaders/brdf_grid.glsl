@@ -23,5 +23,5 @@ void main() {
     vec3 V = vec3(sqrt(1.0 - NdotV * NdotV), 0.0, NdotV);
     float s = sqrt(1.0 - NdotL * NdotL);
     vec3 L = vec3(s * cos(azimuth), s * sin(azimuth), NdotL);
-    outColor = vec4(brdfTimesCosine(N, V, L, vec3(0.9, 0.5, 0.1), metallic, roughness), 1.0);
+    outColor = vec4(brdfTimesCosine(N, V, L, coreSurface(vec3(0.9, 0.5, 0.1), metallic, roughness)), 1.0);
 }

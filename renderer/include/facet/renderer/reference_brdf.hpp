@@ -42,10 +42,15 @@ glm::vec<3, T> fresnelSchlick(const glm::vec<3, T>& f0, T VdotH) {
     return f0 + (glm::vec<3, T>(T(1)) - f0) * m5;
 }
 
-// f(l, v) (n.l) for unit vectors n, v, l; zero below the horizon.
+// f(l, v) (n.l) for unit vectors n, v, l; zero below the horizon. glTF's material = mix(dielectric, metal,
+// metallic): the dielectric's specular lobe weighed by Schlick's Fresnel from `dielectricF0` (0.04 for
+// ior 1.5; KHR_materials_ior and _specular change it) times `specularWeight`, its diffuse lobe by one minus
+// that; the metal's specular lobe by Schlick's Fresnel from the base colour.
 template <class T>
 glm::vec<3, T> brdfTimesCosine(const glm::vec<3, T>& n, const glm::vec<3, T>& v, const glm::vec<3, T>& l,
-                               const glm::vec<3, T>& baseColor, T metallic, T perceptualRoughness) {
+                               const glm::vec<3, T>& baseColor, T metallic, T perceptualRoughness,
+                               const glm::vec<3, T>& dielectricF0 = glm::vec<3, T>(T(0.04)),
+                               T specularWeight = T(1)) {
     using V3 = glm::vec<3, T>;
     const T NdotL = glm::dot(n, l);
     if (!(NdotL > T(0))) return V3(T(0));
@@ -56,12 +61,12 @@ glm::vec<3, T> brdfTimesCosine(const glm::vec<3, T>& n, const glm::vec<3, T>& v,
     const T VdotH = std::clamp(glm::dot(v, h), T(0), T(1));
     const T roughness = std::clamp(perceptualRoughness, BrdfConstants<T>::minRoughness, T(1));
     const T alpha = roughness * roughness;
-    const V3 f0 = glm::mix(V3(T(0.04)), baseColor, metallic);
-    const V3 F = fresnelSchlick(f0, VdotH);
-    const V3 diffuse = (V3(T(1)) - F) * (baseColor * (T(1) - metallic)) / BrdfConstants<T>::pi;
-    const V3 specular =
-        F * (distributionGgx(n, h, alpha) * visibilitySmithGgxCorrelated(NdotL, NdotV, alpha));
-    return (diffuse + specular) * NdotL;
+    const T lobe = distributionGgx(n, h, alpha) * visibilitySmithGgxCorrelated(NdotL, NdotV, alpha);
+    const V3 dielectricFresnel = fresnelSchlick(dielectricF0, VdotH) * specularWeight;
+    const V3 dielectric =
+        (V3(T(1)) - dielectricFresnel) * baseColor / BrdfConstants<T>::pi + dielectricFresnel * lobe;
+    const V3 metal = fresnelSchlick(baseColor, VdotH) * lobe;
+    return glm::mix(dielectric, metal, metallic) * NdotL;
 }
 
 // Directional albedo: the integral of f (n.l) over the hemisphere for a view at `NdotV`, by stratified
@@ -72,6 +77,7 @@ struct Albedo {
     double total() const { return specular + diffuse; }
 };
 Albedo directionalAlbedo(double NdotV, double perceptualRoughness, const glm::dvec3& baseColor,
-                         double metallic, int samplesPerAxis = 256);
+                         double metallic, int samplesPerAxis = 256,
+                         const glm::dvec3& dielectricF0 = glm::dvec3(0.04), double specularWeight = 1.0);
 
 } // namespace facet::renderer::reference

@@ -57,6 +57,21 @@ struct Material {
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
     TextureRef baseColor, metallicRoughness, normal, occlusion, emissive;
+    // KHR_materials_ior: the dielectric's index of refraction (1.5 gives glTF's F0 of 0.04; 0 is allowed and
+    // makes F0 1).
+    float ior = 1.5f;
+    // KHR_materials_specular: the dielectric lobe's strength (its alpha map, `specular`, scales it) and F0's
+    // colour (its RGB map, `specularColor`, in sRGB, scales it).
+    float specularFactor = 1.0f;
+    glm::vec3 specularColorFactor{1.0f};
+    TextureRef specular, specularColor;
+
+    // Whether the dielectric lobe differs from glTF's core one: an ior other than 1.5 or
+    // KHR_materials_specular with other than its defaults.
+    bool customDielectric() const;
+    // The dielectric F0 before maps: ((ior - 1) / (ior + 1))^2 times the specular colour factor, unclamped
+    // (the shader clamps it to 1 after the colour map).
+    glm::vec3 dielectricF0Factor() const;
 };
 
 // Decoded 8-bit RGBA pixels, rows from the top.

@@ -1,0 +1,98 @@
+// The KHR_materials_* extensions Debian's tinygltf leaves as raw JSON, read by the loader with its own
+// checks, and the shader variants they select.
+#include "facet/renderer/gltf_loader.hpp"
+#include "facet/renderer/material_variant.hpp"
+#include "gltf_test_files.hpp"
+#include "temp_dir.hpp"
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <fstream>
+
+using namespace facet;
+using namespace facet::renderer;
+
+namespace {
+
+// A file of materials only, with one 1x1 texture they may name.
+std::filesystem::path materialsFile(const test::TempDir& dir, const std::string& name,
+                                    const std::string& materials) {
+    test::writePixelPng(dir.path / "pixel.png");
+    const std::filesystem::path file = dir.path / (name + ".gltf");
+    std::ofstream(file) << R"({"asset": {"version": "2.0"}, "materials": [)" << materials
+                        << R"(], "textures": [{"source": 0}], "images": [{"uri": "pixel.png"}],
+                              "scenes": [{"nodes": []}]})";
+    return file;
+}
+
+bool hasDefine(const MaterialVariant& v, const std::string& name) {
+    return std::any_of(v.defines.begin(), v.defines.end(),
+                       [&](const ShaderDefine& d) { return d.name == name; });
+}
+
+} // namespace
+
+TEST_CASE("KHR_materials_ior and KHR_materials_specular are read, maps and transforms included",
+          "[gltf][materials]") {
+    test::TempDir dir("gltf-test");
+    const Scene s = loadGltf(materialsFile(dir, "dielectric", R"(
+        {"extensions": {"KHR_materials_ior": {"ior": 2.4}}},
+        {"extensions": {"KHR_materials_specular": {"specularFactor": 0.25, "specularColorFactor": [2, 1, 0.5],
+            "specularTexture": {"index": 0, "texCoord": 1},
+            "specularColorTexture": {"index": 0, "extensions": {"KHR_texture_transform": {"offset": [0.5, 0]}}}}}},
+        {"extensions": {"KHR_materials_ior": {"ior": 0}}},
+        {"extensions": {"KHR_materials_ior": {}, "KHR_materials_specular": {}}},
+        {})"))
+                        .scene;
+    REQUIRE(s.materials.size() == 5);
+    const Material &diamond = s.materials[0], &tinted = s.materials[1], &mirror = s.materials[2],
+                   &defaults = s.materials[3], &core = s.materials[4];
+    CHECK(diamond.ior == Approx(2.4f));
+    // ((2.4 - 1) / (2.4 + 1))^2
+    CHECK(diamond.dielectricF0Factor().x == Approx(0.16955f).epsilon(1e-4));
+    CHECK(tinted.specularFactor == 0.25f);
+    CHECK(tinted.specularColorFactor == glm::vec3(2, 1, 0.5f));
+    CHECK(tinted.specular.present());
+    CHECK(tinted.specular.texCoord == 1);
+    CHECK(tinted.specularColor.transform.offset == glm::vec2(0.5f, 0));
+    CHECK(mirror.dielectricF0Factor() == glm::vec3(1.0f)); // ior 0: F0 = 1
+    // An extension at its defaults changes nothing, and selects no variant of its own.
+    CHECK(!defaults.customDielectric());
+    CHECK(!core.customDielectric());
+    CHECK(core.dielectricF0Factor().x == Approx(0.04f));
+    const MaterialVariant plain = selectVariant(defaults, {}), custom = selectVariant(tinted, {});
+    CHECK(!hasDefine(plain, "CUSTOM_DIELECTRIC"));
+    CHECK(hasDefine(custom, "CUSTOM_DIELECTRIC"));
+    CHECK(hasDefine(custom, "HAS_SPECULAR_MAP"));
+    CHECK(hasDefine(custom, "HAS_SPECULAR_COLOR_MAP"));
+    CHECK(hasDefine(selectVariant(diamond, {}), "CUSTOM_DIELECTRIC"));
+    CHECK(!hasDefine(selectVariant(diamond, {}), "HAS_SPECULAR_MAP"));
+}
+
+TEST_CASE("out-of-range dielectric parameters are errors naming the material and the field",
+          "[gltf][materials][errors]") {
+    test::TempDir dir("gltf-test");
+    const std::pair<const char*, const char*> cases[] = {
+        {R"({"name": "slow", "extensions": {"KHR_materials_ior": {"ior": 0.5}}})", "KHR_materials_ior.ior"},
+        {R"({"name": "neg", "extensions": {"KHR_materials_ior": {"ior": -1}}})", "KHR_materials_ior.ior"},
+        {R"({"name": "text", "extensions": {"KHR_materials_ior": {"ior": "high"}}})", "is not a number"},
+        {R"({"name": "strong", "extensions": {"KHR_materials_specular": {"specularFactor": 1.5}}})",
+         "specularFactor"},
+        {R"({"name": "dark", "extensions": {"KHR_materials_specular": {"specularColorFactor": [1, -1, 1]}}})",
+         "specularColorFactor[1]"},
+        {R"({"name": "short", "extensions": {"KHR_materials_specular": {"specularColorFactor": [1, 1]}}})",
+         "specularColorFactor is not three numbers"},
+        {R"({"name": "lost", "extensions": {"KHR_materials_specular": {"specularTexture": {"index": 7}}}})",
+         "uses texture 7, which does not exist"},
+        {R"({"name": "unindexed", "extensions": {"KHR_materials_specular": {"specularColorTexture": {"texCoord": 1}}}})",
+         "specularColorTexture has no texture index"},
+    };
+    for (const auto& [material, expected] : cases) {
+        INFO(material);
+        const std::filesystem::path file = materialsFile(dir, "bad", material);
+        const std::string message = test::gltfError(file);
+        CHECK_THAT(message, Catch::Matchers::StartsWith(file.string() + ": "));
+        CHECK_THAT(message, Catch::Matchers::Contains("material 0"));
+        CHECK_THAT(message, Catch::Matchers::Contains(expected));
+    }
+}
