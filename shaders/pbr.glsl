@@ -13,6 +13,11 @@
 #feature CUSTOM_DIELECTRIC
 #feature HAS_SPECULAR_MAP
 #feature HAS_SPECULAR_COLOR_MAP
+// KHR_materials_clearcoat: a coat of ior 1.5 with its own roughness and normal over the material.
+#feature CLEARCOAT
+#feature HAS_CLEARCOAT_MAP
+#feature HAS_CLEARCOAT_ROUGHNESS_MAP
+#feature HAS_CLEARCOAT_NORMAL_MAP
 
 // [[dont_unroll]] on the light loop: see there.
 #extension GL_EXT_control_flow_attributes : require
@@ -20,8 +25,12 @@
 
 #if defined(HAS_BASE_COLOR_MAP) || defined(HAS_METALLIC_ROUGHNESS_MAP) || defined(HAS_NORMAL_MAP) || \
     defined(HAS_OCCLUSION_MAP) || defined(HAS_EMISSIVE_MAP) || defined(HAS_SPECULAR_MAP) ||                 \
-    defined(HAS_SPECULAR_COLOR_MAP)
+    defined(HAS_SPECULAR_COLOR_MAP) || defined(HAS_CLEARCOAT_MAP) || defined(HAS_CLEARCOAT_ROUGHNESS_MAP) ||    \
+    defined(HAS_CLEARCOAT_NORMAL_MAP)
 #define HAS_TEXTURES 1
+#endif
+#if defined(HAS_NORMAL_MAP) || defined(HAS_CLEARCOAT_NORMAL_MAP)
+#define HAS_TANGENT_FRAME 1
 #endif
 
 #include "scene_lighting.glsl"
@@ -97,6 +106,15 @@ layout(set = 1, binding = 6) uniform sampler2D specularMap;
 #ifdef HAS_SPECULAR_COLOR_MAP
 layout(set = 1, binding = 7) uniform sampler2D specularColorMap;
 #endif
+#ifdef HAS_CLEARCOAT_MAP
+layout(set = 1, binding = 8) uniform sampler2D clearcoatMap;
+#endif
+#ifdef HAS_CLEARCOAT_ROUGHNESS_MAP
+layout(set = 1, binding = 9) uniform sampler2D clearcoatRoughnessMap;
+#endif
+#ifdef HAS_CLEARCOAT_NORMAL_MAP
+layout(set = 1, binding = 10) uniform sampler2D clearcoatNormalMap;
+#endif
 
 layout(location = 0) in vec3 vWorldPosition;
 layout(location = 1) in vec3 vNormal;
@@ -137,8 +155,12 @@ void main() {
     vec3 N = safeNormalize(vNormal, V);
     if (!gl_FrontFacing) N = -N;  // double-sided materials light their back faces with the flipped normal
     vec3 surfaceNormal = N;       // before normal mapping: shadow lookups move off the surface along it
+#ifdef HAS_TANGENT_FRAME
 #ifdef HAS_NORMAL_MAP
-    vec2 normalUV = uvFor(2, material.texCoordSets.z);
+    vec2 frameUV = uvFor(2, material.texCoordSets.z);
+#else
+    vec2 frameUV = uvFor(9, material.texCoordSets3.y);
+#endif
 #ifdef HAS_TANGENTS
     vec3 T = safeNormalize(vTangent.xyz - N * dot(N, vTangent.xyz), vec3(0.0));
     vec3 B = cross(N, T) * (vTangent.w < 0.0 ? -1.0 : 1.0);
@@ -150,18 +172,19 @@ void main() {
     // No tangents: a frame from screen-space derivatives of position and UV. Constant UVs have no derivative;
     // a fixed one stands in (the Khronos sample renderer does the same) so the frame stays finite.
     vec3 dp1 = dFdx(vWorldPosition), dp2 = dFdy(vWorldPosition);
-    vec2 duv1 = dFdx(normalUV), duv2 = dFdy(normalUV);
+    vec2 duv1 = dFdx(frameUV), duv2 = dFdy(frameUV);
     if (length(duv1) <= 1e-2) duv1 = vec2(1.0, 0.0);
     if (length(duv2) <= 1e-2) duv2 = vec2(0.0, 1.0);
     vec3 T = safeNormalize((duv2.y * dp1 - duv1.y * dp2) * sign(duv1.x * duv2.y - duv2.x * duv1.y), vec3(0.0));
     T = safeNormalize(T - N * dot(N, T), vec3(0.0));
     vec3 B = cross(N, T);
 #endif
-    vec3 tangentNormal = texture(normalMap, normalUV).xyz * 2.0 - 1.0;
+#endif
+#ifdef HAS_NORMAL_MAP
+    vec3 tangentNormal = texture(normalMap, frameUV).xyz * 2.0 - 1.0;
     tangentNormal.xy *= material.factors.z;
     if (dot(T, T) > 0.0) N = safeNormalize(mat3(T, B, N) * tangentNormal, N);
 #endif
-
 #ifdef SPECULAR_AA
     // Kaplanyan and Tokuyoshi: widen alpha^2 by the screen-space variance of the normal, clamped, so that
     // highlights narrower than a pixel stop sparkling.
@@ -181,6 +204,29 @@ void main() {
 #ifdef HAS_SPECULAR_MAP
     surface.specularWeight *= texture(specularMap, uvFor(5, material.texCoordSets2.y)).a;
 #endif
+#endif
+#ifdef CLEARCOAT
+    float coat = material.clearcoat.x;
+#ifdef HAS_CLEARCOAT_MAP
+    coat *= texture(clearcoatMap, uvFor(7, material.texCoordSets2.w)).r;
+#endif
+    float coatRoughness = material.clearcoat.y;
+#ifdef HAS_CLEARCOAT_ROUGHNESS_MAP
+    coatRoughness *= texture(clearcoatRoughnessMap, uvFor(8, material.texCoordSets3.x)).g;
+#endif
+    // The coat's normal: the geometry's, or its own map's in the same frame; never the base's normal map.
+    vec3 coatNormal = surfaceNormal;
+#ifdef HAS_CLEARCOAT_NORMAL_MAP
+    vec3 coatTangentNormal = texture(clearcoatNormalMap, uvFor(9, material.texCoordSets3.y)).xyz * 2.0 - 1.0;
+    coatTangentNormal.xy *= material.clearcoat.z;
+    if (dot(T, T) > 0.0) coatNormal = safeNormalize(mat3(T, B, surfaceNormal) * coatTangentNormal, surfaceNormal);
+#endif
+    // The coat's lobe: a dielectric of ior 1.5 (F0 0.04) without diffuse; what it reflects the material
+    // below does not receive, scaled by the coat's Fresnel at the view (the Khronos sample renderer's
+    // layering).
+    Surface coatLobe = Surface(vec3(0.0), 0.0, coatRoughness, vec3(0.04), 1.0);
+    float coatAttenuation = 1.0 - coat * float(fresnelSchlick(real3(0.04), real(clamp(dot(coatNormal, V), 0.0, 1.0))).x);
+    vec3 coatColor = vec3(0.0);
 #endif
     vec3 color = vec3(0.0);
     // A fixed trip count, but not unrolled: unrolled, every light's fields become constant-offset uniform reads,
@@ -215,6 +261,9 @@ void main() {
         if (light.cone.z >= 0.0 && dot(N, L) > 0.0) radiance *= shadowVisibility(light, vWorldPosition, surfaceNormal);
 #endif
         color += brdfTimesCosine(N, V, L, surface) * radiance;
+#ifdef CLEARCOAT
+        coatColor += coat * brdfTimesCosine(coatNormal, V, L, coatLobe) * radiance;
+#endif
     }
 
     float occlusion = 1.0;
@@ -223,11 +272,12 @@ void main() {
 #endif
     // Occlusion applies to indirect light only: the environment's and the uniform ambient term.
     color += lighting.ambient.rgb * baseColor.rgb * occlusion;
+    vec3 environment = vec3(0.0);
 #ifdef IMAGE_BASED_LIGHTING
 #ifdef IBL_BRUTE_FORCE
-    color += environmentLightBruteForce(N, V, surface, occlusion);
+    environment = environmentLightBruteForce(N, V, surface, occlusion);
 #else
-    color += environmentLight(N, V, surface, occlusion);
+    environment = environmentLight(N, V, surface, occlusion);
 #endif
 #endif
     vec3 emissive = material.emissive.rgb;
@@ -235,6 +285,18 @@ void main() {
     emissive *= texture(emissiveMap, uvFor(4, material.texCoordSets2.x)).rgb;
 #endif
     color += emissive;
+#ifdef CLEARCOAT
+    // Everything below the coat, emission included, loses what the coat reflects: from a light, the coat's
+    // Fresnel at the view; from the environment, the coat's albedo under it (the same split-sum albedo that
+    // weighs its reflection), so that under uniform light coat and base together return no more than the
+    // base alone would.
+    color = color * coatAttenuation + coatColor;
+#ifdef IMAGE_BASED_LIGHTING
+    float coatAlbedo = coat * environmentAlbedo(vec3(0.04), coatNormal, V, coatRoughness).x;
+    environment = environment * (1.0 - coatAlbedo) + coat * environmentLight(coatNormal, V, coatLobe, occlusion);
+#endif
+#endif
+    color += environment;
 #if defined(SHADOWS) && defined(SHOW_SHADOW_CASCADES)
     // Each cascade of the directional light tinted: red, green, blue, yellow.
     const vec3 kCascadeTints[4] = vec3[4](vec3(1.0, 0.3, 0.3), vec3(0.3, 1.0, 0.3), vec3(0.3, 0.3, 1.0), vec3(1.0, 1.0, 0.3));

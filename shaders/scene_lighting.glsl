@@ -60,6 +60,14 @@ float lagardeSpecularOcclusion(float NdotV, float r, float ao) {
     return clamp(pow(NdotV + ao, exp2(-16.0 * r - 1.0)) - 1.0 + ao, 0.0, 1.0);
 }
 
+// The directional albedo under the environment of a specular lobe of reflectance f0 and perceptual roughness r
+// about N: the Fresnel albedo environmentLight weighs its specular radiance by.
+vec3 environmentAlbedo(vec3 f0, vec3 N, vec3 V, float roughness) {
+    float NdotV = clamp(dot(N, V), 1e-4, 1.0);
+    float r = clamp(roughness, float(kMinRoughness), 1.0);
+    return environmentFresnel(f0, NdotV, r, textureLod(brdfLut, vec2(NdotV, r), 0.0).rg);
+}
+
 // Light from the environment leaving toward V, for the BRDF as pbr_brdf.glsl writes it (glTF's mix of a
 // dielectric and a metal lobe): each lobe's specular radiance weighed by its Fresnel albedo, the dielectric's
 // diffuse radiance by what its specular lobe leaves. Ambient occlusion darkens the diffuse part; the specular

@@ -28,7 +28,7 @@ const std::set<std::string> kSupportedExtensions = {
     "KHR_materials_unlit",    "KHR_texture_transform",
     "KHR_mesh_quantization",  "EXT_mesh_gpu_instancing",
     "KHR_materials_variants", "KHR_materials_ior",
-    "KHR_materials_specular"};
+    "KHR_materials_specular", "KHR_materials_clearcoat"};
 
 // The parser quotes the bytes it choked on; a corrupt file must not put invalid UTF-8 or control characters
 // into a message that terminals and logs print. Everything outside printable ASCII becomes \xNN.
@@ -568,6 +568,24 @@ void Loader::readDielectricExtensions(const tinygltf::Material& m, Material& out
             out.specularColor =
                 extensionTextureRef(e.Get("specularColorTexture"), what + ".specularColorTexture");
     }
+    if (auto it = m.extensions.find("KHR_materials_clearcoat"); it != m.extensions.end()) {
+        const std::string what = where + " KHR_materials_clearcoat";
+        const tinygltf::Value& e = it->second;
+        out.clearcoatFactor = extensionNumber(e, "clearcoatFactor", 0.0f, 0.0f, 1.0f, what);
+        out.clearcoatRoughnessFactor = extensionNumber(e, "clearcoatRoughnessFactor", 0.0f, 0.0f, 1.0f, what);
+        if (e.Has("clearcoatTexture"))
+            out.clearcoat = extensionTextureRef(e.Get("clearcoatTexture"), what + ".clearcoatTexture");
+        if (e.Has("clearcoatRoughnessTexture"))
+            out.clearcoatRoughness =
+                extensionTextureRef(e.Get("clearcoatRoughnessTexture"), what + ".clearcoatRoughnessTexture");
+        if (e.Has("clearcoatNormalTexture")) {
+            const tinygltf::Value& normal = e.Get("clearcoatNormalTexture");
+            out.clearcoatNormal = extensionTextureRef(normal, what + ".clearcoatNormalTexture");
+            out.clearcoatNormalScale =
+                extensionNumber(normal, "scale", 1.0f, -std::numeric_limits<float>::max(),
+                                std::numeric_limits<float>::max(), what + ".clearcoatNormalTexture");
+        }
+    }
 }
 
 SamplerDesc samplerDesc(const tinygltf::Sampler& s) {
@@ -872,13 +890,22 @@ void Loader::generateMissingTangents(Primitive& p, const std::string& where) con
     for (const VariantMaterial& v : p.variantMaterials) materials.push_back(v.material);
     for (const int m : materials) {
         if (m < 0) continue;
-        const tinygltf::NormalTextureInfo& normal = at(m_.materials, m, "material").normalTexture;
-        if (normal.index < 0) continue;
-        const auto texCoord = uint32_t(normal.texCoord);
-        if (texCoord > 1 || !detail::generateTangents(p, texCoord).generated)
+        const tinygltf::Material& material = at(m_.materials, m, "material");
+        int texCoord = material.normalTexture.index >= 0 ? material.normalTexture.texCoord : -1;
+        // The clear coat's normal map needs the same frame (from its own coordinates when it is the only
+        // map).
+        if (auto it = material.extensions.find("KHR_materials_clearcoat");
+            texCoord < 0 && it != material.extensions.end() && it->second.Has("clearcoatNormalTexture")) {
+            const tinygltf::Value& info = it->second.Get("clearcoatNormalTexture");
+            texCoord = info.Has("texCoord") && info.Get("texCoord").IsInt()
+                           ? info.Get("texCoord").GetNumberAsInt()
+                           : 0;
+        }
+        if (texCoord < 0) continue;
+        if (texCoord > 1 || !detail::generateTangents(p, uint32_t(texCoord)).generated)
             warnings_.push_back(
                 file_ + ": " + where + " has a normal map but no TANGENT, and TEXCOORD_" +
-                std::to_string(normal.texCoord) +
+                std::to_string(texCoord) +
                 " gives no usable frame; the shader derives one from screen-space derivatives");
         return;
     }

@@ -50,7 +50,10 @@ struct MaterialData {
     glm::vec4 alpha;
     glm::ivec4 texCoordSets;
     glm::ivec4 texCoordSets2;
-    glm::vec4 dielectric; // rgb: F0 before the colour map (Material::dielectricF0Factor), a: specular factor
+    glm::ivec4 texCoordSets3;
+    glm::vec4 dielectric;
+    glm::vec4 clearcoat; // factor, roughness, normal scale // rgb: F0 before the colour map
+                         // (Material::dielectricF0Factor), a: specular factor
     glm::mat4 uvTransforms[TextureSlotCount];
 };
 // One per mesh instance, in the Objects storage block.

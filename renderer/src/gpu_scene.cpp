@@ -42,14 +42,13 @@ MaterialData materialData(const Material& m) {
     data.factors = {m.metallicFactor, m.roughnessFactor, m.normalScale, m.occlusionStrength};
     data.alpha = {m.alphaCutoff, 0, 0, 0};
     data.dielectric = glm::vec4(m.dielectricF0Factor(), m.specularFactor);
+    data.clearcoat = {m.clearcoatFactor, m.clearcoatRoughnessFactor, m.clearcoatNormalScale, 0.0f};
     for (uint32_t slot = 0; slot < TextureSlotCount; ++slot) {
         const TextureRef& ref = m.*kTextureSlots[slot].ref;
         data.uvTransforms[slot] = glm::mat4(ref.transform.matrix());
         const int set = int(ref.texCoord);
-        if (slot < 4)
-            data.texCoordSets[int(slot)] = set;
-        else
-            data.texCoordSets2[int(slot) - 4] = set;
+        glm::ivec4& sets = slot < 4 ? data.texCoordSets : slot < 8 ? data.texCoordSets2 : data.texCoordSets3;
+        sets[int(slot % 4)] = set;
     }
     return data;
 }

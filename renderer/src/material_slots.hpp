@@ -36,8 +36,11 @@ enum TextureSlot : uint32_t {
     NormalMap,
     OcclusionMap,
     EmissiveMap,
-    SpecularMap,      // KHR_materials_specular: strength in alpha
-    SpecularColorMap, // KHR_materials_specular: F0's colour
+    SpecularMap,           // KHR_materials_specular: strength in alpha
+    SpecularColorMap,      // KHR_materials_specular: F0's colour
+    ClearcoatMap,          // KHR_materials_clearcoat: strength in red
+    ClearcoatRoughnessMap, // KHR_materials_clearcoat: roughness in green
+    ClearcoatNormalMap,    // KHR_materials_clearcoat: the coat's tangent-space normal
     TextureSlotCount
 };
 
@@ -53,6 +56,9 @@ inline constexpr std::array<TextureSlotInfo, TextureSlotCount> kTextureSlots{
      {"occlusionMap", false, &Material::occlusion},
      {"emissiveMap", true, &Material::emissive},
      {"specularMap", false, &Material::specular},
-     {"specularColorMap", true, &Material::specularColor}}};
+     {"specularColorMap", true, &Material::specularColor},
+     {"clearcoatMap", false, &Material::clearcoat},
+     {"clearcoatRoughnessMap", false, &Material::clearcoatRoughness},
+     {"clearcoatNormalMap", false, &Material::clearcoatNormal}}};
 
 } // namespace facet::renderer::detail

@@ -9,8 +9,9 @@ namespace facet::renderer {
 namespace {
 
 bool usesSet1(const Material& m) {
-    for (const TextureRef* t : {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive,
-                                &m.specular, &m.specularColor})
+    for (const TextureRef* t :
+         {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive, &m.specular,
+          &m.specularColor, &m.clearcoat, &m.clearcoatRoughness, &m.clearcoatNormal})
         if (t->present() && t->texCoord == 1) return true;
     return false;
 }
@@ -19,10 +20,11 @@ std::vector<ShaderDefine> pbrFeatures(const Material& m, const PrimitiveTraits& 
     std::vector<ShaderDefine> d;
     if (m.baseColor.present()) d.push_back({"HAS_BASE_COLOR_MAP"});
     if (m.metallicRoughness.present()) d.push_back({"HAS_METALLIC_ROUGHNESS_MAP"});
-    if (m.normal.present()) {
-        d.push_back({"HAS_NORMAL_MAP"});
-        if (p.tangents) d.push_back({"HAS_TANGENTS"}); // a tangent frame only matters under a normal map
-    }
+    const bool coated = m.clearcoatFactor > 0.0f;
+    if (m.normal.present()) d.push_back({"HAS_NORMAL_MAP"});
+    // A tangent frame only matters under a normal map, the base's or the clear coat's.
+    if ((m.normal.present() || (coated && m.clearcoatNormal.present())) && p.tangents)
+        d.push_back({"HAS_TANGENTS"});
     if (m.occlusion.present()) d.push_back({"HAS_OCCLUSION_MAP"});
     if (m.emissive.present()) d.push_back({"HAS_EMISSIVE_MAP"});
     // KHR_materials_ior and KHR_materials_specular: a dielectric lobe of its own only where they change it.
@@ -30,6 +32,13 @@ std::vector<ShaderDefine> pbrFeatures(const Material& m, const PrimitiveTraits& 
         d.push_back({"CUSTOM_DIELECTRIC"});
         if (m.specular.present()) d.push_back({"HAS_SPECULAR_MAP"});
         if (m.specularColor.present()) d.push_back({"HAS_SPECULAR_COLOR_MAP"});
+    }
+    // KHR_materials_clearcoat: a second specular lobe over the material, only where the coat is not zero.
+    if (coated) {
+        d.push_back({"CLEARCOAT"});
+        if (m.clearcoat.present()) d.push_back({"HAS_CLEARCOAT_MAP"});
+        if (m.clearcoatRoughness.present()) d.push_back({"HAS_CLEARCOAT_ROUGHNESS_MAP"});
+        if (m.clearcoatNormal.present()) d.push_back({"HAS_CLEARCOAT_NORMAL_MAP"});
     }
     if (p.vertexColors) d.push_back({"HAS_VERTEX_COLOR"});
     if (usesSet1(m) && p.uv1) d.push_back({"HAS_UV1"});

@@ -17,19 +17,21 @@ size_t findInterval(const double* cdf, size_t count, double value) {
     return size_t(std::clamp<std::ptrdiff_t>(it - cdf - 1, 0, std::ptrdiff_t(count) - 1));
 }
 
-// E(mu, roughness) of a white metal on a grid (mu at cell centres, roughness from 0 to 1 inclusive, so that
-// roughness 1 is a grid point), and E_avg per roughness, integrated once.
+// E(mu, roughness) of a specular lobe of reflectance f0 (1: a white metal) on a grid (mu at cell centres,
+// roughness from 0 to 1 inclusive, so that roughness 1 is a grid point), and E_avg per roughness, integrated
+// once.
 struct AlbedoTable {
     static constexpr int kSize = 32;
     std::array<std::array<double, kSize>, kSize> e{}; // [roughness][mu]
     std::array<double, kSize> average{};
 
-    AlbedoTable() {
+    explicit AlbedoTable(double f0) {
         for (int r = 0; r < kSize; ++r) {
             double sum = 0;
             for (int m = 0; m < kSize; ++m) {
                 const double mu = (m + 0.5) / kSize, roughness = double(r) / (kSize - 1);
-                e[size_t(r)][size_t(m)] = directionalAlbedo(mu, roughness, glm::dvec3(1.0), 1.0, 48).specular;
+                e[size_t(r)][size_t(m)] =
+                    directionalAlbedo(mu, roughness, glm::dvec3(0.0), 0.0, 48, glm::dvec3(f0), 1.0).specular;
                 sum += e[size_t(r)][size_t(m)] * mu;
             }
             average[size_t(r)] = 2.0 * sum / kSize; // 2 * integral of E(mu) mu dmu
@@ -53,7 +55,13 @@ struct AlbedoTable {
 };
 
 const AlbedoTable& albedoTable() {
-    static const AlbedoTable table;
+    static const AlbedoTable table(1.0);
+    return table;
+}
+
+// A clear coat's lobe: KHR_materials_clearcoat's F0 of 0.04.
+const AlbedoTable& coatAlbedoTable() {
+    static const AlbedoTable table(0.04);
     return table;
 }
 
@@ -158,6 +166,17 @@ glm::dvec3 multipleScatteringTimesCosine(double NdotL, double NdotV, const glm::
     const double lobe = (1.0 - table.albedo(NdotL, r)) * (1.0 - table.albedo(std::max(NdotV, 1e-4), r)) /
                         (kPi * (1.0 - eAverage));
     return fMs * lobe * NdotL;
+}
+
+double coatAlbedo(double NdotV, double perceptualRoughness) {
+    const double r = std::clamp(perceptualRoughness, BrdfConstants<double>::minRoughness, 1.0);
+    const double mu = std::max(NdotV, 1e-4);
+    const AlbedoTable& white = albedoTable();
+    const double eAverage = white.averageAlbedo(r);
+    const double fAverage = 0.04 + 0.96 / 21.0;
+    const double fMs =
+        eAverage >= 1.0 ? 0.0 : fAverage * fAverage * eAverage / (1.0 - fAverage * (1.0 - eAverage));
+    return coatAlbedoTable().albedo(mu, r) + fMs * (1.0 - white.albedo(mu, r));
 }
 
 } // namespace facet::renderer::reference

@@ -306,7 +306,22 @@ private:
         double metallic, roughness;
         dvec3 dielectricF0; // KHR_materials_ior and _specular's F0 (0.04 without them)
         double specularWeight;
+        // KHR_materials_clearcoat: the coat's strength (0: none), roughness and normal, and what it leaves of
+        // the light below it.
+        double coat = 0, coatRoughness = 0;
+        dvec3 coatNormal{0.0};
+        double coatAttenuation = 1;
     };
+
+    // The coat's lobe times n.l: a dielectric of F0 0.04 without diffuse, with its multiple-scattering lobe.
+    static dvec3 coatTimesCosine(const dvec3& coatNormal, const dvec3& V, const dvec3& L, double roughness,
+                                 bool multipleScattering) {
+        dvec3 f = reference::brdfTimesCosine(coatNormal, V, L, dvec3(0.0), 0.0, roughness, dvec3(0.04), 1.0);
+        if (multipleScattering)
+            f += reference::multipleScatteringTimesCosine(glm::dot(coatNormal, L), glm::dot(coatNormal, V),
+                                                          dvec3(0.04), roughness);
+        return f;
+    }
 
     // The BRDF times n.l the environment lights through: glTF's single scattering plus the
     // multiple-scattering lobe of each specular lobe (the dielectric's from its F0, scaled by its weight, the
@@ -317,36 +332,52 @@ private:
             glm::mix(s.specularWeight *
                          reference::multipleScatteringTimesCosine(NdotL, NdotV, s.dielectricF0, s.roughness),
                      reference::multipleScatteringTimesCosine(NdotL, NdotV, s.base, s.roughness), s.metallic);
-        return reference::brdfTimesCosine(s.N, s.V, L, s.base, s.metallic, s.roughness, s.dielectricF0,
-                                          s.specularWeight) +
-               scattered;
+        const dvec3 below = reference::brdfTimesCosine(s.N, s.V, L, s.base, s.metallic, s.roughness,
+                                                       s.dielectricF0, s.specularWeight) +
+                            scattered;
+        if (s.coat <= 0) return below;
+        return below * s.coatAttenuation +
+               s.coat * coatTimesCosine(s.coatNormal, s.V, L, s.coatRoughness, true);
     }
 
-    double specularShare(const Surface& s) const { return 0.5 + 0.5 * s.metallic; }
+    // Sampling shares: the base's GGX lobe, its cosine lobe and, under a coat, the coat's GGX lobe.
+    double coatShare(const Surface& s) const { return 0.5 * s.coat; }
 
-    // The density of the BRDF sampling below: GGX half vectors with probability specularShare, else cosine.
-    double brdfPdf(const Surface& s, const dvec3& L) const {
-        const double NdotL = glm::dot(s.N, L);
-        if (NdotL <= 0) return 0;
-        const dvec3 sum = L + s.V;
+    double specularShare(const Surface& s) const { return (0.5 + 0.5 * s.metallic) * (1 - coatShare(s)); }
+
+    // The density of a GGX half-vector sample of roughness r about normal n, as a density of L.
+    static double ggxPdf(const dvec3& n, const dvec3& V, const dvec3& L, double r) {
+        if (glm::dot(n, L) <= 0) return 0;
+        const dvec3 sum = L + V;
         const double length = glm::length(sum);
         if (length < 1e-12) return 0;
         const dvec3 H = sum / length;
-        const double roughness = std::clamp(s.roughness, reference::BrdfConstants<double>::minRoughness, 1.0);
+        const double roughness = std::clamp(r, reference::BrdfConstants<double>::minRoughness, 1.0);
         const double alpha = roughness * roughness;
-        const double VdotH = std::max(glm::dot(s.V, H), 1e-12);
-        const double specular =
-            reference::distributionGgx(s.N, H, alpha) * std::max(glm::dot(s.N, H), 0.0) / (4 * VdotH);
-        const double share = specularShare(s);
-        return share * specular + (1 - share) * NdotL / reference::BrdfConstants<double>::pi;
+        const double VdotH = std::max(glm::dot(V, H), 1e-12);
+        return reference::distributionGgx(n, H, alpha) * std::max(glm::dot(n, H), 0.0) / (4 * VdotH);
+    }
+
+    // The density of the BRDF sampling below: the base's GGX half vectors with probability specularShare, the
+    // coat's with coatShare, else cosine about the base's normal.
+    double brdfPdf(const Surface& s, const dvec3& L) const {
+        const double specular = specularShare(s), coat = coatShare(s);
+        const double NdotL = glm::dot(s.N, L);
+        double pdf = NdotL > 0 ? specular * ggxPdf(s.N, s.V, L, s.roughness) +
+                                     (1 - specular - coat) * NdotL / reference::BrdfConstants<double>::pi
+                               : 0.0;
+        if (coat > 0) pdf += coat * ggxPdf(s.coatNormal, s.V, L, s.coatRoughness);
+        return pdf;
     }
 
     dvec3 sampleBrdf(const Surface& s, Random& random) const {
-        const glm::dmat3 frame = frameAround(s.N);
         const double u1 = random(), u2 = random(), phi = 2 * reference::BrdfConstants<double>::pi * u2;
-        if (random() < specularShare(s)) {
-            const double roughness =
-                std::clamp(s.roughness, reference::BrdfConstants<double>::minRoughness, 1.0);
+        const double pick = random();
+        const bool coatLobe = pick < coatShare(s);
+        const glm::dmat3 frame = frameAround(coatLobe ? s.coatNormal : s.N);
+        if (coatLobe || pick < coatShare(s) + specularShare(s)) {
+            const double roughness = std::clamp(coatLobe ? s.coatRoughness : s.roughness,
+                                                reference::BrdfConstants<double>::minRoughness, 1.0);
             const double a = roughness * roughness;
             const double cosH = std::sqrt((1 - u1) / (1 + (a * a - 1) * u1)),
                          sinH = std::sqrt(1 - cosH * cosH);
@@ -406,7 +437,8 @@ private:
         const uint32_t pairs = std::max(settings_.environmentSamples, 1u);
         for (uint32_t k = 0; k < pairs; ++k) {
             const reference::EnvironmentLight::Sample e = environment_->sample({random(), random()});
-            if (e.pdf > 0 && glm::dot(s.N, e.direction) > 0) {
+            if (e.pdf > 0 &&
+                (glm::dot(s.N, e.direction) > 0 || (s.coat > 0 && glm::dot(s.coatNormal, e.direction) > 0))) {
                 const dvec3 f = environmentBrdf(s, e.direction);
                 if (f != dvec3(0.0) && unblocked(s, e.direction)) {
                     const double b = brdfPdf(s, e.direction);
@@ -473,44 +505,63 @@ private:
         dvec3 N = lerp(&Vertex::normal);
         N = glm::dot(N, N) > 1e-40 ? glm::normalize(N) : V;
         if (!front) N = -N;
-        if (m.normal.present()) {
-            dvec3 T, B;
-            bool frame = false;
-            if (tri.hasTangents) {
-                const dvec4 t = lerp(&Vertex::tangent);
-                const dvec3 ortho = dvec3(t) - N * glm::dot(N, dvec3(t));
+        const dvec3 geometricNormal = N;
+        // The tangent frame the normal maps (the base's, the clear coat's) perturb in: the file's tangents,
+        // or the triangle's own UV frame, which screen-space derivatives approximate on the GPU.
+        const bool coated = m.clearcoatFactor > 0;
+        const TextureRef* framed = m.normal.present()                      ? &m.normal
+                                   : coated && m.clearcoatNormal.present() ? &m.clearcoatNormal
+                                                                           : nullptr;
+        dvec3 T, B;
+        bool frame = false;
+        if (framed && tri.hasTangents) {
+            const dvec4 t = lerp(&Vertex::tangent);
+            const dvec3 ortho = dvec3(t) - N * glm::dot(N, dvec3(t));
+            if (glm::dot(ortho, ortho) > 1e-40) {
+                T = glm::normalize(ortho);
+                B = glm::cross(N, T) * (t.w < 0 ? -1.0 : 1.0);
+                if (!front) T = -T, B = -B;
+                frame = true;
+            }
+        } else if (framed) {
+            const bool set1 = framed->texCoord == 1;
+            const dvec2 ta = set1 ? a.uv1 : a.uv0, tb = set1 ? b.uv1 : b.uv0, tc = set1 ? c.uv1 : c.uv0;
+            const dvec2 d1 = tb - ta, d2 = tc - ta;
+            const double det = d1.x * d2.y - d2.x * d1.y;
+            if (std::fabs(det) > 1e-20) {
+                const dvec3 raw = ((b.position - a.position) * d2.y - (c.position - a.position) * d1.y) / det;
+                const dvec3 ortho = raw - N * glm::dot(N, raw);
                 if (glm::dot(ortho, ortho) > 1e-40) {
                     T = glm::normalize(ortho);
-                    B = glm::cross(N, T) * (t.w < 0 ? -1.0 : 1.0);
-                    if (!front) T = -T, B = -B;
+                    B = glm::cross(N, T);
                     frame = true;
                 }
-            } else {
-                // The triangle's own UV frame, which screen-space derivatives approximate on the GPU.
-                const dvec2 ta = m.normal.texCoord == 1 ? a.uv1 : a.uv0,
-                            tb = m.normal.texCoord == 1 ? b.uv1 : b.uv0,
-                            tc = m.normal.texCoord == 1 ? c.uv1 : c.uv0;
-                const dvec2 d1 = tb - ta, d2 = tc - ta;
-                const double det = d1.x * d2.y - d2.x * d1.y;
-                if (std::fabs(det) > 1e-20) {
-                    const dvec3 raw =
-                        ((b.position - a.position) * d2.y - (c.position - a.position) * d1.y) / det;
-                    const dvec3 ortho = raw - N * glm::dot(N, raw);
-                    if (glm::dot(ortho, ortho) > 1e-40) {
-                        T = glm::normalize(ortho);
-                        B = glm::cross(N, T);
-                        frame = true;
-                    }
-                }
-            }
-            if (frame) {
-                dvec3 tn = dvec3(sample(m.normal, false)) * 2.0 - 1.0;
-                tn.x *= m.normalScale;
-                tn.y *= m.normalScale;
-                const dvec3 mapped = glm::dmat3(T, B, N) * tn;
-                if (glm::dot(mapped, mapped) > 1e-40) N = glm::normalize(mapped);
             }
         }
+        auto mapped = [&](const TextureRef& map, double scale) {
+            dvec3 tn = dvec3(sample(map, false)) * 2.0 - 1.0;
+            tn.x *= scale;
+            tn.y *= scale;
+            const dvec3 n = glm::dmat3(T, B, geometricNormal) * tn;
+            return glm::dot(n, n) > 1e-40 ? glm::normalize(n) : geometricNormal;
+        };
+        if (frame && m.normal.present()) N = mapped(m.normal, m.normalScale);
+        // KHR_materials_clearcoat, from its specification: strength and roughness from factors and maps, the
+        // geometry's normal or the coat's own map, and the coat's Fresnel at the view taken from what lies
+        // below.
+        double coat = 0, coatRoughness = m.clearcoatRoughnessFactor;
+        dvec3 coatNormal = geometricNormal;
+        if (coated) {
+            coat = m.clearcoatFactor;
+            if (m.clearcoat.present()) coat *= sample(m.clearcoat, false).r;
+            if (m.clearcoatRoughness.present()) coatRoughness *= sample(m.clearcoatRoughness, false).g;
+            if (frame && m.clearcoatNormal.present())
+                coatNormal = mapped(m.clearcoatNormal, m.clearcoatNormalScale);
+        }
+        const double coatAttenuation =
+            1 -
+            coat * reference::fresnelSchlick(dvec3(0.04), std::clamp(glm::dot(coatNormal, V), 0.0, 1.0)).x;
+        dvec3 coatColor(0.0);
         dvec3 color(0.0);
         for (const WorldLight& l : lights_) {
             dvec3 L;
@@ -533,24 +584,35 @@ private:
                     attenuation *= cone * cone;
                 }
             }
-            if (attenuation <= 0 || glm::dot(N, L) <= 0) continue;
+            if (attenuation <= 0 || (glm::dot(N, L) <= 0 && (coat <= 0 || glm::dot(coatNormal, L) <= 0)))
+                continue;
             if (settings_.shadows && !litBy(point, L, distance)) continue;
+            const dvec3 radiance = dvec3(l.radiantColor) * attenuation;
             color += reference::brdfTimesCosine(N, V, L, dvec3(base), metallic, roughness, dielectricF0,
                                                 specularWeight) *
-                     dvec3(l.radiantColor) * attenuation;
+                     radiance;
+            if (coat > 0)
+                coatColor += coat * coatTimesCosine(coatNormal, V, L, coatRoughness, false) * radiance;
         }
         double occlusion = 1.0;
         if (m.occlusion.present())
             occlusion = 1.0 + m.occlusionStrength * (sample(m.occlusion, false).r - 1.0);
         color += settings_.ambient * dvec3(base) * occlusion;
-        if (environment_)
-            color +=
-                environmentLight(
-                    {point, N, V, dvec3(base), metallic, roughness, dielectricF0, specularWeight}, random) *
-                occlusion;
         dvec3 emissive = dvec3(m.emissiveFactor) * double(m.emissiveStrength);
         if (m.emissive.present()) emissive *= dvec3(sample(m.emissive, true));
-        return glm::min(color + emissive, dvec3(kMaxRadiance));
+        // Everything below the coat, emission included, loses what the coat reflects; the environment's light
+        // is layered inside environmentBrdf.
+        color = (color + emissive) * coatAttenuation + coatColor;
+        if (environment_)
+            // Under the environment the coat takes its albedo from the light below, as the GPU's layering
+            // does.
+            color +=
+                environmentLight({point, N, V, dvec3(base), metallic, roughness, dielectricF0, specularWeight,
+                                  coat, coatRoughness, coatNormal,
+                                  1 - coat * reference::coatAlbedo(glm::dot(coatNormal, V), coatRoughness)},
+                                 random) *
+                occlusion;
+        return glm::min(color, dvec3(kMaxRadiance));
     }
 
     const Scene& scene_;

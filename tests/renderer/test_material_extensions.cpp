@@ -69,6 +69,36 @@ TEST_CASE("KHR_materials_ior and KHR_materials_specular are read, maps and trans
     CHECK(!hasDefine(selectVariant(diamond, {}), "HAS_SPECULAR_MAP"));
 }
 
+TEST_CASE(
+    "KHR_materials_clearcoat is read with its maps, and selects its variant only when the coat is there",
+    "[gltf][materials]") {
+    test::TempDir dir("gltf-test");
+    const Scene s = loadGltf(materialsFile(dir, "coat", R"(
+        {"extensions": {"KHR_materials_clearcoat": {"clearcoatFactor": 0.75, "clearcoatRoughnessFactor": 0.25,
+            "clearcoatTexture": {"index": 0}, "clearcoatRoughnessTexture": {"index": 0, "texCoord": 1},
+            "clearcoatNormalTexture": {"index": 0, "scale": 0.5}}}},
+        {"extensions": {"KHR_materials_clearcoat": {"clearcoatRoughnessFactor": 0.5,
+            "clearcoatNormalTexture": {"index": 0}}}})"))
+                        .scene;
+    REQUIRE(s.materials.size() == 2);
+    const Material &coated = s.materials[0], &uncoated = s.materials[1];
+    CHECK(coated.clearcoatFactor == 0.75f);
+    CHECK(coated.clearcoatRoughnessFactor == 0.25f);
+    CHECK(coated.clearcoat.present());
+    CHECK(coated.clearcoatRoughness.texCoord == 1);
+    CHECK(coated.clearcoatNormal.present());
+    CHECK(coated.clearcoatNormalScale == 0.5f);
+    const MaterialVariant v = selectVariant(coated, {.tangents = true, .uv1 = true});
+    for (const char* d : {"CLEARCOAT", "HAS_CLEARCOAT_MAP", "HAS_CLEARCOAT_ROUGHNESS_MAP",
+                          "HAS_CLEARCOAT_NORMAL_MAP", "HAS_TANGENTS", "HAS_UV1"})
+        CHECK(hasDefine(v, d));
+    CHECK(!hasDefine(v, "HAS_NORMAL_MAP"));
+    // A coat of strength 0 (the default) draws nothing: no variant, no maps, no tangents for its normal map.
+    const MaterialVariant none = selectVariant(uncoated, {.tangents = true});
+    CHECK(!hasDefine(none, "CLEARCOAT"));
+    CHECK(!hasDefine(none, "HAS_TANGENTS"));
+}
+
 TEST_CASE("out-of-range dielectric parameters are errors naming the material and the field",
           "[gltf][materials][errors]") {
     test::TempDir dir("gltf-test");
@@ -84,6 +114,10 @@ TEST_CASE("out-of-range dielectric parameters are errors naming the material and
          "specularColorFactor is not three numbers"},
         {R"({"name": "lost", "extensions": {"KHR_materials_specular": {"specularTexture": {"index": 7}}}})",
          "uses texture 7, which does not exist"},
+        {R"({"name": "thick", "extensions": {"KHR_materials_clearcoat": {"clearcoatFactor": 2}}})",
+         "KHR_materials_clearcoat.clearcoatFactor"},
+        {R"({"name": "rough", "extensions": {"KHR_materials_clearcoat": {"clearcoatRoughnessFactor": -0.5}}})",
+         "clearcoatRoughnessFactor"},
         {R"({"name": "unindexed", "extensions": {"KHR_materials_specular": {"specularColorTexture": {"texCoord": 1}}}})",
          "specularColorTexture has no texture index"},
     };

@@ -176,6 +176,56 @@ TEST_CASE(
     }
 }
 
+TEST_CASE("KHR_materials_clearcoat layers a coat's lobe over the material and takes its Fresnel from below",
+          "[renderer-gpu][materials]") {
+    // The plane above under the same sun: a rough white dielectric under a coat of strength 0.6 and roughness
+    // 0.5. f = f_base (1 - 0.6 F_c(n.v)) + 0.6 F_c(v.h) D V with the coat's F0 0.04 and alpha 0.25.
+    const float pi = 3.14159265f, coat = 0.6f, alpha = 0.25f;
+    Material m;
+    m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
+    m.metallicFactor = 0.0f;
+    m.roughnessFactor = 1.0f;
+    m.clearcoatFactor = coat;
+    m.clearcoatRoughnessFactor = 0.5f;
+    Scene scene = quadScene(m);
+    Light sun;
+    scene.lights.push_back(sun);
+    Node light;
+    light.light = 0;
+    scene.nodes.push_back(light);
+    scene.roots.push_back(1);
+    scene.touch();
+    RenderSettings settings;
+    settings.toneMapper = ToneMapper::None;
+    settings.ambient = glm::vec3(0.0f);
+    settings.msaa = 1;
+    auto schlick = [](float f0, float cosine) { return f0 + (1 - f0) * std::pow(1 - cosine, 5.0f); };
+    auto expected = [&](uint32_t x, uint32_t y) {
+        const glm::vec3 position(-1.0f + (float(x) + 0.5f) / 8.0f, 1.0f - (float(y) + 0.5f) / 8.0f, 0.0f);
+        const glm::vec3 V = glm::normalize(glm::vec3(0, 0, 2) - position), L(0, 0, 1),
+                        H = glm::normalize(V + L);
+        const float NdotV = V.z, NdotH = H.z, VdotH = glm::dot(V, H), a2 = alpha * alpha;
+        const float d = NdotH * NdotH * (a2 - 1) + 1, D = a2 / (pi * d * d);
+        const float visibility =
+            0.5f / (std::sqrt(NdotV * NdotV * (1 - a2) + a2) + NdotV * std::sqrt(1 - a2 + a2));
+        const float coatLobe = coat * schlick(0.04f, VdotH) * D * visibility;
+        const float below = 1 - coat * schlick(0.04f, NdotV);
+        const float baseF = schlick(0.04f, VdotH), baseLobe = 0.5f / (1.0f + NdotV) / pi;
+        Pixel p;
+        for (int c = 0; c < 3; ++c)
+            p[c] = srgb(((1 - baseF) * m.baseColorFactor[c] / pi + baseF * baseLobe) * below + coatLobe);
+        p[3] = 1.0f;
+        return p;
+    };
+    for (Backend b : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(b));
+        DeviceStats stats;
+        const TextureData image = render(b, scene, settings, stats);
+        test::requireImage(image, expected, 1.0f / 255 + 1e-4f);
+        CHECK(stats.validationErrors + stats.validationWarnings == 0);
+    }
+}
+
 TEST_CASE("the GPU renderer agrees with the CPU reference on the default scene",
           "[renderer-gpu][reference]") {
     const Scene scene = makeDefaultScene();

@@ -7,6 +7,7 @@
 #include "scene_rendering.hpp"
 #include "test_context.hpp"
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -19,14 +20,17 @@ namespace {
 
 constexpr uint32_t kSpheres = 5, kWidth = 200, kHeight = 40;
 
-// A row of spheres of white base colour, `metallic`, roughness 0 to 1 from left to right.
-Scene sphereRow(float metallic) {
+// A row of spheres of white base colour, `metallic`, roughness 0 to 1 from left to right; with `coat`, under
+// a clear coat of that strength and the same roughness.
+Scene sphereRow(float metallic, float coat = 0.0f) {
     Scene s;
     for (uint32_t i = 0; i < kSpheres; ++i) {
         Material m;
         m.baseColorFactor = glm::vec4(1.0f);
         m.metallicFactor = metallic;
         m.roughnessFactor = float(i) / float(kSpheres - 1);
+        m.clearcoatFactor = coat;
+        m.clearcoatRoughnessFactor = m.roughnessFactor;
         s.materials.push_back(m);
         Primitive sphere = makeSphere(0.18f, 48, 24);
         sphere.material = int(i);
@@ -50,24 +54,31 @@ View rowView() {
 }
 
 struct Furnace {
-    float worst = 0;    // the largest |radiance - 1| over the spheres' pixels
-    size_t covered = 0; // pixels the spheres cover
-    double mean = 0;    // of the spheres' pixels' red channel
+    float worst = 0;                         // the largest |radiance - 1| over the spheres' pixels
+    size_t covered = 0;                      // pixels the spheres cover
+    double mean = 0;                         // of the spheres' pixels' red channel
+    std::array<float, kSpheres> brightest{}; // per sphere (roughness), the largest radiance
 };
 
 Furnace furnace(Backend backend, float metallic, const IblSettings& ibl = {},
-                const RenderSettings& settings = test::environmentOnlySettings()) {
+                const RenderSettings& settings = test::environmentOnlySettings(), float coat = 0.0f) {
     const Panorama white = uniformPanorama(glm::vec3(1.0f));
-    const test::RenderedScene r =
-        test::renderScene(backend, sphereRow(metallic), rowView(), settings, kWidth, kHeight, &white, ibl);
+    const test::RenderedScene r = test::renderScene(backend, sphereRow(metallic, coat), rowView(), settings,
+                                                    kWidth, kHeight, &white, ibl);
     CHECK(r.stats.validationErrors + r.stats.validationWarnings == 0);
     CHECK(r.stats.totalLiveObjects() == 0);
     const ImageRGBA32F hdr = toRGBA32F(r.hdr);
     Furnace f;
-    for (const auto& p : hdr.pixels) {
+    for (size_t i = 0; i < hdr.pixels.size(); ++i) {
+        const auto& p = hdr.pixels[i];
         if (p[0] == 0.0f && p[1] == 0.0f && p[2] == 0.0f) continue; // the black background
         ++f.covered;
-        for (int c = 0; c < 3; ++c) f.worst = std::max(f.worst, std::abs(p[size_t(c)] - 1.0f));
+        float& brightest = f.brightest[(i % kWidth) / (kWidth / kSpheres)];
+        for (int c = 0; c < 3; ++c) {
+            f.worst = std::max(f.worst, std::abs(p[size_t(c)] - 1.0f));
+            if (p[size_t(c)] > brightest && p[size_t(c)] > 1.05f) std::printf("DEBUG pixel %zu,%zu = %f\n", i % kWidth, i / kWidth, double(p[size_t(c)]));
+            brightest = std::max(brightest, p[size_t(c)]);
+        }
         f.mean += double(p[0]);
     }
     f.mean /= double(std::max<size_t>(f.covered, 1));
@@ -115,6 +126,27 @@ TEST_CASE(
         // printed, not bounded.
         CHECK(bruteMetal.worst <= 0.03f);
         CHECK(std::abs(bruteMetal.mean - 1.0) <= 0.005);
+    }
+}
+
+TEST_CASE("white furnace: a clear coat over a white metal returns at most the light it receives",
+          "[renderer-gpu][ibl][stability]") {
+    // Layered energy: what the coat reflects (its split-sum albedo, F0 0.04) plus what it lets through to a
+    // metal that returns all of it, (1 - F_coat(n.v)); at most 1 wherever the coat's lobe reflects no more
+    // than its Fresnel at the view. Printed per roughness (coat and base alike), bounded with the furnace's
+    // tolerance.
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        const Furnace coated = furnace(backend, 1.0f, {}, test::environmentOnlySettings(), 1.0f);
+        std::printf("%s white furnace, clear coat over white metal: brightest pixel per roughness",
+                    toString(backend));
+        for (uint32_t i = 0; i < kSpheres; ++i)
+            std::printf("  %.2f: %.4f", float(i) / float(kSpheres - 1), coated.brightest[i]);
+        std::printf("; mean %.4f\n", coated.mean);
+        for (const float b : coated.brightest) CHECK(b <= 1.02f);
+        // The coat takes what it reflects from the metal below: no less than the metal alone returns, minus
+        // the tolerance, on average.
+        CHECK(coated.mean >= 0.97);
     }
 }
 

@@ -9,20 +9,28 @@
 #include <cmath>
 #include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
+#include <utility>
 
 using namespace facet;
 using namespace facet::renderer;
 
-TEST_CASE("white furnace on the CPU: the reference's environment integral returns 1 from white metal spheres",
+TEST_CASE("white furnace on the CPU: the reference's environment integral returns 1 from white metal "
+          "spheres, coated "
+          "or not",
           "[stability][reference]") {
     const Panorama white = uniformPanorama(glm::vec3(1.0f));
-    for (float metallic : {1.0f, 0.0f}) {
+    // (metallic, clear coat): a coat of the sphere's roughness over a white metal must return 1 as well, what
+    // it reflects being what it takes from below.
+    for (const auto& [metallic, coat] :
+         {std::pair{1.0f, 0.0f}, std::pair{0.0f, 0.0f}, std::pair{1.0f, 1.0f}}) {
         Scene s;
         for (int i = 0; i < 5; ++i) {
             Material m;
             m.baseColorFactor = glm::vec4(1.0f);
             m.metallicFactor = metallic;
             m.roughnessFactor = float(i) / 4.0f;
+            m.clearcoatFactor = coat;
+            m.clearcoatRoughnessFactor = m.roughnessFactor;
             s.materials.push_back(m);
             Primitive sphere = makeSphere(0.18f, 48, 24);
             sphere.material = i;
@@ -49,7 +57,7 @@ TEST_CASE("white furnace on the CPU: the reference's environment integral return
         r.environmentShadows = false;
         const ImageRGBA32F image = renderReference(s, view, r);
         for (int i = 0; i < 5; ++i) {
-            INFO("metallic " << metallic << ", roughness " << float(i) / 4.0f);
+            INFO("metallic " << metallic << ", coat " << coat << ", roughness " << float(i) / 4.0f);
             // The pixels well inside the sphere's disc.
             double sum = 0, worst = 0;
             int count = 0;
@@ -59,9 +67,9 @@ TEST_CASE("white furnace on the CPU: the reference's environment integral return
                     sum += g, ++count;
                     worst = std::max(worst, std::abs(g - 1.0));
                 }
-            std::printf(
-                "reference white furnace, metallic %.0f, roughness %.2f: mean %.4f, worst pixel %.4f off\n",
-                double(metallic), double(i) / 4.0, sum / count, worst);
+            std::printf("reference white furnace, metallic %.0f, coat %.0f, roughness %.2f: mean %.4f, worst "
+                        "pixel %.4f off\n",
+                        double(metallic), double(coat), double(i) / 4.0, sum / count, worst);
             // Metals only: glTF's dielectric mix is not energy-conserving (docs/pbr.md), so its figure is
             // printed.
             if (metallic == 1.0f) CHECK(sum / count == Approx(1.0).margin(0.02));

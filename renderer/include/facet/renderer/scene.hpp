@@ -65,6 +65,12 @@ struct Material {
     float specularFactor = 1.0f;
     glm::vec3 specularColorFactor{1.0f};
     TextureRef specular, specularColor;
+    // KHR_materials_clearcoat: a coat of ior 1.5 over the material, with its strength (`clearcoat`'s red
+    // scales it), perceptual roughness (`clearcoatRoughness`'s green scales it) and a normal map of its own.
+    float clearcoatFactor = 0.0f;
+    float clearcoatRoughnessFactor = 0.0f;
+    float clearcoatNormalScale = 1.0f;
+    TextureRef clearcoat, clearcoatRoughness, clearcoatNormal;
 
     // Whether the dielectric lobe differs from glTF's core one: an ior other than 1.5 or
     // KHR_materials_specular with other than its defaults.
