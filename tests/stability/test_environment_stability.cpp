@@ -76,7 +76,6 @@ Furnace furnace(Backend backend, float metallic, const IblSettings& ibl = {},
         float& brightest = f.brightest[(i % kWidth) / (kWidth / kSpheres)];
         for (int c = 0; c < 3; ++c) {
             f.worst = std::max(f.worst, std::abs(p[size_t(c)] - 1.0f));
-            if (p[size_t(c)] > brightest && p[size_t(c)] > 1.05f) std::printf("DEBUG pixel %zu,%zu = %f\n", i % kWidth, i / kWidth, double(p[size_t(c)]));
             brightest = std::max(brightest, p[size_t(c)]);
         }
         f.mean += double(p[0]);
