@@ -35,6 +35,13 @@ if(NOT OpenEXR_FOUND)
   message(WARNING "OpenEXR not found (Debian: libopenexr-dev, which scripts/install-deps installs): "
                   "OpenEXR (.exr) environments cannot be loaded; Radiance (.hdr) ones can")
 endif()
+# libdraco decodes KHR_draco_mesh_compression; without it such files load only when they carry uncompressed
+# data as well.
+find_package(draco CONFIG QUIET)
+if(NOT draco_FOUND)
+  message(WARNING "draco not found (Debian: libdraco-dev, which scripts/install-deps installs): "
+                  "KHR_draco_mesh_compression files cannot be decoded")
+endif()
 
 include(cmake/FacetWarnings.cmake)
 include(cmake/FacetGlad.cmake)

@@ -7,6 +7,7 @@ add_library(facet_renderer STATIC
   src/environment.cpp
   src/environment_exr.cpp
   src/forward_targets.cpp
+  src/gltf_draco_json.cpp
   src/gltf_loader.cpp
   src/gpu_scene.cpp
   src/gltf_prechecks.cpp
@@ -30,7 +31,14 @@ add_library(facet_reference STATIC src/reference_brdf.cpp src/reference_environm
 target_include_directories(facet_reference PUBLIC include)
 target_link_libraries(facet_reference PUBLIC facet_renderer glm::glm)
 target_compile_definitions(facet_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
-target_link_libraries(facet_renderer PUBLIC facet glm::glm PRIVATE PkgConfig::STB)
+target_link_libraries(facet_renderer PUBLIC facet glm::glm PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
+if(draco_FOUND)
+  target_sources(facet_renderer PRIVATE src/draco_decoding.cpp)
+  target_link_libraries(facet_renderer PRIVATE draco::draco)
+  target_compile_definitions(facet_renderer PRIVATE FACET_HAS_DRACO=1)
+else()
+  target_compile_definitions(facet_renderer PRIVATE FACET_HAS_DRACO=0)
+endif()
 if(OpenEXR_FOUND)
   target_link_libraries(facet_renderer PRIVATE OpenEXR::OpenEXR)
   target_compile_definitions(facet_renderer PRIVATE FACET_HAS_OPENEXR=1)

@@ -7,13 +7,18 @@
 #include "facet/error.hpp"
 #include "facet/renderer/gltf_loader.hpp"
 #include "file_bytes.hpp"
+#include "gltf_draco_json.hpp"
 #include "gltf_prechecks.hpp"
 #include "tangent_generation.hpp"
+#if FACET_HAS_DRACO
+#include "draco_decoding.hpp"
+#endif
 
 #include <cmath>
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stb/stb_image.h>
@@ -24,11 +29,15 @@ namespace {
 constexpr uint32_t kMaxImageExtent = 16384;
 constexpr size_t kMaxElementsWithoutData = size_t(1) << 24;
 const std::set<std::string> kSupportedExtensions = {
-    "KHR_lights_punctual",    "KHR_materials_emissive_strength",
-    "KHR_materials_unlit",    "KHR_texture_transform",
-    "KHR_mesh_quantization",  "EXT_mesh_gpu_instancing",
-    "KHR_materials_variants", "KHR_materials_ior",
-    "KHR_materials_specular", "KHR_materials_clearcoat"};
+    "KHR_lights_punctual",        "KHR_materials_emissive_strength",
+    "KHR_materials_unlit",        "KHR_texture_transform",
+    "KHR_mesh_quantization",      "EXT_mesh_gpu_instancing",
+    "KHR_materials_variants",     "KHR_materials_ior",
+    "KHR_materials_specular",     "KHR_materials_clearcoat",
+#if FACET_HAS_DRACO
+    "KHR_draco_mesh_compression",
+#endif
+};
 
 // The parser quotes the bytes it choked on; a corrupt file must not put invalid UTF-8 or control characters
 // into a message that terminals and logs print. Everything outside printable ASCII becomes \xNN.
@@ -56,8 +65,8 @@ std::string imageLabel(const tinygltf::Image& image, int index) {
 class Loader {
 public:
     Loader(const std::filesystem::path& file, const tinygltf::Model& model,
-           std::vector<std::string>& warnings)
-        : file_(file.string()), m_(model), warnings_(warnings) {}
+           std::vector<std::string>& warnings, detail::DetachedIndices dracoIndices)
+        : file_(file.string()), m_(model), warnings_(warnings), detachedIndices_(std::move(dracoIndices)) {}
 
     [[noreturn]] void error(const std::string& what) const {
         fail(ErrorCode::InvalidArgument, file_ + ": " + what);
@@ -86,17 +95,25 @@ private:
     template <class T>
     void readElements(const tinygltf::Accessor& a, int components, std::vector<T>& out,
                       const std::string& what, Decoder<T> decode) const;
-    Primitive buildPrimitive(const tinygltf::Primitive& p, const std::string& where) const;
+    // `indices`: the primitive's index accessor (p.indices, or the one detachDracoIndices took out).
+    Primitive buildPrimitive(const tinygltf::Primitive& p, int indices, const std::string& where) const;
     void readSkinning(int joints, int weights, int set, const std::string& where, size_t count,
                       std::vector<glm::uvec4>& jointsOut, std::vector<glm::vec4>& weightsOut) const;
     void normaliseWeights(Primitive& p, const std::string& where) const;
     void generateMissingTangents(Primitive& p, const std::string& where) const;
+    // KHR_draco_mesh_compression: decodes the primitive's buffer view, so that readFloats and readIndices
+    // answer its accessors from the decoded data until the primitive is built.
+    void decodeDracoPrimitive(const tinygltf::Primitive& p, int indices, const std::string& where) const;
     std::vector<VariantMaterial> variantMaterials(const tinygltf::Primitive& p,
                                                   const std::string& where) const;
     std::vector<std::string> variantNames() const;
     void readMorphTargets(const tinygltf::Primitive& p, const std::string& where, size_t count,
                           Primitive& out) const;
     Skin buildSkin(size_t index) const;
+    // The accessors of the Draco-compressed primitive being built: their values (floats), its indices.
+    mutable std::map<int, std::vector<float>> dracoValues_;
+    mutable int dracoIndexAccessor_ = -1;
+    mutable std::vector<uint32_t> dracoIndices_;
     void checkSkinnedNode(const Scene& scene, size_t node) const;
     Material buildMaterial(const tinygltf::Material& m, size_t index) const;
     // A textureInfo inside an extension's JSON, which Debian's tinygltf leaves unparsed.
@@ -117,6 +134,7 @@ private:
     size_t variantCount_ = 0; // KHR_materials_variants' names, known before any primitive is read
     const tinygltf::Model& m_;
     std::vector<std::string>& warnings_;
+    detail::DetachedIndices detachedIndices_; // index accessors of Draco-compressed primitives
 };
 
 size_t componentSize(int type) {
@@ -295,6 +313,18 @@ std::vector<T> Loader::readAccessor(int accessorIndex, int components, const std
 }
 
 std::vector<float> Loader::readFloats(int accessorIndex, int components, const std::string& what) const {
+    if (auto it = dracoValues_.find(accessorIndex); it != dracoValues_.end()) {
+        const tinygltf::Accessor& a = at(m_.accessors, accessorIndex, "accessor");
+        if (componentCount(a.type) != components)
+            error(what + ": expected " + std::to_string(components) + " components per element");
+        if (it->second.size() != a.count * size_t(components))
+            error(what + ": the accessor declares " + std::to_string(a.count) +
+                  " elements; its Draco data decoded " +
+                  std::to_string(it->second.size() / size_t(components)));
+        for (float v : it->second)
+            if (!std::isfinite(v)) error(what + ": contains NaN or infinity");
+        return it->second;
+    }
     std::vector<float> values = readAccessor<float>(accessorIndex, components, what, decode);
     for (float v : values)
         if (!std::isfinite(v)) error(what + ": contains NaN or infinity");
@@ -306,8 +336,14 @@ std::vector<uint32_t> Loader::readIndices(int accessorIndex, size_t vertexCount)
     if (!isUnsignedInteger(a.componentType))
         error("index accessor " + std::to_string(accessorIndex) + " has component type " +
               std::to_string(a.componentType));
-    std::vector<uint32_t> indices = readAccessor<uint32_t>(
-        accessorIndex, 1, "index accessor " + std::to_string(accessorIndex), decodeUnsigned);
+    std::vector<uint32_t> indices =
+        accessorIndex == dracoIndexAccessor_
+            ? dracoIndices_
+            : readAccessor<uint32_t>(accessorIndex, 1, "index accessor " + std::to_string(accessorIndex),
+                                     decodeUnsigned);
+    if (accessorIndex == dracoIndexAccessor_ && indices.size() != a.count)
+        error("index accessor " + std::to_string(accessorIndex) + " declares " + std::to_string(a.count) +
+              " indices; its Draco data decoded " + std::to_string(indices.size()));
     for (size_t i = 0; i < indices.size(); ++i) {
         if (indices[i] >= vertexCount)
             error("index accessor " + std::to_string(accessorIndex) + ": index " +
@@ -317,7 +353,17 @@ std::vector<uint32_t> Loader::readIndices(int accessorIndex, size_t vertexCount)
     return indices;
 }
 
-Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, const std::string& where) const {
+Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, int indexAccessor,
+                                 const std::string& where) const {
+    struct ForgetDraco {
+        const Loader& loader;
+        ~ForgetDraco() {
+            loader.dracoValues_.clear();
+            loader.dracoIndices_.clear();
+            loader.dracoIndexAccessor_ = -1;
+        }
+    } forget{*this};
+    if (p.extensions.count("KHR_draco_mesh_compression")) decodeDracoPrimitive(p, indexAccessor, where);
     Primitive out;
     auto attribute = [&](const char* name) -> int {
         auto it = p.attributes.find(name);
@@ -361,8 +407,8 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, const std::string
     normaliseWeights(out, where);
     readMorphTargets(p, where, count, out);
     std::vector<uint32_t> indices;
-    if (p.indices >= 0) {
-        indices = readIndices(p.indices, count);
+    if (indexAccessor >= 0) {
+        indices = readIndices(indexAccessor, count);
     } else {
         indices.resize(count);
         for (uint32_t i = 0; i < count; ++i) indices[i] = i;
@@ -673,8 +719,11 @@ Scene Loader::build() {
         Mesh mesh;
         mesh.name = m_.meshes[i].name;
         for (size_t p = 0; p < m_.meshes[i].primitives.size(); ++p) {
-            Primitive prim = buildPrimitive(m_.meshes[i].primitives[p],
-                                            "mesh " + std::to_string(i) + " primitive " + std::to_string(p));
+            const auto detached = detachedIndices_.find({i, p});
+            Primitive prim = buildPrimitive(
+                m_.meshes[i].primitives[p],
+                detached != detachedIndices_.end() ? detached->second : m_.meshes[i].primitives[p].indices,
+                "mesh " + std::to_string(i) + " primitive " + std::to_string(p));
             if (!prim.indices.empty()) mesh.primitives.push_back(std::move(prim));
         }
         scene.meshes.push_back(std::move(mesh));
@@ -880,6 +929,50 @@ std::vector<std::string> Loader::variantNames() const {
         names.push_back(v.Get("name").Get<std::string>());
     }
     return names;
+}
+
+void Loader::decodeDracoPrimitive(const tinygltf::Primitive& p, int indices, const std::string& where) const {
+    const std::string what = where + " KHR_draco_mesh_compression";
+#if FACET_HAS_DRACO
+    const tinygltf::Value& e = p.extensions.at("KHR_draco_mesh_compression");
+    if (!e.Has("bufferView") || !e.Get("bufferView").IsInt()) error(what + " has no bufferView");
+    const int viewIndex = e.Get("bufferView").GetNumberAsInt();
+    const tinygltf::BufferView& view = at(m_.bufferViews, viewIndex, "bufferView");
+    const tinygltf::Buffer& buffer = at(m_.buffers, view.buffer, "buffer");
+    if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
+        error(what + ": bufferView " + std::to_string(viewIndex) + " reaches beyond its buffer");
+    if (!e.Has("attributes") || !e.Get("attributes").IsObject()) error(what + " has no attributes");
+    const tinygltf::Value& ids = e.Get("attributes");
+    std::vector<std::pair<int, int>> wanted;
+    std::vector<std::pair<int, int>> accessorOf; // (Draco id, accessor)
+    for (const std::string& name : ids.Keys()) {
+        const auto attribute = p.attributes.find(name);
+        if (attribute == p.attributes.end())
+            error(what + " compresses " + name + ", which the primitive's attributes do not name");
+        if (!ids.Get(name).IsInt()) error(what + "." + name + " is not an attribute id");
+        const int id = ids.Get(name).GetNumberAsInt();
+        wanted.emplace_back(id, componentCount(at(m_.accessors, attribute->second, "accessor").type));
+        accessorOf.emplace_back(id, attribute->second);
+    }
+    detail::DracoPrimitive decoded;
+    const std::string problem =
+        detail::decodeDraco({buffer.data.data() + view.byteOffset, view.byteLength}, wanted, decoded);
+    if (!problem.empty()) error(what + ": bufferView " + std::to_string(viewIndex) + " " + problem);
+    for (const auto& [id, accessor] : accessorOf) dracoValues_[accessor] = decoded.attributes.at(id);
+    if (indices >= 0) {
+        dracoIndexAccessor_ = indices;
+        dracoIndices_ = std::move(decoded.indices);
+    }
+#else
+    (void)indices;
+    // Without a decoder only the uncompressed fallback a file may carry (when it lists the extension as used,
+    // not required) can be drawn; accessors without data would draw zeros.
+    for (const auto& [name, accessor] : p.attributes)
+        if (at(m_.accessors, accessor, "accessor").bufferView < 0)
+            error(what + ": " + name +
+                  " has no uncompressed data and this build has no Draco decoder (Debian: "
+                  "libdraco-dev, which scripts/install-deps installs)");
+#endif
 }
 
 // Only for primitives some of whose materials (the base one or a variant's) have a normal map: MikkTSpace's
@@ -1252,10 +1345,18 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
             bytes.resize(length);
         }
     }
-    const std::string_view json =
-        binary ? detail::glbJson(bytes)
-               : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    std::string_view json = binary
+                                ? detail::glbJson(bytes)
+                                : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     if (const std::string problem = detail::jsonNestingProblem(json); !problem.empty()) malformed(problem);
+    detail::DetachedIndices dracoIndices;
+    const std::optional<std::string> withoutDracoIndices = detail::detachDracoIndices(json, dracoIndices);
+    if (withoutDracoIndices && binary) {
+        bytes = detail::withGlbJson(bytes, *withoutDracoIndices);
+        json = detail::glbJson(bytes);
+    } else if (withoutDracoIndices) {
+        json = *withoutDracoIndices;
+    }
 
     tinygltf::TinyGLTF parser;
     tinygltf::Model model;
@@ -1282,7 +1383,7 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
         malformed(err.empty() ? std::string("not a valid glTF file") : printable(err));
     }
     if (!warn.empty()) result.warnings.push_back(file.string() + ": " + printable(warn));
-    Loader loader(file, model, result.warnings);
+    Loader loader(file, model, result.warnings, std::move(dracoIndices));
     try {
         result.scene = loader.build();
     } catch (const std::bad_alloc&) {
