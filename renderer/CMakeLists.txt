@@ -22,6 +22,7 @@ add_library(facet_renderer STATIC
   src/scene_renderer.cpp
   src/tinygltf_implementation.cpp
   src/shadow_maps.cpp
+  src/sheen_albedo.cpp
   src/tangent_generation.cpp
   src/visible_set.cpp)
 target_include_directories(facet_renderer PUBLIC include)

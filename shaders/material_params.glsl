@@ -8,8 +8,9 @@ layout(set = 1, binding = 0) uniform MaterialParams {
     vec4 alpha;              // x: cutoff
     ivec4 texCoordSets;      // per map: base colour, metallic-roughness, normal, occlusion
     ivec4 texCoordSets2;     // emissive, specular, specular colour, clear coat
-    ivec4 texCoordSets3;     // clear-coat roughness, clear-coat normal
+    ivec4 texCoordSets3;     // clear-coat roughness, clear-coat normal, sheen colour, sheen roughness
     vec4 dielectric;         // rgb: F0 from the ior times the specular colour factor (unclamped), a: specular factor
     vec4 clearcoat;          // factor, roughness, normal scale
-    mat4 uvTransforms[10];   // KHR_texture_transform per map (upper 3x3), same order
+    vec4 sheen;              // rgb: colour, a: roughness
+    mat4 uvTransforms[12];   // KHR_texture_transform per map (upper 3x3), same order
 } material;

@@ -18,6 +18,10 @@
 #feature HAS_CLEARCOAT_MAP
 #feature HAS_CLEARCOAT_ROUGHNESS_MAP
 #feature HAS_CLEARCOAT_NORMAL_MAP
+// KHR_materials_sheen: a cloth-like lobe over the material, scaled down by its albedo.
+#feature SHEEN
+#feature HAS_SHEEN_COLOR_MAP
+#feature HAS_SHEEN_ROUGHNESS_MAP
 
 // [[dont_unroll]] on the light loop: see there.
 #extension GL_EXT_control_flow_attributes : require
@@ -26,7 +30,7 @@
 #if defined(HAS_BASE_COLOR_MAP) || defined(HAS_METALLIC_ROUGHNESS_MAP) || defined(HAS_NORMAL_MAP) || \
     defined(HAS_OCCLUSION_MAP) || defined(HAS_EMISSIVE_MAP) || defined(HAS_SPECULAR_MAP) ||                 \
     defined(HAS_SPECULAR_COLOR_MAP) || defined(HAS_CLEARCOAT_MAP) || defined(HAS_CLEARCOAT_ROUGHNESS_MAP) ||    \
-    defined(HAS_CLEARCOAT_NORMAL_MAP)
+    defined(HAS_CLEARCOAT_NORMAL_MAP) || defined(HAS_SHEEN_COLOR_MAP) || defined(HAS_SHEEN_ROUGHNESS_MAP)
 #define HAS_TEXTURES 1
 #endif
 #if defined(HAS_NORMAL_MAP) || defined(HAS_CLEARCOAT_NORMAL_MAP)
@@ -114,6 +118,19 @@ layout(set = 1, binding = 9) uniform sampler2D clearcoatRoughnessMap;
 #endif
 #ifdef HAS_CLEARCOAT_NORMAL_MAP
 layout(set = 1, binding = 10) uniform sampler2D clearcoatNormalMap;
+#endif
+#ifdef HAS_SHEEN_COLOR_MAP
+layout(set = 1, binding = 11) uniform sampler2D sheenColorMap;
+#endif
+#ifdef HAS_SHEEN_ROUGHNESS_MAP
+layout(set = 1, binding = 12) uniform sampler2D sheenRoughnessMap;
+#endif
+#ifdef SHEEN
+// The sheen lobe's directional albedo E(n.v, roughness) for a white sheen (renderer/src/sheen_albedo.cpp).
+layout(set = 0, binding = 9) uniform sampler2D sheenAlbedoLut;
+float sheenAlbedo(float NdotV, float roughness) {
+    return textureLod(sheenAlbedoLut, vec2(clamp(NdotV, 0.0, 1.0), clamp(roughness, 0.0, 1.0)), 0.0).r;
+}
 #endif
 
 layout(location = 0) in vec3 vWorldPosition;
@@ -228,6 +245,20 @@ void main() {
     float coatAttenuation = 1.0 - coat * float(fresnelSchlick(real3(0.04), real(clamp(dot(coatNormal, V), 0.0, 1.0))).x);
     vec3 coatColor = vec3(0.0);
 #endif
+#ifdef SHEEN
+    vec3 sheenColor = material.sheen.rgb;
+#ifdef HAS_SHEEN_COLOR_MAP
+    sheenColor *= texture(sheenColorMap, uvFor(10, material.texCoordSets3.z)).rgb;
+#endif
+    float sheenRoughness = material.sheen.a;
+#ifdef HAS_SHEEN_ROUGHNESS_MAP
+    sheenRoughness *= texture(sheenRoughnessMap, uvFor(11, material.texCoordSets3.w)).a;
+#endif
+    // What the sheen reflects the material below does not receive: its albedo at the view for a white sheen,
+    // times the sheen colour's largest channel (the extension's albedo scaling).
+    float sheenStrength = max(sheenColor.r, max(sheenColor.g, sheenColor.b));
+    float sheenScaling = 1.0 - sheenStrength * sheenAlbedo(dot(N, V), sheenRoughness);
+#endif
     vec3 color = vec3(0.0);
     // A fixed trip count, but not unrolled: unrolled, every light's fields become constant-offset uniform reads,
     // which lavapipe specialises the shader on (a JIT compile per draw, 15x slower on the default scene).
@@ -260,7 +291,15 @@ void main() {
 #ifdef SHADOWS
         if (light.cone.z >= 0.0 && dot(N, L) > 0.0) radiance *= shadowVisibility(light, vWorldPosition, surfaceNormal);
 #endif
+#ifdef SHEEN
+        // The scaling at both ends of the path: the light's and the view's.
+        float lightScaling = 1.0 - sheenStrength * sheenAlbedo(dot(N, L), sheenRoughness);
+        color += (brdfTimesCosine(N, V, L, surface) * min(sheenScaling, lightScaling) +
+                  sheenTimesCosine(N, V, L, sheenColor, sheenRoughness)) *
+                 radiance;
+#else
         color += brdfTimesCosine(N, V, L, surface) * radiance;
+#endif
 #ifdef CLEARCOAT
         coatColor += coat * brdfTimesCosine(coatNormal, V, L, coatLobe) * radiance;
 #endif
@@ -271,13 +310,31 @@ void main() {
     occlusion = 1.0 + material.factors.w * (texture(occlusionMap, uvFor(3, material.texCoordSets.w)).r - 1.0);
 #endif
     // Occlusion applies to indirect light only: the environment's and the uniform ambient term.
+#ifdef SHEEN
+    color += lighting.ambient.rgb * baseColor.rgb * occlusion * sheenScaling;
+#else
     color += lighting.ambient.rgb * baseColor.rgb * occlusion;
+#endif
     vec3 environment = vec3(0.0);
 #ifdef IMAGE_BASED_LIGHTING
 #ifdef IBL_BRUTE_FORCE
     environment = environmentLightBruteForce(N, V, surface, occlusion);
 #else
     environment = environmentLight(N, V, surface, occlusion);
+#endif
+#endif
+#ifdef SHEEN
+    // Under the environment the sheen reflects its albedo's share of the radiance about its lobe (the
+    // specular cube at the sheen's roughness stands in for a Charlie-filtered one) and scales what lies below.
+    environment *= sheenScaling;
+#ifdef IMAGE_BASED_LIGHTING
+    {
+        float r = clamp(sheenRoughness, float(kMinRoughness), 1.0);
+        vec3 sheenRadiance =
+            textureLod(specularEnvironment, environmentDirection(reflect(-V, N)), r * lighting.environment.y).rgb;
+        environment += sheenColor * sheenAlbedo(dot(N, V), sheenRoughness) * sheenRadiance * occlusion *
+                       lighting.environment.x;
+    }
 #endif
 #endif
     vec3 emissive = material.emissive.rgb;

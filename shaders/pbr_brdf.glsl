@@ -101,3 +101,22 @@ vec3 brdfTimesCosine(vec3 n, vec3 v, vec3 l, Surface s) {
     vec3 dielectric = (vec3(1.0) - dielectricFresnel) * s.baseColor * (1.0 / float(kPi)) + dielectricFresnel * lobe;
     return mix(dielectric, metalFresnel * lobe, s.metallic) * float(NdotL);
 }
+
+// KHR_materials_sheen's lobe: the Charlie distribution (Estevez and Kulla 2017), D = (2 + 1/a) sin(h)^(1/a)
+// / (2 pi) with a = roughness^2, and Neubelt and Pettineo's visibility 1 / (4 (n.l + n.v - n.l n.v)), which
+// the extension allows in place of Charlie's own fit. Times n.l, for unit vectors; zero below the horizon.
+vec3 sheenTimesCosine(vec3 n, vec3 v, vec3 l, vec3 sheenColor, float perceptualRoughness) {
+    float NdotL = dot(n, l);
+    if (NdotL <= 0.0) return vec3(0.0);
+    float NdotV = max(dot(n, v), float(kMinNdotV));
+    vec3 halfway = l + v;
+    float halfLength = length(halfway);
+    vec3 h = halfLength > 1e-6 ? halfway / halfLength : n;
+    float r = clamp(perceptualRoughness, float(kMinRoughness), 1.0);
+    float inverseAlpha = 1.0 / (r * r);
+    float NdotH = clamp(dot(n, h), 0.0, 1.0);
+    float sin2 = max(1.0 - NdotH * NdotH, 0.0);
+    float D = (2.0 + inverseAlpha) * pow(sin2, 0.5 * inverseAlpha) / (2.0 * float(kPi));
+    float visibility = 1.0 / (4.0 * (NdotL + NdotV - NdotL * NdotV));
+    return sheenColor * (D * visibility * NdotL);
+}

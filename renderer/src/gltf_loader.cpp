@@ -27,6 +27,9 @@ namespace facet::renderer {
 namespace {
 
 constexpr uint32_t kMaxImageExtent = 16384;
+// 8192 x 8192: a decoded image's 256 MiB is the most a file's header can make the loader allocate for it
+// (found by fuzz.gltf-import: a few bytes of PNG declaring 16384 x 16384 had stb ask for 1 GiB).
+constexpr uint64_t kMaxImagePixels = uint64_t(8192) * 8192;
 constexpr size_t kMaxElementsWithoutData = size_t(1) << 24;
 const std::set<std::string> kSupportedExtensions = {
     "KHR_lights_punctual",        "KHR_materials_emissive_strength",
@@ -34,6 +37,7 @@ const std::set<std::string> kSupportedExtensions = {
     "KHR_mesh_quantization",      "EXT_mesh_gpu_instancing",
     "KHR_materials_variants",     "KHR_materials_ior",
     "KHR_materials_specular",     "KHR_materials_clearcoat",
+    "KHR_materials_sheen",
 #if FACET_HAS_DRACO
     "KHR_draco_mesh_compression",
 #endif
@@ -631,6 +635,27 @@ void Loader::readDielectricExtensions(const tinygltf::Material& m, Material& out
                 extensionNumber(normal, "scale", 1.0f, -std::numeric_limits<float>::max(),
                                 std::numeric_limits<float>::max(), what + ".clearcoatNormalTexture");
         }
+    }
+    if (auto it = m.extensions.find("KHR_materials_sheen"); it != m.extensions.end()) {
+        const std::string what = where + " KHR_materials_sheen";
+        const tinygltf::Value& e = it->second;
+        if (e.Has("sheenColorFactor")) {
+            const tinygltf::Value& c = e.Get("sheenColorFactor");
+            if (!c.IsArray() || c.ArrayLen() != 3) error(what + ".sheenColorFactor is not three numbers");
+            for (int i = 0; i < 3; ++i) {
+                const tinygltf::Value& x = c.Get(i);
+                if (!x.IsNumber() || !std::isfinite(x.GetNumberAsDouble()) || x.GetNumberAsDouble() < 0 ||
+                    x.GetNumberAsDouble() > 1)
+                    error(what + ".sheenColorFactor[" + std::to_string(i) + "] is not a number in [0, 1]");
+                out.sheenColorFactor[i] = float(x.GetNumberAsDouble());
+            }
+        }
+        out.sheenRoughnessFactor = extensionNumber(e, "sheenRoughnessFactor", 0.0f, 0.0f, 1.0f, what);
+        if (e.Has("sheenColorTexture"))
+            out.sheenColor = extensionTextureRef(e.Get("sheenColorTexture"), what + ".sheenColorTexture");
+        if (e.Has("sheenRoughnessTexture"))
+            out.sheenRoughness =
+                extensionTextureRef(e.Get("sheenRoughnessTexture"), what + ".sheenRoughnessTexture");
     }
 }
 
@@ -1270,6 +1295,26 @@ bool pngExtent(const unsigned char* bytes, int size, int& width, int& height) {
     return true;
 }
 
+// A PNG chunk whose declared length runs past the data: stb grows its buffer to the declared length before
+// reading it (found by fuzz.gltf-import with -malloc_limit_mb=300: a 2x2 PNG asking for more than 300 MB),
+// so such files are refused first. Empty for anything that is not a PNG.
+std::string pngChunkProblem(const unsigned char* bytes, int size) {
+    static const unsigned char signature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (size < 8 || std::memcmp(bytes, signature, 8) != 0) return {};
+    size_t at = 8;
+    const auto total = size_t(size);
+    while (at + 12 <= total) {
+        const uint32_t length = uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 |
+                                uint32_t(bytes[at + 2]) << 8 | uint32_t(bytes[at + 3]);
+        if (length > total - at - 12)
+            return "its PNG chunk at byte " + std::to_string(at) + " declares " + std::to_string(length) +
+                   " bytes; " + std::to_string(total - at - 12) + " follow";
+        if (std::memcmp(bytes + at + 4, "IEND", 4) == 0) break;
+        at += 12 + size_t(length);
+    }
+    return {};
+}
+
 // tinygltf's image callback: decode with stb_image into 8-bit RGBA, with bounds on the size.
 bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
                  const unsigned char* bytes, int size, void* user) {
@@ -1285,15 +1330,21 @@ bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std:
             return false;
         }
     }
+    if (const std::string problem = pngChunkProblem(bytes, size); !problem.empty()) {
+        *err = imageLabel(*image, index) + " cannot be decoded: " + problem;
+        return false;
+    }
     int w = 0, h = 0, channels = 0;
     const bool known = stbi_info_from_memory(bytes, size, &w, &h, &channels) != 0;
     if (!known && !pngExtent(bytes, size, w, h)) {
         *err = imageLabel(*image, index) + " cannot be decoded: " + stbi_failure_reason();
         return false;
     }
-    if (w <= 0 || h <= 0 || uint32_t(w) > kMaxImageExtent || uint32_t(h) > kMaxImageExtent) {
+    if (w <= 0 || h <= 0 || uint32_t(w) > kMaxImageExtent || uint32_t(h) > kMaxImageExtent ||
+        uint64_t(w) * uint64_t(h) > kMaxImagePixels) {
         *err = imageLabel(*image, index) + " is " + std::to_string(w) + "x" + std::to_string(h) +
-               "; Facet loads images of 1 to " + std::to_string(kMaxImageExtent) + " pixels a side";
+               "; Facet loads images of 1 to " + std::to_string(kMaxImageExtent) + " pixels a side and " +
+               std::to_string(kMaxImagePixels) + " in all";
         return false;
     }
     stbi_uc* pixels = known ? stbi_load_from_memory(bytes, size, &w, &h, &channels, 4) : nullptr;

@@ -52,7 +52,8 @@ struct MaterialData {
     glm::ivec4 texCoordSets2;
     glm::ivec4 texCoordSets3;
     glm::vec4 dielectric;
-    glm::vec4 clearcoat; // factor, roughness, normal scale // rgb: F0 before the colour map
+    glm::vec4 clearcoat; // factor, roughness, normal scale
+    glm::vec4 sheen;     // colour, roughness // rgb: F0 before the colour map
                          // (Material::dielectricF0Factor), a: specular factor
     glm::mat4 uvTransforms[TextureSlotCount];
 };

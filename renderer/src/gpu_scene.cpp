@@ -43,6 +43,7 @@ MaterialData materialData(const Material& m) {
     data.alpha = {m.alphaCutoff, 0, 0, 0};
     data.dielectric = glm::vec4(m.dielectricF0Factor(), m.specularFactor);
     data.clearcoat = {m.clearcoatFactor, m.clearcoatRoughnessFactor, m.clearcoatNormalScale, 0.0f};
+    data.sheen = glm::vec4(m.sheenColorFactor, m.sheenRoughnessFactor);
     for (uint32_t slot = 0; slot < TextureSlotCount; ++slot) {
         const TextureRef& ref = m.*kTextureSlots[slot].ref;
         data.uvTransforms[slot] = glm::mat4(ref.transform.matrix());

@@ -41,6 +41,8 @@ enum TextureSlot : uint32_t {
     ClearcoatMap,          // KHR_materials_clearcoat: strength in red
     ClearcoatRoughnessMap, // KHR_materials_clearcoat: roughness in green
     ClearcoatNormalMap,    // KHR_materials_clearcoat: the coat's tangent-space normal
+    SheenColorMap,         // KHR_materials_sheen: colour
+    SheenRoughnessMap,     // KHR_materials_sheen: roughness in alpha
     TextureSlotCount
 };
 
@@ -59,6 +61,8 @@ inline constexpr std::array<TextureSlotInfo, TextureSlotCount> kTextureSlots{
      {"specularColorMap", true, &Material::specularColor},
      {"clearcoatMap", false, &Material::clearcoat},
      {"clearcoatRoughnessMap", false, &Material::clearcoatRoughness},
-     {"clearcoatNormalMap", false, &Material::clearcoatNormal}}};
+     {"clearcoatNormalMap", false, &Material::clearcoatNormal},
+     {"sheenColorMap", true, &Material::sheenColor},
+     {"sheenRoughnessMap", false, &Material::sheenRoughness}}};
 
 } // namespace facet::renderer::detail

@@ -9,9 +9,9 @@ namespace facet::renderer {
 namespace {
 
 bool usesSet1(const Material& m) {
-    for (const TextureRef* t :
-         {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive, &m.specular,
-          &m.specularColor, &m.clearcoat, &m.clearcoatRoughness, &m.clearcoatNormal})
+    for (const TextureRef* t : {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive,
+                                &m.specular, &m.specularColor, &m.clearcoat, &m.clearcoatRoughness,
+                                &m.clearcoatNormal, &m.sheenColor, &m.sheenRoughness})
         if (t->present() && t->texCoord == 1) return true;
     return false;
 }
@@ -39,6 +39,12 @@ std::vector<ShaderDefine> pbrFeatures(const Material& m, const PrimitiveTraits& 
         if (m.clearcoat.present()) d.push_back({"HAS_CLEARCOAT_MAP"});
         if (m.clearcoatRoughness.present()) d.push_back({"HAS_CLEARCOAT_ROUGHNESS_MAP"});
         if (m.clearcoatNormal.present()) d.push_back({"HAS_CLEARCOAT_NORMAL_MAP"});
+    }
+    // KHR_materials_sheen: only where its colour is not black.
+    if (m.sheenColorFactor != glm::vec3(0.0f)) {
+        d.push_back({"SHEEN"});
+        if (m.sheenColor.present()) d.push_back({"HAS_SHEEN_COLOR_MAP"});
+        if (m.sheenRoughness.present()) d.push_back({"HAS_SHEEN_ROUGHNESS_MAP"});
     }
     if (p.vertexColors) d.push_back({"HAS_VERTEX_COLOR"});
     if (usesSet1(m) && p.uv1) d.push_back({"HAS_UV1"});

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <glm/gtc/constants.hpp>
+#include <vector>
 
 namespace facet::renderer::reference {
 namespace {
@@ -177,6 +178,39 @@ double coatAlbedo(double NdotV, double perceptualRoughness) {
     const double fMs =
         eAverage >= 1.0 ? 0.0 : fAverage * fAverage * eAverage / (1.0 - fAverage * (1.0 - eAverage));
     return coatAlbedoTable().albedo(mu, r) + fMs * (1.0 - white.albedo(mu, r));
+}
+
+double sheenAlbedo(double NdotV, double perceptualRoughness) {
+    // Integrated with cosine-weighted directions (the lobe is broad), 64 x 64 per entry of a 32 x 32 table
+    // over n.v at cell centres and roughness from 0 to 1 inclusive.
+    static const std::vector<double> table = [] {
+        constexpr int kSize = 32, kSamples = 64;
+        std::vector<double> t(size_t(kSize) * kSize);
+        for (int r = 0; r < kSize; ++r)
+            for (int m = 0; m < kSize; ++m) {
+                const double mu = (m + 0.5) / kSize, roughness = double(r) / (kSize - 1);
+                const glm::dvec3 n(0, 0, 1), v(std::sqrt(1 - mu * mu), 0, mu);
+                double sum = 0;
+                for (int i = 0; i < kSamples; ++i)
+                    for (int j = 0; j < kSamples; ++j) {
+                        const double u1 = (i + 0.5) / kSamples, phi = 2 * kPi * (j + 0.5) / kSamples;
+                        const double cosL = std::sqrt(u1), sinL = std::sqrt(1 - u1);
+                        const glm::dvec3 l(sinL * std::cos(phi), sinL * std::sin(phi), cosL);
+                        // pdf cos / pi: f (n.l) / pdf = f pi.
+                        sum += sheenTimesCosine(n, v, l, glm::dvec3(1.0), roughness).x * kPi / cosL;
+                    }
+                t[size_t(r) * kSize + size_t(m)] = sum / (kSamples * kSamples);
+            }
+        return t;
+    }();
+    constexpr int kSize = 32;
+    const double x = std::clamp(NdotV * kSize - 0.5, 0.0, double(kSize - 1)),
+                 y = std::clamp(perceptualRoughness, 0.0, 1.0) * (kSize - 1);
+    const int i = std::min(int(x), kSize - 2), j = std::min(int(y), kSize - 2);
+    const double fx = x - i, fy = y - j;
+    auto at = [&](int r, int m) { return table[size_t(r) * kSize + size_t(m)]; };
+    return (at(j, i) * (1 - fx) + at(j, i + 1) * fx) * (1 - fy) +
+           (at(j + 1, i) * (1 - fx) + at(j + 1, i + 1) * fx) * fy;
 }
 
 } // namespace facet::renderer::reference

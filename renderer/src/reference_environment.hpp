@@ -51,4 +51,7 @@ glm::dvec3 multipleScatteringTimesCosine(double NdotL, double NdotV, const glm::
 // under a uniform environment.
 double coatAlbedo(double NdotV, double perceptualRoughness);
 
+// The directional albedo of a white sheen's lobe at n.v (sheenTimesCosine integrated, tabulated once).
+double sheenAlbedo(double NdotV, double perceptualRoughness);
+
 } // namespace facet::renderer::reference

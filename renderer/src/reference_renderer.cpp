@@ -311,6 +311,9 @@ private:
         double coat = 0, coatRoughness = 0;
         dvec3 coatNormal{0.0};
         double coatAttenuation = 1;
+        // KHR_materials_sheen: its colour (black: none), roughness, and what it leaves of the light below it.
+        dvec3 sheenColor{0.0};
+        double sheenRoughness = 0, sheenScaling = 1;
     };
 
     // The coat's lobe times n.l: a dielectric of F0 0.04 without diffuse, with its multiple-scattering lobe.
@@ -332,9 +335,12 @@ private:
             glm::mix(s.specularWeight *
                          reference::multipleScatteringTimesCosine(NdotL, NdotV, s.dielectricF0, s.roughness),
                      reference::multipleScatteringTimesCosine(NdotL, NdotV, s.base, s.roughness), s.metallic);
-        const dvec3 below = reference::brdfTimesCosine(s.N, s.V, L, s.base, s.metallic, s.roughness,
-                                                       s.dielectricF0, s.specularWeight) +
-                            scattered;
+        dvec3 below = reference::brdfTimesCosine(s.N, s.V, L, s.base, s.metallic, s.roughness, s.dielectricF0,
+                                                 s.specularWeight) +
+                      scattered;
+        if (s.sheenColor != dvec3(0.0))
+            below = below * s.sheenScaling +
+                    reference::sheenTimesCosine(s.N, s.V, L, s.sheenColor, s.sheenRoughness);
         if (s.coat <= 0) return below;
         return below * s.coatAttenuation +
                s.coat * coatTimesCosine(s.coatNormal, s.V, L, s.coatRoughness, true);
@@ -561,6 +567,19 @@ private:
         const double coatAttenuation =
             1 -
             coat * reference::fresnelSchlick(dvec3(0.04), std::clamp(glm::dot(coatNormal, V), 0.0, 1.0)).x;
+        // KHR_materials_sheen, from its specification: colour and roughness from factors and maps; the
+        // material below loses the sheen's albedo times the colour's largest channel, at the view and at the
+        // light.
+        dvec3 sheenColor(0.0);
+        double sheenRoughness = m.sheenRoughnessFactor;
+        if (m.sheenColorFactor != glm::vec3(0.0f)) {
+            sheenColor = dvec3(m.sheenColorFactor);
+            if (m.sheenColor.present()) sheenColor *= dvec3(sample(m.sheenColor, true));
+            if (m.sheenRoughness.present()) sheenRoughness *= sample(m.sheenRoughness, false).a;
+        }
+        const double sheenStrength = std::max({sheenColor.r, sheenColor.g, sheenColor.b});
+        const double sheenScaling =
+            1 - sheenStrength * reference::sheenAlbedo(glm::dot(N, V), sheenRoughness);
         dvec3 coatColor(0.0);
         dvec3 color(0.0);
         for (const WorldLight& l : lights_) {
@@ -588,8 +607,15 @@ private:
                 continue;
             if (settings_.shadows && !litBy(point, L, distance)) continue;
             const dvec3 radiance = dvec3(l.radiantColor) * attenuation;
-            color += reference::brdfTimesCosine(N, V, L, dvec3(base), metallic, roughness, dielectricF0,
-                                                specularWeight) *
+            const double lightScaling =
+                sheenStrength > 0
+                    ? std::min(sheenScaling,
+                               1 - sheenStrength * reference::sheenAlbedo(glm::dot(N, L), sheenRoughness))
+                    : 1.0;
+            color += (reference::brdfTimesCosine(N, V, L, dvec3(base), metallic, roughness, dielectricF0,
+                                                 specularWeight) *
+                          lightScaling +
+                      reference::sheenTimesCosine(N, V, L, sheenColor, sheenRoughness)) *
                      radiance;
             if (coat > 0)
                 coatColor += coat * coatTimesCosine(coatNormal, V, L, coatRoughness, false) * radiance;
@@ -597,7 +623,7 @@ private:
         double occlusion = 1.0;
         if (m.occlusion.present())
             occlusion = 1.0 + m.occlusionStrength * (sample(m.occlusion, false).r - 1.0);
-        color += settings_.ambient * dvec3(base) * occlusion;
+        color += settings_.ambient * dvec3(base) * occlusion * sheenScaling;
         dvec3 emissive = dvec3(m.emissiveFactor) * double(m.emissiveStrength);
         if (m.emissive.present()) emissive *= dvec3(sample(m.emissive, true));
         // Everything below the coat, emission included, loses what the coat reflects; the environment's light
@@ -609,7 +635,8 @@ private:
             color +=
                 environmentLight({point, N, V, dvec3(base), metallic, roughness, dielectricF0, specularWeight,
                                   coat, coatRoughness, coatNormal,
-                                  1 - coat * reference::coatAlbedo(glm::dot(coatNormal, V), coatRoughness)},
+                                  1 - coat * reference::coatAlbedo(glm::dot(coatNormal, V), coatRoughness),
+                                  sheenColor, sheenRoughness, sheenScaling},
                                  random) *
                 occlusion;
         return glm::min(color, dvec3(kMaxRadiance));

@@ -90,6 +90,7 @@ const MaterialPipeline& ScenePipelines::material(const MaterialVariant& variant)
     p.environmentDistribution = slotOf(r.findStorageBlock("EnvironmentDistribution"));
     p.shadows = slotOf(r.findUniformBlock("Shadows"));
     p.shadowMap = slotOf(r.findSampledImage("shadowMap"));
+    p.sheenAlbedo = slotOf(r.findSampledImage("sheenAlbedoLut"));
     return materials_.emplace(key, std::move(p)).first->second;
 }
 

@@ -10,6 +10,7 @@
 #include "image_based_lighting.hpp"
 #include "scene_pipelines.hpp"
 #include "shadow_maps.hpp"
+#include "sheen_albedo.hpp"
 #include "visible_set.hpp"
 
 #include <algorithm>
@@ -148,7 +149,9 @@ struct SceneRenderer::Impl {
     InstanceBuffer instances;
     FrameLights frameLights;
     RenderPassDesc forwardPass, tonemapPass;
-    Sampler nearest;
+    Sampler nearest, clampedLinear;
+    // KHR_materials_sheen's albedo table, made for the first pipeline that samples it.
+    Texture sheenAlbedo;
     bool warnedLights = false;
 
     std::filesystem::path shaderDir;
@@ -166,6 +169,10 @@ struct SceneRenderer::Impl {
                                         .wrapU = WrapMode::ClampToEdge,
                                         .wrapV = WrapMode::ClampToEdge,
                                         .name = "nearest"});
+        clampedLinear = device.createSampler({.mipFilter = MipFilter::None,
+                                              .wrapU = WrapMode::ClampToEdge,
+                                              .wrapV = WrapMode::ClampToEdge,
+                                              .name = "clamped linear"});
         forwardPass.colors.resize(1);
         forwardPass.label = "forward";
         tonemapPass.colors.resize(1);
@@ -308,6 +315,8 @@ struct SceneRenderer::Impl {
                 if (p.shadowMap)
                     cmd.bindTexture(p.shadowMap->set, p.shadowMap->binding, shadowMaps.map(),
                                     shadowMaps.sampler());
+                if (p.sheenAlbedo)
+                    cmd.bindTexture(p.sheenAlbedo->set, p.sheenAlbedo->binding, sheenAlbedo, clampedLinear);
                 boundPipeline = &p;
             }
             const Buffer& list = d.indirect ? gpuCulling->instances() : instances.buffer();
@@ -393,6 +402,12 @@ struct SceneRenderer::Impl {
         stats.deformed = deformer.record(cmd);
         stats.lights = writeFrame(view, settings);
         drawList.choosePipelines(*scene, pipelines, shadingFor(settings), stats.lights);
+        if (!sheenAlbedo.valid())
+            for (const Batch& b : drawList.batches())
+                if (b.pipeline->sheenAlbedo) {
+                    sheenAlbedo = makeSheenAlbedoTexture(device);
+                    break;
+                }
         const bool gpuCulled = settings.gpuCulling && device.capabilities().indirectFirstInstance;
         visible.build(drawList, view, settings.frustumCulling, settings.instancing, gpuCulled);
         instances.write(visible.objectIds());

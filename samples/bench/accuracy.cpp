@@ -270,7 +270,8 @@ void runAccuracy(const Options& o) {
             for (const char* model :
                  {"MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.gltf", "Cube/Cube.gltf",
                   "NormalTangentMirrorTest/NormalTangentMirrorTest.gltf",
-                  "CesiumMilkTruck/CesiumMilkTruck.gltf", "SpecularTest/glTF/SpecularTest.gltf"})
+                  "CesiumMilkTruck/CesiumMilkTruck.gltf", "SpecularTest/glTF/SpecularTest.gltf",
+                  "ClearCoatTest/glTF/ClearCoatTest.gltf", "SheenCloth/glTF/SheenCloth.gltf"})
                 scenes.emplace_back(std::filesystem::path(model).stem().string(),
                                     loadGltf(o.assets / "gltf" / model).scene);
     }

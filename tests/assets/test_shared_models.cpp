@@ -37,8 +37,9 @@ const char* kEntryFiles[] = {
     "Cameras/glTF/Cameras.gltf",
     "Cameras/glTF-Embedded/Cameras.gltf",
     "CesiumMilkTruck/CesiumMilkTruck.gltf",
-    "SpecularTest/glTF/SpecularTest.gltf", // KHR_materials_specular
-    "ClearCoatTest/glTF/ClearCoatTest.gltf", // normal maps without TANGENT: MikkTSpace's made at import
+    "SpecularTest/glTF/SpecularTest.gltf",   // KHR_materials_specular
+    "ClearCoatTest/glTF/ClearCoatTest.gltf", // KHR_materials_clearcoat; normal maps without TANGENT
+    "SheenCloth/glTF/SheenCloth.gltf",       // KHR_materials_sheen
 };
 
 std::filesystem::path model(const std::string& entry) {

@@ -99,6 +99,26 @@ TEST_CASE(
     CHECK(!hasDefine(none, "HAS_TANGENTS"));
 }
 
+TEST_CASE("KHR_materials_sheen is read with its maps, and a black sheen selects nothing",
+          "[gltf][materials]") {
+    test::TempDir dir("gltf-test");
+    const Scene s = loadGltf(materialsFile(dir, "sheen", R"(
+        {"extensions": {"KHR_materials_sheen": {"sheenColorFactor": [1, 0.5, 0.25], "sheenRoughnessFactor": 0.6,
+            "sheenColorTexture": {"index": 0}, "sheenRoughnessTexture": {"index": 0, "texCoord": 1}}}},
+        {"extensions": {"KHR_materials_sheen": {"sheenRoughnessFactor": 0.3}}})"))
+                        .scene;
+    REQUIRE(s.materials.size() == 2);
+    const Material& cloth = s.materials[0];
+    CHECK(cloth.sheenColorFactor == glm::vec3(1, 0.5f, 0.25f));
+    CHECK(cloth.sheenRoughnessFactor == 0.6f);
+    CHECK(cloth.sheenColor.present());
+    CHECK(cloth.sheenRoughness.texCoord == 1);
+    const MaterialVariant v = selectVariant(cloth, {.uv1 = true});
+    for (const char* d : {"SHEEN", "HAS_SHEEN_COLOR_MAP", "HAS_SHEEN_ROUGHNESS_MAP", "HAS_UV1"})
+        CHECK(hasDefine(v, d));
+    CHECK(!hasDefine(selectVariant(s.materials[1], {}), "SHEEN"));
+}
+
 TEST_CASE("out-of-range dielectric parameters are errors naming the material and the field",
           "[gltf][materials][errors]") {
     test::TempDir dir("gltf-test");
@@ -118,6 +138,10 @@ TEST_CASE("out-of-range dielectric parameters are errors naming the material and
          "KHR_materials_clearcoat.clearcoatFactor"},
         {R"({"name": "rough", "extensions": {"KHR_materials_clearcoat": {"clearcoatRoughnessFactor": -0.5}}})",
          "clearcoatRoughnessFactor"},
+        {R"({"name": "bright", "extensions": {"KHR_materials_sheen": {"sheenColorFactor": [1, 2, 1]}}})",
+         "sheenColorFactor[1] is not a number in [0, 1]"},
+        {R"({"name": "smooth", "extensions": {"KHR_materials_sheen": {"sheenRoughnessFactor": 1.5}}})",
+         "KHR_materials_sheen.sheenRoughnessFactor"},
         {R"({"name": "unindexed", "extensions": {"KHR_materials_specular": {"specularColorTexture": {"texCoord": 1}}}})",
          "specularColorTexture has no texture index"},
     };

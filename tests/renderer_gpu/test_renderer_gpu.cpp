@@ -226,6 +226,62 @@ TEST_CASE("KHR_materials_clearcoat layers a coat's lobe over the material and ta
     }
 }
 
+TEST_CASE("KHR_materials_sheen: the GPU's sheen lobe and albedo scaling agree with the CPU reference's",
+          "[renderer-gpu][materials][reference]") {
+    // A red quad with an orange sheen, turned 60 degrees from the view (sheen gathers at grazing angles), lit
+    // by a sun from beside the camera: the sheen's Charlie lobe, and the material below scaled by 1 - E at
+    // the view and the light, E being each side's own integral of the lobe (the GPU's table, the
+    // reference's).
+    Material m;
+    m.baseColorFactor = {0.6f, 0.1f, 0.1f, 1.0f};
+    m.metallicFactor = 0.0f;
+    m.roughnessFactor = 0.8f;
+    m.sheenColorFactor = {1.0f, 0.6f, 0.2f};
+    m.sheenRoughnessFactor = 0.5f;
+    Scene scene = quadScene(m);
+    scene.nodes[0].rotation = glm::angleAxis(glm::radians(60.0f), glm::vec3(0, 1, 0));
+    Light sun;
+    sun.intensity = 3.0f;
+    scene.lights.push_back(sun);
+    Node light;
+    light.light = 0;
+    light.rotation = glm::angleAxis(glm::radians(30.0f), glm::vec3(0, 1, 0));
+    scene.nodes.push_back(light);
+    scene.roots.push_back(1);
+    scene.touch();
+    RenderSettings settings;
+    settings.ambient = glm::vec3(0.0f);
+    settings.shadows = false;
+    ReferenceSettings reference;
+    reference.width = reference.height = 16;
+    reference.samplesPerPixel = 16;
+    reference.ambient = glm::dvec3(0.0);
+    reference.defaultLight = false;
+    reference.shadows = false;
+    const ImageRGBA32F truth =
+        toneMap(renderReference(scene, orthographic(), reference), ToneMapper::KhronosNeutral, 1.0f);
+    for (Backend b : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(b));
+        DeviceStats stats;
+        const ImageRGBA32F gpu = toRGBA32F(render(b, scene, settings, stats));
+        CHECK(stats.validationErrors + stats.validationWarnings == 0);
+        // The quad's middle columns, away from its edges (where the reference's 16 samples and the GPU's
+        // MSAA cover differently).
+        float worst = 0, sheenShare = 0;
+        for (uint32_t y = 3; y < 13; ++y)
+            for (uint32_t x = 6; x < 10; ++x) {
+                const size_t i = size_t(y) * 16 + x;
+                for (int c = 0; c < 3; ++c)
+                    worst = std::max(worst, std::abs(gpu.pixels[i][size_t(c)] - truth.pixels[i][size_t(c)]));
+                sheenShare = std::max(sheenShare, truth.pixels[i][1]); // green: nearly all sheen
+            }
+        std::printf("%s sheen against the CPU reference: worst channel %.4f (green up to %.3f)\n",
+                    toString(b), double(worst), double(sheenShare));
+        CHECK(sheenShare > 0.1f);
+        CHECK(worst <= 3.0f / 255);
+    }
+}
+
 TEST_CASE("the GPU renderer agrees with the CPU reference on the default scene",
           "[renderer-gpu][reference]") {
     const Scene scene = makeDefaultScene();

@@ -22,7 +22,7 @@ constexpr uint32_t kSpheres = 5, kWidth = 200, kHeight = 40;
 
 // A row of spheres of white base colour, `metallic`, roughness 0 to 1 from left to right; with `coat`, under
 // a clear coat of that strength and the same roughness.
-Scene sphereRow(float metallic, float coat = 0.0f) {
+Scene sphereRow(float metallic, float coat = 0.0f, float sheen = 0.0f) {
     Scene s;
     for (uint32_t i = 0; i < kSpheres; ++i) {
         Material m;
@@ -31,6 +31,8 @@ Scene sphereRow(float metallic, float coat = 0.0f) {
         m.roughnessFactor = float(i) / float(kSpheres - 1);
         m.clearcoatFactor = coat;
         m.clearcoatRoughnessFactor = m.roughnessFactor;
+        m.sheenColorFactor = glm::vec3(sheen);
+        m.sheenRoughnessFactor = m.roughnessFactor;
         s.materials.push_back(m);
         Primitive sphere = makeSphere(0.18f, 48, 24);
         sphere.material = int(i);
@@ -61,10 +63,11 @@ struct Furnace {
 };
 
 Furnace furnace(Backend backend, float metallic, const IblSettings& ibl = {},
-                const RenderSettings& settings = test::environmentOnlySettings(), float coat = 0.0f) {
+                const RenderSettings& settings = test::environmentOnlySettings(), float coat = 0.0f,
+                float sheen = 0.0f) {
     const Panorama white = uniformPanorama(glm::vec3(1.0f));
-    const test::RenderedScene r = test::renderScene(backend, sphereRow(metallic, coat), rowView(), settings,
-                                                    kWidth, kHeight, &white, ibl);
+    const test::RenderedScene r = test::renderScene(backend, sphereRow(metallic, coat, sheen), rowView(),
+                                                    settings, kWidth, kHeight, &white, ibl);
     CHECK(r.stats.validationErrors + r.stats.validationWarnings == 0);
     CHECK(r.stats.totalLiveObjects() == 0);
     const ImageRGBA32F hdr = toRGBA32F(r.hdr);
@@ -146,6 +149,23 @@ TEST_CASE("white furnace: a clear coat over a white metal returns at most the li
         // The coat takes what it reflects from the metal below: no less than the metal alone returns, minus
         // the tolerance, on average.
         CHECK(coated.mean >= 0.97);
+    }
+}
+
+TEST_CASE("white furnace: a white sheen over a white metal returns at most the light it receives",
+          "[renderer-gpu][ibl][stability]") {
+    // The sheen reflects its albedo E(n.v) and scales what lies below by 1 - E: together 1 under uniform
+    // light.
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        const Furnace sheen = furnace(backend, 1.0f, {}, test::environmentOnlySettings(), 0.0f, 1.0f);
+        std::printf("%s white furnace, white sheen over white metal: brightest pixel per roughness",
+                    toString(backend));
+        for (uint32_t i = 0; i < kSpheres; ++i)
+            std::printf("  %.2f: %.4f", float(i) / float(kSpheres - 1), sheen.brightest[i]);
+        std::printf("; mean %.4f\n", sheen.mean);
+        for (const float b : sheen.brightest) CHECK(b <= 1.02f);
+        CHECK(sheen.mean >= 0.98);
     }
 }
 

@@ -69,6 +69,26 @@ glm::vec<3, T> brdfTimesCosine(const glm::vec<3, T>& n, const glm::vec<3, T>& v,
     return glm::mix(dielectric, metal, metallic) * NdotL;
 }
 
+// KHR_materials_sheen's lobe times n.l: the Charlie distribution D = (2 + 1/a) sin(n, h)^(1/a) / (2 pi), a =
+// roughness^2 with the shaders' floor, and the Neubelt-Pettineo visibility 1 / (4 (n.l + n.v - n.l n.v)).
+template <class T>
+glm::vec<3, T> sheenTimesCosine(const glm::vec<3, T>& n, const glm::vec<3, T>& v, const glm::vec<3, T>& l,
+                                const glm::vec<3, T>& sheenColor, T perceptualRoughness) {
+    const T NdotL = glm::dot(n, l);
+    if (!(NdotL > T(0))) return glm::vec<3, T>(T(0));
+    const T NdotV = std::max(glm::dot(n, v), BrdfConstants<T>::minNdotV);
+    const glm::vec<3, T> sum = l + v;
+    const T length = glm::length(sum);
+    const glm::vec<3, T> h = length > T(1e-6) ? sum / length : n;
+    const T roughness = std::clamp(perceptualRoughness, BrdfConstants<T>::minRoughness, T(1));
+    const T inverseAlpha = T(1) / (roughness * roughness);
+    const glm::vec<3, T> cross = glm::cross(n, h);
+    const T D = (T(2) + inverseAlpha) *
+                std::pow(std::min(glm::dot(cross, cross), T(1)), inverseAlpha / T(2)) /
+                (T(2) * BrdfConstants<T>::pi);
+    return sheenColor * (D / (T(4) * (NdotL + NdotV - NdotL * NdotV)) * NdotL);
+}
+
 // Directional albedo: the integral of f (n.l) over the hemisphere for a view at `NdotV`, by stratified
 // importance sampling (GGX half vectors for the specular lobe, cosine-weighted directions for the diffuse
 // one), in double.

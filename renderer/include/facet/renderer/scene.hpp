@@ -71,6 +71,11 @@ struct Material {
     float clearcoatRoughnessFactor = 0.0f;
     float clearcoatNormalScale = 1.0f;
     TextureRef clearcoat, clearcoatRoughness, clearcoatNormal;
+    // KHR_materials_sheen: a cloth-like retro-reflective lobe over the material, its colour (the RGB of
+    // `sheenColor`, sRGB, scales it; black: no sheen) and perceptual roughness (`sheenRoughness`'s alpha).
+    glm::vec3 sheenColorFactor{0.0f};
+    float sheenRoughnessFactor = 0.0f;
+    TextureRef sheenColor, sheenRoughness;
 
     // Whether the dielectric lobe differs from glTF's core one: an ior other than 1.5 or
     // KHR_materials_specular with other than its defaults.
