@@ -35,7 +35,7 @@ struct Corruption {
     std::string name;
     std::vector<uint8_t> bytes;
     Expect expect = Expect::Rejected;
-    std::string problem;         // what the message must say, beyond the file's name
+    std::string problem; // what the message must say, beyond the file's name
     std::string extension = ".glb";
 };
 
@@ -82,9 +82,9 @@ struct Triangle {
 
     Triangle(std::vector<uint8_t> encodedImage, const std::string& imageMimeType)
         : image(std::move(encodedImage)), mimeType(imageMimeType) {
-        const float data[] = {0, 0, 0, 1, 0, 0, 0, 1, 0,  // POSITION
-                              0, 0, 1, 0, 0, 1, 0, 0, 1,  // NORMAL
-                              0, 0, 1, 0, 0, 1};          // TEXCOORD_0
+        const float data[] = {0, 0, 0, 1, 0, 0, 0, 1, 0, // POSITION
+                              0, 0, 1, 0, 0, 1, 0, 0, 1, // NORMAL
+                              0, 0, 1, 0, 0, 1};         // TEXCOORD_0
         bin.resize(sizeof data);
         std::memcpy(bin.data(), data, sizeof data);
         for (const uint8_t i : {uint8_t(0), uint8_t(1), uint8_t(2)}) bin.insert(bin.end(), {i, uint8_t(0)});
@@ -123,7 +123,9 @@ struct Triangle {
     }
 };
 
-std::vector<uint8_t> bytesOf(const std::string& text) { return {text.begin(), text.end()}; }
+std::vector<uint8_t> bytesOf(const std::string& text) {
+    return {text.begin(), text.end()};
+}
 
 struct Tally {
     size_t rejected = 0, loaded = 0;
@@ -165,11 +167,14 @@ void report(const std::string& what, size_t count, const Tally& tally) {
 }
 
 // A fixed seed: a failure names the corruption, and a rerun makes the same one.
-std::mt19937 randomSource() { return std::mt19937(20261213u); }
+std::mt19937 randomSource() {
+    return std::mt19937(20261213u);
+}
 
 } // namespace
 
-TEST_CASE("the undamaged files load, so that every rejection below is the damage's doing", "[gltf][corruption]") {
+TEST_CASE("the undamaged files load, so that every rejection below is the damage's doing",
+          "[gltf][corruption]") {
     const std::vector<Corruption> good = {
         {"png triangle", Triangle(test::encodedPng(8, 8), "image/png").file(), Expect::RejectedOrLoaded},
         {"jpeg triangle", Triangle(test::encodedJpeg(8, 8), "image/jpeg").file(), Expect::RejectedOrLoaded}};
@@ -180,15 +185,27 @@ TEST_CASE("truncated .glb files are rejected at every chunk boundary and at rand
           "[gltf][corruption]") {
     const std::vector<uint8_t> file = Triangle(test::encodedPng(8, 8), "image/png").file();
     const size_t jsonEnd = 20 + (file[12] | size_t(file[13]) << 8 | size_t(file[14]) << 16);
-    std::vector<size_t> cuts = {0,           4,           8,           11,
-                                12,          16,          19,          20,
-                                jsonEnd - 1, jsonEnd,     jsonEnd + 4, jsonEnd + 8,
-                                jsonEnd + 8 + Triangle::kImage, file.size() - 1};
+    std::vector<size_t> cuts = {0,
+                                4,
+                                8,
+                                11,
+                                12,
+                                16,
+                                19,
+                                20,
+                                jsonEnd - 1,
+                                jsonEnd,
+                                jsonEnd + 4,
+                                jsonEnd + 8,
+                                jsonEnd + 8 + Triangle::kImage,
+                                file.size() - 1};
     std::mt19937 random = randomSource();
-    for (int i = 0; i < 64; ++i) cuts.push_back(std::uniform_int_distribution<size_t>(1, file.size() - 1)(random));
+    for (int i = 0; i < 64; ++i)
+        cuts.push_back(std::uniform_int_distribution<size_t>(1, file.size() - 1)(random));
     std::vector<Corruption> corruptions;
     for (size_t cut : cuts)
-        corruptions.push_back({"cut at byte " + std::to_string(cut), {file.begin(), file.begin() + long(cut)}});
+        corruptions.push_back(
+            {"cut at byte " + std::to_string(cut), {file.begin(), file.begin() + long(cut)}});
     report("truncations", corruptions.size(), loadAll(corruptions));
 }
 
@@ -247,7 +264,8 @@ TEST_CASE("accessors, views and indices beyond their data, and NaN or infinite p
     const std::vector<Corruption> corruptions = {
         {"POSITION count 9", t.withJson(position, replaced(position, "3", "9")), Expect::Rejected,
          "reaches beyond bufferView 0"},
-        {"POSITION count 10^12", t.withJson(position, replaced(position, "3", "1000000000000")), Expect::Rejected},
+        {"POSITION count 10^12", t.withJson(position, replaced(position, "3", "1000000000000")),
+         Expect::Rejected},
         {"POSITION count 10^9 without a bufferView",
          t.withJson(position, R"({"componentType":5126,"count":1000000000,"type":"VEC3")"), Expect::Rejected,
          "1000000000 elements"},
@@ -255,10 +273,13 @@ TEST_CASE("accessors, views and indices beyond their data, and NaN or infinite p
          Expect::Rejected, "reaches beyond bufferView 0"},
         {"view length past its buffer", t.withJson(R"("byteLength":96})", R"("byteLength":96000})"),
          Expect::Rejected},
-        {"image view past its buffer", t.withJson(R"("byteOffset":104,"byteLength":)", R"("byteOffset":104000,"byteLength":)"),
+        {"image view past its buffer",
+         t.withJson(R"("byteOffset":104,"byteLength":)", R"("byteOffset":104000,"byteLength":)"),
          Expect::Rejected, "image 0 (bufferView 2) reaches beyond its buffer"},
-        {"view offset 2^32", t.withJson(R"("byteOffset":96,)", R"("byteOffset":4294967296,)"), Expect::Rejected},
-        {"buffer length 10^12", t.withJson(R"("buffers":[{"byteLength":)", R"("buffers":[{"byteLength":1000000000000,"x":)"),
+        {"view offset 2^32", t.withJson(R"("byteOffset":96,)", R"("byteOffset":4294967296,)"),
+         Expect::Rejected},
+        {"buffer length 10^12",
+         t.withJson(R"("buffers":[{"byteLength":)", R"("buffers":[{"byteLength":1000000000000,"x":)"),
          Expect::Rejected},
         {"index 7 of 3 vertices", t.withBin(Triangle::kIndices + 2, &badIndex, 2), Expect::Rejected,
          "index 7 is out of range for 3 vertices"},
@@ -286,11 +307,18 @@ TEST_CASE("images of 0 or 65536 x 65536 pixels and corrupt PNG or JPEG data are 
     auto prefix = [](const std::vector<uint8_t>& bytes, size_t n) {
         return std::vector<uint8_t>(bytes.begin(), bytes.begin() + long(n));
     };
+    // A chunk (IHDR, the first, at byte 8) declaring far more bytes than follow it: stb would grow a buffer
+    // to that length before reading it.
+    std::vector<uint8_t> longChunk = png;
+    longChunk[8] = 0x7f;
     std::vector<uint8_t> garbledJpeg = jpeg;
     for (size_t i = 2; i < 64; ++i) garbledJpeg[i] = uint8_t(i * 37);
     std::vector<Corruption> corruptions = {
         {"PNG 0 x 8", pngWithSize(0, 8), Expect::Rejected, "image 0"},
         {"PNG 65536 x 65536", pngWithSize(65536, 65536), Expect::Rejected, "65536x65536"},
+        {"PNG 16384 x 16384", pngWithSize(16384, 16384), Expect::Rejected, "16384x16384"},
+        {"PNG chunk longer than the file", pngTriangle.withImage(longChunk), Expect::Rejected,
+         "PNG chunk at byte 8"},
         {"PNG cut in half", pngTriangle.withImage(prefix(png, png.size() / 2)), Expect::Rejected, "image 0"},
         {"PNG signature only", pngTriangle.withImage(prefix(png, 8)), Expect::Rejected, "image 0"},
         {"JPEG header garbled", jpegTriangle.withImage(garbledJpeg), Expect::Rejected, "image 0"},
@@ -301,33 +329,36 @@ TEST_CASE("images of 0 or 65536 x 65536 pixels and corrupt PNG or JPEG data are 
     for (const auto* image : {&png, &jpeg})
         for (int i = 0; i < 32; ++i) {
             std::vector<uint8_t> bytes = *image;
-            const size_t at = std::uniform_int_distribution<size_t>(bytes.size() / 4, bytes.size() - 1)(random);
+            const size_t at =
+                std::uniform_int_distribution<size_t>(bytes.size() / 4, bytes.size() - 1)(random);
             bytes[at] ^= 0x5A;
             if (i % 2) bytes.resize(at);
             const Triangle& t = image == &png ? pngTriangle : jpegTriangle;
-            corruptions.push_back({(image == &png ? "PNG data" : "JPEG data") + std::string(i % 2 ? " cut at " : " flipped at ") +
-                                       std::to_string(at),
+            corruptions.push_back({(image == &png ? "PNG data" : "JPEG data") +
+                                       std::string(i % 2 ? " cut at " : " flipped at ") + std::to_string(at),
                                    t.withImage(bytes), Expect::RejectedOrLoaded});
         }
     report("image damage", corruptions.size(), loadAll(corruptions));
 }
 
-TEST_CASE("missing external files, cyclic node graphs and absurd nesting are rejected", "[gltf][corruption]") {
+TEST_CASE("missing external files, cyclic node graphs and absurd nesting are rejected",
+          "[gltf][corruption]") {
     const std::string head = R"({"asset":{"version":"2.0"},)";
     std::string deepExtras = head + R"("extras":)";
     deepExtras += std::string(100000, '[') + std::string(100000, ']') + "}";
     const std::vector<Corruption> corruptions = {
         {"missing buffer file", bytesOf(head + R"("buffers":[{"uri":"absent.bin","byteLength":4}]})"),
          Expect::Rejected, "absent.bin", ".gltf"},
-        {"missing image file", bytesOf(head + R"("images":[{"uri":"absent.png"}],"textures":[{"source":0}]})"), Expect::Rejected,
+        {"missing image file",
+         bytesOf(head + R"("images":[{"uri":"absent.png"}],"textures":[{"source":0}]})"), Expect::Rejected,
          "absent.png", ".gltf"},
         {"two-node cycle",
          bytesOf(head + R"("nodes":[{"children":[1]},{"children":[0]}],"scenes":[{"nodes":[0]}]})"),
          Expect::Rejected, "cycle", ".gltf"},
-        {"own child", bytesOf(head + R"("nodes":[{"children":[0]}]})"), Expect::Rejected, "own child", ".gltf"},
-        {"two parents",
-         bytesOf(head + R"("nodes":[{"children":[2]},{"children":[2]},{}]})"), Expect::Rejected,
-         "more than one parent", ".gltf"},
+        {"own child", bytesOf(head + R"("nodes":[{"children":[0]}]})"), Expect::Rejected, "own child",
+         ".gltf"},
+        {"two parents", bytesOf(head + R"("nodes":[{"children":[2]},{"children":[2]},{}]})"),
+         Expect::Rejected, "more than one parent", ".gltf"},
         {"JSON nested 100000 deep", bytesOf(deepExtras), Expect::Rejected, "nested", ".gltf"},
     };
     report("references and nesting", corruptions.size(), loadAll(corruptions));
