@@ -18,9 +18,47 @@ constexpr size_t kUploadMergeGap = 32;
 
 } // namespace
 
+void DrawList::layoutOf(const Scene& scene, const MeshDeformer& deformer, std::vector<uintptr_t>& out) const {
+    out.clear();
+    for (size_t n = 0; n < scene.nodes.size(); ++n) {
+        const int mesh = scene.nodes[n].mesh;
+        if (mesh < 0) continue;
+        out.push_back(n);
+        out.push_back(uintptr_t(mesh));
+        out.push_back(uintptr_t(intptr_t(scene.nodes[n].skin)));
+        const std::vector<Primitive>& primitives = scene.meshes[size_t(mesh)].primitives;
+        for (uint32_t k = 0; k < primitives.size(); ++k) {
+            out.push_back(uintptr_t(intptr_t(primitives[k].material)));
+            out.push_back(reinterpret_cast<uintptr_t>(deformer.instance(int(n), k)));
+        }
+    }
+}
+
+void DrawList::repose(const Scene& scene) {
+    std::vector<ObjectData>& objects = objects_scratch_;
+    objects = objectShadow_;
+    // Object slots and records in the order prepare made them: a node's slot, then its skinned slot (an
+    // identity, unchanged), its records.
+    size_t record = 0;
+    for (size_t slot = 0; slot < objects.size(); ++slot) {
+        const int node = objectNodes_[slot];
+        if (slot > 0 && objectNodes_[slot - 1] == node) continue; // the skinned slot of the same node
+        const glm::mat4& world = scene.world(node);
+        objects[slot] = {world, glm::mat4(glm::inverseTranspose(glm::mat3(world)))};
+        const size_t primitives = scene.meshes[size_t(scene.nodes[size_t(node)].mesh)].primitives.size();
+        for (uint32_t k = 0; k < primitives; ++k, ++record)
+            records_[record].worldBounds = scene.instanceBounds(node, k);
+    }
+    writeObjects(objects);
+}
+
 void DrawList::prepare(const Scene& scene, const GpuScene& gpu, const MeshDeformer& deformer, bool newScene) {
     if (!newScene && scene.revision() == revision_) return;
     revision_ = scene.revision();
+    layoutOf(scene, deformer, layoutScratch_);
+    if (!newScene && layoutScratch_ == layout_ && !records_.empty()) return repose(scene);
+    std::swap(layout_, layoutScratch_);
+    ++layoutRevision_;
     if (newScene) objectShadow_.clear();
     records_.clear();
     batches_.clear();

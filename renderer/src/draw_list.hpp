@@ -55,15 +55,26 @@ public:
     // The scene node each object id stands for.
     int objectNode(uint32_t objectId) const { return objectNodes_[objectId]; }
     uint64_t revision() const { return revision_; }
+    // Bumped only when the batches were made again (meshes, materials or deformed instances changed), not
+    // when a pose only moved objects: what depends on the batches alone keys on it.
+    uint64_t layoutRevision() const { return layoutRevision_; }
 
 private:
     void writeObjects(const std::vector<ObjectData>& objects);
+    // The scene's structure as the batches saw it: per mesh instance its node, mesh and each primitive's
+    // material and deformed instance.
+    void layoutOf(const Scene& scene, const MeshDeformer& deformer, std::vector<uintptr_t>& out) const;
+    // A pose-only change: the same records, with their transforms and bounds again.
+    void repose(const Scene& scene);
 
     Device& device_;
     std::vector<DrawRecord> records_;
     std::vector<Batch> batches_;
     Buffer objects_; // ObjectData per mesh instance
     std::vector<ObjectData> objectShadow_;
+    std::vector<ObjectData> objects_scratch_;
+    std::vector<uintptr_t> layout_, layoutScratch_;
+    uint64_t layoutRevision_ = 0;
     std::vector<int> objectNodes_;
     uint64_t revision_ = ~0ull;
     // The options the batches' pipelines were chosen for.

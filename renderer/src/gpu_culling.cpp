@@ -5,13 +5,7 @@
 namespace facet::renderer::detail {
 namespace {
 
-// std430 mirrors of shaders/cull_instances.glsl.
-struct CullRecord {
-    glm::vec3 boundsMin;
-    uint32_t objectId;
-    glm::vec3 boundsMax;
-    uint32_t batch;
-};
+// std430 mirror of shaders/cull_instances.glsl's push constants (CullRecord is GpuCulling's).
 struct Frustum {
     glm::vec4 planes[6];
     uint32_t recordCount;
@@ -28,6 +22,17 @@ void GpuCulling::prepare(const DrawList& list) {
     if (list.revision() == revision_ && draws_.valid()) return;
     revision_ = list.revision();
     const std::vector<Batch>& batches = list.batches();
+    if (list.layoutRevision() == layoutRevision_ && records_.valid()) {
+        // A pose moved objects: the same records and draws, their bounds written again in place.
+        recordScratch_.clear();
+        for (const DrawRecord& r : list.records())
+            if (batches[r.batch].pass != Pass::Blend)
+                recordScratch_.push_back({r.worldBounds.min, r.objectId, r.worldBounds.max, r.batch});
+        if (!recordScratch_.empty())
+            records_.upload(recordScratch_.data(), recordScratch_.size() * sizeof(CullRecord));
+        return;
+    }
+    layoutRevision_ = list.layoutRevision();
     std::vector<DrawIndexedIndirectCommand> templates(batches.size());
     for (const DrawRecord& r : list.records())
         if (batches[r.batch].pass != Pass::Blend) ++templates[r.batch].firstInstance; // counts, for now
@@ -37,7 +42,8 @@ void GpuCulling::prepare(const DrawList& list) {
         templates[b] = {batches[b].primitive->indexCount, 0, 0, 0, first};
         first += count;
     }
-    std::vector<CullRecord> records;
+    std::vector<CullRecord>& records = recordScratch_;
+    records.clear();
     records.reserve(first);
     for (const DrawRecord& r : list.records())
         if (batches[r.batch].pass != Pass::Blend)

@@ -10,6 +10,7 @@
 #include <array>
 #include <filesystem>
 #include <glm/glm.hpp>
+#include <vector>
 
 namespace facet::renderer::detail {
 
@@ -17,7 +18,8 @@ class GpuCulling {
 public:
     GpuCulling(Device& device, const std::filesystem::path& shaderDir);
 
-    // The records' bounds, the batches' draw templates and the instance list, again when the list changed.
+    // The records' bounds, the batches' draw templates and the instance list, again when the list's layout
+    // changed; when only a pose did, the bounds alone, written into the same buffer.
     void prepare(const DrawList& list);
     // Zeroes the instance counts and culls, outside a render pass. No planes: everything is visible.
     void record(CommandList& commands, const std::array<glm::vec4, 6>* planes);
@@ -29,10 +31,19 @@ public:
     }
 
 private:
+    // std430 mirror of shaders/cull_instances.glsl.
+    struct CullRecord {
+        glm::vec3 boundsMin;
+        uint32_t objectId;
+        glm::vec3 boundsMax;
+        uint32_t batch;
+    };
+
     Device& device_;
     Shader shader_;
     ComputePipeline pipeline_;
-    uint64_t revision_ = ~0ull;
+    uint64_t revision_ = ~0ull, layoutRevision_ = ~0ull;
+    std::vector<CullRecord> recordScratch_;
     uint32_t recordCount_ = 0;
     Buffer records_, templates_, draws_, instances_;
 };

@@ -285,7 +285,7 @@ uint32_t ShadowMaps::prepare(const std::vector<WorldLight>& lights, const View& 
 void ShadowMaps::choosePipelines(const Scene& scene, const DrawList& list, ScenePipelines& pipelines,
                                  const ShadowSettings& settings) {
     const std::vector<Batch>& batches = list.batches();
-    if (chosenRevision_ == list.revision() && batchPipelines_.size() == batches.size() &&
+    if (chosenRevision_ == list.layoutRevision() && batchPipelines_.size() == batches.size() &&
         chosenBias_[0] == settings.depthBiasConstant && chosenBias_[1] == settings.depthBiasSlope)
         return;
     static const Material kDefault;
@@ -306,7 +306,7 @@ void ShadowMaps::choosePipelines(const Scene& scene, const DrawList& list, Scene
         batchPipelines_[i] =
             &pipelines.shadow(defines, kDepthFormat, settings.depthBiasConstant, settings.depthBiasSlope);
     }
-    chosenRevision_ = list.revision();
+    chosenRevision_ = list.layoutRevision();
     chosenBias_[0] = settings.depthBiasConstant;
     chosenBias_[1] = settings.depthBiasSlope;
 }

@@ -163,3 +163,39 @@ TEST_CASE("GPU culling draws the CPU's visible set and the same pixels", "[rende
         CHECK(device.stats().validationErrors + device.stats().validationWarnings == 0);
     }
 }
+
+TEST_CASE("a pose change redraws as a fresh renderer draws the new pose, CPU- and GPU-culled",
+          "[renderer-gpu][instancing]") {
+    // The draw list keeps its batches when only transforms change and writes the transforms and bounds
+    // again: the frame after moving nodes in and out of the view must be the frame a renderer that never saw
+    // the old pose makes.
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan})
+        for (const bool gpuCulling : {false, true}) {
+            INFO(toString(backend) << (gpuCulling ? ", GPU-culled" : ", CPU-culled"));
+            Scene posed = crowd();
+            Harness moved(backend, posed);
+            RenderSettings settings;
+            settings.gpuCulling = gpuCulling;
+            auto frame = [&](Harness& h) {
+                CommandList commands = h.device.createCommandList("frame");
+                const FrameStats stats = h.renderer.render(commands, h.output, crowdView(), settings);
+                h.device.submit(commands);
+                return std::make_tuple(stats, h.output.read(), h.renderer.visiblePrimitives());
+            };
+            frame(moved);
+            // Swap an offscreen node into the view and a visible one out; turn and shift the rest.
+            std::swap(posed.nodes[2].translation, posed.nodes[kColumns * kRows + 1].translation);
+            for (size_t i = 0; i < kColumns * kRows; i += 3)
+                posed.nodes[i].rotation *= glm::angleAxis(0.5f, glm::vec3(0, 0, 1));
+            posed.nodes[5].translation.x += 0.4f;
+            posed.touch();
+            const auto [movedStats, movedImage, movedVisible] = frame(moved);
+            Harness fresh(backend, posed);
+            const auto [freshStats, freshImage, freshVisible] = frame(fresh);
+            CHECK(movedVisible == freshVisible);
+            CHECK(movedStats.culled == freshStats.culled);
+            CHECK(movedStats.draws == freshStats.draws);
+            CHECK(test::psnr(movedImage, freshImage) >= 60.0);
+            CHECK(moved.device.stats().validationErrors + moved.device.stats().validationWarnings == 0);
+        }
+}
