@@ -126,6 +126,9 @@ private:
     // finite number within [low, high].
     float extensionNumber(const tinygltf::Value& object, const char* name, float fallback, float low,
                           float high, const std::string& where) const;
+    // Three numbers inside an extension's JSON, each finite and within [0, high]; `fallback` when absent.
+    glm::vec3 extensionColor(const tinygltf::Value& object, const char* name, glm::vec3 fallback, float high,
+                             const std::string& where) const;
     void readDielectricExtensions(const tinygltf::Material& m, Material& out, const std::string& where) const;
     TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
                           const std::string& where) const;
@@ -573,6 +576,23 @@ float Loader::extensionNumber(const tinygltf::Value& object, const char* name, f
     return float(x);
 }
 
+glm::vec3 Loader::extensionColor(const tinygltf::Value& object, const char* name, glm::vec3 fallback,
+                                 float high, const std::string& where) const {
+    if (!object.Has(name)) return fallback;
+    const tinygltf::Value& c = object.Get(name);
+    if (!c.IsArray() || c.ArrayLen() != 3) error(where + "." + name + " is not three numbers");
+    glm::vec3 out;
+    for (int i = 0; i < 3; ++i) {
+        const tinygltf::Value& x = c.Get(i);
+        const double v = x.IsNumber() ? x.GetNumberAsDouble() : -1.0;
+        if (!std::isfinite(v) || v < 0 || v > double(high))
+            error(where + "." + name + "[" + std::to_string(i) + "] is not a number in [0, " +
+                  (std::isinf(high) ? std::string("infinity") : std::to_string(int(high))) + "]");
+        out[i] = float(v);
+    }
+    return out;
+}
+
 TextureRef Loader::extensionTextureRef(const tinygltf::Value& info, const std::string& where) const {
     if (!info.IsObject()) error(where + " is not a textureInfo object");
     if (!info.Has("index") || !info.Get("index").IsInt()) error(where + " has no texture index");
@@ -601,17 +621,7 @@ void Loader::readDielectricExtensions(const tinygltf::Material& m, Material& out
         const std::string what = where + " KHR_materials_specular";
         const tinygltf::Value& e = it->second;
         out.specularFactor = extensionNumber(e, "specularFactor", 1.0f, 0.0f, 1.0f, what);
-        if (e.Has("specularColorFactor")) {
-            const tinygltf::Value& c = e.Get("specularColorFactor");
-            if (!c.IsArray() || c.ArrayLen() != 3) error(what + ".specularColorFactor is not three numbers");
-            for (int i = 0; i < 3; ++i) {
-                const tinygltf::Value& x = c.Get(i);
-                if (!x.IsNumber() || !std::isfinite(x.GetNumberAsDouble()) || x.GetNumberAsDouble() < 0)
-                    error(what + ".specularColorFactor[" + std::to_string(i) +
-                          "] is not a finite number >= 0");
-                out.specularColorFactor[i] = float(x.GetNumberAsDouble());
-            }
-        }
+        out.specularColorFactor = extensionColor(e, "specularColorFactor", glm::vec3(1.0f), kInfinity, what);
         if (e.Has("specularTexture"))
             out.specular = extensionTextureRef(e.Get("specularTexture"), what + ".specularTexture");
         if (e.Has("specularColorTexture"))
@@ -639,17 +649,7 @@ void Loader::readDielectricExtensions(const tinygltf::Material& m, Material& out
     if (auto it = m.extensions.find("KHR_materials_sheen"); it != m.extensions.end()) {
         const std::string what = where + " KHR_materials_sheen";
         const tinygltf::Value& e = it->second;
-        if (e.Has("sheenColorFactor")) {
-            const tinygltf::Value& c = e.Get("sheenColorFactor");
-            if (!c.IsArray() || c.ArrayLen() != 3) error(what + ".sheenColorFactor is not three numbers");
-            for (int i = 0; i < 3; ++i) {
-                const tinygltf::Value& x = c.Get(i);
-                if (!x.IsNumber() || !std::isfinite(x.GetNumberAsDouble()) || x.GetNumberAsDouble() < 0 ||
-                    x.GetNumberAsDouble() > 1)
-                    error(what + ".sheenColorFactor[" + std::to_string(i) + "] is not a number in [0, 1]");
-                out.sheenColorFactor[i] = float(x.GetNumberAsDouble());
-            }
-        }
+        out.sheenColorFactor = extensionColor(e, "sheenColorFactor", glm::vec3(0.0f), 1.0f, what);
         out.sheenRoughnessFactor = extensionNumber(e, "sheenRoughnessFactor", 0.0f, 0.0f, 1.0f, what);
         if (e.Has("sheenColorTexture"))
             out.sheenColor = extensionTextureRef(e.Get("sheenColorTexture"), what + ".sheenColorTexture");

@@ -45,6 +45,30 @@ View orthographic() {
     return v;
 }
 
+// The quad under a sun of `lux` shining down its -Z onto it, the light's node turned `turnDegrees` about Y.
+Scene sunlitQuad(const Material& material, float turnDegrees = 0.0f, float lux = 1.0f) {
+    Scene scene = quadScene(material);
+    Light sun;
+    sun.intensity = lux;
+    scene.lights.push_back(sun);
+    Node light;
+    light.light = 0;
+    light.rotation = glm::angleAxis(glm::radians(turnDegrees), glm::vec3(0, 1, 0));
+    scene.nodes.push_back(light);
+    scene.roots.push_back(1);
+    scene.touch();
+    return scene;
+}
+
+// Linear output, no ambient light, single-sampled: each pixel the BRDF's value at its centre.
+RenderSettings bareSettings() {
+    RenderSettings settings;
+    settings.toneMapper = ToneMapper::None;
+    settings.ambient = glm::vec3(0.0f);
+    settings.msaa = 1;
+    return settings;
+}
+
 TextureData render(Backend backend, const Scene& scene, const RenderSettings& settings, DeviceStats& stats) {
     const test::RenderedScene rendered = test::renderScene(backend, scene, orthographic(), settings, 16, 16);
     stats = rendered.stats;
@@ -86,19 +110,8 @@ TEST_CASE("a lit Lambertian plane facing a head-on sun reflects E c (1 - F) / pi
     m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
     m.metallicFactor = 0.0f;
     m.roughnessFactor = 1.0f;
-    Scene scene = quadScene(m);
-    Light sun;
-    sun.intensity = 1.0f;
-    scene.lights.push_back(sun);
-    Node light;
-    light.light = 0; // shines down its -Z, onto the plane
-    scene.nodes.push_back(light);
-    scene.roots.push_back(1);
-    scene.touch();
-    RenderSettings settings;
-    settings.toneMapper = ToneMapper::None;
-    settings.ambient = glm::vec3(0.0f);
-    settings.msaa = 1;
+    const Scene scene = sunlitQuad(m);
+    const RenderSettings settings = bareSettings();
     const float pi = 3.14159265f;
     const float specular = 0.04f / (4.0f * pi);
     Pixel expected;
@@ -137,18 +150,8 @@ TEST_CASE(
         m.ior = k.ior;
         m.specularFactor = k.specular;
         m.specularColorFactor = k.specularColor;
-        Scene scene = quadScene(m);
-        Light sun;
-        scene.lights.push_back(sun);
-        Node light;
-        light.light = 0;
-        scene.nodes.push_back(light);
-        scene.roots.push_back(1);
-        scene.touch();
-        RenderSettings settings;
-        settings.toneMapper = ToneMapper::None;
-        settings.ambient = glm::vec3(0.0f);
-        settings.msaa = 1;
+        const Scene scene = sunlitQuad(m);
+        const RenderSettings settings = bareSettings();
         const float r = (k.ior - 1) / (k.ior + 1);
         auto expected = [&](uint32_t x, uint32_t y) {
             const glm::vec3 position(-1.0f + (float(x) + 0.5f) / 8.0f, 1.0f - (float(y) + 0.5f) / 8.0f, 0.0f);
@@ -187,18 +190,8 @@ TEST_CASE("KHR_materials_clearcoat layers a coat's lobe over the material and ta
     m.roughnessFactor = 1.0f;
     m.clearcoatFactor = coat;
     m.clearcoatRoughnessFactor = 0.5f;
-    Scene scene = quadScene(m);
-    Light sun;
-    scene.lights.push_back(sun);
-    Node light;
-    light.light = 0;
-    scene.nodes.push_back(light);
-    scene.roots.push_back(1);
-    scene.touch();
-    RenderSettings settings;
-    settings.toneMapper = ToneMapper::None;
-    settings.ambient = glm::vec3(0.0f);
-    settings.msaa = 1;
+    const Scene scene = sunlitQuad(m);
+    const RenderSettings settings = bareSettings();
     auto schlick = [](float f0, float cosine) { return f0 + (1 - f0) * std::pow(1 - cosine, 5.0f); };
     auto expected = [&](uint32_t x, uint32_t y) {
         const glm::vec3 position(-1.0f + (float(x) + 0.5f) / 8.0f, 1.0f - (float(y) + 0.5f) / 8.0f, 0.0f);
@@ -238,16 +231,8 @@ TEST_CASE("KHR_materials_sheen: the GPU's sheen lobe and albedo scaling agree wi
     m.roughnessFactor = 0.8f;
     m.sheenColorFactor = {1.0f, 0.6f, 0.2f};
     m.sheenRoughnessFactor = 0.5f;
-    Scene scene = quadScene(m);
+    Scene scene = sunlitQuad(m, 30.0f, 3.0f);
     scene.nodes[0].rotation = glm::angleAxis(glm::radians(60.0f), glm::vec3(0, 1, 0));
-    Light sun;
-    sun.intensity = 3.0f;
-    scene.lights.push_back(sun);
-    Node light;
-    light.light = 0;
-    light.rotation = glm::angleAxis(glm::radians(30.0f), glm::vec3(0, 1, 0));
-    scene.nodes.push_back(light);
-    scene.roots.push_back(1);
     scene.touch();
     RenderSettings settings;
     settings.ambient = glm::vec3(0.0f);

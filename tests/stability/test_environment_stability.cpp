@@ -131,42 +131,26 @@ TEST_CASE(
     }
 }
 
-TEST_CASE("white furnace: a clear coat over a white metal returns at most the light it receives",
-          "[renderer-gpu][ibl][stability]") {
-    // Layered energy: what the coat reflects (its split-sum albedo, F0 0.04) plus what it lets through to a
-    // metal that returns all of it, (1 - F_coat(n.v)); at most 1 wherever the coat's lobe reflects no more
-    // than its Fresnel at the view. Printed per roughness (coat and base alike), bounded with the furnace's
-    // tolerance.
-    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
-        INFO(toString(backend));
-        const Furnace coated = furnace(backend, 1.0f, {}, test::environmentOnlySettings(), 1.0f);
-        std::printf("%s white furnace, clear coat over white metal: brightest pixel per roughness",
-                    toString(backend));
-        for (uint32_t i = 0; i < kSpheres; ++i)
-            std::printf("  %.2f: %.4f", float(i) / float(kSpheres - 1), coated.brightest[i]);
-        std::printf("; mean %.4f\n", coated.mean);
-        for (const float b : coated.brightest) CHECK(b <= 1.02f);
-        // The coat takes what it reflects from the metal below: no less than the metal alone returns, minus
-        // the tolerance, on average.
-        CHECK(coated.mean >= 0.97);
-    }
-}
-
-TEST_CASE("white furnace: a white sheen over a white metal returns at most the light it receives",
-          "[renderer-gpu][ibl][stability]") {
-    // The sheen reflects its albedo E(n.v) and scales what lies below by 1 - E: together 1 under uniform
-    // light.
-    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
-        INFO(toString(backend));
-        const Furnace sheen = furnace(backend, 1.0f, {}, test::environmentOnlySettings(), 0.0f, 1.0f);
-        std::printf("%s white furnace, white sheen over white metal: brightest pixel per roughness",
-                    toString(backend));
-        for (uint32_t i = 0; i < kSpheres; ++i)
-            std::printf("  %.2f: %.4f", float(i) / float(kSpheres - 1), sheen.brightest[i]);
-        std::printf("; mean %.4f\n", sheen.mean);
-        for (const float b : sheen.brightest) CHECK(b <= 1.02f);
-        CHECK(sheen.mean >= 0.98);
-    }
+TEST_CASE(
+    "white furnace: a clear coat or a white sheen over a white metal returns at most the light it receives",
+    "[renderer-gpu][ibl][stability]") {
+    // Layered energy: what the layer reflects (the coat's split-sum albedo of F0 0.04, or the sheen's albedo
+    // E(n.v)) plus what it lets through to a metal that returns all of it. Printed per roughness (layer and
+    // base alike), bounded with the furnace's tolerance; a layer that took nothing from below, or reflected
+    // nothing, would move the mean away from 1.
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan})
+        for (const bool sheen : {false, true}) {
+            INFO(toString(backend) << (sheen ? ", white sheen" : ", clear coat"));
+            const Furnace layered = furnace(backend, 1.0f, {}, test::environmentOnlySettings(),
+                                            sheen ? 0.0f : 1.0f, sheen ? 1.0f : 0.0f);
+            std::printf("%s white furnace, %s over white metal: brightest pixel per roughness",
+                        toString(backend), sheen ? "white sheen" : "clear coat");
+            for (uint32_t i = 0; i < kSpheres; ++i)
+                std::printf("  %.2f: %.4f", float(i) / float(kSpheres - 1), layered.brightest[i]);
+            std::printf("; mean %.4f\n", layered.mean);
+            for (const float b : layered.brightest) CHECK(b <= 1.02f);
+            CHECK(layered.mean >= 0.98);
+        }
 }
 
 TEST_CASE("environments with a 1e5 sun, no light at all or a single texel light the default scene finitely",
