@@ -150,6 +150,16 @@ vec3 safeNormalize(vec3 v, vec3 fallback) {
     return l2 > 1e-20 ? v * inversesqrt(l2) : fallback;
 }
 
+#ifdef HAS_TANGENT_FRAME
+// A normal map's texel (unsigned, +Y up) as a normal about N in the frame (T, B, N), its xy scaled by `scale`;
+// N itself where the frame is degenerate (T = 0).
+vec3 mappedNormal(vec3 texel, float scale, vec3 T, vec3 B, vec3 N) {
+    vec3 tangentNormal = texel * 2.0 - 1.0;
+    tangentNormal.xy *= scale;
+    return dot(T, T) > 0.0 ? safeNormalize(mat3(T, B, N) * tangentNormal, N) : N;
+}
+#endif
+
 void main() {
     vec4 baseColor = material.baseColorFactor * vColor;
 #ifdef HAS_BASE_COLOR_MAP
@@ -198,9 +208,7 @@ void main() {
 #endif
 #endif
 #ifdef HAS_NORMAL_MAP
-    vec3 tangentNormal = texture(normalMap, frameUV).xyz * 2.0 - 1.0;
-    tangentNormal.xy *= material.factors.z;
-    if (dot(T, T) > 0.0) N = safeNormalize(mat3(T, B, N) * tangentNormal, N);
+    N = mappedNormal(texture(normalMap, frameUV).xyz, material.factors.z, T, B, N);
 #endif
 #ifdef SPECULAR_AA
     // Kaplanyan and Tokuyoshi: widen alpha^2 by the screen-space variance of the normal, clamped, so that
@@ -234,9 +242,8 @@ void main() {
     // The coat's normal: the geometry's, or its own map's in the same frame; never the base's normal map.
     vec3 coatNormal = surfaceNormal;
 #ifdef HAS_CLEARCOAT_NORMAL_MAP
-    vec3 coatTangentNormal = texture(clearcoatNormalMap, uvFor(9, material.texCoordSets3.y)).xyz * 2.0 - 1.0;
-    coatTangentNormal.xy *= material.clearcoat.z;
-    if (dot(T, T) > 0.0) coatNormal = safeNormalize(mat3(T, B, surfaceNormal) * coatTangentNormal, surfaceNormal);
+    coatNormal = mappedNormal(texture(clearcoatNormalMap, uvFor(9, material.texCoordSets3.y)).xyz,
+                              material.clearcoat.z, T, B, surfaceNormal);
 #endif
     // The coat's lobe: a dielectric of ior 1.5 (F0 0.04) without diffuse; what it reflects the material
     // below does not receive, scaled by the coat's Fresnel at the view (the Khronos sample renderer's

@@ -66,6 +66,11 @@ std::string imageLabel(const tinygltf::Image& image, int index) {
            ")";
 }
 
+// A textureInfo's texture coordinate set, in JSON tinygltf left unparsed: 0 unless it says otherwise.
+int textureInfoTexCoord(const tinygltf::Value& info) {
+    return info.Has("texCoord") && info.Get("texCoord").IsInt() ? info.Get("texCoord").GetNumberAsInt() : 0;
+}
+
 class Loader {
 public:
     Loader(const std::filesystem::path& file, const tinygltf::Model& model,
@@ -120,8 +125,10 @@ private:
     mutable std::vector<uint32_t> dracoIndices_;
     void checkSkinnedNode(const Scene& scene, size_t node) const;
     Material buildMaterial(const tinygltf::Material& m, size_t index) const;
-    // A textureInfo inside an extension's JSON, which Debian's tinygltf leaves unparsed.
-    TextureRef extensionTextureRef(const tinygltf::Value& info, const std::string& where) const;
+    // The textureInfo `name` inside an extension's JSON, which Debian's tinygltf leaves unparsed; none when
+    // absent. Errors name `where`.`name`.
+    TextureRef extensionTextureRef(const tinygltf::Value& object, const char* name,
+                                   const std::string& where) const;
     // A number inside an extension's JSON: `fallback` when absent, an error naming `where` when it is not a
     // finite number within [low, high].
     float extensionNumber(const tinygltf::Value& object, const char* name, float fallback, float low,
@@ -593,16 +600,18 @@ glm::vec3 Loader::extensionColor(const tinygltf::Value& object, const char* name
     return out;
 }
 
-TextureRef Loader::extensionTextureRef(const tinygltf::Value& info, const std::string& where) const {
-    if (!info.IsObject()) error(where + " is not a textureInfo object");
-    if (!info.Has("index") || !info.Get("index").IsInt()) error(where + " has no texture index");
-    const int texCoord =
-        info.Has("texCoord") && info.Get("texCoord").IsInt() ? info.Get("texCoord").GetNumberAsInt() : 0;
+TextureRef Loader::extensionTextureRef(const tinygltf::Value& object, const char* name,
+                                       const std::string& where) const {
+    if (!object.Has(name)) return {};
+    const tinygltf::Value& info = object.Get(name);
+    const std::string what = where + "." + name;
+    if (!info.IsObject()) error(what + " is not a textureInfo object");
+    if (!info.Has("index") || !info.Get("index").IsInt()) error(what + " has no texture index");
     tinygltf::ExtensionMap extensions;
     if (info.Has("extensions") && info.Get("extensions").IsObject())
         for (const std::string& key : info.Get("extensions").Keys())
             extensions[key] = info.Get("extensions").Get(key);
-    return textureRef(info.Get("index").GetNumberAsInt(), texCoord, extensions, where);
+    return textureRef(info.Get("index").GetNumberAsInt(), textureInfoTexCoord(info), extensions, what);
 }
 
 // KHR_materials_ior and KHR_materials_specular: the dielectric lobe's F0, colour and strength.
@@ -622,25 +631,19 @@ void Loader::readDielectricExtensions(const tinygltf::Material& m, Material& out
         const tinygltf::Value& e = it->second;
         out.specularFactor = extensionNumber(e, "specularFactor", 1.0f, 0.0f, 1.0f, what);
         out.specularColorFactor = extensionColor(e, "specularColorFactor", glm::vec3(1.0f), kInfinity, what);
-        if (e.Has("specularTexture"))
-            out.specular = extensionTextureRef(e.Get("specularTexture"), what + ".specularTexture");
-        if (e.Has("specularColorTexture"))
-            out.specularColor =
-                extensionTextureRef(e.Get("specularColorTexture"), what + ".specularColorTexture");
+        out.specular = extensionTextureRef(e, "specularTexture", what);
+        out.specularColor = extensionTextureRef(e, "specularColorTexture", what);
     }
     if (auto it = m.extensions.find("KHR_materials_clearcoat"); it != m.extensions.end()) {
         const std::string what = where + " KHR_materials_clearcoat";
         const tinygltf::Value& e = it->second;
         out.clearcoatFactor = extensionNumber(e, "clearcoatFactor", 0.0f, 0.0f, 1.0f, what);
         out.clearcoatRoughnessFactor = extensionNumber(e, "clearcoatRoughnessFactor", 0.0f, 0.0f, 1.0f, what);
-        if (e.Has("clearcoatTexture"))
-            out.clearcoat = extensionTextureRef(e.Get("clearcoatTexture"), what + ".clearcoatTexture");
-        if (e.Has("clearcoatRoughnessTexture"))
-            out.clearcoatRoughness =
-                extensionTextureRef(e.Get("clearcoatRoughnessTexture"), what + ".clearcoatRoughnessTexture");
+        out.clearcoat = extensionTextureRef(e, "clearcoatTexture", what);
+        out.clearcoatRoughness = extensionTextureRef(e, "clearcoatRoughnessTexture", what);
+        out.clearcoatNormal = extensionTextureRef(e, "clearcoatNormalTexture", what);
         if (e.Has("clearcoatNormalTexture")) {
             const tinygltf::Value& normal = e.Get("clearcoatNormalTexture");
-            out.clearcoatNormal = extensionTextureRef(normal, what + ".clearcoatNormalTexture");
             out.clearcoatNormalScale =
                 extensionNumber(normal, "scale", 1.0f, -std::numeric_limits<float>::max(),
                                 std::numeric_limits<float>::max(), what + ".clearcoatNormalTexture");
@@ -651,11 +654,8 @@ void Loader::readDielectricExtensions(const tinygltf::Material& m, Material& out
         const tinygltf::Value& e = it->second;
         out.sheenColorFactor = extensionColor(e, "sheenColorFactor", glm::vec3(0.0f), 1.0f, what);
         out.sheenRoughnessFactor = extensionNumber(e, "sheenRoughnessFactor", 0.0f, 0.0f, 1.0f, what);
-        if (e.Has("sheenColorTexture"))
-            out.sheenColor = extensionTextureRef(e.Get("sheenColorTexture"), what + ".sheenColorTexture");
-        if (e.Has("sheenRoughnessTexture"))
-            out.sheenRoughness =
-                extensionTextureRef(e.Get("sheenRoughnessTexture"), what + ".sheenRoughnessTexture");
+        out.sheenColor = extensionTextureRef(e, "sheenColorTexture", what);
+        out.sheenRoughness = extensionTextureRef(e, "sheenRoughnessTexture", what);
     }
 }
 
@@ -1015,9 +1015,7 @@ void Loader::generateMissingTangents(Primitive& p, const std::string& where) con
         if (auto it = material.extensions.find("KHR_materials_clearcoat");
             texCoord < 0 && it != material.extensions.end() && it->second.Has("clearcoatNormalTexture")) {
             const tinygltf::Value& info = it->second.Get("clearcoatNormalTexture");
-            texCoord = info.Has("texCoord") && info.Get("texCoord").IsInt()
-                           ? info.Get("texCoord").GetNumberAsInt()
-                           : 0;
+            texCoord = textureInfoTexCoord(info);
         }
         if (texCoord < 0) continue;
         if (texCoord > 1 || !detail::generateTangents(p, uint32_t(texCoord)).generated)

@@ -75,6 +75,19 @@ TextureData render(Backend backend, const Scene& scene, const RenderSettings& se
     return rendered.output;
 }
 
+// `scene` on both backends, every pixel within 1/255 of `expected`, without a validation message or a leak.
+void requireOnBothBackends(const Scene& scene, const RenderSettings& settings,
+                           const test::ExpectedPixel& expected) {
+    for (Backend b : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(b));
+        DeviceStats stats;
+        const TextureData image = render(b, scene, settings, stats);
+        test::requireImage(image, expected, 1.0f / 255 + 1e-4f);
+        CHECK(stats.validationErrors + stats.validationWarnings == 0);
+        CHECK(stats.totalLiveObjects() == 0);
+    }
+}
+
 float srgb(float v) {
     return v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
 }
@@ -90,15 +103,7 @@ TEST_CASE("an unlit material renders its base colour, sRGB-encoded, on both back
     settings.toneMapper = ToneMapper::None;
     settings.msaa = 1;
     const Pixel expected{srgb(0.5f), srgb(0.25f), srgb(0.05f), 1.0f};
-    for (Backend b : {Backend::OpenGL, Backend::Vulkan}) {
-        INFO(toString(b));
-        DeviceStats stats;
-        const TextureData image = render(b, scene, settings, stats);
-        test::requireImage(
-            image, [&](uint32_t, uint32_t) { return expected; }, 1.0f / 255 + 1e-4f);
-        CHECK(stats.validationErrors + stats.validationWarnings == 0);
-        CHECK(stats.totalLiveObjects() == 0);
-    }
+    requireOnBothBackends(scene, settings, [&](uint32_t, uint32_t) { return expected; });
 }
 
 TEST_CASE("a lit Lambertian plane facing a head-on sun reflects E c (1 - F) / pi plus its specular peak",
@@ -117,14 +122,7 @@ TEST_CASE("a lit Lambertian plane facing a head-on sun reflects E c (1 - F) / pi
     Pixel expected;
     for (int c = 0; c < 3; ++c) expected[c] = srgb(0.96f * m.baseColorFactor[c] / pi + specular);
     expected[3] = 1.0f;
-    for (Backend b : {Backend::OpenGL, Backend::Vulkan}) {
-        INFO(toString(b));
-        DeviceStats stats;
-        const TextureData image = render(b, scene, settings, stats);
-        test::requireImage(
-            image, [&](uint32_t, uint32_t) { return expected; }, 1.0f / 255 + 1e-4f);
-        CHECK(stats.validationErrors + stats.validationWarnings == 0);
-    }
+    requireOnBothBackends(scene, settings, [&](uint32_t, uint32_t) { return expected; });
 }
 
 TEST_CASE(
@@ -169,13 +167,7 @@ TEST_CASE(
             return p;
         };
         INFO("metallic " << k.metallic << ", ior " << k.ior << ", F0 " << r * r);
-        for (Backend b : {Backend::OpenGL, Backend::Vulkan}) {
-            INFO(toString(b));
-            DeviceStats stats;
-            const TextureData image = render(b, scene, settings, stats);
-            test::requireImage(image, expected, 1.0f / 255 + 1e-4f);
-            CHECK(stats.validationErrors + stats.validationWarnings == 0);
-        }
+        requireOnBothBackends(scene, settings, expected);
     }
 }
 
@@ -210,13 +202,7 @@ TEST_CASE("KHR_materials_clearcoat layers a coat's lobe over the material and ta
         p[3] = 1.0f;
         return p;
     };
-    for (Backend b : {Backend::OpenGL, Backend::Vulkan}) {
-        INFO(toString(b));
-        DeviceStats stats;
-        const TextureData image = render(b, scene, settings, stats);
-        test::requireImage(image, expected, 1.0f / 255 + 1e-4f);
-        CHECK(stats.validationErrors + stats.validationWarnings == 0);
-    }
+    requireOnBothBackends(scene, settings, expected);
 }
 
 TEST_CASE("KHR_materials_sheen: the GPU's sheen lobe and albedo scaling agree with the CPU reference's",
