@@ -9,8 +9,11 @@ layout(set = 1, binding = 0) uniform MaterialParams {
     ivec4 texCoordSets;      // per map: base colour, metallic-roughness, normal, occlusion
     ivec4 texCoordSets2;     // emissive, specular, specular colour, clear coat
     ivec4 texCoordSets3;     // clear-coat roughness, clear-coat normal, sheen colour, sheen roughness
+    ivec4 texCoordSets4;     // transmission, thickness
     vec4 dielectric;         // rgb: F0 from the ior times the specular colour factor (unclamped), a: specular factor
     vec4 clearcoat;          // factor, roughness, normal scale
     vec4 sheen;              // rgb: colour, a: roughness
-    mat4 uvTransforms[12];   // KHR_texture_transform per map (upper 3x3), same order
+    vec4 transmission;       // x: transmission factor, y: thickness factor, z: ior
+    vec4 absorption;         // rgb: the volume's absorption per unit length
+    mat4 uvTransforms[14];   // KHR_texture_transform per map (upper 3x3), same order
 } material;

@@ -22,6 +22,12 @@
 #feature SHEEN
 #feature HAS_SHEEN_COLOR_MAP
 #feature HAS_SHEEN_ROUGHNESS_MAP
+// KHR_materials_transmission: light let through a thin wall, from the opaque pass's image behind it.
+#feature TRANSMISSION
+#feature HAS_TRANSMISSION_MAP
+// KHR_materials_volume: a medium of some thickness below the transmitting surface, which refracts and absorbs.
+#feature VOLUME
+#feature HAS_THICKNESS_MAP
 
 // [[dont_unroll]] on the light loop: see there.
 #extension GL_EXT_control_flow_attributes : require
@@ -30,7 +36,8 @@
 #if defined(HAS_BASE_COLOR_MAP) || defined(HAS_METALLIC_ROUGHNESS_MAP) || defined(HAS_NORMAL_MAP) || \
     defined(HAS_OCCLUSION_MAP) || defined(HAS_EMISSIVE_MAP) || defined(HAS_SPECULAR_MAP) ||                 \
     defined(HAS_SPECULAR_COLOR_MAP) || defined(HAS_CLEARCOAT_MAP) || defined(HAS_CLEARCOAT_ROUGHNESS_MAP) ||    \
-    defined(HAS_CLEARCOAT_NORMAL_MAP) || defined(HAS_SHEEN_COLOR_MAP) || defined(HAS_SHEEN_ROUGHNESS_MAP)
+    defined(HAS_CLEARCOAT_NORMAL_MAP) || defined(HAS_SHEEN_COLOR_MAP) || defined(HAS_SHEEN_ROUGHNESS_MAP) ||      \
+    defined(HAS_TRANSMISSION_MAP) || defined(HAS_THICKNESS_MAP)
 #define HAS_TEXTURES 1
 #endif
 #if defined(HAS_NORMAL_MAP) || defined(HAS_CLEARCOAT_NORMAL_MAP)
@@ -60,6 +67,9 @@ layout(location = 1) out vec3 vNormal;
 layout(location = 2) out vec4 vTangent;
 layout(location = 3) out vec4 vUV;
 layout(location = 4) out vec4 vColor;
+#ifdef VOLUME
+layout(location = 5) flat out vec3 vModelScale; // what a unit of the mesh's thickness is in world units, per axis
+#endif
 
 void main() {
     ObjectData object = drawnObject();
@@ -82,6 +92,9 @@ void main() {
     vColor = inColor;
 #else
     vColor = vec4(1.0);
+#endif
+#ifdef VOLUME
+    vModelScale = vec3(length(object.model[0].xyz), length(object.model[1].xyz), length(object.model[2].xyz));
 #endif
     gl_Position = camera.viewProjection * world;
 }
@@ -125,6 +138,16 @@ layout(set = 1, binding = 11) uniform sampler2D sheenColorMap;
 #ifdef HAS_SHEEN_ROUGHNESS_MAP
 layout(set = 1, binding = 12) uniform sampler2D sheenRoughnessMap;
 #endif
+#ifdef HAS_TRANSMISSION_MAP
+layout(set = 1, binding = 13) uniform sampler2D transmissionMap;
+#endif
+#ifdef HAS_THICKNESS_MAP
+layout(set = 1, binding = 14) uniform sampler2D thicknessMap;
+#endif
+#ifdef TRANSMISSION
+// The forward pass's opaque and masked surfaces and background, resolved, its mip levels ever blurrier.
+layout(set = 0, binding = 10) uniform sampler2D transmissionImage;
+#endif
 #ifdef SHEEN
 // The sheen lobe's directional albedo E(n.v, roughness) for a white sheen (renderer/src/sheen_albedo.cpp).
 layout(set = 0, binding = 9) uniform sampler2D sheenAlbedoLut;
@@ -138,6 +161,9 @@ layout(location = 1) in vec3 vNormal;
 layout(location = 2) in vec4 vTangent;
 layout(location = 3) in vec4 vUV;
 layout(location = 4) in vec4 vColor;
+#ifdef VOLUME
+layout(location = 5) flat in vec3 vModelScale;
+#endif
 layout(location = 0) out vec4 outColor;
 
 vec2 uvFor(int map, int set) {
@@ -248,7 +274,7 @@ void main() {
     // The coat's lobe: a dielectric of ior 1.5 (F0 0.04) without diffuse; what it reflects the material
     // below does not receive, scaled by the coat's Fresnel at the view (the Khronos sample renderer's
     // layering).
-    Surface coatLobe = Surface(vec3(0.0), 0.0, coatRoughness, vec3(0.04), 1.0);
+    Surface coatLobe = Surface(vec3(0.0), 0.0, coatRoughness, vec3(0.04), 1.0, 0.0);
     float coatAttenuation = 1.0 - coat * float(fresnelSchlick(real3(0.04), real(clamp(dot(coatNormal, V), 0.0, 1.0))).x);
     vec3 coatColor = vec3(0.0);
 #endif
@@ -265,6 +291,28 @@ void main() {
     // times the sheen colour's largest channel (the extension's albedo scaling).
     float sheenStrength = max(sheenColor.r, max(sheenColor.g, sheenColor.b));
     float sheenScaling = 1.0 - sheenStrength * sheenAlbedo(dot(N, V), sheenRoughness);
+#endif
+#ifdef TRANSMISSION
+    float transmission = material.transmission.x;
+#ifdef HAS_TRANSMISSION_MAP
+    transmission *= texture(transmissionMap, uvFor(12, material.texCoordSets4.x)).r;
+#endif
+    surface.transmission = transmission;
+    float transmissionIor = max(material.transmission.z, 1.0);
+    // As the Khronos sample renderer: toward an ior of 1 there is no interface left to scatter the light.
+    float transmissionRoughness = roughness * clamp(2.0 * transmissionIor - 2.0, 0.0, 1.0);
+    // Where the view ray leaves the material (a thin wall: where it enters), and what the medium lets through.
+    vec3 transmissionRay = vec3(0.0);
+    vec3 transmittance = vec3(1.0);
+#ifdef VOLUME
+    float thickness = material.transmission.y;
+#ifdef HAS_THICKNESS_MAP
+    thickness *= texture(thicknessMap, uvFor(13, material.texCoordSets4.y)).g;
+#endif
+    transmissionRay = safeNormalize(refract(-V, N, 1.0 / transmissionIor), -N) * thickness * vModelScale;
+    transmittance = exp(-material.absorption.rgb * length(transmissionRay));
+#endif
+    vec3 transmitted = vec3(0.0);
 #endif
     vec3 color = vec3(0.0);
     // A fixed trip count, but not unrolled: unrolled, every light's fields become constant-offset uniform reads,
@@ -297,6 +345,14 @@ void main() {
         vec3 radiance = light.colorIntensity.rgb * light.colorIntensity.a * attenuation;
 #ifdef SHADOWS
         if (light.cone.z >= 0.0 && dot(N, L) > 0.0) radiance *= shadowVisibility(light, vWorldPosition, surfaceNormal);
+#ifdef TRANSMISSION
+        // Light from behind is looked up from the other side of the surface.
+        if (light.cone.z >= 0.0 && dot(N, L) <= 0.0 && transmission > 0.0)
+            radiance *= shadowVisibility(light, vWorldPosition, -surfaceNormal);
+#endif
+#endif
+#ifdef TRANSMISSION
+        transmitted += transmissionTimesCosine(N, V, L, surface, transmissionRoughness) * radiance;
 #endif
 #ifdef SHEEN
         // The scaling at both ends of the path: the light's and the view's.
@@ -317,11 +373,11 @@ void main() {
     occlusion = 1.0 + material.factors.w * (texture(occlusionMap, uvFor(3, material.texCoordSets.w)).r - 1.0);
 #endif
     // Occlusion applies to indirect light only: the environment's and the uniform ambient term.
+    vec3 ambient = lighting.ambient.rgb * baseColor.rgb * occlusion * (1.0 - surface.transmission);
 #ifdef SHEEN
-    color += lighting.ambient.rgb * baseColor.rgb * occlusion * sheenScaling;
-#else
-    color += lighting.ambient.rgb * baseColor.rgb * occlusion;
+    ambient *= sheenScaling;
 #endif
+    color += ambient;
     vec3 environment = vec3(0.0);
 #ifdef IMAGE_BASED_LIGHTING
 #ifdef IBL_BRUTE_FORCE
@@ -343,6 +399,31 @@ void main() {
                        lighting.environment.x;
     }
 #endif
+#endif
+#ifdef TRANSMISSION
+    {
+        // The opaque image where the ray leaves, at the mip level whose texels span the lobe's width (the
+        // Khronos sample renderer's choice), through what the dielectric's specular lobe does not reflect:
+        // under the environment its albedo there (so that reflected and let through add up to what arrives),
+        // else Schlick's Fresnel at the view.
+        vec4 clip = camera.viewProjection * vec4(vWorldPosition + transmissionRay, 1.0);
+        vec2 uv = vec2(0.5 + 0.5 * clip.x / clip.w, 0.5 - 0.5 * clip.y / clip.w);
+        vec2 size = vec2(textureSize(transmissionImage, 0));
+        float lod = log2(max(size.x, size.y)) * transmissionRoughness;
+        vec3 behind = textureLod(transmissionImage, uv, lod).rgb;
+#ifdef IMAGE_BASED_LIGHTING
+        vec3 reflected = environmentAlbedo(surface.dielectricF0, N, V, roughness);
+#else
+        vec3 reflected = vec3(fresnelSchlick(real3(surface.dielectricF0), real(clamp(dot(N, V), 0.0, 1.0))));
+#endif
+        vec3 passed = vec3(1.0) - reflected * surface.specularWeight;
+        transmitted += passed * baseColor.rgb * behind;
+        transmitted *= transmission * (1.0 - metallic) * transmittance;
+#ifdef SHEEN
+        transmitted *= sheenScaling;
+#endif
+        color += transmitted;
+    }
 #endif
     vec3 emissive = material.emissive.rgb;
 #ifdef HAS_EMISSIVE_MAP

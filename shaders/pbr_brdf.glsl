@@ -72,10 +72,11 @@ struct Surface {
     float roughness;    // perceptual
     vec3 dielectricF0;  // the dielectric lobe's F0: 0.04 (ior 1.5) unless KHR_materials_ior or _specular say
     float specularWeight; // KHR_materials_specular's strength of the dielectric lobe: 1 unless it says
+    float transmission;   // KHR_materials_transmission's share of the dielectric's diffuse lobe: 0 unless it says
 };
 
 Surface coreSurface(vec3 baseColor, float metallic, float roughness) {
-    return Surface(baseColor, metallic, roughness, vec3(0.04), 1.0);
+    return Surface(baseColor, metallic, roughness, vec3(0.04), 1.0, 0.0);
 }
 
 // Outgoing radiance per unit incoming radiance times N.L for one light direction, glTF's mix of a dielectric
@@ -98,8 +99,30 @@ vec3 brdfTimesCosine(vec3 n, vec3 v, vec3 l, Surface s) {
     vec3 dielectricFresnel = vec3(fresnelSchlick(real3(s.dielectricF0), VdotH)) * s.specularWeight;
     vec3 metalFresnel = vec3(fresnelSchlick(baseColor, VdotH));
     float lobe = float(distributionGgx(N, H, alpha)) * float(visibilitySmithGgxCorrelated(NdotL, NdotV, alpha));
-    vec3 dielectric = (vec3(1.0) - dielectricFresnel) * s.baseColor * (1.0 / float(kPi)) + dielectricFresnel * lobe;
+    vec3 dielectric = (vec3(1.0) - dielectricFresnel) * s.baseColor * ((1.0 - s.transmission) / float(kPi)) +
+                      dielectricFresnel * lobe;
     return mix(dielectric, metalFresnel * lobe, s.metallic) * float(NdotL);
+}
+
+// KHR_materials_transmission's thin-walled lobe times |n.l|, for a light behind the surface (n.l < 0): the
+// specular BTDF of the dielectric's microfacets, mirrored through the surface (l reflected to the view's side,
+// as the extension defines it), weighed by what the dielectric's Fresnel lets through and tinted by the base
+// colour; `perceptualRoughness` is the transmission's own. Zero for a light in front.
+vec3 transmissionTimesCosine(vec3 n, vec3 v, vec3 l, Surface s, float perceptualRoughness) {
+    float NdotL = -dot(n, l);
+    if (NdotL <= 0.0) return vec3(0.0);
+    vec3 mirrored = l + 2.0 * NdotL * n;
+    float NdotV = max(dot(n, v), float(kMinNdotV));
+    vec3 halfway = mirrored + v;
+    float halfLength = length(halfway);
+    vec3 h = halfLength > 1e-6 ? halfway / halfLength : n;
+    float VdotH = clamp(dot(v, h), 0.0, 1.0);
+    float r = clamp(perceptualRoughness, float(kMinRoughness), 1.0);
+    float alpha = r * r;
+    float lobe = float(distributionGgx(real3(n), real3(h), real(alpha))) *
+                 float(visibilitySmithGgxCorrelated(real(NdotL), real(NdotV), real(alpha)));
+    vec3 passed = vec3(1.0) - vec3(fresnelSchlick(real3(s.dielectricF0), real(VdotH))) * s.specularWeight;
+    return passed * s.baseColor * (lobe * NdotL);
 }
 
 // KHR_materials_sheen's lobe: the Charlie distribution (Estevez and Kulla 2017), D = (2 + 1/a) sin(h)^(1/a)

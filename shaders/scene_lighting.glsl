@@ -82,7 +82,7 @@ vec3 environmentLight(vec3 N, vec3 V, Surface s, float occlusion) {
     float specularOcclusion = lagardeSpecularOcclusion(NdotV, r, occlusion);
     vec3 dielectricFresnel = s.specularWeight * environmentFresnel(s.dielectricF0, NdotV, r, f_ab);
     vec3 metalFresnel = environmentFresnel(s.baseColor, NdotV, r, f_ab);
-    vec3 dielectric = diffuse * s.baseColor * occlusion * (1.0 - dielectricFresnel) +
+    vec3 dielectric = diffuse * s.baseColor * occlusion * (1.0 - s.transmission) * (1.0 - dielectricFresnel) +
                       specular * specularOcclusion * dielectricFresnel;
     return mix(dielectric, specular * specularOcclusion * metalFresnel, s.metallic) * lighting.environment.x;
 }
@@ -173,7 +173,7 @@ void addEnvironmentSample(inout BruteForceSums sums, vec3 L, vec3 N, vec3 V, flo
     vec3 F = mix(dielectricFresnel, vec3(fresnelSchlick(real3(s.baseColor), real(VdotH))), s.metallic);
     float visibility = float(visibilitySmithGgxCorrelated(real(NdotL), real(NdotV), real(alpha)));
     sums.specular += radiance * F * (D * visibility);
-    sums.diffuse += radiance * (1.0 - dielectricFresnel) * s.baseColor * (1.0 - s.metallic) / kPi;
+    sums.diffuse += radiance * (1.0 - dielectricFresnel) * s.baseColor * ((1.0 - s.metallic) * (1.0 - s.transmission) / kPi);
     sums.cosineRadiance += radiance / kPi;
 }
 

@@ -93,13 +93,13 @@ void DrawList::prepare(const Scene& scene, const GpuScene& gpu, const MeshDeform
             const auto [it, added] =
                 batchOf.emplace(std::make_tuple(&p, material, deformed), uint32_t(batches_.size()));
             if (added) {
-                const AlphaMode alpha =
-                    material >= 0 ? scene.materials[size_t(material)].alphaMode : AlphaMode::Opaque;
+                static const Material kDefault;
+                const Material& m = material >= 0 ? scene.materials[size_t(material)] : kDefault;
                 batches_.push_back({&p, k, material,
-                                    alpha == AlphaMode::Opaque ? Pass::Opaque
-                                    : alpha == AlphaMode::Mask ? Pass::Mask
-                                                               : Pass::Blend,
-                                    deformed});
+                                    m.alphaMode == AlphaMode::Opaque ? Pass::Opaque
+                                    : m.alphaMode == AlphaMode::Mask ? Pass::Mask
+                                                                     : Pass::Blend,
+                                    m.type == "pbr" && m.transmissionFactor > 0.0f, deformed});
             }
             records_.push_back({it->second, id, scene.instanceBounds(int(n), k)});
         }

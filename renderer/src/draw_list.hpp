@@ -21,12 +21,21 @@ struct Batch {
     uint32_t primitiveIndex; // within its mesh
     int material;            // -1: the default material
     Pass pass;
+    // KHR_materials_transmission: its draws see what the forward pass drew before them, so they come after
+    // every opaque and masked one.
+    bool transmissive = false;
     // The one mesh instance a deformed batch draws, whose positions, normals and tangents replace the
     // primitive's; null for batches that draw the primitive's own streams, instanced.
     const DeformedInstance* deformed = nullptr;
     const MaterialPipeline* pipeline = nullptr;
     uint32_t order = 0; // rank by (pass, pipeline, material, primitive): the order that changes least state
 };
+
+// Where a batch's draws come in the forward pass: opaque (0), masked (1), transmissive (2; masked or not),
+// blended (3, transmissive or not). The opaque image transmissive surfaces see is taken before stage 2.
+inline uint32_t drawStage(const Batch& b) {
+    return b.pass == Pass::Blend ? 3 : b.transmissive ? 2 : uint32_t(b.pass);
+}
 
 // Binds the vertex streams in `mask` (bit per Stream) and the index buffer a batch's draws read.
 void bindGeometry(CommandList& commands, const Batch& batch, uint32_t mask);

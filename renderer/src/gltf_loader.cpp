@@ -37,7 +37,8 @@ const std::set<std::string> kSupportedExtensions = {
     "KHR_mesh_quantization",      "EXT_mesh_gpu_instancing",
     "KHR_materials_variants",     "KHR_materials_ior",
     "KHR_materials_specular",     "KHR_materials_clearcoat",
-    "KHR_materials_sheen",
+    "KHR_materials_sheen",        "KHR_materials_transmission",
+    "KHR_materials_volume",
 #if FACET_HAS_DRACO
     "KHR_draco_mesh_compression",
 #endif
@@ -136,7 +137,7 @@ private:
     // Three numbers inside an extension's JSON, each finite and within [0, high]; `fallback` when absent.
     glm::vec3 extensionColor(const tinygltf::Value& object, const char* name, glm::vec3 fallback, float high,
                              const std::string& where) const;
-    void readDielectricExtensions(const tinygltf::Material& m, Material& out, const std::string& where) const;
+    void readMaterialExtensions(const tinygltf::Material& m, Material& out, const std::string& where) const;
     TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
                           const std::string& where) const;
     void addGpuInstances(Scene& scene, size_t node, const tinygltf::Value& extension) const;
@@ -567,7 +568,7 @@ Material Loader::buildMaterial(const tinygltf::Material& m, size_t index) const 
     out.occlusionStrength = float(m.occlusionTexture.strength);
     out.emissive =
         textureRef(m.emissiveTexture.index, m.emissiveTexture.texCoord, m.emissiveTexture.extensions, where);
-    readDielectricExtensions(m, out, where);
+    readMaterialExtensions(m, out, where);
     return out;
 }
 
@@ -614,9 +615,9 @@ TextureRef Loader::extensionTextureRef(const tinygltf::Value& object, const char
     return textureRef(info.Get("index").GetNumberAsInt(), textureInfoTexCoord(info), extensions, what);
 }
 
-// KHR_materials_ior and KHR_materials_specular: the dielectric lobe's F0, colour and strength.
-void Loader::readDielectricExtensions(const tinygltf::Material& m, Material& out,
-                                      const std::string& where) const {
+// The KHR_materials_* extensions that layer lobes on the core material or change its dielectric.
+void Loader::readMaterialExtensions(const tinygltf::Material& m, Material& out,
+                                    const std::string& where) const {
     constexpr float kInfinity = std::numeric_limits<float>::infinity();
     if (auto it = m.extensions.find("KHR_materials_ior"); it != m.extensions.end()) {
         const std::string what = where + " KHR_materials_ior";
@@ -656,6 +657,20 @@ void Loader::readDielectricExtensions(const tinygltf::Material& m, Material& out
         out.sheenRoughnessFactor = extensionNumber(e, "sheenRoughnessFactor", 0.0f, 0.0f, 1.0f, what);
         out.sheenColor = extensionTextureRef(e, "sheenColorTexture", what);
         out.sheenRoughness = extensionTextureRef(e, "sheenRoughnessTexture", what);
+    }
+    if (auto it = m.extensions.find("KHR_materials_transmission"); it != m.extensions.end()) {
+        const std::string what = where + " KHR_materials_transmission";
+        out.transmissionFactor = extensionNumber(it->second, "transmissionFactor", 0.0f, 0.0f, 1.0f, what);
+        out.transmission = extensionTextureRef(it->second, "transmissionTexture", what);
+    }
+    if (auto it = m.extensions.find("KHR_materials_volume"); it != m.extensions.end()) {
+        const std::string what = where + " KHR_materials_volume";
+        const tinygltf::Value& e = it->second;
+        out.thicknessFactor = extensionNumber(e, "thicknessFactor", 0.0f, 0.0f, kInfinity, what);
+        out.thickness = extensionTextureRef(e, "thicknessTexture", what);
+        out.attenuationDistance = extensionNumber(e, "attenuationDistance", kInfinity, 0.0f, kInfinity, what);
+        if (out.attenuationDistance == 0.0f) error(what + ".attenuationDistance is 0: it must be positive");
+        out.attenuationColor = extensionColor(e, "attenuationColor", glm::vec3(1.0f), 1.0f, what);
     }
 }
 

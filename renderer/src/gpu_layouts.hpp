@@ -51,10 +51,12 @@ struct MaterialData {
     glm::ivec4 texCoordSets;
     glm::ivec4 texCoordSets2;
     glm::ivec4 texCoordSets3;
-    glm::vec4 dielectric;
-    glm::vec4 clearcoat; // factor, roughness, normal scale
-    glm::vec4 sheen;     // colour, roughness // rgb: F0 before the colour map
-                         // (Material::dielectricF0Factor), a: specular factor
+    glm::ivec4 texCoordSets4;
+    glm::vec4 dielectric; // rgb: F0 before the colour map (Material::dielectricF0Factor), a: specular factor
+    glm::vec4 clearcoat;  // factor, roughness, normal scale
+    glm::vec4 sheen;      // colour, roughness
+    glm::vec4 transmission; // factor, thickness factor, ior
+    glm::vec4 absorption;   // rgb: Material::absorption()
     glm::mat4 uvTransforms[TextureSlotCount];
 };
 // One per mesh instance, in the Objects storage block.

@@ -44,12 +44,15 @@ MaterialData materialData(const Material& m) {
     data.dielectric = glm::vec4(m.dielectricF0Factor(), m.specularFactor);
     data.clearcoat = {m.clearcoatFactor, m.clearcoatRoughnessFactor, m.clearcoatNormalScale, 0.0f};
     data.sheen = glm::vec4(m.sheenColorFactor, m.sheenRoughnessFactor);
+    data.transmission = {m.transmissionFactor, m.thicknessFactor, m.ior, 0.0f};
+    data.absorption = glm::vec4(m.absorption(), 0.0f);
     for (uint32_t slot = 0; slot < TextureSlotCount; ++slot) {
         const TextureRef& ref = m.*kTextureSlots[slot].ref;
         data.uvTransforms[slot] = glm::mat4(ref.transform.matrix());
         const int set = int(ref.texCoord);
-        glm::ivec4& sets = slot < 4 ? data.texCoordSets : slot < 8 ? data.texCoordSets2 : data.texCoordSets3;
-        sets[int(slot % 4)] = set;
+        glm::ivec4* sets[] = {&data.texCoordSets, &data.texCoordSets2, &data.texCoordSets3,
+                              &data.texCoordSets4};
+        (*sets[slot / 4])[int(slot % 4)] = set;
     }
     return data;
 }

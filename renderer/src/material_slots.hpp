@@ -43,6 +43,8 @@ enum TextureSlot : uint32_t {
     ClearcoatNormalMap,    // KHR_materials_clearcoat: the coat's tangent-space normal
     SheenColorMap,         // KHR_materials_sheen: colour
     SheenRoughnessMap,     // KHR_materials_sheen: roughness in alpha
+    TransmissionMap,       // KHR_materials_transmission: its share in red
+    ThicknessMap,          // KHR_materials_volume: thickness in green
     TextureSlotCount
 };
 
@@ -63,6 +65,8 @@ inline constexpr std::array<TextureSlotInfo, TextureSlotCount> kTextureSlots{
      {"clearcoatRoughnessMap", false, &Material::clearcoatRoughness},
      {"clearcoatNormalMap", false, &Material::clearcoatNormal},
      {"sheenColorMap", true, &Material::sheenColor},
-     {"sheenRoughnessMap", false, &Material::sheenRoughness}}};
+     {"sheenRoughnessMap", false, &Material::sheenRoughness},
+     {"transmissionMap", false, &Material::transmission},
+     {"thicknessMap", false, &Material::thickness}}};
 
 } // namespace facet::renderer::detail

@@ -1,6 +1,7 @@
 #include "facet/renderer/material_variant.hpp"
 
 #include "facet/error.hpp"
+#include "material_slots.hpp"
 
 #include <algorithm>
 #include <map>
@@ -9,10 +10,8 @@ namespace facet::renderer {
 namespace {
 
 bool usesSet1(const Material& m) {
-    for (const TextureRef* t : {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive,
-                                &m.specular, &m.specularColor, &m.clearcoat, &m.clearcoatRoughness,
-                                &m.clearcoatNormal, &m.sheenColor, &m.sheenRoughness})
-        if (t->present() && t->texCoord == 1) return true;
+    for (const detail::TextureSlotInfo& slot : detail::kTextureSlots)
+        if ((m.*slot.ref).present() && (m.*slot.ref).texCoord == 1) return true;
     return false;
 }
 
@@ -45,6 +44,16 @@ std::vector<ShaderDefine> pbrFeatures(const Material& m, const PrimitiveTraits& 
         d.push_back({"SHEEN"});
         if (m.sheenColor.present()) d.push_back({"HAS_SHEEN_COLOR_MAP"});
         if (m.sheenRoughness.present()) d.push_back({"HAS_SHEEN_ROUGHNESS_MAP"});
+    }
+    // KHR_materials_transmission, and KHR_materials_volume's medium below it (without transmission a
+    // volume has nothing to do).
+    if (m.transmissionFactor > 0.0f) {
+        d.push_back({"TRANSMISSION"});
+        if (m.transmission.present()) d.push_back({"HAS_TRANSMISSION_MAP"});
+        if (m.thicknessFactor > 0.0f) {
+            d.push_back({"VOLUME"});
+            if (m.thickness.present()) d.push_back({"HAS_THICKNESS_MAP"});
+        }
     }
     if (p.vertexColors) d.push_back({"HAS_VERTEX_COLOR"});
     if (usesSet1(m) && p.uv1) d.push_back({"HAS_UV1"});

@@ -169,6 +169,11 @@ glm::dvec3 multipleScatteringTimesCosine(double NdotL, double NdotV, const glm::
     return fMs * lobe * NdotL;
 }
 
+double whiteLobeAlbedo(double NdotV, double perceptualRoughness) {
+    return albedoTable().albedo(std::max(NdotV, 1e-4),
+                                std::clamp(perceptualRoughness, BrdfConstants<double>::minRoughness, 1.0));
+}
+
 double coatAlbedo(double NdotV, double perceptualRoughness) {
     const double r = std::clamp(perceptualRoughness, BrdfConstants<double>::minRoughness, 1.0);
     const double mu = std::max(NdotV, 1e-4);

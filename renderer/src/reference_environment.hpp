@@ -46,6 +46,10 @@ private:
 glm::dvec3 multipleScatteringTimesCosine(double NdotL, double NdotV, const glm::dvec3& f0,
                                          double perceptualRoughness);
 
+// The single-scattering directional albedo E(n.v) of a white metal's GGX lobe: what of the light a
+// microfacet lobe scatters once, the rest being scattered again before it leaves.
+double whiteLobeAlbedo(double NdotV, double perceptualRoughness);
+
 // The directional albedo of a clear coat's lobe (F0 0.04) at n.v, single scattering integrated and tabulated
 // once, plus the multiple-scattering lobe's F_ms (1 - E(n.v)): what the coat takes from the light below it
 // under a uniform environment.

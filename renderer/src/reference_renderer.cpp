@@ -280,19 +280,28 @@ public:
         sceneScale_ = bounds.empty() ? 1.0 : std::max(double(glm::length(bounds.extent())), 1e-6);
     }
 
-    // Radiance along a camera ray, compositing blended surfaces front to back.
-    dvec3 trace(const dvec3& origin, const dvec3& dir, Random& random) const {
+    // Radiance along a camera ray (depth 0) or one a transmissive surface let through (depth > 0, starting on
+    // that surface), compositing blended surfaces front to back and following what transmissive ones let
+    // through, kMaxTransmissionDepth of them deep.
+    dvec3 trace(const dvec3& origin, const dvec3& dir, Random& random, int depth = 0) const {
         dvec3 color(0.0);
         double transmittance = 1.0;
-        double tMin = 0.0;
+        double tMin = depth > 0 ? 1e-6 * sceneScale_ : 0.0;
         for (int layer = 0; layer < 32 && transmittance > 1e-6; ++layer) {
             const Hit hit = tracer_.closest(origin, dir, tMin);
             if (!std::isfinite(hit.t)) break;
             tMin = hit.t * (1 + 1e-9) + 1e-12;
             double alpha = 1.0;
-            const auto surface = shade(hit, origin + dir * hit.t, dir, alpha, random);
+            const dvec3 point = origin + dir * hit.t;
+            // The GPU's view direction is toward the camera's position, which orthographic views differ from.
+            const dvec3 V = depth > 0 ? -dir : glm::normalize(camera_ - point);
+            TransmittedRay through;
+            const auto surface = shade(hit, point, dir, V, alpha, random, through);
             if (!surface) continue; // culled or masked out: the ray goes on
-            color += transmittance * alpha * *surface;
+            dvec3 radiance = *surface;
+            if (through.weight != dvec3(0.0) && depth < kMaxTransmissionDepth)
+                radiance += through.weight * trace(through.origin, through.direction, random, depth + 1);
+            color += transmittance * alpha * radiance;
             transmittance *= 1.0 - alpha;
         }
         const dvec3 behind = environment_ && settings_.environmentBackground ? environment_->radiance(dir)
@@ -301,6 +310,74 @@ public:
     }
 
 private:
+    static constexpr int kMaxTransmissionDepth = 4;
+
+    // A ray to follow from a transmissive surface, and what of its radiance reaches the eye.
+    struct TransmittedRay {
+        dvec3 origin{0.0}, direction{0.0}, weight{0.0};
+    };
+
+    // The normal of the surface a ray hit, interpolated from its vertices (the triangle's own where they
+    // cancel).
+    dvec3 normalAt(const Hit& hit) const {
+        const Triangle& tri = tracer_.triangle(hit.triangle);
+        const Vertex& a = tracer_.vertex(tri.v[0]);
+        const Vertex& b = tracer_.vertex(tri.v[1]);
+        const Vertex& c = tracer_.vertex(tri.v[2]);
+        const dvec3 n = a.normal * (1 - hit.u - hit.v) + b.normal * hit.u + c.normal * hit.v;
+        if (glm::dot(n, n) > 1e-40) return glm::normalize(n);
+        return glm::normalize(glm::cross(b.position - a.position, c.position - a.position));
+    }
+
+    // KHR_materials_transmission, from its specification: a direction the thin-walled lobe lets light
+    // through from, drawn by GGX half vectors about N (the view reflected about one, then mirrored through
+    // the surface), weighted by the lobe over its density and over the lobe's single-scattering albedo: the
+    // light the microfacets scatter more than once is let through too, as the multiple-scattering lobe
+    // returns it on the reflecting side (without, a rough wall would pass half of what its Fresnel leaves).
+    // KHR_materials_volume: the ray refracted into the
+    // mesh at the surface's ior, across it to where it leaves (reflected inside while it cannot), refracted
+    // out, and absorbed along the way: the mesh's own thickness, where the GPU reads the material's.
+    TransmittedRay transmittedRay(const dvec3& point, const dvec3& N, const dvec3& V, const dvec3& base,
+                                  double roughness, const dvec3& dielectricF0, double specularWeight,
+                                  double ior, const Material& m, Random& random) const {
+        const double r = std::clamp(roughness, reference::BrdfConstants<double>::minRoughness, 1.0);
+        const double a = r * r;
+        const double u1 = random(), u2 = random(), phi = 2 * reference::BrdfConstants<double>::pi * u2;
+        const double cosH = std::sqrt((1 - u1) / (1 + (a * a - 1) * u1)), sinH = std::sqrt(1 - cosH * cosH);
+        const dvec3 H = frameAround(N) * dvec3(sinH * std::cos(phi), sinH * std::sin(phi), cosH);
+        const double VdotH = glm::dot(V, H), NdotH = glm::dot(N, H);
+        const dvec3 reflected = 2 * VdotH * H - V;
+        const double NdotL = glm::dot(N, reflected);
+        if (NdotL <= 0 || VdotH <= 0 || NdotH <= 0) return {};
+        const double NdotV = std::max(glm::dot(N, V), reference::BrdfConstants<double>::minNdotV);
+        // f |n.l| / pdf with pdf = D (n.h) / (4 v.h): the distribution cancels.
+        const dvec3 passed = 1.0 - reference::fresnelSchlick(dielectricF0, VdotH) * specularWeight;
+        TransmittedRay ray{point, reflected - 2 * NdotL * N,
+                           passed * base *
+                               (reference::visibilitySmithGgxCorrelated(NdotL, NdotV, a) * 4 * NdotL * VdotH /
+                                (NdotH * reference::whiteLobeAlbedo(NdotV, r)))};
+        if (m.thicknessFactor <= 0) return ray;
+        dvec3 d = glm::refract(ray.direction, N, 1.0 / ior);
+        double inside = 0;
+        for (int bounce = 0; bounce < 8; ++bounce) {
+            const Hit hit = tracer_.closest(ray.origin, d, 1e-6 * sceneScale_);
+            if (!std::isfinite(hit.t)) break; // an open mesh: the ray leaves where it is
+            inside += hit.t;
+            ray.origin += d * hit.t;
+            dvec3 n = normalAt(hit);
+            if (glm::dot(n, d) > 0) n = -n;
+            const dvec3 out = glm::refract(d, n, ior);
+            if (out != dvec3(0.0)) {
+                d = out;
+                break;
+            }
+            d = glm::reflect(d, n);
+        }
+        ray.direction = glm::normalize(d);
+        ray.weight *= glm::exp(-dvec3(m.absorption()) * inside);
+        return ray;
+    }
+
     struct Surface {
         dvec3 point, N, V, base;
         double metallic, roughness;
@@ -314,6 +391,7 @@ private:
         // KHR_materials_sheen: its colour (black: none), roughness, and what it leaves of the light below it.
         dvec3 sheenColor{0.0};
         double sheenRoughness = 0, sheenScaling = 1;
+        double transmission = 0; // KHR_materials_transmission's share of the diffuse lobe
     };
 
     // The coat's lobe times n.l: a dielectric of F0 0.04 without diffuse, with its multiple-scattering lobe.
@@ -336,7 +414,7 @@ private:
                          reference::multipleScatteringTimesCosine(NdotL, NdotV, s.dielectricF0, s.roughness),
                      reference::multipleScatteringTimesCosine(NdotL, NdotV, s.base, s.roughness), s.metallic);
         dvec3 below = reference::brdfTimesCosine(s.N, s.V, L, s.base, s.metallic, s.roughness, s.dielectricF0,
-                                                 s.specularWeight) +
+                                                 s.specularWeight, s.transmission) +
                       scattered;
         if (s.sheenColor != dvec3(0.0))
             below = below * s.sheenScaling +
@@ -464,8 +542,8 @@ private:
         return sum / double(pairs);
     }
 
-    std::optional<dvec3> shade(const Hit& hit, const dvec3& point, const dvec3& dir, double& alpha,
-                               Random& random) const {
+    std::optional<dvec3> shade(const Hit& hit, const dvec3& point, const dvec3& dir, const dvec3& V,
+                               double& alpha, Random& random, TransmittedRay& through) const {
         static const Material kDefault;
         const Triangle& tri = tracer_.triangle(hit.triangle);
         const Material& m = tri.material >= 0 ? scene_.materials[size_t(tri.material)] : kDefault;
@@ -507,7 +585,6 @@ private:
         const dvec3 dielectricF0 = glm::min(specularColor, dvec3(1.0));
         double specularWeight = m.specularFactor;
         if (m.specular.present()) specularWeight *= sample(m.specular, false).a;
-        const dvec3 V = glm::normalize(camera_ - point);
         dvec3 N = lerp(&Vertex::normal);
         N = glm::dot(N, N) > 1e-40 ? glm::normalize(N) : V;
         if (!front) N = -N;
@@ -580,6 +657,16 @@ private:
         const double sheenStrength = std::max({sheenColor.r, sheenColor.g, sheenColor.b});
         const double sheenScaling =
             1 - sheenStrength * reference::sheenAlbedo(glm::dot(N, V), sheenRoughness);
+        // KHR_materials_transmission, from its specification: its share of the dielectric's diffuse lobe is
+        // light from behind instead, through a lobe whose roughness fades toward an ior of 1 (as the GPU's).
+        double transmission = 0;
+        if (m.transmissionFactor > 0) {
+            transmission = m.transmissionFactor;
+            if (m.transmission.present()) transmission *= sample(m.transmission, false).r;
+        }
+        const double transmissionIor = std::max(double(m.ior), 1.0);
+        const double transmissionRoughness = roughness * std::clamp(2 * transmissionIor - 2, 0.0, 1.0);
+        const double transmitted = transmission * (1 - metallic) * sheenScaling;
         dvec3 coatColor(0.0);
         dvec3 color(0.0);
         for (const WorldLight& l : lights_) {
@@ -603,7 +690,9 @@ private:
                     attenuation *= cone * cone;
                 }
             }
-            if (attenuation <= 0 || (glm::dot(N, L) <= 0 && (coat <= 0 || glm::dot(coatNormal, L) <= 0)))
+            const bool behind = glm::dot(N, L) <= 0;
+            if (attenuation <= 0 ||
+                (behind && transmitted <= 0 && (coat <= 0 || glm::dot(coatNormal, L) <= 0)))
                 continue;
             if (settings_.shadows && !litBy(point, L, distance)) continue;
             const dvec3 radiance = dvec3(l.radiantColor) * attenuation;
@@ -619,11 +708,23 @@ private:
                      radiance;
             if (coat > 0)
                 coatColor += coat * coatTimesCosine(coatNormal, V, L, coatRoughness, false) * radiance;
+            if (behind && transmitted > 0) {
+                // Through a volume, absorbed along the mesh's own chord toward the light.
+                double chord = 0;
+                if (m.thicknessFactor > 0) {
+                    chord = tracer_.closest(point, L, 1e-6 * sceneScale_).t;
+                    if (!std::isfinite(chord) || chord > distance) chord = 0;
+                }
+                color += transmitted *
+                         reference::transmissionTimesCosine(N, V, L, dvec3(base), transmissionRoughness,
+                                                            dielectricF0, specularWeight) *
+                         glm::exp(-dvec3(m.absorption()) * chord) * radiance;
+            }
         }
         double occlusion = 1.0;
         if (m.occlusion.present())
             occlusion = 1.0 + m.occlusionStrength * (sample(m.occlusion, false).r - 1.0);
-        color += settings_.ambient * dvec3(base) * occlusion * sheenScaling;
+        color += settings_.ambient * dvec3(base) * occlusion * sheenScaling * (1 - transmission);
         dvec3 emissive = dvec3(m.emissiveFactor) * double(m.emissiveStrength);
         if (m.emissive.present()) emissive *= dvec3(sample(m.emissive, true));
         // Everything below the coat, emission included, loses what the coat reflects; the environment's light
@@ -636,9 +737,15 @@ private:
                 environmentLight({point, N, V, dvec3(base), metallic, roughness, dielectricF0, specularWeight,
                                   coat, coatRoughness, coatNormal,
                                   1 - coat * reference::coatAlbedo(glm::dot(coatNormal, V), coatRoughness),
-                                  sheenColor, sheenRoughness, sheenScaling},
+                                  sheenColor, sheenRoughness, sheenScaling, transmission},
                                  random) *
                 occlusion;
+        // What comes through is below the sheen and the coat, and not occluded: it is not the environment's.
+        if (transmitted > 0) {
+            through = transmittedRay(point, N, V, dvec3(base), transmissionRoughness, dielectricF0,
+                                     specularWeight, transmissionIor, m, random);
+            through.weight *= transmitted * coatAttenuation;
+        }
         return glm::min(color, dvec3(kMaxRadiance));
     }
 

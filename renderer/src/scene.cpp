@@ -3,6 +3,7 @@
 #include "facet/error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace facet::renderer {
@@ -39,6 +40,11 @@ bool Material::customDielectric() const {
 glm::vec3 Material::dielectricF0Factor() const {
     const float r = (ior - 1.0f) / (ior + 1.0f);
     return r * r * specularColorFactor;
+}
+
+glm::vec3 Material::absorption() const {
+    if (std::isinf(attenuationDistance)) return glm::vec3(0.0f);
+    return -glm::log(glm::max(attenuationColor, glm::vec3(1e-6f))) / attenuationDistance;
 }
 
 Bounds morphedBounds(const Primitive& p, const std::vector<float>& weights) {

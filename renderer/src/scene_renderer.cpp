@@ -152,6 +152,10 @@ struct SceneRenderer::Impl {
     Sampler nearest, clampedLinear;
     // KHR_materials_sheen's albedo table, made for the first pipeline that samples it.
     Texture sheenAlbedo;
+    // KHR_materials_transmission: the frame's opaque image with its mip chain, made for the first frame that
+    // draws a transmissive surface, at the size of the frame.
+    Texture transmissionImage;
+    Sampler mipmappedClamped;
     bool warnedLights = false;
 
     std::filesystem::path shaderDir;
@@ -173,6 +177,8 @@ struct SceneRenderer::Impl {
                                               .wrapU = WrapMode::ClampToEdge,
                                               .wrapV = WrapMode::ClampToEdge,
                                               .name = "clamped linear"});
+        mipmappedClamped = device.createSampler(
+            {.wrapU = WrapMode::ClampToEdge, .wrapV = WrapMode::ClampToEdge, .name = "clamped mipmapped"});
         forwardPass.colors.resize(1);
         forwardPass.label = "forward";
         tonemapPass.colors.resize(1);
@@ -295,13 +301,14 @@ struct SceneRenderer::Impl {
     // Binds only what changes from one draw to the next: the pipeline's frame resources when the pipeline
     // changes, the material's block and maps when the material does, the vertex streams when the primitive
     // does, the instance list when the draws go from GPU-culled to CPU-culled ones.
-    void recordDraws(CommandList& cmd, FrameStats& stats) {
+    void recordDraws(CommandList& cmd, FrameStats& stats, uint32_t first, uint32_t end) {
         const MaterialPipeline* boundPipeline = nullptr;
         const GpuPrimitive* boundPrimitive = nullptr;
         const DeformedInstance* boundDeformed = nullptr;
         const Buffer* boundInstances = nullptr;
         int boundMaterial = 0;
-        for (const DrawCall& d : visible.draws()) {
+        for (uint32_t i = first; i < end; ++i) {
+            const DrawCall& d = visible.draws()[i];
             const Batch& b = drawList.batches()[d.batch];
             const MaterialPipeline& p = *b.pipeline;
             const bool newPipeline = &p != boundPipeline;
@@ -317,6 +324,9 @@ struct SceneRenderer::Impl {
                                     shadowMaps.sampler());
                 if (p.sheenAlbedo)
                     cmd.bindTexture(p.sheenAlbedo->set, p.sheenAlbedo->binding, sheenAlbedo, clampedLinear);
+                if (p.transmissionImage)
+                    cmd.bindTexture(p.transmissionImage->set, p.transmissionImage->binding, transmissionImage,
+                                    mipmappedClamped);
                 boundPipeline = &p;
             }
             const Buffer& list = d.indirect ? gpuCulling->instances() : instances.buffer();
@@ -377,6 +387,28 @@ struct SceneRenderer::Impl {
         return out;
     }
 
+    // Whether a draw from the first transmissive or blended one on samples the opaque image.
+    bool transmits() const {
+        for (uint32_t i = visible.seeThroughStart(); i < visible.draws().size(); ++i)
+            if (drawList.batches()[visible.draws()[i].batch].pipeline->transmissionImage) return true;
+        return false;
+    }
+
+    // The opaque image into the transmission texture's base level, the rest of its chain filtered from it.
+    void copyTransmissionImage(CommandList& cmd, const Texture& source) {
+        if (!transmissionImage.valid() || transmissionImage.width() != source.width() ||
+            transmissionImage.height() != source.height() || transmissionImage.format() != source.format())
+            transmissionImage = device.createTexture(
+                {.format = source.format(),
+                 .width = source.width(),
+                 .height = source.height(),
+                 .mipLevels = kAllMips,
+                 .usage = TextureUsage::Sampled | TextureUsage::TransferDst | TextureUsage::TransferSrc,
+                 .name = "transmission image"});
+        cmd.copyTexture(source, 0, 0, transmissionImage, 0, 0);
+        cmd.generateMips(transmissionImage);
+    }
+
     FrameStats render(CommandList& cmd, Texture& output, const View& view, const RenderSettings& settings) {
         if (!scene) fail(ErrorCode::InvalidUsage, "SceneRenderer::render before setScene");
         for (const ShaderDefine& option : settings.shading)
@@ -428,18 +460,35 @@ struct SceneRenderer::Impl {
         }
 
         const uint32_t samples = targets.samples;
+        Texture& color = linear && samples == 1 ? output : targets.hdr;
+        Texture* resolved = samples > 1 ? (linear ? &output : &targets.hdrResolved) : nullptr;
+        const uint32_t drawCount = uint32_t(visible.draws().size());
+        const uint32_t seeThrough = transmits() ? visible.seeThroughStart() : drawCount;
+        // With transmissive surfaces in view the pass is two: what they see, kept for the second to go on
+        // with.
+        const bool split = seeThrough < drawCount;
         forwardPass.colors[0] = {
-            .texture = linear && samples == 1 ? &output : &targets.hdr,
-            .store = samples > 1 ? StoreOp::DontCare : StoreOp::Store,
+            .texture = &color,
+            .store = samples > 1 && !split ? StoreOp::DontCare : StoreOp::Store,
             .clearColor = {settings.clearColor.r, settings.clearColor.g, settings.clearColor.b, 1.0f},
-            .resolveTarget = samples > 1 ? (linear ? &output : &targets.hdrResolved) : nullptr};
-        forwardPass.depth = {.texture = &targets.depth, .store = StoreOp::DontCare};
+            .resolveTarget = resolved};
+        forwardPass.depth = {.texture = &targets.depth, .store = split ? StoreOp::Store : StoreOp::DontCare};
         cmd.beginRenderPass(forwardPass);
         if (litByEnvironment(settings) && settings.background != Background::Color)
             recordBackground(cmd, view, settings);
-        recordDraws(cmd, stats);
+        recordDraws(cmd, stats, 0, seeThrough);
         cmd.endRenderPass();
         ++stats.passes;
+        if (split) {
+            copyTransmissionImage(cmd, resolved ? *resolved : color);
+            forwardPass.colors[0].load = LoadOp::Load;
+            forwardPass.colors[0].store = samples > 1 ? StoreOp::DontCare : StoreOp::Store;
+            forwardPass.depth = {.texture = &targets.depth, .load = LoadOp::Load, .store = StoreOp::DontCare};
+            cmd.beginRenderPass(forwardPass);
+            recordDraws(cmd, stats, seeThrough, drawCount);
+            cmd.endRenderPass();
+            ++stats.passes;
+        }
 
         if (!linear) {
             tonemapPass.colors[0] = {.texture = &output, .load = LoadOp::DontCare};

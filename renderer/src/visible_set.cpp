@@ -38,8 +38,8 @@ void VisibleSet::build(const DrawList& list, const View& view, bool frustumCulli
     if (gpuCulled)
         for (uint32_t b = 0; b < batches.size(); ++b)
             if (batches[b].pass != Pass::Blend)
-                items_.push_back(
-                    {uint64_t(batches[b].pass) << 62 | uint64_t(batches[b].order) << 32, kBatchItem | b});
+                items_.push_back({uint64_t(drawStage(batches[b])) << 62 | uint64_t(batches[b].order) << 32,
+                                  kBatchItem | b});
     const std::array<glm::vec4, 6> planes = frustumPlanes(view.projection * view.view);
     // The view-space depth of a box's centre is one row of the view matrix dotted with it.
     const glm::vec4 depthRow{-view.view[0][2], -view.view[1][2], -view.view[2][2], -view.view[3][2]};
@@ -55,9 +55,9 @@ void VisibleSet::build(const DrawList& list, const View& view, bool frustumCulli
         }
         const uint32_t depth = orderedBits(glm::dot(depthRow, glm::vec4(r.worldBounds.center(), 1.0f)));
         const Batch& b = batches[r.batch];
-        // Pass first; opaque and masked by batch (state), then front to back; blended back to front, then by
-        // batch so that neighbours of one batch still merge.
-        const uint64_t pass = uint64_t(b.pass) << 62;
+        // Stage first; opaque, masked and transmissive by batch (state), then front to back; blended back to
+        // front, then by batch so that neighbours of one batch still merge.
+        const uint64_t pass = uint64_t(drawStage(b)) << 62;
         items_.push_back({b.pass == Pass::Blend ? pass | uint64_t(~depth) << 30 | b.order
                                                 : pass | uint64_t(b.order) << 32 | depth,
                           i});
@@ -78,6 +78,9 @@ void VisibleSet::build(const DrawList& list, const View& view, bool frustumCulli
         else
             draws_.push_back({r.batch, instance, 1});
     }
+    seeThroughStart_ = uint32_t(draws_.size());
+    while (seeThroughStart_ > 0 && drawStage(batches[draws_[seeThroughStart_ - 1].batch]) >= 2)
+        --seeThroughStart_;
 }
 
 void InstanceBuffer::reserve(size_t count) {

@@ -36,6 +36,9 @@ public:
     const std::vector<uint32_t>& objectIds() const { return objectIds_; }
     uint32_t culled() const { return culled_; }
     uint32_t gpuCulled() const { return gpuCulled_; } // records handed to the GPU's culling
+    // The first draw of a transmissive or blended batch (draws().size() when none): the draws before it make
+    // the opaque image transmissive surfaces see.
+    uint32_t seeThroughStart() const { return seeThroughStart_; }
 
 private:
     struct Item {
@@ -46,7 +49,7 @@ private:
     std::vector<Item> items_;
     std::vector<DrawCall> draws_;
     std::vector<uint32_t> objectIds_;
-    uint32_t culled_ = 0, gpuCulled_ = 0;
+    uint32_t culled_ = 0, gpuCulled_ = 0, seeThroughStart_ = 0;
     static constexpr uint32_t kBatchItem = 0x80000000u; // an Item standing for a whole batch
 };
 

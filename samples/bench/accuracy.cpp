@@ -271,7 +271,8 @@ void runAccuracy(const Options& o) {
                  {"MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.gltf", "Cube/Cube.gltf",
                   "NormalTangentMirrorTest/NormalTangentMirrorTest.gltf",
                   "CesiumMilkTruck/CesiumMilkTruck.gltf", "SpecularTest/glTF/SpecularTest.gltf",
-                  "ClearCoatTest/glTF/ClearCoatTest.gltf", "SheenCloth/glTF/SheenCloth.gltf"})
+                  "ClearCoatTest/glTF/ClearCoatTest.gltf", "SheenCloth/glTF/SheenCloth.gltf",
+                  "TransmissionTest/glTF/TransmissionTest.gltf"})
                 scenes.emplace_back(std::filesystem::path(model).stem().string(),
                                     loadGltf(o.assets / "gltf" / model).scene);
     }

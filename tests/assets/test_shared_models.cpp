@@ -37,9 +37,10 @@ const char* kEntryFiles[] = {
     "Cameras/glTF/Cameras.gltf",
     "Cameras/glTF-Embedded/Cameras.gltf",
     "CesiumMilkTruck/CesiumMilkTruck.gltf",
-    "SpecularTest/glTF/SpecularTest.gltf",   // KHR_materials_specular
-    "ClearCoatTest/glTF/ClearCoatTest.gltf", // KHR_materials_clearcoat; normal maps without TANGENT
-    "SheenCloth/glTF/SheenCloth.gltf",       // KHR_materials_sheen
+    "SpecularTest/glTF/SpecularTest.gltf",         // KHR_materials_specular
+    "ClearCoatTest/glTF/ClearCoatTest.gltf",       // KHR_materials_clearcoat; normal maps without TANGENT
+    "SheenCloth/glTF/SheenCloth.gltf",             // KHR_materials_sheen
+    "TransmissionTest/glTF/TransmissionTest.gltf", // KHR_materials_transmission, masked and textured
 };
 
 std::filesystem::path model(const std::string& entry) {

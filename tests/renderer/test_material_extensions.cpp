@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <fstream>
 
 using namespace facet;
@@ -119,6 +120,40 @@ TEST_CASE("KHR_materials_sheen is read with its maps, and a black sheen selects 
     CHECK(!hasDefine(selectVariant(s.materials[1], {}), "SHEEN"));
 }
 
+TEST_CASE("KHR_materials_transmission and KHR_materials_volume are read with their maps, and a volume "
+          "without transmission selects nothing",
+          "[gltf][materials]") {
+    test::TempDir dir("gltf-test");
+    const Scene s = loadGltf(materialsFile(dir, "glass", R"(
+        {"extensions": {"KHR_materials_transmission": {"transmissionFactor": 0.75,
+                                                       "transmissionTexture": {"index": 0}},
+                        "KHR_materials_volume": {"thicknessFactor": 2.5, "thicknessTexture": {"index": 0, "texCoord": 1},
+                                                 "attenuationDistance": 0.5, "attenuationColor": [1, 0.5, 0]}}},
+        {"extensions": {"KHR_materials_transmission": {}}},
+        {"extensions": {"KHR_materials_volume": {"thicknessFactor": 1}}})"))
+                        .scene;
+    REQUIRE(s.materials.size() == 3);
+    const Material& glass = s.materials[0];
+    CHECK(glass.transmissionFactor == 0.75f);
+    CHECK(glass.transmission.present());
+    CHECK(glass.thicknessFactor == 2.5f);
+    CHECK(glass.thickness.texCoord == 1);
+    CHECK(glass.attenuationDistance == 0.5f);
+    // -ln(colour) / distance per channel; a black channel absorbs as if its colour were 1e-6.
+    CHECK(glass.absorption().r == 0.0f);
+    CHECK(glass.absorption().g == Approx(std::log(2.0) / 0.5));
+    CHECK(glass.absorption().b == Approx(-std::log(1e-6) / 0.5).epsilon(1e-5));
+    const MaterialVariant v = selectVariant(glass, {.uv1 = true});
+    for (const char* d : {"TRANSMISSION", "HAS_TRANSMISSION_MAP", "VOLUME", "HAS_THICKNESS_MAP", "HAS_UV1"})
+        CHECK(hasDefine(v, d));
+    // The defaults: no transmission, and a volume absorbs nothing over an infinite distance.
+    CHECK(s.materials[1].transmissionFactor == 0.0f);
+    CHECK(std::isinf(s.materials[1].attenuationDistance));
+    CHECK(s.materials[1].absorption() == glm::vec3(0.0f));
+    CHECK(!hasDefine(selectVariant(s.materials[1], {}), "TRANSMISSION"));
+    CHECK(!hasDefine(selectVariant(s.materials[2], {}), "VOLUME"));
+}
+
 TEST_CASE("out-of-range dielectric parameters are errors naming the material and the field",
           "[gltf][materials][errors]") {
     test::TempDir dir("gltf-test");
@@ -142,6 +177,14 @@ TEST_CASE("out-of-range dielectric parameters are errors naming the material and
          "sheenColorFactor[1] is not a number in [0, 1]"},
         {R"({"name": "smooth", "extensions": {"KHR_materials_sheen": {"sheenRoughnessFactor": 1.5}}})",
          "KHR_materials_sheen.sheenRoughnessFactor"},
+        {R"({"name": "opaque", "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1.5}}})",
+         "KHR_materials_transmission.transmissionFactor"},
+        {R"({"name": "thin", "extensions": {"KHR_materials_volume": {"thicknessFactor": -1}}})",
+         "KHR_materials_volume.thicknessFactor"},
+        {R"({"name": "dense", "extensions": {"KHR_materials_volume": {"attenuationDistance": 0}}})",
+         "attenuationDistance is 0: it must be positive"},
+        {R"({"name": "glow", "extensions": {"KHR_materials_volume": {"attenuationColor": [1, 1, 3]}}})",
+         "attenuationColor[2] is not a number in [0, 1]"},
         {R"({"name": "unindexed", "extensions": {"KHR_materials_specular": {"specularColorTexture": {"texCoord": 1}}}})",
          "specularColorTexture has no texture index"},
     };

@@ -253,6 +253,139 @@ TEST_CASE("KHR_materials_sheen: the GPU's sheen lobe and albedo scaling agree wi
     }
 }
 
+namespace {
+
+// A transmissive quad (or, with a thickness, a slab of that depth, closed in front and behind) in front of
+// an unlit backdrop that fills the view, under a sun of `sunBehind` lux shining at it from behind.
+struct GlassCase {
+    const char* name;
+    float transmission, metallic, roughness, sunBehind, thickness;
+    glm::vec3 attenuationColor;
+};
+constexpr glm::vec3 kBackdropColor(0.2f, 0.6f, 0.9f);
+const GlassCase kGlassCases[] = {
+    {"clear thin wall", 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, glm::vec3(1.0f)},
+    {"rough half-metal wall lit from behind", 0.5f, 0.5f, 1.0f, 2.0f, 0.0f, glm::vec3(1.0f)},
+    {"absorbing slab", 1.0f, 0.0f, 0.0f, 0.0f, 0.5f, glm::vec3(0.5f, 0.8f, 1.0f)}};
+
+Scene glassInFrontOfBackdrop(const GlassCase& k) {
+    Material glass;
+    glass.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
+    glass.metallicFactor = k.metallic;
+    glass.roughnessFactor = k.roughness;
+    glass.transmissionFactor = k.transmission;
+    glass.thicknessFactor = k.thickness;
+    glass.attenuationDistance = 1.0f;
+    glass.attenuationColor = k.attenuationColor;
+    Scene scene = sunlitQuad(glass, 180.0f, k.sunBehind);
+    // Wider than the view, so that the reference's rays, slanted toward the orthographic camera's position,
+    // leave the slab through its back.
+    for (glm::vec3& p : scene.meshes[0].primitives[0].positions) p *= glm::vec3(2, 2, 1);
+    scene.meshes[0].primitives[0].bounds = {};
+    for (const glm::vec3& p : scene.meshes[0].primitives[0].positions)
+        scene.meshes[0].primitives[0].bounds.add(p);
+    if (k.thickness > 0) {
+        // The slab's back: the quad facing -Z (which the GPU culls; the reference's ray leaves through it).
+        Primitive back = scene.meshes[0].primitives[0];
+        for (glm::vec3& p : back.positions) p.z = -k.thickness;
+        back.normals.assign(4, {0, 0, -1});
+        back.indices = {0, 2, 1, 0, 3, 2};
+        back.bounds = {};
+        for (const glm::vec3& p : back.positions) back.bounds.add(p);
+        scene.meshes[0].primitives.push_back(back);
+    }
+    Material backdrop;
+    backdrop.type = "unlit";
+    backdrop.baseColorFactor = glm::vec4(kBackdropColor, 1.0f);
+    scene.materials.push_back(backdrop);
+    Mesh wall{"backdrop", {scene.meshes[0].primitives[0]}};
+    wall.primitives[0].material = 1;
+    scene.meshes.push_back(wall);
+    Node behind;
+    behind.mesh = 1;
+    behind.translation = {0, 0, -1};
+    behind.scale = {2, 2, 1};
+    scene.nodes.push_back(behind);
+    scene.roots.push_back(int(scene.nodes.size() - 1));
+    scene.touch();
+    return scene;
+}
+
+// What the glass lets through at (x, y) of the 16 x 16 view, linear. A thin wall lets through t (1 -
+// metallic) (1 - F(n.v)) base c of the backdrop (which is also every mip level's colour, so a rough wall
+// blurs nothing away), and from the sun behind it the mirrored GGX lobe: (1 - F(v.h)) base D V n.l E, D = 1 /
+// pi and V = 0.5 / (1 + n.v) at roughness 1. A medium absorbs along the ray's length d inside it: a factor
+// attenuationColour^(d / attenuationDistance), d = the thickness (the GPU's) or, `refractedChord`, the
+// thickness over the cosine of the ray refracted into it (the geometry's, the reference's).
+glm::vec3 expectedThroughGlass(const GlassCase& k, float x, float y, bool refractedChord = false) {
+    const float pi = 3.14159265f;
+    const glm::vec3 position(-1.0f + x / 8.0f, 1.0f - y / 8.0f, 0.0f);
+    const glm::vec3 V = glm::normalize(glm::vec3(0, 0, 2) - position), mirroredL(0, 0, 1);
+    const float NdotV = V.z, VdotH = glm::dot(V, glm::normalize(V + mirroredL));
+    auto passed = [](float cosine) { return 1 - (0.04f + 0.96f * std::pow(1 - cosine, 5.0f)); };
+    const float lobe = 0.5f / (1.0f + NdotV) / pi;
+    const glm::vec3 base(0.8f, 0.5f, 0.2f);
+    const float cosInside = std::sqrt(1 - (1 - NdotV * NdotV) / (1.5f * 1.5f));
+    const float depth = refractedChord ? k.thickness / cosInside : k.thickness;
+    const glm::vec3 absorbed = glm::pow(k.attenuationColor, glm::vec3(depth));
+    const glm::vec3 through =
+        passed(NdotV) * base * kBackdropColor * absorbed + passed(VdotH) * base * lobe * k.sunBehind;
+    return k.transmission * (1 - k.metallic) * through;
+}
+
+} // namespace
+
+TEST_CASE("KHR_materials_transmission and _volume let the opaque image through a thin wall or a medium",
+          "[renderer-gpu][materials]") {
+    for (const GlassCase& k : kGlassCases) {
+        INFO(k.name);
+        RenderSettings settings = bareSettings();
+        settings.defaultLight = false;
+        settings.shadows = false;
+        requireOnBothBackends(glassInFrontOfBackdrop(k), settings, [&](uint32_t x, uint32_t y) {
+            const glm::vec3 c = expectedThroughGlass(k, float(x) + 0.5f, float(y) + 0.5f);
+            return Pixel{srgb(c.r), srgb(c.g), srgb(c.b), 1.0f};
+        });
+    }
+}
+
+TEST_CASE("the CPU reference follows the light a thin wall lets through, and refracts across a medium",
+          "[reference][materials]") {
+    // The same scenes: the reference draws directions from the wall's lobe and, in the slab, refracts the
+    // ray in at the front and out at the back, absorbing it over the path between. Smooth, each pixel is the
+    // worked-out value; rough, the lobe's mean Fresnel over its directions stands where the GPU takes F(n.v),
+    // so only the image's mean is compared (measured: 4.7 % darker).
+    ReferenceSettings reference;
+    reference.width = reference.height = 16;
+    reference.ambient = glm::dvec3(0.0);
+    reference.defaultLight = false;
+    reference.shadows = false;
+    for (const GlassCase& k : kGlassCases) {
+        INFO(k.name);
+        const bool rough = k.roughness > 0;
+        reference.samplesPerPixel = rough ? 64 : 4;
+        const ImageRGBA32F image = renderReference(glassInFrontOfBackdrop(k), orthographic(), reference);
+        float worst = 0;
+        double sum = 0, expectedSum = 0;
+        for (uint32_t y = 0; y < 16; ++y)
+            for (uint32_t x = 0; x < 16; ++x) {
+                const glm::vec3 truth = expectedThroughGlass(k, float(x) + 0.5f, float(y) + 0.5f, true);
+                for (int c = 0; c < 3; ++c) {
+                    const float value = image.pixels[size_t(y) * 16 + x][size_t(c)];
+                    worst = std::max(worst, std::abs(value - truth[c]));
+                    sum += value;
+                    expectedSum += truth[c];
+                }
+            }
+        std::printf("reference through the %s: worst pixel off by %.4f, mean %.4f of the worked-out\n",
+                    k.name, double(worst), sum / expectedSum);
+        if (rough)
+            CHECK(sum / expectedSum == Approx(1.0).margin(0.1));
+        else
+            CHECK(worst <= 3e-3f);
+    }
+}
+
 TEST_CASE("the GPU renderer agrees with the CPU reference on the default scene",
           "[renderer-gpu][reference]") {
     const Scene scene = makeDefaultScene();

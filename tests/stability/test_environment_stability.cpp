@@ -20,21 +20,29 @@ namespace {
 
 constexpr uint32_t kSpheres = 5, kWidth = 200, kHeight = 40;
 
-// A row of spheres of white base colour, `metallic`, roughness 0 to 1 from left to right; with `coat`, under
-// a clear coat of that strength and the same roughness.
-Scene sphereRow(float metallic, float coat = 0.0f, float sheen = 0.0f) {
+constexpr float kRadius = 0.18f;
+
+// What lies over or in the spheres' material: a clear coat, a white sheen of that strength (each with the
+// sphere's roughness), a share of transmission.
+struct Layers {
+    float coat = 0.0f, sheen = 0.0f, transmission = 0.0f;
+};
+
+// A row of spheres of white base colour, `metallic`, roughness 0 to 1 from left to right, with `layers`.
+Scene sphereRow(float metallic, const Layers& layers = {}) {
     Scene s;
     for (uint32_t i = 0; i < kSpheres; ++i) {
         Material m;
         m.baseColorFactor = glm::vec4(1.0f);
         m.metallicFactor = metallic;
         m.roughnessFactor = float(i) / float(kSpheres - 1);
-        m.clearcoatFactor = coat;
+        m.clearcoatFactor = layers.coat;
         m.clearcoatRoughnessFactor = m.roughnessFactor;
-        m.sheenColorFactor = glm::vec3(sheen);
+        m.sheenColorFactor = glm::vec3(layers.sheen);
         m.sheenRoughnessFactor = m.roughnessFactor;
+        m.transmissionFactor = layers.transmission;
         s.materials.push_back(m);
-        Primitive sphere = makeSphere(0.18f, 48, 24);
+        Primitive sphere = makeSphere(kRadius, 48, 24);
         sphere.material = int(i);
         s.meshes.push_back({"sphere " + std::to_string(i), {std::move(sphere)}});
         Node n;
@@ -62,19 +70,27 @@ struct Furnace {
     std::array<float, kSpheres> brightest{}; // per sphere (roughness), the largest radiance
 };
 
+// Whether pixel i's centre lies inside a sphere's outline (a little inside the true circle, which the
+// tessellated sphere does not quite reach).
+bool onSphere(size_t i) {
+    const float x = -1.0f + 2.0f * (float(i % kWidth) + 0.5f) / kWidth;
+    const float y = 0.2f - 0.4f * (float(i / kWidth) + 0.5f) / kHeight;
+    const float centre = -0.8f + 0.4f * std::round((x + 0.8f) / 0.4f);
+    return (x - centre) * (x - centre) + y * y < 0.97f * kRadius * 0.97f * kRadius;
+}
+
 Furnace furnace(Backend backend, float metallic, const IblSettings& ibl = {},
-                const RenderSettings& settings = test::environmentOnlySettings(), float coat = 0.0f,
-                float sheen = 0.0f) {
+                const RenderSettings& settings = test::environmentOnlySettings(), const Layers& layers = {}) {
     const Panorama white = uniformPanorama(glm::vec3(1.0f));
-    const test::RenderedScene r = test::renderScene(backend, sphereRow(metallic, coat, sheen), rowView(),
-                                                    settings, kWidth, kHeight, &white, ibl);
+    const test::RenderedScene r = test::renderScene(backend, sphereRow(metallic, layers), rowView(), settings,
+                                                    kWidth, kHeight, &white, ibl);
     CHECK(r.stats.validationErrors + r.stats.validationWarnings == 0);
     CHECK(r.stats.totalLiveObjects() == 0);
     const ImageRGBA32F hdr = toRGBA32F(r.hdr);
     Furnace f;
     for (size_t i = 0; i < hdr.pixels.size(); ++i) {
         const auto& p = hdr.pixels[i];
-        if (p[0] == 0.0f && p[1] == 0.0f && p[2] == 0.0f) continue; // the black background
+        if (!onSphere(i)) continue;
         ++f.covered;
         float& brightest = f.brightest[(i % kWidth) / (kWidth / kSpheres)];
         for (int c = 0; c < 3; ++c) {
@@ -142,7 +158,7 @@ TEST_CASE(
         for (const bool sheen : {false, true}) {
             INFO(toString(backend) << (sheen ? ", white sheen" : ", clear coat"));
             const Furnace layered = furnace(backend, 1.0f, {}, test::environmentOnlySettings(),
-                                            sheen ? 0.0f : 1.0f, sheen ? 1.0f : 0.0f);
+                                            sheen ? Layers{.sheen = 1.0f} : Layers{.coat = 1.0f});
             std::printf("%s white furnace, %s over white metal: brightest pixel per roughness",
                         toString(backend), sheen ? "white sheen" : "clear coat");
             for (uint32_t i = 0; i < kSpheres; ++i)
@@ -151,6 +167,26 @@ TEST_CASE(
             for (const float b : layered.brightest) CHECK(b <= 1.02f);
             CHECK(layered.mean >= 0.98);
         }
+}
+
+TEST_CASE("white furnace: a white transmissive dielectric reflects and lets through the light it receives",
+          "[renderer-gpu][ibl][stability][materials]") {
+    // Fully transmissive white spheres in front of the uniform environment itself (the transmission image is
+    // 1 everywhere): what the dielectric's specular lobe reflects (its split-sum albedo) and what it lets
+    // through (1 - F(n.v) of the image) together, printed per roughness.
+    RenderSettings settings = test::environmentOnlySettings();
+    settings.background = Background::Environment;
+    for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+        INFO(toString(backend));
+        const Furnace glass = furnace(backend, 0.0f, {}, settings, Layers{.transmission = 1.0f});
+        std::printf("%s white furnace, transmissive white dielectric: brightest pixel per roughness",
+                    toString(backend));
+        for (uint32_t i = 0; i < kSpheres; ++i)
+            std::printf("  %.2f: %.4f", float(i) / float(kSpheres - 1), glass.brightest[i]);
+        std::printf("; worst |L - 1| %.4f, mean %.4f\n", glass.worst, glass.mean);
+        for (const float b : glass.brightest) CHECK(b <= 1.02f);
+        CHECK(glass.mean >= 0.98);
+    }
 }
 
 TEST_CASE("environments with a 1e5 sun, no light at all or a single texel light the default scene finitely",

@@ -45,12 +45,13 @@ glm::vec<3, T> fresnelSchlick(const glm::vec<3, T>& f0, T VdotH) {
 // f(l, v) (n.l) for unit vectors n, v, l; zero below the horizon. glTF's material = mix(dielectric, metal,
 // metallic): the dielectric's specular lobe weighed by Schlick's Fresnel from `dielectricF0` (0.04 for
 // ior 1.5; KHR_materials_ior and _specular change it) times `specularWeight`, its diffuse lobe by one minus
-// that; the metal's specular lobe by Schlick's Fresnel from the base colour.
+// that; the metal's specular lobe by Schlick's Fresnel from the base colour. KHR_materials_transmission
+// takes `transmission` of the diffuse lobe (transmissionTimesCosine has it).
 template <class T>
 glm::vec<3, T> brdfTimesCosine(const glm::vec<3, T>& n, const glm::vec<3, T>& v, const glm::vec<3, T>& l,
                                const glm::vec<3, T>& baseColor, T metallic, T perceptualRoughness,
                                const glm::vec<3, T>& dielectricF0 = glm::vec<3, T>(T(0.04)),
-                               T specularWeight = T(1)) {
+                               T specularWeight = T(1), T transmission = T(0)) {
     using V3 = glm::vec<3, T>;
     const T NdotL = glm::dot(n, l);
     if (!(NdotL > T(0))) return V3(T(0));
@@ -64,9 +65,35 @@ glm::vec<3, T> brdfTimesCosine(const glm::vec<3, T>& n, const glm::vec<3, T>& v,
     const T lobe = distributionGgx(n, h, alpha) * visibilitySmithGgxCorrelated(NdotL, NdotV, alpha);
     const V3 dielectricFresnel = fresnelSchlick(dielectricF0, VdotH) * specularWeight;
     const V3 dielectric =
-        (V3(T(1)) - dielectricFresnel) * baseColor / BrdfConstants<T>::pi + dielectricFresnel * lobe;
+        (V3(T(1)) - dielectricFresnel) * baseColor * ((T(1) - transmission) / BrdfConstants<T>::pi) +
+        dielectricFresnel * lobe;
     const V3 metal = fresnelSchlick(baseColor, VdotH) * lobe;
     return glm::mix(dielectric, metal, metallic) * NdotL;
+}
+
+// KHR_materials_transmission's thin-walled specular BTDF times |n.l|, for l below the surface (zero above
+// it), from the extension's definition: the GGX lobe of the direction l mirrored through the surface's plane,
+// weighed by 1 minus the dielectric's Fresnel and tinted by the base colour. Only the dielectric transmits:
+// the caller weighs it by transmission x (1 - metallic).
+template <class T>
+glm::vec<3, T> transmissionTimesCosine(const glm::vec<3, T>& n, const glm::vec<3, T>& v,
+                                       const glm::vec<3, T>& l, const glm::vec<3, T>& baseColor,
+                                       T perceptualRoughness, const glm::vec<3, T>& dielectricF0,
+                                       T specularWeight) {
+    using V3 = glm::vec<3, T>;
+    const V3 mirrored = l - T(2) * glm::dot(n, l) * n;
+    const T NdotL = glm::dot(n, mirrored);
+    if (!(NdotL > T(0))) return V3(T(0));
+    const T NdotV = std::max(glm::dot(n, v), BrdfConstants<T>::minNdotV);
+    const V3 sum = mirrored + v;
+    const T length = glm::length(sum);
+    const V3 h = length > T(1e-6) ? sum / length : n;
+    const T roughness = std::clamp(perceptualRoughness, BrdfConstants<T>::minRoughness, T(1));
+    const T alpha = roughness * roughness;
+    const T lobe = distributionGgx(n, h, alpha) * visibilitySmithGgxCorrelated(NdotL, NdotV, alpha);
+    const V3 passed =
+        V3(T(1)) - fresnelSchlick(dielectricF0, std::clamp(glm::dot(v, h), T(0), T(1))) * specularWeight;
+    return passed * baseColor * (lobe * NdotL);
 }
 
 // KHR_materials_sheen's lobe times n.l: the Charlie distribution D = (2 + 1/a) sin(n, h)^(1/a) / (2 pi), a =

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -76,6 +77,17 @@ struct Material {
     glm::vec3 sheenColorFactor{0.0f};
     float sheenRoughnessFactor = 0.0f;
     TextureRef sheenColor, sheenRoughness;
+    // KHR_materials_transmission: the share of the dielectric's diffuse lobe that is light let through the
+    // surface instead (`transmission`'s red scales it; 0: none).
+    float transmissionFactor = 0.0f;
+    TextureRef transmission;
+    // KHR_materials_volume: the thickness of the medium below the surface in the mesh's units
+    // (`thickness`'s green scales it; 0: a thin wall), and how it absorbs: what is left of white light
+    // after `attenuationDistance` (infinity: nothing absorbed) inside it.
+    float thicknessFactor = 0.0f;
+    TextureRef thickness;
+    float attenuationDistance = std::numeric_limits<float>::infinity();
+    glm::vec3 attenuationColor{1.0f};
 
     // Whether the dielectric lobe differs from glTF's core one: an ior other than 1.5 or
     // KHR_materials_specular with other than its defaults.
@@ -83,6 +95,9 @@ struct Material {
     // The dielectric F0 before maps: ((ior - 1) / (ior + 1))^2 times the specular colour factor, unclamped
     // (the shader clamps it to 1 after the colour map).
     glm::vec3 dielectricF0Factor() const;
+    // KHR_materials_volume's absorption per unit length, -ln(attenuationColor) / attenuationDistance (a
+    // colour channel of 0 absorbs everything within a millionth of that distance).
+    glm::vec3 absorption() const;
 };
 
 // Decoded 8-bit RGBA pixels, rows from the top.
