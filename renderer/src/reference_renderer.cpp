@@ -702,7 +702,7 @@ private:
                                1 - sheenStrength * reference::sheenAlbedo(glm::dot(N, L), sheenRoughness))
                     : 1.0;
             color += (reference::brdfTimesCosine(N, V, L, dvec3(base), metallic, roughness, dielectricF0,
-                                                 specularWeight) *
+                                                 specularWeight, transmission) *
                           lightScaling +
                       reference::sheenTimesCosine(N, V, L, sheenColor, sheenRoughness)) *
                      radiance;

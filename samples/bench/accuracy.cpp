@@ -262,19 +262,41 @@ std::vector<LitConfig> litConfigs(bool quick) {
 void runAccuracy(const Options& o) {
     const uint32_t width = o.quick ? 128 : 320, height = o.quick ? 72 : 180;
     const uint32_t frames = o.quick ? 3 : 20, spp = o.quick ? 16 : 64;
-    std::vector<std::pair<std::string, Scene>> scenes;
-    scenes.emplace_back("default", makeDefaultScene());
+    // The scenes by name: the built-in two, then the shared models (with --assets); --quick runs the first.
+    const char* const models[] = {"MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.gltf",
+                                  "Cube/Cube.gltf",
+                                  "NormalTangentMirrorTest/NormalTangentMirrorTest.gltf",
+                                  "CesiumMilkTruck/CesiumMilkTruck.gltf",
+                                  "SpecularTest/glTF/SpecularTest.gltf",
+                                  "ClearCoatTest/glTF/ClearCoatTest.gltf",
+                                  "SheenCloth/glTF/SheenCloth.gltf",
+                                  "TransmissionTest/glTF/TransmissionTest.gltf"};
+    std::vector<std::string> available{"default"};
     if (!o.quick) {
-        scenes.emplace_back("spheres-400", manySpheres());
+        available.push_back("spheres-400");
         if (!o.assets.empty())
-            for (const char* model :
-                 {"MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.gltf", "Cube/Cube.gltf",
-                  "NormalTangentMirrorTest/NormalTangentMirrorTest.gltf",
-                  "CesiumMilkTruck/CesiumMilkTruck.gltf", "SpecularTest/glTF/SpecularTest.gltf",
-                  "ClearCoatTest/glTF/ClearCoatTest.gltf", "SheenCloth/glTF/SheenCloth.gltf",
-                  "TransmissionTest/glTF/TransmissionTest.gltf"})
-                scenes.emplace_back(std::filesystem::path(model).stem().string(),
-                                    loadGltf(o.assets / "gltf" / model).scene);
+            for (const char* model : models)
+                available.push_back(std::filesystem::path(model).stem().string());
+    }
+    for (const std::string& name : o.scenes)
+        if (std::find(available.begin(), available.end(), name) == available.end()) {
+            std::string list;
+            for (const std::string& a : available) list += (list.empty() ? "" : ", ") + a;
+            fail(ErrorCode::InvalidArgument,
+                 "--scene " + name + ": no such accuracy scene here (" + list +
+                     (o.assets.empty() ? "; the shared models need --assets)" : ")"));
+        }
+    auto wanted = [&](const std::string& name) {
+        return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();
+    };
+    std::vector<std::pair<std::string, Scene>> scenes;
+    if (wanted("default")) scenes.emplace_back("default", makeDefaultScene());
+    if (!o.quick) {
+        if (wanted("spheres-400")) scenes.emplace_back("spheres-400", manySpheres());
+        if (!o.assets.empty())
+            for (const char* model : models)
+                if (const std::string name = std::filesystem::path(model).stem().string(); wanted(name))
+                    scenes.emplace_back(name, loadGltf(o.assets / "gltf" / model).scene);
     }
     struct Config {
         AaMode mode;

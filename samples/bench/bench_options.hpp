@@ -13,10 +13,11 @@ struct Options {
     std::filesystem::path out = "bench";
     std::vector<Backend> backends{Backend::OpenGL, Backend::Vulkan};
     std::filesystem::path assets;
-    std::vector<uint32_t> objects; // the renderer section's object counts, the overhead section's draw
-                                   // counts, the skinning section's characters
-    bool noFragmentsOnly = false;  // the renderer and overhead sections' cases without fragments alone
-    bool litOnly = false;          // the accuracy section's scenes lit by environments alone
+    std::vector<uint32_t> objects;   // the renderer section's object counts, the overhead section's draw
+                                     // counts, the skinning section's characters
+    bool noFragmentsOnly = false;    // the renderer and overhead sections' cases without fragments alone
+    bool litOnly = false;            // the accuracy section's scenes lit by environments alone
+    std::vector<std::string> scenes; // the accuracy section's scenes by name (none: every one)
     // The sections to run; none named on the command line runs every one.
     bool accuracy = false, overhead = false, skip = false, compute = false, renderer = false, soak = false,
          skinning = false;

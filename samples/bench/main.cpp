@@ -2,6 +2,7 @@
 // skipping unneeded work saves. docs/benchmarks.md describes every section and holds a full run.
 //   facet-bench [--quick] [--out DIR] [--backend opengl|vulkan] [--assets DIR] [--accuracy] [--overhead]
 //   [--skip] [--compute] [--renderer] [--skinning] [--soak] [--objects N]... [--nofrag] [--lit-only]
+//   [--scene NAME]...
 #include "bench_options.hpp"
 #include "sample_support.hpp"
 
@@ -46,13 +47,15 @@ int main(int argc, char** argv) {
                 o.noFragmentsOnly = true;
             else if (arg == "--lit-only")
                 o.accuracy = o.litOnly = true;
+            else if (arg == "--scene")
+                o.accuracy = true, o.scenes.push_back(value());
             else
                 fail(ErrorCode::InvalidArgument,
                      "unknown option '" + arg +
                          "' (facet-bench [--quick] [--out DIR] [--backend NAME] [--assets DIR] [--accuracy] "
                          "[--overhead] [--skip] [--compute] [--renderer] [--skinning] [--soak] [--objects "
                          "N]... "
-                         "[--nofrag] [--lit-only])");
+                         "[--nofrag] [--lit-only] [--scene NAME]...)");
         }
         // No section named: the accuracy, overhead, compute, renderer and skinning sections; --skip and
         // --soak run only when asked for.

@@ -256,17 +256,21 @@ TEST_CASE("KHR_materials_sheen: the GPU's sheen lobe and albedo scaling agree wi
 namespace {
 
 // A transmissive quad (or, with a thickness, a slab of that depth, closed in front and behind) in front of
-// an unlit backdrop that fills the view, under a sun of `sunBehind` lux shining at it from behind.
+// an unlit backdrop that fills the view, under a sun of `sun` lux shining at it head-on, from behind or from
+// the front.
 struct GlassCase {
     const char* name;
-    float transmission, metallic, roughness, sunBehind, thickness;
+    float transmission, metallic, roughness, sun;
+    bool sunBehind;
+    float thickness;
     glm::vec3 attenuationColor;
 };
 constexpr glm::vec3 kBackdropColor(0.2f, 0.6f, 0.9f);
 const GlassCase kGlassCases[] = {
-    {"clear thin wall", 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, glm::vec3(1.0f)},
-    {"rough half-metal wall lit from behind", 0.5f, 0.5f, 1.0f, 2.0f, 0.0f, glm::vec3(1.0f)},
-    {"absorbing slab", 1.0f, 0.0f, 0.0f, 0.0f, 0.5f, glm::vec3(0.5f, 0.8f, 1.0f)}};
+    {"clear thin wall", 1.0f, 0.0f, 0.0f, 0.0f, false, 0.0f, glm::vec3(1.0f)},
+    {"rough half-metal wall lit from behind", 0.5f, 0.5f, 1.0f, 2.0f, true, 0.0f, glm::vec3(1.0f)},
+    {"rough half-transmitting wall lit from the front", 0.5f, 0.0f, 1.0f, 2.0f, false, 0.0f, glm::vec3(1.0f)},
+    {"absorbing slab", 1.0f, 0.0f, 0.0f, 0.0f, false, 0.5f, glm::vec3(0.5f, 0.8f, 1.0f)}};
 
 Scene glassInFrontOfBackdrop(const GlassCase& k) {
     Material glass;
@@ -277,7 +281,7 @@ Scene glassInFrontOfBackdrop(const GlassCase& k) {
     glass.thicknessFactor = k.thickness;
     glass.attenuationDistance = 1.0f;
     glass.attenuationColor = k.attenuationColor;
-    Scene scene = sunlitQuad(glass, 180.0f, k.sunBehind);
+    Scene scene = sunlitQuad(glass, k.sunBehind ? 180.0f : 0.0f, k.sun);
     // Wider than the view, so that the reference's rays, slanted toward the orthographic camera's position,
     // leave the slab through its back.
     for (glm::vec3& p : scene.meshes[0].primitives[0].positions) p *= glm::vec3(2, 2, 1);
@@ -311,12 +315,14 @@ Scene glassInFrontOfBackdrop(const GlassCase& k) {
     return scene;
 }
 
-// What the glass lets through at (x, y) of the 16 x 16 view, linear. A thin wall lets through t (1 -
-// metallic) (1 - F(n.v)) base c of the backdrop (which is also every mip level's colour, so a rough wall
-// blurs nothing away), and from the sun behind it the mirrored GGX lobe: (1 - F(v.h)) base D V n.l E, D = 1 /
-// pi and V = 0.5 / (1 + n.v) at roughness 1. A medium absorbs along the ray's length d inside it: a factor
-// attenuationColour^(d / attenuationDistance), d = the thickness (the GPU's) or, `refractedChord`, the
-// thickness over the cosine of the ray refracted into it (the geometry's, the reference's).
+// What the glass returns at (x, y) of the 16 x 16 view, linear. A thin wall lets through t (1 - metallic) (1
+// - F(n.v)) base c of the backdrop (which is also every mip level's colour, so a rough wall blurs nothing
+// away), and from a sun behind it the mirrored GGX lobe: (1 - F(v.h)) base D V n.l E, D = 1 / pi and V = 0.5
+// / (1 + n.v) at roughness 1. A sun in front meets the material's BRDF with its diffuse lobe scaled by 1 - t:
+// the dielectric's (1 - F) base (1 - t) / pi + F D V mixed with the metal's F_metal D V. A medium absorbs
+// along the ray's length d inside it: a factor attenuationColour^(d / attenuationDistance), d = the thickness
+// (the GPU's) or, `refractedChord`, the thickness over the cosine of the ray refracted into it (the
+// geometry's, the reference's).
 glm::vec3 expectedThroughGlass(const GlassCase& k, float x, float y, bool refractedChord = false) {
     const float pi = 3.14159265f;
     const glm::vec3 position(-1.0f + x / 8.0f, 1.0f - y / 8.0f, 0.0f);
@@ -328,9 +334,16 @@ glm::vec3 expectedThroughGlass(const GlassCase& k, float x, float y, bool refrac
     const float cosInside = std::sqrt(1 - (1 - NdotV * NdotV) / (1.5f * 1.5f));
     const float depth = refractedChord ? k.thickness / cosInside : k.thickness;
     const glm::vec3 absorbed = glm::pow(k.attenuationColor, glm::vec3(depth));
-    const glm::vec3 through =
-        passed(NdotV) * base * kBackdropColor * absorbed + passed(VdotH) * base * lobe * k.sunBehind;
-    return k.transmission * (1 - k.metallic) * through;
+    const glm::vec3 through = passed(NdotV) * base * kBackdropColor * absorbed +
+                              (k.sunBehind ? passed(VdotH) * base * lobe * k.sun : glm::vec3(0.0f));
+    glm::vec3 reflected(0.0f);
+    if (!k.sunBehind) {
+        const float F = 1 - passed(VdotH), schlick = std::pow(1 - VdotH, 5.0f);
+        const glm::vec3 dielectric = (1 - F) * base * (1 - k.transmission) / pi + F * lobe,
+                        metal = (base + (1.0f - base) * schlick) * lobe;
+        reflected = glm::mix(dielectric, metal, k.metallic) * k.sun;
+    }
+    return k.transmission * (1 - k.metallic) * through + reflected;
 }
 
 } // namespace
