@@ -42,6 +42,13 @@ if(NOT draco_FOUND)
   message(WARNING "draco not found (Debian: libdraco-dev, which scripts/install-deps installs): "
                   "KHR_draco_mesh_compression files cannot be decoded")
 endif()
+# libmeshoptimizer decodes EXT_meshopt_compression; without it such files load only when they carry
+# uncompressed data as well.
+find_package(meshoptimizer CONFIG QUIET)
+if(NOT meshoptimizer_FOUND)
+  message(WARNING "meshoptimizer not found (Debian: libmeshoptimizer-dev, which scripts/install-deps installs): "
+                  "EXT_meshopt_compression files cannot be decoded")
+endif()
 
 include(cmake/FacetWarnings.cmake)
 include(cmake/FacetGlad.cmake)

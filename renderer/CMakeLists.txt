@@ -8,6 +8,7 @@ add_library(facet_renderer STATIC
   src/environment_exr.cpp
   src/forward_targets.cpp
   src/gltf_draco_json.cpp
+  src/gltf_meshopt_json.cpp
   src/gltf_loader.cpp
   src/gpu_scene.cpp
   src/gltf_prechecks.cpp
@@ -39,6 +40,13 @@ if(draco_FOUND)
   target_compile_definitions(facet_renderer PRIVATE FACET_HAS_DRACO=1)
 else()
   target_compile_definitions(facet_renderer PRIVATE FACET_HAS_DRACO=0)
+endif()
+if(meshoptimizer_FOUND)
+  target_sources(facet_renderer PRIVATE src/meshopt_decoding.cpp)
+  target_link_libraries(facet_renderer PRIVATE meshoptimizer::meshoptimizer)
+  target_compile_definitions(facet_renderer PRIVATE FACET_HAS_MESHOPT=1)
+else()
+  target_compile_definitions(facet_renderer PRIVATE FACET_HAS_MESHOPT=0)
 endif()
 if(OpenEXR_FOUND)
   target_link_libraries(facet_renderer PRIVATE OpenEXR::OpenEXR)

@@ -8,10 +8,14 @@
 #include "facet/renderer/gltf_loader.hpp"
 #include "file_bytes.hpp"
 #include "gltf_draco_json.hpp"
+#include "gltf_meshopt_json.hpp"
 #include "gltf_prechecks.hpp"
 #include "tangent_generation.hpp"
 #if FACET_HAS_DRACO
 #include "draco_decoding.hpp"
+#endif
+#if FACET_HAS_MESHOPT
+#include "meshopt_decoding.hpp"
 #endif
 
 #include <cmath>
@@ -41,6 +45,9 @@ const std::set<std::string> kSupportedExtensions = {
     "KHR_materials_volume",
 #if FACET_HAS_DRACO
     "KHR_draco_mesh_compression",
+#endif
+#if FACET_HAS_MESHOPT
+    "EXT_meshopt_compression",
 #endif
 };
 
@@ -1413,13 +1420,20 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
                                 ? detail::glbJson(bytes)
                                 : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     if (const std::string problem = detail::jsonNestingProblem(json); !problem.empty()) malformed(problem);
+    // What tinygltf would refuse of the compression extensions, taken out of the JSON first.
     detail::DetachedIndices dracoIndices;
-    const std::optional<std::string> withoutDracoIndices = detail::detachDracoIndices(json, dracoIndices);
-    if (withoutDracoIndices && binary) {
-        bytes = detail::withGlbJson(bytes, *withoutDracoIndices);
+    detail::FallbackBuffers meshoptFallbacks;
+    std::string rewritten;
+    if (std::optional<std::string> withoutDracoIndices = detail::detachDracoIndices(json, dracoIndices))
+        rewritten = std::move(*withoutDracoIndices);
+    if (std::optional<std::string> withPlaceholders = detail::emptyMeshoptFallbacks(
+            rewritten.empty() ? json : std::string_view(rewritten), meshoptFallbacks))
+        rewritten = std::move(*withPlaceholders);
+    if (!rewritten.empty() && binary) {
+        bytes = detail::withGlbJson(bytes, rewritten);
         json = detail::glbJson(bytes);
-    } else if (withoutDracoIndices) {
-        json = *withoutDracoIndices;
+    } else if (!rewritten.empty()) {
+        json = rewritten;
     }
 
     tinygltf::TinyGLTF parser;
@@ -1447,6 +1461,17 @@ GltfLoadResult loadGltf(const std::filesystem::path& file) {
         malformed(err.empty() ? std::string("not a valid glTF file") : printable(err));
     }
     if (!warn.empty()) result.warnings.push_back(file.string() + ": " + printable(warn));
+#if FACET_HAS_MESHOPT
+    if (const std::string problem = detail::decodeMeshoptViews(model, meshoptFallbacks); !problem.empty())
+        malformed(problem);
+#else
+    // Without a decoder only the uncompressed copy a file may carry (when it lists the extension as used, not
+    // required) can be drawn.
+    if (!meshoptFallbacks.empty())
+        malformed("buffer " + std::to_string(meshoptFallbacks.begin()->first) +
+                  " is an EXT_meshopt_compression fallback without data, and this build has no meshoptimizer "
+                  "decoder (Debian: libmeshoptimizer-dev, which scripts/install-deps installs)");
+#endif
     Loader loader(file, model, result.warnings, std::move(dracoIndices));
     try {
         result.scene = loader.build();
