@@ -281,8 +281,8 @@ TEST_CASE("malformed files are errors that name the file and the problem", "[glt
     CHECK_THAT(
         test::gltfError(variant(
             "required", R"("asset": {"version": "2.0"},)",
-            R"("asset": {"version": "2.0"}, "extensionsRequired": ["EXT_meshopt_compression"], "extensionsUsed": ["EXT_meshopt_compression"],)")),
-        Catch::Matchers::Contains("requires the extension EXT_meshopt_compression"));
+            R"("asset": {"version": "2.0"}, "extensionsRequired": ["KHR_texture_basisu"], "extensionsUsed": ["KHR_texture_basisu"],)")),
+        Catch::Matchers::Contains("requires the extension KHR_texture_basisu"));
     CHECK_THAT(test::gltfError(variant("overrun", R"("count": 3, "type": "VEC3", "min")",
                                        R"("count": 4, "type": "VEC3", "min")")),
                Catch::Matchers::Contains("reaches beyond bufferView 0"));
