@@ -10,6 +10,7 @@
 #include "gltf_draco_json.hpp"
 #include "gltf_meshopt_json.hpp"
 #include "gltf_prechecks.hpp"
+#include "material_slots.hpp"
 #include "tangent_generation.hpp"
 #if FACET_HAS_DRACO
 #include "draco_decoding.hpp"
@@ -18,6 +19,8 @@
 #include "meshopt_decoding.hpp"
 #endif
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
@@ -133,6 +136,9 @@ private:
     mutable std::vector<uint32_t> dracoIndices_;
     void checkSkinnedNode(const Scene& scene, size_t node) const;
     Material buildMaterial(const tinygltf::Material& m, size_t index) const;
+    // Renumbers the material's texture references to the renderer's two UV streams, and records which of
+    // the file's TEXCOORD_n each stream carries for it.
+    void assignUvStreams(Material& m, size_t index);
     // The textureInfo `name` inside an extension's JSON, which Debian's tinygltf leaves unparsed; none when
     // absent. Errors name `where`.`name`.
     TextureRef extensionTextureRef(const tinygltf::Value& object, const char* name,
@@ -157,6 +163,12 @@ private:
     const tinygltf::Model& m_;
     std::vector<std::string>& warnings_;
     detail::DetachedIndices detachedIndices_; // index accessors of Draco-compressed primitives
+    // Per material, the file's TEXCOORD_n each of the renderer's two UV streams carries (-1: the material
+    // reads nothing through that stream).
+    std::vector<std::array<int, 2>> uvStreams_;
+    // Per material, the UV stream its normal map reads (the clear coat's when it has only that one; -1:
+    // none): the coordinates generated tangents follow.
+    std::vector<int> normalMapStreams_;
 };
 
 size_t componentSize(int type) {
@@ -412,8 +424,26 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, int indexAccessor
     };
     stream("NORMAL", 3, out.normals);
     stream("TANGENT", 4, out.tangents);
-    stream("TEXCOORD_0", 2, out.uv0);
-    stream("TEXCOORD_1", 2, out.uv1);
+    // The UV streams carry the sets the primitive's materials (its own and its variants') read through them;
+    // those that read none, sets 0 and 1.
+    out.material = out.baseMaterial = p.material;
+    if (p.material >= 0) at(m_.materials, p.material, "material");
+    out.variantMaterials = variantMaterials(p, where);
+    std::array<int, 2> uvSets{-1, -1};
+    std::vector<int> materials{out.baseMaterial};
+    for (const VariantMaterial& v : out.variantMaterials) materials.push_back(v.material);
+    for (const int m : materials)
+        for (size_t s = 0; m >= 0 && s < 2; ++s) {
+            const int set = uvStreams_[size_t(m)][s];
+            if (set < 0) continue;
+            if (uvSets[s] >= 0 && uvSets[s] != set)
+                error(where + ": its materials read both TEXCOORD_" + std::to_string(uvSets[s]) +
+                      " and TEXCOORD_" + std::to_string(set) + " through UV stream " + std::to_string(s) +
+                      " (the renderer gives a primitive two streams)");
+            uvSets[s] = set;
+        }
+    stream(("TEXCOORD_" + std::to_string(uvSets[0] >= 0 ? uvSets[0] : 0)).c_str(), 2, out.uv0);
+    stream(("TEXCOORD_" + std::to_string(uvSets[1] >= 0 ? uvSets[1] : 1)).c_str(), 2, out.uv1);
     if (attribute("COLOR_0") >= 0) {
         const tinygltf::Accessor& c = at(m_.accessors, attribute("COLOR_0"), "accessor");
         if (c.type == TINYGLTF_TYPE_VEC3) {
@@ -457,7 +487,8 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, int indexAccessor
     if (out.normals.empty()) {
         // Flat normals: every triangle gets its own three vertices and its face normal.
         Primitive flat;
-        flat.material = out.material;
+        flat.material = flat.baseMaterial = out.material;
+        flat.variantMaterials = out.variantMaterials;
         // Normal displacements would morph normals the flat ones replace: only positions and tangents follow.
         flat.targets.resize(out.targets.size());
         for (size_t t = 0; t < out.targets.size(); ++t)
@@ -492,9 +523,6 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, int indexAccessor
         }
         out = std::move(flat);
     }
-    out.material = out.baseMaterial = p.material;
-    if (p.material >= 0) at(m_.materials, p.material, "material");
-    out.variantMaterials = variantMaterials(p, where);
     generateMissingTangents(out, where);
     for (const glm::vec3& v : out.positions) out.bounds.add(v);
     return out;
@@ -514,8 +542,7 @@ TextureRef Loader::textureRef(int index, int texCoord, const tinygltf::Extension
         return ref;
     }
     at(m_.images, t.source, "image");
-    if (texCoord < 0 || texCoord > 1)
-        error(where + " uses TEXCOORD_" + std::to_string(texCoord) + "; the renderer reads sets 0 and 1");
+    if (texCoord < 0) error(where + " uses texture coordinate set " + std::to_string(texCoord));
     ref.texture = index;
     ref.texCoord = static_cast<uint32_t>(texCoord);
     if (auto it = extensions.find("KHR_texture_transform"); it != extensions.end()) {
@@ -528,13 +555,42 @@ TextureRef Loader::textureRef(int index, int texCoord, const tinygltf::Extension
         if (v.Has("rotation")) ref.transform.rotation = number(v.Get("rotation"));
         if (v.Has("texCoord")) {
             const int set = v.Get("texCoord").GetNumberAsInt();
-            if (set < 0 || set > 1)
-                error(where + ": KHR_texture_transform.texCoord " + std::to_string(set) +
-                      " is not supported");
+            if (!v.Get("texCoord").IsInt() || set < 0)
+                error(where + ": KHR_texture_transform.texCoord is not a texture coordinate set");
             ref.texCoord = static_cast<uint32_t>(set);
         }
     }
     return ref;
+}
+
+// Sets 0 and 1 keep their streams. A material that reads a higher set reads at most two sets, which take the
+// streams in increasing order (sets 0 and 2: stream 1 carries TEXCOORD_2).
+void Loader::assignUvStreams(Material& m, size_t index) {
+    std::vector<uint32_t> sets;
+    for (const detail::TextureSlotInfo& slot : detail::kTextureSlots)
+        if ((m.*slot.ref).present()) sets.push_back((m.*slot.ref).texCoord);
+    std::sort(sets.begin(), sets.end());
+    sets.erase(std::unique(sets.begin(), sets.end()), sets.end());
+    std::array<int, 2> streams{-1, -1};
+    if (sets.empty() || sets.back() <= 1) {
+        for (const uint32_t set : sets) streams[set] = int(set);
+    } else {
+        if (sets.size() > 2) {
+            std::string list;
+            for (const uint32_t set : sets) list += (list.empty() ? "" : ", ") + std::to_string(set);
+            error("material " + std::to_string(index) + " reads texture coordinate sets " + list +
+                  ": the renderer gives a material two");
+        }
+        for (size_t s = 0; s < sets.size(); ++s) streams[s] = int(sets[s]);
+        for (const detail::TextureSlotInfo& slot : detail::kTextureSlots) {
+            TextureRef& ref = m.*slot.ref;
+            if (ref.present()) ref.texCoord = ref.texCoord == sets[0] ? 0 : 1;
+        }
+    }
+    uvStreams_.push_back(streams);
+    normalMapStreams_.push_back(m.normal.present()            ? int(m.normal.texCoord)
+                                : m.clearcoatNormal.present() ? int(m.clearcoatNormal.texCoord)
+                                                              : -1);
 }
 
 Material Loader::buildMaterial(const tinygltf::Material& m, size_t index) const {
@@ -760,8 +816,10 @@ Scene Loader::build() {
         if (scene.images[i].rgba.empty())
             warnings_.push_back(file_ + ": " + imageLabel(m_.images[i], int(i)) +
                                 " could not be read; no texture uses it");
-    for (size_t i = 0; i < m_.materials.size(); ++i)
+    for (size_t i = 0; i < m_.materials.size(); ++i) {
         scene.materials.push_back(buildMaterial(m_.materials[i], i));
+        assignUvStreams(scene.materials.back(), i);
+    }
     for (size_t i = 0; i < m_.meshes.size(); ++i) {
         Mesh mesh;
         mesh.name = m_.meshes[i].name;
@@ -1030,20 +1088,12 @@ void Loader::generateMissingTangents(Primitive& p, const std::string& where) con
     for (const VariantMaterial& v : p.variantMaterials) materials.push_back(v.material);
     for (const int m : materials) {
         if (m < 0) continue;
-        const tinygltf::Material& material = at(m_.materials, m, "material");
-        int texCoord = material.normalTexture.index >= 0 ? material.normalTexture.texCoord : -1;
-        // The clear coat's normal map needs the same frame (from its own coordinates when it is the only
-        // map).
-        if (auto it = material.extensions.find("KHR_materials_clearcoat");
-            texCoord < 0 && it != material.extensions.end() && it->second.Has("clearcoatNormalTexture")) {
-            const tinygltf::Value& info = it->second.Get("clearcoatNormalTexture");
-            texCoord = textureInfoTexCoord(info);
-        }
-        if (texCoord < 0) continue;
-        if (texCoord > 1 || !detail::generateTangents(p, uint32_t(texCoord)).generated)
+        const int stream = normalMapStreams_[size_t(m)];
+        if (stream < 0) continue;
+        if (!detail::generateTangents(p, uint32_t(stream)).generated)
             warnings_.push_back(
                 file_ + ": " + where + " has a normal map but no TANGENT, and TEXCOORD_" +
-                std::to_string(texCoord) +
+                std::to_string(uvStreams_[size_t(m)][size_t(stream)]) +
                 " gives no usable frame; the shader derives one from screen-space derivatives");
         return;
     }

@@ -148,6 +148,60 @@ TEST_CASE("KHR_materials_variants maps each variant to a material, and unknown n
               ": mesh 0 primitive 0 KHR_materials_variants mapping 1 names variant 7 (the file has 3)");
 }
 
+TEST_CASE("texture coordinate sets beyond TEXCOORD_1 are carried by the renderer's two UV streams",
+          "[gltf]") {
+    // TEXCOORD_2 reads the positions' x and y (distinct from TEXCOORD_0's normalised shorts). A material
+    // reading sets 0 and 2 (the latter through KHR_texture_transform's texCoord) gets stream 1 for set 2.
+    test::TempDir dir("gltf-test");
+    test::writePixelPng(dir.path / "pixel.png");
+    const std::string images = R"(, "textures": [{"source": 0}], "images": [{"uri": "pixel.png"}])";
+    auto file = [&](const std::string& name, const std::string& materials,
+                    const std::string& primitiveExtra) {
+        std::string json = triangleJson(name);
+        substitute(json, R"({"bufferView": 2, "componentType": 5121, "count": 3, "type": "SCALAR"}])",
+                   R"({"bufferView": 2, "componentType": 5121, "count": 3, "type": "SCALAR"},
+                      {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC2"}])");
+        substitute(
+            json, R"("TEXCOORD_0": 1, "COLOR_0": 2}, "indices": 3})",
+            R"("TEXCOORD_0": 1, "TEXCOORD_1": 1, "TEXCOORD_2": 4, "COLOR_0": 2}, "indices": 3, "material": 0)" +
+                primitiveExtra + "}");
+        substitute(json, R"("scene": 0)", R"("scene": 0, "materials": [)" + materials + "]" + images);
+        return write(dir, name, json, triangleBytes());
+    };
+    const std::string zeroAndTwo = R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}},
+        "emissiveTexture": {"index": 0, "extensions": {"KHR_texture_transform": {"texCoord": 2}}}})";
+    const Scene s = loadGltf(file("sets", zeroAndTwo, "")).scene;
+    CHECK(s.materials[0].baseColor.texCoord == 0);
+    CHECK(s.materials[0].emissive.texCoord == 1);
+    const Primitive& p = s.meshes[0].primitives[0];
+    CHECK(p.uv1 == std::vector<glm::vec2>{{0, 0}, {1, 0}, {0, 1}});
+    REQUIRE(p.uv0.size() == 3);
+    CHECK(p.uv0[2].y == Approx(32768.0 / 65535.0));
+    // Three sets in one material, or two materials of one primitive wanting different sets in one stream.
+    const std::filesystem::path three =
+        file("three", R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0},
+        "metallicRoughnessTexture": {"index": 0, "texCoord": 1}}, "emissiveTexture": {"index": 0, "texCoord": 2}})",
+             "");
+    CHECK(test::gltfError(three) ==
+          three.string() +
+              ": material 0 reads texture coordinate sets 0, 1, 2: the renderer gives a material two");
+    const std::filesystem::path clash = file(
+        "clash", zeroAndTwo + R"(, {"emissiveTexture": {"index": 0, "texCoord": 1}})",
+        R"(, "extensions": {"KHR_materials_variants": {"mappings": [{"material": 1, "variants": [0]}]}})");
+    std::string withVariants;
+    {
+        std::ifstream in(clash);
+        withVariants.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    substitute(withVariants, R"("scene": 0,)",
+               R"("scene": 0, "extensionsUsed": ["KHR_materials_variants"],
+                  "extensions": {"KHR_materials_variants": {"variants": [{"name": "other"}]}},)");
+    std::ofstream(clash) << withVariants;
+    CHECK(test::gltfError(clash) ==
+          clash.string() + ": mesh 0 primitive 0: its materials read both TEXCOORD_2 and TEXCOORD_1 "
+                           "through UV stream 1 (the renderer gives a primitive two streams)");
+}
+
 TEST_CASE("a buffer URI that names a folder is an error, not a read of 2^63 bytes", "[gltf][errors]") {
     test::TempDir dir("gltf-test");
     // tinygltf's reader takes a folder's size as -1. "%00" percent-decodes to a NUL, which ends the path at
