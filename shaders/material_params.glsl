@@ -4,7 +4,7 @@
 layout(set = 1, binding = 0) uniform MaterialParams {
     vec4 baseColorFactor;
     vec4 emissive;           // rgb: emissive factor times KHR_materials_emissive_strength
-    vec4 factors;            // metallic, roughness, normal scale, occlusion strength
+    vec4 factors;            // metallic, roughness (SPECULAR_GLOSSINESS: glossiness), normal scale, occlusion strength
     vec4 alpha;              // x: cutoff
     ivec4 texCoordSets;      // per map: base colour, metallic-roughness, normal, occlusion
     ivec4 texCoordSets2;     // emissive, specular, specular colour, clear coat

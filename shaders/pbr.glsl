@@ -13,6 +13,9 @@
 #feature CUSTOM_DIELECTRIC
 #feature HAS_SPECULAR_MAP
 #feature HAS_SPECULAR_COLOR_MAP
+// KHR_materials_pbrSpecularGlossiness (with CUSTOM_DIELECTRIC): roughness from glossiness, the diffuse colour
+// less the specular's largest channel.
+#feature SPECULAR_GLOSSINESS
 // KHR_materials_clearcoat: a coat of ior 1.5 with its own roughness and normal over the material.
 #feature CLEARCOAT
 #feature HAS_CLEARCOAT_MAP
@@ -202,6 +205,16 @@ void main() {
     roughness *= mr.g;
     metallic *= mr.b;
 #endif
+#ifdef HAS_SPECULAR_COLOR_MAP
+    vec4 specularColorTexel = texture(specularColorMap, uvFor(6, material.texCoordSets2.z));
+#endif
+#ifdef SPECULAR_GLOSSINESS
+    // factors.y is the glossiness; the specular-glossiness map keeps it in alpha.
+#ifdef HAS_SPECULAR_COLOR_MAP
+    roughness *= specularColorTexel.a;
+#endif
+    roughness = 1.0 - roughness;
+#endif
     metallic = clamp(metallic, 0.0, 1.0);
 
     vec3 V = safeNormalize(camera.cameraPosition.xyz - vWorldPosition, vec3(0.0, 0.0, 1.0));
@@ -248,9 +261,15 @@ void main() {
 #ifdef CUSTOM_DIELECTRIC
     vec3 specularColor = material.dielectric.rgb;
 #ifdef HAS_SPECULAR_COLOR_MAP
-    specularColor *= texture(specularColorMap, uvFor(6, material.texCoordSets2.z)).rgb;
+    specularColor *= specularColorTexel.rgb;
 #endif
     surface.dielectricF0 = min(specularColor, vec3(1.0));
+#ifdef SPECULAR_GLOSSINESS
+    // The extension's c_diff = diffuse (1 - max(specular)), the ambient term's too.
+    float diffuseShare = 1.0 - max(surface.dielectricF0.r, max(surface.dielectricF0.g, surface.dielectricF0.b));
+    surface.baseColor *= diffuseShare;
+    baseColor.rgb *= diffuseShare;
+#endif
     surface.specularWeight = material.dielectric.a;
 #ifdef HAS_SPECULAR_MAP
     surface.specularWeight *= texture(specularMap, uvFor(5, material.texCoordSets2.y)).a;

@@ -45,7 +45,7 @@ const std::set<std::string> kSupportedExtensions = {
     "KHR_materials_variants",     "KHR_materials_ior",
     "KHR_materials_specular",     "KHR_materials_clearcoat",
     "KHR_materials_sheen",        "KHR_materials_transmission",
-    "KHR_materials_volume",
+    "KHR_materials_volume",       "KHR_materials_pbrSpecularGlossiness",
 #if FACET_HAS_DRACO
     "KHR_draco_mesh_compression",
 #endif
@@ -147,9 +147,10 @@ private:
     // finite number within [low, high].
     float extensionNumber(const tinygltf::Value& object, const char* name, float fallback, float low,
                           float high, const std::string& where) const;
-    // Three numbers inside an extension's JSON, each finite and within [0, high]; `fallback` when absent.
+    // Three (or `count` = 4, the first three returned) numbers inside an extension's JSON, each finite and
+    // within [0, high]; `fallback` when absent.
     glm::vec3 extensionColor(const tinygltf::Value& object, const char* name, glm::vec3 fallback, float high,
-                             const std::string& where) const;
+                             const std::string& where, int count = 3) const;
     void readMaterialExtensions(const tinygltf::Material& m, Material& out, const std::string& where) const;
     TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
                           const std::string& where) const;
@@ -648,18 +649,19 @@ float Loader::extensionNumber(const tinygltf::Value& object, const char* name, f
 }
 
 glm::vec3 Loader::extensionColor(const tinygltf::Value& object, const char* name, glm::vec3 fallback,
-                                 float high, const std::string& where) const {
+                                 float high, const std::string& where, int count) const {
     if (!object.Has(name)) return fallback;
     const tinygltf::Value& c = object.Get(name);
-    if (!c.IsArray() || c.ArrayLen() != 3) error(where + "." + name + " is not three numbers");
+    if (!c.IsArray() || c.ArrayLen() != size_t(count))
+        error(where + "." + name + " is not " + (count == 4 ? "four" : "three") + " numbers");
     glm::vec3 out;
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < count; ++i) {
         const tinygltf::Value& x = c.Get(i);
         const double v = x.IsNumber() ? x.GetNumberAsDouble() : -1.0;
         if (!std::isfinite(v) || v < 0 || v > double(high))
             error(where + "." + name + "[" + std::to_string(i) + "] is not a number in [0, " +
                   (std::isinf(high) ? std::string("infinity") : std::to_string(int(high))) + "]");
-        out[i] = float(v);
+        if (i < 3) out[i] = float(v);
     }
     return out;
 }
@@ -721,6 +723,25 @@ void Loader::readMaterialExtensions(const tinygltf::Material& m, Material& out,
         out.sheenColor = extensionTextureRef(e, "sheenColorTexture", what);
         out.sheenRoughness = extensionTextureRef(e, "sheenRoughnessTexture", what);
     }
+    if (auto it = m.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != m.extensions.end()) {
+        // The archived specular-glossiness model, in the terms of the ones above
+        // (Material::specularGlossiness).
+        const std::string what = where + " KHR_materials_pbrSpecularGlossiness";
+        const tinygltf::Value& e = it->second;
+        out.specularGlossiness = true;
+        out.baseColorFactor =
+            glm::vec4(extensionColor(e, "diffuseFactor", glm::vec3(1.0f), 1.0f, what, 4), 1.0f);
+        if (e.Has("diffuseFactor") && e.Get("diffuseFactor").ArrayLen() == 4)
+            out.baseColorFactor.a = float(e.Get("diffuseFactor").Get(3).GetNumberAsDouble());
+        out.baseColor = extensionTextureRef(e, "diffuseTexture", what);
+        out.metallicFactor = 0.0f;
+        out.metallicRoughness = {};
+        out.ior = 1.5f;
+        out.specularFactor = 1.0f;
+        out.specularColorFactor = extensionColor(e, "specularFactor", glm::vec3(1.0f), 1.0f, what) / 0.04f;
+        out.specularColor = extensionTextureRef(e, "specularGlossinessTexture", what);
+        out.glossinessFactor = extensionNumber(e, "glossinessFactor", 1.0f, 0.0f, 1.0f, what);
+    }
     if (auto it = m.extensions.find("KHR_materials_transmission"); it != m.extensions.end()) {
         const std::string what = where + " KHR_materials_transmission";
         out.transmissionFactor = extensionNumber(it->second, "transmissionFactor", 0.0f, 0.0f, 1.0f, what);
@@ -779,7 +800,10 @@ SamplerDesc samplerDesc(const tinygltf::Sampler& s) {
 Scene Loader::build() {
     for (const std::string& e : m_.extensionsRequired)
         if (!kSupportedExtensions.count(e))
-            error("requires the extension " + e + ", which Facet does not support");
+            error("requires the extension " + e + ", which Facet does not support" +
+                  (e == "KHR_texture_basisu"
+                       ? " (Debian 12 packages no Basis Universal transcoder, and Facet vendors none)"
+                       : ""));
     for (const std::string& e : m_.extensionsUsed)
         if (!kSupportedExtensions.count(e))
             warnings_.push_back(file_ + ": uses the extension " + e + ", which is ignored");

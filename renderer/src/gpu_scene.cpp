@@ -39,7 +39,8 @@ MaterialData materialData(const Material& m) {
     MaterialData data{};
     data.baseColorFactor = m.baseColorFactor;
     data.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, 0.0f);
-    data.factors = {m.metallicFactor, m.roughnessFactor, m.normalScale, m.occlusionStrength};
+    data.factors = {m.metallicFactor, m.specularGlossiness ? m.glossinessFactor : m.roughnessFactor,
+                    m.normalScale, m.occlusionStrength};
     data.alpha = {m.alphaCutoff, 0, 0, 0};
     data.dielectric = glm::vec4(m.dielectricF0Factor(), m.specularFactor);
     data.clearcoat = {m.clearcoatFactor, m.clearcoatRoughnessFactor, m.clearcoatNormalScale, 0.0f};

@@ -31,6 +31,7 @@ std::vector<ShaderDefine> pbrFeatures(const Material& m, const PrimitiveTraits& 
         d.push_back({"CUSTOM_DIELECTRIC"});
         if (m.specular.present()) d.push_back({"HAS_SPECULAR_MAP"});
         if (m.specularColor.present()) d.push_back({"HAS_SPECULAR_COLOR_MAP"});
+        if (m.specularGlossiness) d.push_back({"SPECULAR_GLOSSINESS"});
     }
     // KHR_materials_clearcoat: a second specular lobe over the material, only where the coat is not zero.
     if (coated) {

@@ -585,6 +585,17 @@ private:
         const dvec3 dielectricF0 = glm::min(specularColor, dvec3(1.0));
         double specularWeight = m.specularFactor;
         if (m.specular.present()) specularWeight *= sample(m.specular, false).a;
+        // KHR_materials_pbrSpecularGlossiness, from its specification: F0 = specular (the colour above),
+        // alpha = (1 - glossiness)^2 with glossiness the factor times the map's linear alpha, c_diff =
+        // diffuse (1 - max(specular)), no metal.
+        if (m.specularGlossiness) {
+            double glossiness = m.glossinessFactor;
+            if (m.specularColor.present()) glossiness *= sample(m.specularColor, true).a;
+            roughness = 1.0 - glossiness;
+            metallic = 0.0;
+            const double diffuseShare = 1.0 - std::max({dielectricF0.r, dielectricF0.g, dielectricF0.b});
+            base = dvec4(dvec3(base) * diffuseShare, base.a);
+        }
         dvec3 N = lerp(&Vertex::normal);
         N = glm::dot(N, N) > 1e-40 ? glm::normalize(N) : V;
         if (!front) N = -N;

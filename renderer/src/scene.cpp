@@ -34,7 +34,7 @@ void selectMaterialVariant(Scene& scene, const std::string& name) {
 
 bool Material::customDielectric() const {
     return ior != 1.5f || specularFactor != 1.0f || specularColorFactor != glm::vec3(1.0f) ||
-           specular.present() || specularColor.present();
+           specular.present() || specularColor.present() || specularGlossiness;
 }
 
 glm::vec3 Material::dielectricF0Factor() const {

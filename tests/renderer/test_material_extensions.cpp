@@ -154,6 +154,38 @@ TEST_CASE("KHR_materials_transmission and KHR_materials_volume are read with the
     CHECK(!hasDefine(selectVariant(s.materials[2], {}), "VOLUME"));
 }
 
+TEST_CASE(
+    "KHR_materials_pbrSpecularGlossiness is read into the specular colour, with glossiness and no metal",
+    "[gltf][materials]") {
+    test::TempDir dir("gltf-test");
+    const Scene s = loadGltf(materialsFile(dir, "gloss", R"(
+        {"pbrMetallicRoughness": {"metallicFactor": 1, "metallicRoughnessTexture": {"index": 0}},
+         "extensions": {"KHR_materials_pbrSpecularGlossiness": {"diffuseFactor": [0.8, 0.5, 0.2, 0.75],
+            "specularFactor": [0.5, 0.3, 0.1], "glossinessFactor": 0.4, "diffuseTexture": {"index": 0},
+            "specularGlossinessTexture": {"index": 0, "texCoord": 1}}}},
+        {"extensions": {"KHR_materials_pbrSpecularGlossiness": {}}})"))
+                        .scene;
+    REQUIRE(s.materials.size() == 2);
+    const Material& m = s.materials[0];
+    CHECK(m.specularGlossiness);
+    CHECK(m.baseColorFactor == glm::vec4(0.8f, 0.5f, 0.2f, 0.75f));
+    CHECK(m.baseColor.present());
+    CHECK(m.metallicFactor == 0.0f);
+    CHECK(!m.metallicRoughness.present());
+    CHECK(m.glossinessFactor == 0.4f);
+    CHECK(m.dielectricF0Factor().r == Approx(0.5f));
+    CHECK(m.dielectricF0Factor().b == Approx(0.1f));
+    CHECK(m.specularColor.texCoord == 1);
+    const MaterialVariant v = selectVariant(m, {.uv1 = true});
+    for (const char* d :
+         {"CUSTOM_DIELECTRIC", "SPECULAR_GLOSSINESS", "HAS_SPECULAR_COLOR_MAP", "HAS_BASE_COLOR_MAP"})
+        CHECK(hasDefine(v, d));
+    CHECK(!hasDefine(v, "HAS_METALLIC_ROUGHNESS_MAP"));
+    // The extension's defaults: white diffuse, white specular (F0 1), glossiness 1.
+    CHECK(s.materials[1].dielectricF0Factor().g == Approx(1.0f));
+    CHECK(s.materials[1].glossinessFactor == 1.0f);
+}
+
 TEST_CASE("out-of-range dielectric parameters are errors naming the material and the field",
           "[gltf][materials][errors]") {
     test::TempDir dir("gltf-test");
@@ -185,6 +217,10 @@ TEST_CASE("out-of-range dielectric parameters are errors naming the material and
          "attenuationDistance is 0: it must be positive"},
         {R"({"name": "glow", "extensions": {"KHR_materials_volume": {"attenuationColor": [1, 1, 3]}}})",
          "attenuationColor[2] is not a number in [0, 1]"},
+        {R"({"name": "glossy", "extensions": {"KHR_materials_pbrSpecularGlossiness": {"glossinessFactor": 2}}})",
+         "KHR_materials_pbrSpecularGlossiness.glossinessFactor"},
+        {R"({"name": "short", "extensions": {"KHR_materials_pbrSpecularGlossiness": {"diffuseFactor": [1, 1, 1]}}})",
+         "diffuseFactor is not four numbers"},
         {R"({"name": "unindexed", "extensions": {"KHR_materials_specular": {"specularColorTexture": {"texCoord": 1}}}})",
          "specularColorTexture has no texture index"},
     };

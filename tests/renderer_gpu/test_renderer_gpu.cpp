@@ -171,6 +171,53 @@ TEST_CASE(
     }
 }
 
+TEST_CASE(
+    "KHR_materials_pbrSpecularGlossiness: F0 the specular colour, the diffuse less its largest channel, "
+    "roughness 1 - glossiness, on both backends and in the reference",
+    "[renderer-gpu][materials][reference]") {
+    // The sun-lit plane with a specular-glossiness material: glossiness 0 gives roughness 1 (D = 1 / pi, V =
+    // 0.5 / (1 + n.v)); F = Schlick(specular) per channel; c_diff = diffuse (1 - 0.5).
+    const float pi = 3.14159265f;
+    const glm::vec3 diffuse(0.8f, 0.5f, 0.2f), specular(0.5f, 0.3f, 0.1f);
+    Material m;
+    m.specularGlossiness = true;
+    m.baseColorFactor = glm::vec4(diffuse, 1.0f);
+    m.metallicFactor = 0.0f;
+    m.specularColorFactor = specular / 0.04f;
+    m.glossinessFactor = 0.0f;
+    const Scene scene = sunlitQuad(m);
+    auto expected = [&](float x, float y) {
+        const glm::vec3 position(-1.0f + x / 8.0f, 1.0f - y / 8.0f, 0.0f);
+        const glm::vec3 V = glm::normalize(glm::vec3(0, 0, 2) - position), L(0, 0, 1);
+        const float VdotH = glm::dot(V, glm::normalize(V + L)), lobe = 0.5f / (1.0f + V.z) / pi;
+        glm::vec3 out;
+        for (int c = 0; c < 3; ++c) {
+            const float F = specular[c] + (1 - specular[c]) * std::pow(1.0f - VdotH, 5.0f);
+            out[c] = (1 - F) * diffuse[c] * 0.5f / pi + F * lobe;
+        }
+        return out;
+    };
+    requireOnBothBackends(scene, bareSettings(), [&](uint32_t x, uint32_t y) {
+        const glm::vec3 c = expected(float(x) + 0.5f, float(y) + 0.5f);
+        return Pixel{srgb(c.r), srgb(c.g), srgb(c.b), 1.0f};
+    });
+    ReferenceSettings reference;
+    reference.width = reference.height = 16;
+    reference.samplesPerPixel = 4;
+    reference.ambient = glm::dvec3(0.0);
+    reference.defaultLight = false;
+    reference.shadows = false;
+    const ImageRGBA32F image = renderReference(scene, orthographic(), reference);
+    float worst = 0;
+    for (uint32_t y = 0; y < 16; ++y)
+        for (uint32_t x = 0; x < 16; ++x) {
+            const glm::vec3 truth = expected(float(x) + 0.5f, float(y) + 0.5f);
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::abs(image.pixels[size_t(y) * 16 + x][size_t(c)] - truth[c]));
+        }
+    CHECK(worst <= 1e-3f);
+}
+
 TEST_CASE("KHR_materials_clearcoat layers a coat's lobe over the material and takes its Fresnel from below",
           "[renderer-gpu][materials]") {
     // The plane above under the same sun: a rough white dielectric under a coat of strength 0.6 and roughness

@@ -89,6 +89,13 @@ struct Material {
     float attenuationDistance = std::numeric_limits<float>::infinity();
     glm::vec3 attenuationColor{1.0f};
 
+    // KHR_materials_pbrSpecularGlossiness, read into the fields above: the diffuse colour as the base colour
+    // (metallic 0), F0 as the specular colour (`specularColorFactor` = specular / 0.04, its map the
+    // specular-glossiness texture), and roughness 1 - glossinessFactor x that map's alpha; the diffuse colour
+    // gives up the specular colour's largest channel.
+    bool specularGlossiness = false;
+    float glossinessFactor = 1.0f;
+
     // Whether the dielectric lobe differs from glTF's core one: an ior other than 1.5 or
     // KHR_materials_specular with other than its defaults.
     bool customDielectric() const;
