@@ -151,6 +151,10 @@ layout(set = 1, binding = 14) uniform sampler2D thicknessMap;
 // The forward pass's opaque and masked surfaces and background, resolved, its mip levels ever blurrier.
 layout(set = 0, binding = 10) uniform sampler2D transmissionImage;
 #endif
+#if defined(SHEEN) && defined(IMAGE_BASED_LIGHTING)
+// The environment convolved with the sheen's Charlie lobe, a level per roughness as the specular cube.
+layout(set = 0, binding = 11) uniform samplerCube sheenEnvironment;
+#endif
 #ifdef SHEEN
 // The sheen lobe's directional albedo E(n.v, roughness) for a white sheen (renderer/src/sheen_albedo.cpp).
 layout(set = 0, binding = 9) uniform sampler2D sheenAlbedoLut;
@@ -406,14 +410,14 @@ void main() {
 #endif
 #endif
 #ifdef SHEEN
-    // Under the environment the sheen reflects its albedo's share of the radiance about its lobe (the
-    // specular cube at the sheen's roughness stands in for a Charlie-filtered one) and scales what lies below.
+    // Under the environment the sheen reflects its albedo's share of the radiance its lobe gathers (the
+    // Charlie-filtered cube at the sheen's roughness, about the normal: the lobe is a ring toward the horizon,
+    // not a peak about the reflection) and scales what lies below.
     environment *= sheenScaling;
 #ifdef IMAGE_BASED_LIGHTING
     {
         float r = clamp(sheenRoughness, float(kMinRoughness), 1.0);
-        vec3 sheenRadiance =
-            textureLod(specularEnvironment, environmentDirection(reflect(-V, N)), r * lighting.environment.y).rgb;
+        vec3 sheenRadiance = textureLod(sheenEnvironment, environmentDirection(N), r * lighting.environment.y).rgb;
         environment += sheenColor * sheenAlbedo(dot(N, V), sheenRoughness) * sheenRadiance * occlusion *
                        lighting.environment.x;
     }

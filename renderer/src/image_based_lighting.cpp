@@ -98,7 +98,8 @@ Texture makeCube(Device& device, uint32_t size, uint32_t levels, const char* nam
 
 } // namespace
 
-ImageBasedLighting::ImageBasedLighting(Device& device, std::filesystem::path shaderDir) : device_(device) {
+ImageBasedLighting::ImageBasedLighting(Device& device, std::filesystem::path shaderDir)
+    : device_(device), shaderDir_(shaderDir) {
     std::vector<Shader> shaders = device.loadShaders({{shaderDir / "ibl_panorama_to_cube.glsl", {}},
                                                       {shaderDir / "ibl_prefilter_specular.glsl", {}},
                                                       {shaderDir / "ibl_irradiance.glsl", {}},
@@ -201,19 +202,10 @@ bool ImageBasedLighting::set(const Panorama& panorama, const IblSettings& settin
     }
     commands.popDebugGroup();
 
+    specularSamples_ = settings.specularSamples;
+    sheen_ = Texture();
     commands.pushDebugGroup("specular prefilter");
-    commands.bindComputePipeline(prefilter_);
-    commands.bindTexture("source", environment_, cubeSampler_);
-    for (uint32_t level = 0; level < specularLevels; ++level) {
-        struct {
-            uint32_t size, sampleCount, sourceSize;
-            float roughness;
-        } params{mipExtent(settings.specularSize, level), settings.specularSamples, cubeSize,
-                 float(level) / float(std::max(specularLevels - 1, 1u))};
-        commands.bindStorageTexture("target", specular_, level);
-        commands.pushConstants(params);
-        commands.dispatch(groups(params.size), groups(params.size), 6);
-    }
+    prefilter(commands, prefilter_, specular_);
     commands.popDebugGroup();
 
     commands.pushDebugGroup("diffuse irradiance");
@@ -239,6 +231,37 @@ bool ImageBasedLighting::set(const Panorama& panorama, const IblSettings& settin
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     key_ = key;
     return true;
+}
+
+void ImageBasedLighting::prefilter(CommandList& commands, const ComputePipeline& pipeline, Texture& target) {
+    const uint32_t levels = target.desc().mipLevels;
+    commands.bindComputePipeline(pipeline);
+    commands.bindTexture("source", environment_, cubeSampler_);
+    for (uint32_t level = 0; level < levels; ++level) {
+        struct {
+            uint32_t size, sampleCount, sourceSize;
+            float roughness;
+        } params{mipExtent(target.width(), level), specularSamples_, environment_.width(),
+                 float(level) / float(std::max(levels - 1, 1u))};
+        commands.bindStorageTexture("target", target, level);
+        commands.pushConstants(params);
+        commands.dispatch(groups(params.size), groups(params.size), 6);
+    }
+}
+
+const Texture& ImageBasedLighting::sheen() {
+    if (sheen_.valid()) return sheen_;
+    if (!charlie_) {
+        std::vector<Shader> shaders =
+            device_.loadShaders({{shaderDir_ / "ibl_prefilter_specular.glsl", {{"CHARLIE"}}}});
+        charlie_ = device_.createComputePipeline({&shaders[0], "sheen prefilter"});
+    }
+    sheen_ = makeCube(device_, specular_.width(), specular_.desc().mipLevels, "sheen environment");
+    CommandList commands = device_.createCommandList("sheen prefiltering");
+    prefilter(commands, *charlie_, sheen_);
+    device_.submit(commands);
+    device_.waitIdle();
+    return sheen_;
 }
 
 void ImageBasedLighting::projectHarmonics(CommandList& commands, uint32_t cubeSize, uint32_t diffuseSize) {

@@ -26,6 +26,10 @@ public:
     const Texture& specular() const { return specular_; }
     const Texture& diffuse() const { return diffuse_; }
     const Texture& brdfLut() const { return brdfLut_; }
+    // KHR_materials_sheen's environment: the cube convolved with the sheen's Charlie lobe per roughness level
+    // (as many levels as the specular cube), made by the first call after set(), so that an environment
+    // lighting no sheen pays nothing for it. Records, submits and waits: call it outside a frame's passes.
+    const Texture& sheen();
     // The panorama's radiance as cumulative distributions over distributionSize() cells (for
     // IblIntegration::BruteForce).
     const Buffer& distribution() const { return distribution_; }
@@ -37,6 +41,8 @@ public:
 
 private:
     void makeBrdfLut(CommandList& commands);
+    // Records the prefiltering of `target`'s levels from the environment cube by `pipeline`'s lobe.
+    void prefilter(CommandList& commands, const ComputePipeline& pipeline, Texture& target);
 
     void projectHarmonics(CommandList& commands, uint32_t cubeSize, uint32_t diffuseSize);
 
@@ -45,7 +51,10 @@ private:
     Buffer harmonicCoefficients_; // nine RGB coefficients, as vec4s
     Buffer distribution_;
     uint32_t distributionWidth_ = 0, distributionHeight_ = 0;
-    Texture panorama_, environment_, specular_, diffuse_, brdfLut_;
+    Texture panorama_, environment_, specular_, diffuse_, brdfLut_, sheen_;
+    std::filesystem::path shaderDir_;
+    std::optional<ComputePipeline> charlie_; // the sheen's prefilter, compiled with the first sheen()
+    uint32_t specularSamples_ = 0;
     Sampler panoramaSampler_, cubeSampler_, lutSampler_;
     uint64_t key_ = 0;
     double prefilterMs_ = 0;

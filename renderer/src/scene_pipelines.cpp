@@ -91,6 +91,7 @@ const MaterialPipeline& ScenePipelines::material(const MaterialVariant& variant)
     p.shadows = slotOf(r.findUniformBlock("Shadows"));
     p.shadowMap = slotOf(r.findSampledImage("shadowMap"));
     p.sheenAlbedo = slotOf(r.findSampledImage("sheenAlbedoLut"));
+    p.sheenEnvironment = slotOf(r.findSampledImage("sheenEnvironment"));
     p.transmissionImage = slotOf(r.findSampledImage("transmissionImage"));
     return materials_.emplace(key, std::move(p)).first->second;
 }

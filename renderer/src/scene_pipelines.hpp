@@ -25,7 +25,7 @@ struct MaterialPipeline {
     std::optional<BindingSlot> specularEnvironment, diffuseEnvironment, brdfLut; // IMAGE_BASED_LIGHTING
     std::optional<BindingSlot> environmentCube, environmentDistribution;         // IBL_BRUTE_FORCE
     std::optional<BindingSlot> shadows, shadowMap;                               // SHADOWS
-    std::optional<BindingSlot> sheenAlbedo;                                      // SHEEN
+    std::optional<BindingSlot> sheenAlbedo, sheenEnvironment;                    // SHEEN
     std::optional<BindingSlot> transmissionImage;                                // TRANSMISSION
     std::array<std::optional<BindingSlot>, TextureSlotCount> textures;
     uint32_t streams = 0; // bit per Stream the shader reads

@@ -324,6 +324,9 @@ struct SceneRenderer::Impl {
                                     shadowMaps.sampler());
                 if (p.sheenAlbedo)
                     cmd.bindTexture(p.sheenAlbedo->set, p.sheenAlbedo->binding, sheenAlbedo, clampedLinear);
+                if (p.sheenEnvironment)
+                    cmd.bindTexture(p.sheenEnvironment->set, p.sheenEnvironment->binding, ibl->sheen(),
+                                    ibl->cubeSampler());
                 if (p.transmissionImage)
                     cmd.bindTexture(p.transmissionImage->set, p.transmissionImage->binding, transmissionImage,
                                     mipmappedClamped);
@@ -434,12 +437,11 @@ struct SceneRenderer::Impl {
         stats.deformed = deformer.record(cmd);
         stats.lights = writeFrame(view, settings);
         drawList.choosePipelines(*scene, pipelines, shadingFor(settings), stats.lights);
-        if (!sheenAlbedo.valid())
-            for (const Batch& b : drawList.batches())
-                if (b.pipeline->sheenAlbedo) {
-                    sheenAlbedo = makeSheenAlbedoTexture(device);
-                    break;
-                }
+        for (const Batch& b : drawList.batches()) {
+            if (b.pipeline->sheenAlbedo && !sheenAlbedo.valid()) sheenAlbedo = makeSheenAlbedoTexture(device);
+            // Made now, outside the frame's passes, when the environment is new.
+            if (b.pipeline->sheenEnvironment) ibl->sheen();
+        }
         const bool gpuCulled = settings.gpuCulling && device.capabilities().indirectFirstInstance;
         visible.build(drawList, view, settings.frustumCulling, settings.instancing, gpuCulled);
         instances.write(visible.objectIds());

@@ -184,3 +184,86 @@ TEST_CASE("the GPU's image-based light matches the CPU reference's Monte Carlo i
         }
     }
 }
+
+TEST_CASE(
+    "the sheen's environment light, from the Charlie-filtered cube, matches the CPU reference's integral",
+    "[renderer-gpu][ibl][reference][materials]") {
+    // White sheen of roughness 0.3, 0.6 and 0.9 over a black base whose own specular lobe is off, so that
+    // the spheres show the sheen alone, under the built-in sky and the studio (when shared); the reference
+    // integrates the Charlie lobe itself. Interiors and rims of the spheres, tone-mapped.
+    Scene scene;
+    for (int i = 0; i < 3; ++i) {
+        Material m;
+        m.baseColorFactor = {0.0f, 0.0f, 0.0f, 1.0f};
+        m.metallicFactor = 0.0f;
+        m.specularFactor = 0.0f;
+        m.sheenColorFactor = glm::vec3(1.0f);
+        m.sheenRoughnessFactor = 0.3f * float(i + 1);
+        scene.materials.push_back(m);
+        Primitive sphere = makeSphere(0.4f, 64, 32);
+        sphere.material = i;
+        scene.meshes.push_back({"sphere", {std::move(sphere)}});
+        Node n;
+        n.mesh = i;
+        n.translation = {float(i - 1), 0.0f, 0.0f};
+        scene.nodes.push_back(n);
+        scene.roots.push_back(i);
+    }
+    scene.touch();
+    constexpr uint32_t kW = 96, kH = 32;
+    View view;
+    view.position = {0, 0, 8};
+    view.view = glm::lookAt(view.position, glm::vec3(0), glm::vec3(0, 1, 0));
+    view.projection = glm::orthoRH_ZO(-1.5f, 1.5f, -0.5f, 0.5f, 1.0f, 20.0f);
+    auto onSphere = [&](uint32_t x, uint32_t y) {
+        const float wx = -1.5f + 3.0f * (float(x) + 0.5f) / kW, wy = 0.5f - (float(y) + 0.5f) / kH;
+        const float dx = wx - std::round(wx);
+        return std::sqrt(dx * dx + wy * wy) < 0.38f;
+    };
+    RenderSettings settings;
+    settings.ambient = glm::vec3(0.0f);
+    settings.defaultLight = false;
+    settings.msaa = 4;
+    std::vector<std::pair<std::string, Panorama>> environments = {{"default sky", defaultSky()}};
+    if (std::filesystem::exists(sharedEnvironment("studio.hdr")))
+        environments.emplace_back("studio.hdr", loadPanorama(sharedEnvironment("studio.hdr")).panorama);
+    for (const auto& [name, panorama] : environments) {
+        ReferenceSettings ref;
+        ref.width = kW, ref.height = kH;
+        ref.samplesPerPixel = 36;
+        ref.environmentSamples = 16;
+        ref.ambient = glm::dvec3(0.0);
+        ref.defaultLight = false;
+        ref.environment = &panorama;
+        ref.environmentShadows = false;
+        const ImageRGBA32F expected = toneMap(renderReference(scene, view, ref), settings.toneMapper, 1.0f);
+        for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
+            INFO(name << ", " << toString(backend));
+            const test::RenderedScene r =
+                test::renderScene(backend, scene, view, settings, kW, kH, &panorama);
+            CHECK(r.stats.validationErrors + r.stats.validationWarnings == 0);
+            const ImageRGBA32F gpu = toRGBA32F(r.output);
+            double squared = 0, count = 0, brightest = 0;
+            for (uint32_t y = 0; y < kH; ++y)
+                for (uint32_t x = 0; x < kW; ++x) {
+                    if (!onSphere(x, y)) continue;
+                    const size_t i = size_t(y) * kW + x;
+                    for (size_t c = 0; c < 3; ++c) {
+                        const double d = double(gpu.pixels[i][c]) - double(expected.pixels[i][c]);
+                        squared += d * d;
+                        count += 1;
+                        brightest = std::max(brightest, double(expected.pixels[i][c]));
+                    }
+                }
+            const double db = 10.0 * std::log10(count / std::max(squared, 1e-30));
+            std::printf(
+                "sheen under %s, %s: GPU against the CPU reference %.1f dB over the spheres (brightest "
+                "reference channel %.3f)\n",
+                name.c_str(), toString(backend), db, brightest);
+            // Measured: 26.7 dB under the sky, 23.3 under the studio; the GGX-filtered specular cube that
+            // stood in before gave 18.4 and 16.7, the Charlie cube read along the reflection 21.0 and 22.3.
+            CHECK(brightest > 0.05);
+            CHECK(db >= 22.0);
+        }
+    }
+}
