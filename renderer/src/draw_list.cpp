@@ -16,6 +16,12 @@ namespace {
 // each one), bytes are cheap.
 constexpr size_t kUploadMergeGap = 32;
 
+// glTF: a node's mesh is drawn with clockwise front faces where its world transform has a negative
+// determinant. Skinned vertices are placed by their joints, not the node: those are drawn as they are.
+bool mirrors(const Scene& scene, int node) {
+    return scene.nodes[size_t(node)].skin < 0 && glm::determinant(glm::mat3(scene.world(node))) < 0.0f;
+}
+
 } // namespace
 
 void DrawList::layoutOf(const Scene& scene, const MeshDeformer& deformer, std::vector<uintptr_t>& out) const {
@@ -26,6 +32,7 @@ void DrawList::layoutOf(const Scene& scene, const MeshDeformer& deformer, std::v
         out.push_back(n);
         out.push_back(uintptr_t(mesh));
         out.push_back(uintptr_t(intptr_t(scene.nodes[n].skin)));
+        out.push_back(mirrors(scene, int(n)));
         const std::vector<Primitive>& primitives = scene.meshes[size_t(mesh)].primitives;
         for (uint32_t k = 0; k < primitives.size(); ++k) {
             out.push_back(uintptr_t(intptr_t(primitives[k].material)));
@@ -64,7 +71,7 @@ void DrawList::prepare(const Scene& scene, const GpuScene& gpu, const MeshDeform
     batches_.clear();
     objectNodes_.clear();
     pipelinesChosen_ = false;
-    std::map<std::tuple<const GpuPrimitive*, int, const DeformedInstance*>, uint32_t> batchOf;
+    std::map<std::tuple<const GpuPrimitive*, int, const DeformedInstance*, bool>, uint32_t> batchOf;
     std::vector<ObjectData> objects;
     for (size_t n = 0; n < scene.nodes.size(); ++n) {
         const int mesh = scene.nodes[n].mesh;
@@ -90,8 +97,9 @@ void DrawList::prepare(const Scene& scene, const GpuScene& gpu, const MeshDeform
             }
             // The scene's material, not the one at upload: a material variant may have switched it since.
             const int material = scene.meshes[size_t(mesh)].primitives[k].material;
+            const bool mirrored = mirrors(scene, int(n));
             const auto [it, added] =
-                batchOf.emplace(std::make_tuple(&p, material, deformed), uint32_t(batches_.size()));
+                batchOf.emplace(std::make_tuple(&p, material, deformed, mirrored), uint32_t(batches_.size()));
             if (added) {
                 static const Material kDefault;
                 const Material& m = material >= 0 ? scene.materials[size_t(material)] : kDefault;
@@ -99,7 +107,7 @@ void DrawList::prepare(const Scene& scene, const GpuScene& gpu, const MeshDeform
                                     m.alphaMode == AlphaMode::Opaque ? Pass::Opaque
                                     : m.alphaMode == AlphaMode::Mask ? Pass::Mask
                                                                      : Pass::Blend,
-                                    m.type == "pbr" && m.transmissionFactor > 0.0f, deformed});
+                                    m.type == "pbr" && m.transmissionFactor > 0.0f, deformed, mirrored});
             }
             records_.push_back({it->second, id, scene.instanceBounds(int(n), k)});
         }
@@ -157,6 +165,7 @@ void DrawList::choosePipelines(const Scene& scene, ScenePipelines& pipelines,
         const GpuPrimitive& p = *b.primitive;
         variants.push_back(
             selectVariant(materialOf(b), {p.has(Tangent), p.has(Color), p.has(UV1)}, shading, lightCount));
+        variants.back().mirrored = b.mirrored;
     }
     pipelines.prepare(variants); // every shader the scene needs, compiled in parallel
     std::map<const MaterialPipeline*, uint32_t> firstUse;

@@ -27,6 +27,8 @@ struct Batch {
     // The one mesh instance a deformed batch draws, whose positions, normals and tangents replace the
     // primitive's; null for batches that draw the primitive's own streams, instanced.
     const DeformedInstance* deformed = nullptr;
+    // Its instances' transforms mirror (glTF: clockwise triangles face front), and its pipeline says so.
+    bool mirrored = false;
     const MaterialPipeline* pipeline = nullptr;
     uint32_t order = 0; // rank by (pass, pipeline, material, primitive): the order that changes least state
 };

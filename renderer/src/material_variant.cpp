@@ -105,6 +105,7 @@ std::string MaterialVariant::key() const {
     std::string k = type ? type->name : "?";
     k += blend ? "|blend" : "|opaque";
     k += doubleSided ? "|two-sided" : "|one-sided";
+    if (mirrored) k += "|mirrored";
     for (const ShaderDefine& d : defines) k += "|" + d.name + (d.value == "1" ? "" : "=" + d.value);
     return k;
 }

@@ -69,6 +69,7 @@ const MaterialPipeline& ScenePipelines::material(const MaterialVariant& variant)
     MaterialPipeline p;
     p.streams = readStreams(r, d.vertexLayout);
     d.cullMode = variant.doubleSided ? CullMode::None : CullMode::Back;
+    d.frontFace = variant.mirrored ? FrontFace::Clockwise : FrontFace::CounterClockwise;
     d.depth = {.testEnable = true, .writeEnable = !variant.blend, .compare = CompareOp::LessOrEqual};
     d.colorFormats = {color_};
     if (variant.blend) d.blend = {BlendState::alpha()};

@@ -125,6 +125,32 @@ TEST_CASE("a lit Lambertian plane facing a head-on sun reflects E c (1 - F) / pi
     requireOnBothBackends(scene, settings, [&](uint32_t, uint32_t) { return expected; });
 }
 
+TEST_CASE("a node whose transform mirrors draws its clockwise triangles as front faces, as glTF says",
+          "[renderer-gpu]") {
+    // The plane above, its node scaled by -1 along x: the same plane, its triangles now clockwise on screen,
+    // lit as before. Scaled by -1 along z instead, its front (normal and winding together) faces away, and a
+    // single-sided material shows nothing there.
+    Material m;
+    m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
+    m.metallicFactor = 0.0f;
+    m.roughnessFactor = 1.0f;
+    const float pi = 3.14159265f;
+    Pixel lit;
+    for (int c = 0; c < 3; ++c) lit[c] = srgb(0.96f * m.baseColorFactor[c] / pi + 0.04f / (4.0f * pi));
+    lit[3] = 1.0f;
+    RenderSettings settings = bareSettings();
+    settings.shadows = false;
+    Scene scene = sunlitQuad(m);
+    scene.nodes[0].scale = {-1, 1, 1};
+    scene.touch();
+    requireOnBothBackends(scene, settings, [&](uint32_t, uint32_t) { return lit; });
+    scene.nodes[0].scale = {1, 1, -1};
+    scene.touch();
+    const Pixel background{srgb(settings.clearColor.r), srgb(settings.clearColor.g),
+                           srgb(settings.clearColor.b), 1.0f};
+    requireOnBothBackends(scene, settings, [&](uint32_t, uint32_t) { return background; });
+}
+
 TEST_CASE(
     "KHR_materials_ior and _specular set the dielectric lobe's F0 and strength, and metallic mixes lobes",
     "[renderer-gpu][materials]") {

@@ -41,6 +41,9 @@ struct MaterialVariant {
     std::vector<ShaderDefine> defines; // sorted
     bool blend = false;
     bool doubleSided = false;
+    // Drawn by a node whose transform mirrors (a negative determinant): glTF makes its clockwise triangles the
+    // front ones. Set by the renderer per draw, not by selectVariant.
+    bool mirrored = false;
     std::string key() const; // identifies the shader variant and its pipeline state
 };
 
