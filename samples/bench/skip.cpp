@@ -179,6 +179,15 @@ void runSkip(const Options& o) {
         row("minimal_variant", backend, 1.0, m[0], m[0].frameMs);
         row("full_variant", backend, 1.0, m[1], m[0].frameMs);
         row("static_upload", backend, 1.0, m[0], m[0].frameMs);
+        // Half the materials transmissive against none: what a frame pays for the second forward pass, the
+        // copy and mip chain of its HDR image and the transmissive shading, which frames without transmissive
+        // surfaces in view skip.
+        Scene glass = minimal;
+        for (size_t i = 0; i < glass.materials.size(); i += 2) glass.materials[i].transmissionFactor = 1.0f;
+        glass.touch();
+        const std::vector<Measurement> t =
+            measure(device, {{&minimal, view, culling}, {&glass, view, culling}}, frames);
+        row("transmission", backend, 0.5, t[1], t[0].frameMs);
     }
     std::ofstream(o.out / "skip.json") << rows.dump(2) << "\n";
     std::printf("facet-bench: wrote %s/skip.csv and skip.json\n", o.out.c_str());

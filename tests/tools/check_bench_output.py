@@ -13,7 +13,7 @@ RESULTS_HEADER = ("scene,backend,aa,variant,width,height,cpu_ms_median,cpu_ms_p9
 OVERHEAD_HEADER = "backend,draws,nofrag,variant,facet_ms,raw_ms,ratio"
 OVERHEAD_VARIANTS = {"opengl": {"gl-uniform", "gl-buffer-range"}, "vulkan": {"vk-push-constants"}}
 SKIP_HEADER = "case,backend,p,frame_ms,limit_ms,ratio,binds_per_frame,bytes_uploaded_per_frame"
-SKIP_CASES = {"cull", "nocull", "minimal_variant", "full_variant", "static_upload"}
+SKIP_CASES = {"cull", "nocull", "minimal_variant", "full_variant", "static_upload", "transmission"}
 LIT_VARIANTS = {"default", "prefilter-16", "no-shadows", "shadow-512"}
 RENDERER_HEADER = ("case,backend,objects,unique_meshes,instanced,gpu_culling,cpu_ms_median,gpu_ms_median,draw_calls,"
                    "renderer_us_per_object,rhi_us_per_draw,ratio")
