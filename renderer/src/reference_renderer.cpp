@@ -268,6 +268,15 @@ glm::dmat3 frameAround(const dvec3& n) {
     return glm::dmat3(dvec3(1 + s * n.x * n.x * a, s * b, -s * n.x), dvec3(b, s + n.y * n.y * a, -n.y), n);
 }
 
+// A GGX half vector of perceptual roughness `roughness` (floored as the shaders floor it) in `frame`'s z
+// hemisphere, from (u1, u2) in [0, 1)^2: density D(h) (n.h).
+dvec3 ggxHalfVector(const glm::dmat3& frame, double roughness, double u1, double u2) {
+    const double r = std::clamp(roughness, reference::BrdfConstants<double>::minRoughness, 1.0);
+    const double a = r * r, phi = 2 * reference::BrdfConstants<double>::pi * u2;
+    const double cosH = std::sqrt((1 - u1) / (1 + (a * a - 1) * u1)), sinH = std::sqrt(1 - cosH * cosH);
+    return frame * dvec3(sinH * std::cos(phi), sinH * std::sin(phi), cosH);
+}
+
 class Shader {
 public:
     Shader(const Scene& scene, const Tracer& tracer, const ReferenceSettings& settings, const View& view)
@@ -334,17 +343,16 @@ private:
     // the surface), weighted by the lobe over its density and over the lobe's single-scattering albedo: the
     // light the microfacets scatter more than once is let through too, as the multiple-scattering lobe
     // returns it on the reflecting side (without, a rough wall would pass half of what its Fresnel leaves).
-    // KHR_materials_volume: the ray refracted into the
-    // mesh at the surface's ior, across it to where it leaves (reflected inside while it cannot), refracted
-    // out, and absorbed along the way: the mesh's own thickness, where the GPU reads the material's.
+    // KHR_materials_volume: the ray refracted into the mesh at the surface's ior, across it to where it
+    // leaves (reflected inside while it cannot), refracted out, and absorbed along the way: the mesh's own
+    // thickness, where the GPU reads the material's.
     TransmittedRay transmittedRay(const dvec3& point, const dvec3& N, const dvec3& V, const dvec3& base,
                                   double roughness, const dvec3& dielectricF0, double specularWeight,
                                   double ior, const Material& m, Random& random) const {
         const double r = std::clamp(roughness, reference::BrdfConstants<double>::minRoughness, 1.0);
         const double a = r * r;
-        const double u1 = random(), u2 = random(), phi = 2 * reference::BrdfConstants<double>::pi * u2;
-        const double cosH = std::sqrt((1 - u1) / (1 + (a * a - 1) * u1)), sinH = std::sqrt(1 - cosH * cosH);
-        const dvec3 H = frameAround(N) * dvec3(sinH * std::cos(phi), sinH * std::sin(phi), cosH);
+        const double u1 = random(), u2 = random();
+        const dvec3 H = ggxHalfVector(frameAround(N), r, u1, u2);
         const double VdotH = glm::dot(V, H), NdotH = glm::dot(N, H);
         const dvec3 reflected = 2 * VdotH * H - V;
         const double NdotL = glm::dot(N, reflected);
@@ -460,12 +468,7 @@ private:
         const bool coatLobe = pick < coatShare(s);
         const glm::dmat3 frame = frameAround(coatLobe ? s.coatNormal : s.N);
         if (coatLobe || pick < coatShare(s) + specularShare(s)) {
-            const double roughness = std::clamp(coatLobe ? s.coatRoughness : s.roughness,
-                                                reference::BrdfConstants<double>::minRoughness, 1.0);
-            const double a = roughness * roughness;
-            const double cosH = std::sqrt((1 - u1) / (1 + (a * a - 1) * u1)),
-                         sinH = std::sqrt(1 - cosH * cosH);
-            const dvec3 H = frame * dvec3(sinH * std::cos(phi), sinH * std::sin(phi), cosH);
+            const dvec3 H = ggxHalfVector(frame, coatLobe ? s.coatRoughness : s.roughness, u1, u2);
             return 2 * glm::dot(s.V, H) * H - s.V;
         }
         const double r = std::sqrt(u1);

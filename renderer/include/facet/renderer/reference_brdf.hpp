@@ -42,6 +42,26 @@ glm::vec<3, T> fresnelSchlick(const glm::vec<3, T>& f0, T VdotH) {
     return f0 + (glm::vec<3, T>(T(1)) - f0) * m5;
 }
 
+// The GGX specular lobe D V for unit n, v, l above the horizon (n.l > 0, the caller's check), with v.h for
+// its Fresnel: n.v and the perceptual roughness floored as the shaders floor them, n standing in for the half
+// vector where l = -v leaves none.
+template <class T>
+struct GgxLobe {
+    T value, VdotH;
+};
+template <class T>
+GgxLobe<T> ggxLobe(const glm::vec<3, T>& n, const glm::vec<3, T>& v, const glm::vec<3, T>& l, T NdotL,
+                   T perceptualRoughness) {
+    const T NdotV = std::max(glm::dot(n, v), BrdfConstants<T>::minNdotV);
+    const glm::vec<3, T> sum = l + v;
+    const T length = glm::length(sum);
+    const glm::vec<3, T> h = length > T(1e-6) ? sum / length : n;
+    const T roughness = std::clamp(perceptualRoughness, BrdfConstants<T>::minRoughness, T(1));
+    const T alpha = roughness * roughness;
+    return {distributionGgx(n, h, alpha) * visibilitySmithGgxCorrelated(NdotL, NdotV, alpha),
+            std::clamp(glm::dot(v, h), T(0), T(1))};
+}
+
 // f(l, v) (n.l) for unit vectors n, v, l; zero below the horizon. glTF's material = mix(dielectric, metal,
 // metallic): the dielectric's specular lobe weighed by Schlick's Fresnel from `dielectricF0` (0.04 for
 // ior 1.5; KHR_materials_ior and _specular change it) times `specularWeight`, its diffuse lobe by one minus
@@ -55,14 +75,7 @@ glm::vec<3, T> brdfTimesCosine(const glm::vec<3, T>& n, const glm::vec<3, T>& v,
     using V3 = glm::vec<3, T>;
     const T NdotL = glm::dot(n, l);
     if (!(NdotL > T(0))) return V3(T(0));
-    const T NdotV = std::max(glm::dot(n, v), BrdfConstants<T>::minNdotV);
-    const V3 sum = l + v;
-    const T length = glm::length(sum);
-    const V3 h = length > T(1e-6) ? sum / length : n;
-    const T VdotH = std::clamp(glm::dot(v, h), T(0), T(1));
-    const T roughness = std::clamp(perceptualRoughness, BrdfConstants<T>::minRoughness, T(1));
-    const T alpha = roughness * roughness;
-    const T lobe = distributionGgx(n, h, alpha) * visibilitySmithGgxCorrelated(NdotL, NdotV, alpha);
+    const auto [lobe, VdotH] = ggxLobe(n, v, l, NdotL, perceptualRoughness);
     const V3 dielectricFresnel = fresnelSchlick(dielectricF0, VdotH) * specularWeight;
     const V3 dielectric =
         (V3(T(1)) - dielectricFresnel) * baseColor * ((T(1) - transmission) / BrdfConstants<T>::pi) +
@@ -84,15 +97,8 @@ glm::vec<3, T> transmissionTimesCosine(const glm::vec<3, T>& n, const glm::vec<3
     const V3 mirrored = l - T(2) * glm::dot(n, l) * n;
     const T NdotL = glm::dot(n, mirrored);
     if (!(NdotL > T(0))) return V3(T(0));
-    const T NdotV = std::max(glm::dot(n, v), BrdfConstants<T>::minNdotV);
-    const V3 sum = mirrored + v;
-    const T length = glm::length(sum);
-    const V3 h = length > T(1e-6) ? sum / length : n;
-    const T roughness = std::clamp(perceptualRoughness, BrdfConstants<T>::minRoughness, T(1));
-    const T alpha = roughness * roughness;
-    const T lobe = distributionGgx(n, h, alpha) * visibilitySmithGgxCorrelated(NdotL, NdotV, alpha);
-    const V3 passed =
-        V3(T(1)) - fresnelSchlick(dielectricF0, std::clamp(glm::dot(v, h), T(0), T(1))) * specularWeight;
+    const auto [lobe, VdotH] = ggxLobe(n, v, mirrored, NdotL, perceptualRoughness);
+    const V3 passed = V3(T(1)) - fresnelSchlick(dielectricF0, VdotH) * specularWeight;
     return passed * baseColor * (lobe * NdotL);
 }
 
