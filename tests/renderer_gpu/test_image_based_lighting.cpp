@@ -98,6 +98,41 @@ std::filesystem::path sharedEnvironment(const std::string& file) {
            file;
 }
 
+// The built-in sky, then those of the named shared environments that are present.
+std::vector<std::pair<std::string, Panorama>> skyAnd(std::initializer_list<const char*> shared) {
+    std::vector<std::pair<std::string, Panorama>> out = {{"default sky", defaultSky()}};
+    for (const char* name : shared)
+        if (std::filesystem::exists(sharedEnvironment(name)))
+            out.emplace_back(name, loadPanorama(sharedEnvironment(name)).panorama);
+    return out;
+}
+
+// The scene lit by its environment alone on the GPU: no punctual light, no ambient term, MSAA 4x.
+RenderSettings environmentOnly() {
+    RenderSettings settings;
+    settings.ambient = glm::vec3(0.0f);
+    settings.defaultLight = false;
+    settings.msaa = 4;
+    return settings;
+}
+
+// The CPU reference's picture of the same, tone-mapped as `settings` maps: 36 samples per pixel and 16
+// environment samples each, unshadowed as the split sum is; `background`: rays that leave see the
+// environment.
+ImageRGBA32F referenceUnder(const Scene& scene, const View& view, const Panorama& panorama, uint32_t width,
+                            uint32_t height, bool background, const RenderSettings& settings) {
+    ReferenceSettings ref;
+    ref.width = width, ref.height = height;
+    ref.samplesPerPixel = 36;
+    ref.environmentSamples = 16;
+    ref.ambient = glm::dvec3(0.0);
+    ref.defaultLight = false;
+    ref.environment = &panorama;
+    ref.environmentBackground = background;
+    ref.environmentShadows = false;
+    return toneMap(renderReference(scene, view, ref), settings.toneMapper, 1.0f);
+}
+
 } // namespace
 
 TEST_CASE("the GPU's image-based light matches the CPU reference's Monte Carlo integral of the environment",
@@ -117,25 +152,9 @@ TEST_CASE("the GPU's image-based light matches the CPU reference's Monte Carlo i
         const float d = std::sqrt(dx * dx + dy * dy) / 0.4f;
         return d < 0.8f ? Region::Interior : d < 1.15f ? Region::Rim : Region::Background;
     };
-    RenderSettings settings;
-    settings.ambient = glm::vec3(0.0f);
-    settings.defaultLight = false;
-    settings.msaa = 4;
-    std::vector<std::pair<std::string, Panorama>> environments = {{"default sky", defaultSky()}};
-    for (const char* name : {"studio.hdr", "courtyard.hdr", "sunset.hdr", "city.hdr"})
-        if (std::filesystem::exists(sharedEnvironment(name)))
-            environments.emplace_back(name, loadPanorama(sharedEnvironment(name)).panorama);
-    for (const auto& [name, panorama] : environments) {
-        ReferenceSettings ref;
-        ref.width = kW, ref.height = kH;
-        ref.samplesPerPixel = 36;
-        ref.environmentSamples = 16;
-        ref.ambient = glm::dvec3(0.0);
-        ref.defaultLight = false;
-        ref.environment = &panorama;
-        ref.environmentBackground = true;
-        ref.environmentShadows = false; // the split sum is unshadowed: compare like with like
-        const ImageRGBA32F expected = toneMap(renderReference(scene, view, ref), settings.toneMapper, 1.0f);
+    const RenderSettings settings = environmentOnly();
+    for (const auto& [name, panorama] : skyAnd({"studio.hdr", "courtyard.hdr", "sunset.hdr", "city.hdr"})) {
+        const ImageRGBA32F expected = referenceUnder(scene, view, panorama, kW, kH, true, settings);
         for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
             INFO(name << ", " << toString(backend));
             // Per region: all pixels, sphere interiors, rims, background.
@@ -220,23 +239,9 @@ TEST_CASE(
         const float dx = wx - std::round(wx);
         return std::sqrt(dx * dx + wy * wy) < 0.38f;
     };
-    RenderSettings settings;
-    settings.ambient = glm::vec3(0.0f);
-    settings.defaultLight = false;
-    settings.msaa = 4;
-    std::vector<std::pair<std::string, Panorama>> environments = {{"default sky", defaultSky()}};
-    if (std::filesystem::exists(sharedEnvironment("studio.hdr")))
-        environments.emplace_back("studio.hdr", loadPanorama(sharedEnvironment("studio.hdr")).panorama);
-    for (const auto& [name, panorama] : environments) {
-        ReferenceSettings ref;
-        ref.width = kW, ref.height = kH;
-        ref.samplesPerPixel = 36;
-        ref.environmentSamples = 16;
-        ref.ambient = glm::dvec3(0.0);
-        ref.defaultLight = false;
-        ref.environment = &panorama;
-        ref.environmentShadows = false;
-        const ImageRGBA32F expected = toneMap(renderReference(scene, view, ref), settings.toneMapper, 1.0f);
+    const RenderSettings settings = environmentOnly();
+    for (const auto& [name, panorama] : skyAnd({"studio.hdr"})) {
+        const ImageRGBA32F expected = referenceUnder(scene, view, panorama, kW, kH, false, settings);
         for (Backend backend : {Backend::OpenGL, Backend::Vulkan}) {
             INFO(name << ", " << toString(backend));
             const test::RenderedScene r =

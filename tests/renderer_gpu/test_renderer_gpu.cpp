@@ -92,6 +92,27 @@ float srgb(float v) {
     return v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
 }
 
+// A rough white-lit dielectric: roughness 1, metallic 0, an orange base colour.
+Material lambertianPlaneMaterial() {
+    Material m;
+    m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
+    m.metallicFactor = 0.0f;
+    m.roughnessFactor = 1.0f;
+    return m;
+}
+
+// lambertianPlaneMaterial under a 1 lux sun straight down -Z onto a plane facing +Z, viewed head-on: N.L =
+// N.V = N.H = V.H = 1, so F = F0 = 0.04, D = 1/pi (alpha = 1) and V = 0.5 / (N.L + N.V) = 0.25: f = 0.96 c /
+// pi + 0.04 / (4 pi), sRGB-encoded.
+Pixel lambertianPlanePixel() {
+    const float pi = 3.14159265f;
+    const Material m = lambertianPlaneMaterial();
+    Pixel p;
+    for (int c = 0; c < 3; ++c) p[c] = srgb(0.96f * m.baseColorFactor[c] / pi + 0.04f / (4.0f * pi));
+    p[3] = 1.0f;
+    return p;
+}
+
 } // namespace
 
 TEST_CASE("an unlit material renders its base colour, sRGB-encoded, on both backends", "[renderer-gpu]") {
@@ -108,21 +129,9 @@ TEST_CASE("an unlit material renders its base colour, sRGB-encoded, on both back
 
 TEST_CASE("a lit Lambertian plane facing a head-on sun reflects E c (1 - F) / pi plus its specular peak",
           "[renderer-gpu]") {
-    // Roughness 1, metallic 0, sun of 1 lux straight down -Z onto a plane facing +Z, viewed head-on: N.L =
-    // N.V = N.H = V.H = 1, so F = F0 = 0.04, D = 1/pi (alpha = 1) and V = 0.5 / (N.L + N.V) = 0.25: f = 0.96
-    // c / pi + 0.04 / (4 pi).
-    Material m;
-    m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
-    m.metallicFactor = 0.0f;
-    m.roughnessFactor = 1.0f;
-    const Scene scene = sunlitQuad(m);
-    const RenderSettings settings = bareSettings();
-    const float pi = 3.14159265f;
-    const float specular = 0.04f / (4.0f * pi);
-    Pixel expected;
-    for (int c = 0; c < 3; ++c) expected[c] = srgb(0.96f * m.baseColorFactor[c] / pi + specular);
-    expected[3] = 1.0f;
-    requireOnBothBackends(scene, settings, [&](uint32_t, uint32_t) { return expected; });
+    const Pixel expected = lambertianPlanePixel();
+    requireOnBothBackends(sunlitQuad(lambertianPlaneMaterial()), bareSettings(),
+                          [&](uint32_t, uint32_t) { return expected; });
 }
 
 TEST_CASE("a node whose transform mirrors draws its clockwise triangles as front faces, as glTF says",
@@ -130,17 +139,10 @@ TEST_CASE("a node whose transform mirrors draws its clockwise triangles as front
     // The plane above, its node scaled by -1 along x: the same plane, its triangles now clockwise on screen,
     // lit as before. Scaled by -1 along z instead, its front (normal and winding together) faces away, and a
     // single-sided material shows nothing there.
-    Material m;
-    m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
-    m.metallicFactor = 0.0f;
-    m.roughnessFactor = 1.0f;
-    const float pi = 3.14159265f;
-    Pixel lit;
-    for (int c = 0; c < 3; ++c) lit[c] = srgb(0.96f * m.baseColorFactor[c] / pi + 0.04f / (4.0f * pi));
-    lit[3] = 1.0f;
+    const Pixel lit = lambertianPlanePixel();
     RenderSettings settings = bareSettings();
     settings.shadows = false;
-    Scene scene = sunlitQuad(m);
+    Scene scene = sunlitQuad(lambertianPlaneMaterial());
     scene.nodes[0].scale = {-1, 1, 1};
     scene.touch();
     requireOnBothBackends(scene, settings, [&](uint32_t, uint32_t) { return lit; });
@@ -167,10 +169,8 @@ TEST_CASE(
     for (const Case& k :
          {Case{0.0f, 2.4f, 0.5f, {1.0f, 0.5f, 8.0f}}, Case{0.5f, 2.4f, 0.5f, {1.0f, 0.5f, 8.0f}},
           Case{0.5f, 1.5f, 1.0f, {1.0f, 1.0f, 1.0f}}}) {
-        Material m;
-        m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
+        Material m = lambertianPlaneMaterial();
         m.metallicFactor = k.metallic;
-        m.roughnessFactor = 1.0f;
         m.ior = k.ior;
         m.specularFactor = k.specular;
         m.specularColorFactor = k.specularColor;
@@ -249,10 +249,7 @@ TEST_CASE("KHR_materials_clearcoat layers a coat's lobe over the material and ta
     // The plane above under the same sun: a rough white dielectric under a coat of strength 0.6 and roughness
     // 0.5. f = f_base (1 - 0.6 F_c(n.v)) + 0.6 F_c(v.h) D V with the coat's F0 0.04 and alpha 0.25.
     const float pi = 3.14159265f, coat = 0.6f, alpha = 0.25f;
-    Material m;
-    m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
-    m.metallicFactor = 0.0f;
-    m.roughnessFactor = 1.0f;
+    Material m = lambertianPlaneMaterial();
     m.clearcoatFactor = coat;
     m.clearcoatRoughnessFactor = 0.5f;
     const Scene scene = sunlitQuad(m);
