@@ -1,7 +1,7 @@
 # Generates the OpenGL 4.5 core and EGL 1.5 loaders with the glad command (python3-glad) into the build tree.
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 
-set(FACET_GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
+set(FACET_GLAD_DIR ${PROJECT_BINARY_DIR}/glad)
 set(FACET_GL_EXTENSIONS
     GL_ARB_texture_filter_anisotropic,GL_EXT_texture_filter_anisotropic,GL_ARB_indirect_parameters,GL_ARB_shader_draw_parameters,GL_ARB_polygon_offset_clamp)
 set(FACET_EGL_EXTENSIONS
@@ -21,5 +21,8 @@ add_custom_command(
   VERBATIM)
 
 add_library(facet_glad STATIC ${FACET_GLAD_DIR}/src/gl.c ${FACET_GLAD_DIR}/src/egl.c)
-target_include_directories(facet_glad SYSTEM PUBLIC ${FACET_GLAD_DIR}/include)
+target_include_directories(facet_glad SYSTEM PUBLIC $<BUILD_INTERFACE:${FACET_GLAD_DIR}/include>)
+# Generated code: Facet's warning flags are not for it.
+target_compile_options(facet_glad PRIVATE -w)
+set_target_properties(facet_glad PROPERTIES EXPORT_NAME glad)
 target_link_libraries(facet_glad PUBLIC ${CMAKE_DL_LIBS})

@@ -1,7 +1,5 @@
 # facet_core: the RHI's public types, handle semantics and validation, and the shader pipeline.
 # It knows no backend: backends implement detail/backend_interface.hpp.
-pkg_check_modules(SPIRV_CROSS_C REQUIRED spirv-cross-c-shared)
-
 add_library(facet_core STATIC
   src/backend.cpp
   src/backend_objects.cpp
@@ -16,6 +14,7 @@ add_library(facet_core STATIC
   src/hazard_tracker.cpp
   src/image.cpp
   src/log.cpp
+  src/program_paths.cpp
   src/resources.cpp
   src/shader/compiler.cpp
   src/shader/glsl_backend.cpp
@@ -24,10 +23,14 @@ add_library(facet_core STATIC
   src/shader/reflection.cpp
   src/shader/serialization.cpp
   src/shader/shader_types.cpp)
-target_include_directories(facet_core PUBLIC include)
+target_include_directories(facet_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Facet's public headers are C++20.
+target_compile_features(facet_core PUBLIC cxx_std_20)
+set_target_properties(facet_core PROPERTIES EXPORT_NAME core)
+add_library(Facet::core ALIAS facet_core)
 target_compile_definitions(facet_core PRIVATE FACET_SPIRV_CROSS_VERSION="${SPIRV_CROSS_C_VERSION}")
 target_link_libraries(facet_core
-  PUBLIC facet_warnings
   PRIVATE PkgConfig::STB
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           spirv-cross-glsl spirv-cross-core)

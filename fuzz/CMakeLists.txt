@@ -36,12 +36,12 @@ foreach(name gltf_import shader_preprocessor environment_load)
     add_executable(${target} fuzz_${name}.cpp)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
     # libFuzzer writes what it finds into the first folder; the seed folders stay untouched.
-    set(corpus ${CMAKE_BINARY_DIR}/fuzz-corpus/${name})
-    file(MAKE_DIRECTORY ${corpus} ${CMAKE_BINARY_DIR}/fuzz-artifacts)
+    set(corpus ${PROJECT_BINARY_DIR}/fuzz-corpus/${name})
+    file(MAKE_DIRECTORY ${corpus} ${PROJECT_BINARY_DIR}/fuzz-artifacts)
     add_test(NAME fuzz.${dashed}
       COMMAND ${target} -max_total_time=${FACET_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=16384
               -dict=${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict -print_final_stats=1
-              -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz-artifacts/${name}-
+              -artifact_prefix=${PROJECT_BINARY_DIR}/fuzz-artifacts/${name}-
               ${corpus} ${fuzz_corpus_${name}} ${replayed})
     set_tests_properties(fuzz.${dashed} PROPERTIES LABELS fuzz TIMEOUT 600)
   elseif(FACET_BUILD_TESTS)
@@ -54,5 +54,5 @@ foreach(name gltf_import shader_preprocessor environment_load)
     continue()
   endif()
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-  target_link_libraries(${target} PRIVATE ${fuzz_links_${name}} facet_warnings)
+  target_link_libraries(${target} PRIVATE ${fuzz_links_${name}})
 endforeach()

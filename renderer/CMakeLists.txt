@@ -1,5 +1,4 @@
 # facet_renderer: scenes, materials, glTF import and the PBR forward pass, written against the public RHI only.
-find_package(glm CONFIG REQUIRED)
 add_library(facet_renderer STATIC
   src/animator.cpp
   src/default_scene.cpp
@@ -21,19 +20,37 @@ add_library(facet_renderer STATIC
   src/scene_lights.cpp
   src/scene_pipelines.cpp
   src/scene_renderer.cpp
+  src/shader_location.cpp
   src/tinygltf_implementation.cpp
   src/shadow_maps.cpp
   src/sheen_albedo.cpp
   src/tangent_generation.cpp
   src/visible_set.cpp)
-target_include_directories(facet_renderer PUBLIC include)
+target_include_directories(facet_renderer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(facet_renderer PROPERTIES EXPORT_NAME renderer)
+add_library(Facet::renderer ALIAS facet_renderer)
+# Where a program that links the renderer finds its shaders (shader_location.hpp): the copy in this build
+# folder, or the installed one under the package's own prefix, wherever that was installed to.
+target_compile_definitions(facet_renderer INTERFACE
+  "$<BUILD_INTERFACE:FACET_RENDERER_SHADER_DIR=\"${PROJECT_BINARY_DIR}/${FACET_SHADER_INSTALL_DIR}\">"
+  "$<INSTALL_INTERFACE:FACET_RENDERER_SHADER_DIR=\"$<INSTALL_PREFIX>/${FACET_SHADER_INSTALL_DIR}\">")
+add_custom_target(facet_renderer_shaders ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/shaders
+          ${PROJECT_BINARY_DIR}/${FACET_SHADER_INSTALL_DIR}
+  COMMENT "Copying the renderer's shaders to ${FACET_SHADER_INSTALL_DIR}")
+add_dependencies(facet_renderer facet_renderer_shaders)
 
-# The CPU ground truth: the BRDF from its formulas, independent of the shaders. No RHI.
-add_library(facet_reference STATIC src/reference_brdf.cpp src/reference_environment.cpp src/reference_renderer.cpp)
-target_include_directories(facet_reference PUBLIC include)
-target_link_libraries(facet_reference PUBLIC facet_renderer glm::glm)
+# The CPU ground truth: the BRDF from its formulas, independent of the shaders. No RHI. For Facet's own tools,
+# benchmarks and tests only: not installed.
+if(FACET_BUILD_TOOLS OR FACET_BUILD_SAMPLES OR FACET_BUILD_TESTS)
+  add_library(facet_reference STATIC src/reference_brdf.cpp src/reference_environment.cpp src/reference_renderer.cpp)
+  target_include_directories(facet_reference PUBLIC include)
+  target_link_libraries(facet_reference PUBLIC facet_renderer glm::glm)
+endif()
 target_compile_definitions(facet_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
-target_link_libraries(facet_renderer PUBLIC facet glm::glm PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
+target_link_libraries(facet_renderer PUBLIC facet glm::glm
+                                     PRIVATE PkgConfig::STB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 if(draco_FOUND)
   target_sources(facet_renderer PRIVATE src/draco_decoding.cpp)
   target_link_libraries(facet_renderer PRIVATE draco::draco)

@@ -2,8 +2,8 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # Mesa wants a private runtime folder; tests that run programs directly point XDG_RUNTIME_DIR here.
-file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-runtime)
-file(CHMOD ${CMAKE_BINARY_DIR}/test-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/test-runtime)
+file(CHMOD ${PROJECT_BINARY_DIR}/test-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
 add_library(facet_test_support STATIC
   support/encoded_images.cpp support/image_compare.cpp support/test_context.cpp support/test_environment.cpp)
@@ -12,7 +12,7 @@ target_include_directories(facet_test_support PUBLIC support)
 set_source_files_properties(support/encoded_images.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-error")
 target_compile_definitions(facet_test_support
   PUBLIC FACET_TEST_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/conformance/shaders"
-  PRIVATE FACET_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  PRIVATE FACET_TEST_BUILD_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(facet_test_support PUBLIC facet Catch2::Catch2 PRIVATE PkgConfig::STB)
 
 # Rendering whole scenes, for the tests of the renderer.
@@ -26,7 +26,7 @@ if(FACET_SANITIZED)
   target_compile_options(facet-keep-loaded PRIVATE -fno-sanitize=all)
   target_link_options(facet-keep-loaded PRIVATE -fno-sanitize=all)
   target_link_libraries(facet-keep-loaded PRIVATE ${CMAKE_DL_LIBS})
-  set_target_properties(facet-keep-loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+  set_target_properties(facet-keep-loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 endif()
 
 add_subdirectory(unit)

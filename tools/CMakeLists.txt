@@ -1,3 +1,5 @@
 add_subdirectory(shaderc)
-add_subdirectory(info)
-add_subdirectory(reference)
+if(FACET_BUILD_TOOLS)
+  add_subdirectory(info)
+  add_subdirectory(reference)
+endif()

@@ -243,10 +243,10 @@ bool defaultValidation() {
 
 } // namespace
 
-Device Device::create(const DeviceDesc& desc) {
+DeviceDesc detail::resolveDeviceDesc(const DeviceDesc& desc) {
     DeviceDesc resolved = desc;
     resolved.validation = desc.validation.value_or(defaultValidation());
-    return Device(detail::createBackend(resolved), desc.shaderCompiler, *resolved.validation);
+    return resolved;
 }
 
 Device::Device(std::unique_ptr<detail::DeviceBackend> backend, ShaderCompilerOptions compilerOptions,

@@ -334,7 +334,7 @@ void runAccuracy(const Options& o) {
             desc.validation = false; // timing the renderer, not the validation layer
             Device device = Device::create(desc);
             describe(devices, device);
-            SceneRenderer renderer(device, samples::shaderDir());
+            SceneRenderer renderer(device);
             renderer.setScene(scene);
             for (const Config& config : configs) {
                 const AaMode& mode = config.mode;
@@ -420,7 +420,7 @@ void runAccuracy(const Options& o) {
                 desc.validation = false;
                 Device device = Device::create(desc);
                 describe(devices, device);
-                SceneRenderer renderer(device, samples::shaderDir());
+                SceneRenderer renderer(device);
                 renderer.setScene(scene);
                 Texture output =
                     device.createTexture({.format = Format::RGBA8_SRGB,

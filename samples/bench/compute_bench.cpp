@@ -99,14 +99,16 @@ void runCompute(const Options& o) {
                 backend == Backend::OpenGL ? ShaderTarget::OpenGL : ShaderTarget::Vulkan;
             std::vector<CompiledShader> shaders;
             if (c.kind == Kind::Dispatch) {
-                shaders.push_back(compiler.compile(samples::shaderDir() / "bench_dispatch.glsl", {}, target));
-            } else {
-                shaders.push_back(compiler.compile(samples::shaderDir() / "bench_chain.glsl", {}, target));
                 shaders.push_back(
-                    compiler.compile(samples::shaderDir() / "bench_chain_draw.glsl", {}, target));
+                    compiler.compile(executableDir() / "shaders" / "bench_dispatch.glsl", {}, target));
+            } else {
+                shaders.push_back(
+                    compiler.compile(executableDir() / "shaders" / "bench_chain.glsl", {}, target));
+                shaders.push_back(
+                    compiler.compile(executableDir() / "shaders" / "bench_chain_draw.glsl", {}, target));
             }
             auto runFacet = [&] {
-                return runComputeFacet(backend, c, warmup, measured, samples::shaderDir());
+                return runComputeFacet(backend, c, warmup, measured, executableDir() / "shaders");
             };
             auto runRaw = [&] {
                 return backend == Backend::OpenGL ? runComputeRawGl(c, warmup, measured, shaders)
@@ -114,7 +116,7 @@ void runCompute(const Options& o) {
             };
             // As the drawstress overhead: an untimed run, then Facet, raw, raw, Facet; the means of each
             // side's two medians.
-            runComputeFacet(backend, c, warmup, measured / 10, samples::shaderDir());
+            runComputeFacet(backend, c, warmup, measured / 10, executableDir() / "shaders");
             ComputeResult facet = runFacet();
             ComputeResult raw = runRaw();
             const ComputeResult raw2 = runRaw(), facet2 = runFacet();

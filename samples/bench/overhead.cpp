@@ -38,7 +38,7 @@ void runOverhead(const Options& o) {
         std::vector<ShaderDefine> defines;
         if (c.noFragments) defines.push_back({"NO_FRAGMENTS"});
         for (Backend backend : o.backends) {
-            const std::filesystem::path source = samples::shaderDir() / "drawstress.glsl";
+            const std::filesystem::path source = executableDir() / "shaders" / "drawstress.glsl";
             // Each way the raw API can feed a draw its data, with the shader variant it needs.
             struct Baseline {
                 std::string name;
@@ -63,13 +63,13 @@ void runOverhead(const Options& o) {
                                      }});
             }
             auto runFacet = [&] {
-                return runDrawstressFacet(backend, workload, warmup, measured, samples::shaderDir());
+                return runDrawstressFacet(backend, workload, warmup, measured, executableDir() / "shaders");
             };
             // Facet, each baseline, each baseline again in reverse, Facet: a drift of the shared machine over
             // the runs falls on every side alike. The figures are the means of each side's two medians (and
             // spreads). The first run of a case was measured slower whichever side took it, so an untimed one
             // comes before.
-            runDrawstressFacet(backend, workload, warmup, measured / 10, samples::shaderDir());
+            runDrawstressFacet(backend, workload, warmup, measured / 10, executableDir() / "shaders");
             DrawstressResult facet = runFacet();
             std::vector<DrawstressResult> raw, raw2(baselines.size());
             for (const Baseline& b : baselines) raw.push_back(b.run());

@@ -119,7 +119,7 @@ RendererTimes measureLattice(Backend backend, const Scene& scene, Configuration 
                                            .height = DrawstressWorkload::kHeight,
                                            .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
                                            .name = "lattice output"});
-    SceneRenderer renderer(device, samples::shaderDir());
+    SceneRenderer renderer(device);
     renderer.setScene(scene);
     const View view = frameBounds(scene.worldBounds(),
                                   float(DrawstressWorkload::kWidth) / float(DrawstressWorkload::kHeight));
@@ -176,7 +176,8 @@ void runRenderer(const Options& o) {
                 // each configuration, the RHI twice, the configurations in reverse, so that drift over the
                 // runs falls on every side alike.
                 auto rhi = [&] {
-                    return runDrawstressFacet(backend, drawstress, warmup, frames, samples::shaderDir())
+                    return runDrawstressFacet(backend, drawstress, warmup, frames,
+                                              executableDir() / "shaders")
                         .times;
                 };
                 std::array<RendererTimes, kConfigurations.size()> first, second;

@@ -142,7 +142,7 @@ CrowdTimes measureCrowd(Backend backend, Scene scene, Motion motion, uint32_t wa
                                            .height = 360,
                                            .usage = TextureUsage::RenderTarget | TextureUsage::TransferSrc,
                                            .name = "crowd output"});
-    SceneRenderer renderer(device, samples::shaderDir());
+    SceneRenderer renderer(device);
     renderer.setScene(scene);
     const View view = frameBounds(scene.worldBounds(), 640.0f / 360.0f);
     Animator animator(scene);

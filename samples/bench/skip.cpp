@@ -92,7 +92,7 @@ std::vector<Measurement> measure(Device& device, const std::vector<Config>& conf
                                            .name = "skip output"});
     std::vector<Run> runs(configs.size());
     for (size_t i = 0; i < configs.size(); ++i) {
-        runs[i].renderer = std::make_unique<SceneRenderer>(device, samples::shaderDir());
+        runs[i].renderer = std::make_unique<SceneRenderer>(device);
         runs[i].renderer->setScene(*configs[i].scene);
         runs[i].commands = device.createCommandList("frame");
     }

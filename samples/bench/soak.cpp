@@ -4,6 +4,7 @@
 #include "bench_options.hpp"
 #include "facet/renderer/default_scene.hpp"
 #include "facet/renderer/scene_renderer.hpp"
+#include "facet/window.hpp"
 #include "sample_support.hpp"
 
 #include <chrono>
@@ -36,7 +37,7 @@ struct Checkpoint {
 std::vector<Checkpoint> soak(Backend backend, uint32_t frames, uint32_t framesInFlight, uint32_t reportEvery,
                              uint32_t reloadEvery) {
     constexpr uint32_t kResizeEvery = 50;
-    samples::Window window(backend, 320, 180, "facet-bench soak");
+    Window window({.backend = backend, .width = 320, .height = 180, .title = "facet-bench soak"});
     DeviceDesc desc;
     desc.backend = backend;
     desc.window = window.handle();
@@ -45,7 +46,7 @@ std::vector<Checkpoint> soak(Backend backend, uint32_t frames, uint32_t framesIn
     std::vector<Checkpoint> checkpoints;
     {
         Scene scene = makeDefaultScene();
-        SceneRenderer renderer(device, samples::shaderDir());
+        SceneRenderer renderer(device);
         renderer.setScene(scene);
         FramesInFlight lists(device, framesInFlight, "soak frame");
         RenderSettings settings;
@@ -57,7 +58,7 @@ std::vector<Checkpoint> soak(Backend backend, uint32_t frames, uint32_t framesIn
         for (uint32_t f = 1; f <= frames; ++f) {
             window.pollEvents();
             if (f % kResizeEvery == 0) {
-                window.resize(f / kResizeEvery % 2 ? 352 : 320, f / kResizeEvery % 2 ? 198 : 180);
+                window.resize(f / kResizeEvery % 2 ? 352u : 320u, f / kResizeEvery % 2 ? 198u : 180u);
                 window.pollEvents();
             }
             if (f % reloadEvery == 0) {
@@ -92,7 +93,7 @@ std::vector<Checkpoint> soak(Backend backend, uint32_t frames, uint32_t framesIn
 } // namespace
 
 void runSoak(const Options& o) {
-    if (!samples::displayAvailable())
+    if (!Window::displayAvailable())
         fail(ErrorCode::BackendUnavailable,
              "--soak draws into a window and needs an X display (run it under Xvfb)");
     // The full run: 10,000 frames, a report every 1,000, a reload every 500; --quick: 600 frames, a report

@@ -1,5 +1,4 @@
-find_package(glm CONFIG REQUIRED)
 add_executable(facet-particles main.cpp)
-target_link_libraries(facet-particles PRIVATE facet_sample_support glm::glm)
+target_link_libraries(facet-particles PRIVATE facet_sample_support facet_window glm::glm)
 target_compile_definitions(facet-particles PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE)
-add_dependencies(facet-particles facet_shaders)
+facet_add_shaders(facet-particles FILES particles.glsl particles_draw.glsl)

@@ -5,6 +5,7 @@
 // Without --headless it opens a window when there is a display, and renders to a PNG otherwise. It prints
 // the median GPU time of the compute and draw parts of a frame.
 #include "facet/facet.hpp"
+#include "facet/window.hpp"
 #include "sample_support.hpp"
 
 #include <algorithm>
@@ -61,7 +62,7 @@ Options parse(int argc, char** argv) {
             facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
     }
     if (o.count == 0) facet::fail(facet::ErrorCode::InvalidArgument, "--count must be at least 1");
-    if (!o.headless && !facet::samples::displayAvailable()) o.headless = true;
+    if (!o.headless && !facet::Window::displayAvailable()) o.headless = true;
     return o;
 }
 
@@ -77,7 +78,7 @@ struct CameraConstants {
 class Particles {
 public:
     Particles(facet::Device& device, uint32_t count, facet::Format format) : count_(count) {
-        const std::filesystem::path dir = facet::samples::shaderDir();
+        const std::filesystem::path dir = facet::executableDir() / "shaders";
         const facet::Shader update = device.loadShader(dir / "particles.glsl");
         const facet::Shader initialize = device.loadShader(dir / "particles.glsl", {{"INITIALIZE"}});
         const facet::Shader draw = device.loadShader(dir / "particles_draw.glsl");
@@ -223,7 +224,8 @@ int runHeadless(const Options& o) {
 }
 
 int runWindowed(const Options& o) {
-    facet::samples::Window window(o.backend, int(o.width), int(o.height), "facet-particles");
+    facet::Window window(
+        {.backend = o.backend, .width = o.width, .height = o.height, .title = "facet-particles"});
     facet::DeviceDesc desc;
     desc.backend = o.backend;
     desc.window = window.handle();

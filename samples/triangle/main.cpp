@@ -3,6 +3,7 @@
 //   [--resize-at N]
 // Without --headless it opens a window when there is a display, and renders to a PNG otherwise.
 #include "facet/facet.hpp"
+#include "facet/window.hpp"
 #include "sample_support.hpp"
 
 #include <chrono>
@@ -50,7 +51,7 @@ Options parse(int argc, char** argv) {
         } else
             facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
     }
-    if (!o.headless && !facet::samples::displayAvailable()) o.headless = true;
+    if (!o.headless && !facet::Window::displayAvailable()) o.headless = true;
     return o;
 }
 
@@ -74,7 +75,7 @@ struct TriangleRenderer {
     TriangleRenderer(facet::Device& device, facet::Format format) {
         vertices = device.createBuffer({sizeof kTriangle, facet::BufferUsage::Vertex, "triangle vertices"},
                                        kTriangle);
-        shader = device.loadShader(facet::samples::shaderDir() / "triangle.glsl");
+        shader = device.loadShader(facet::executableDir() / "shaders" / "triangle.glsl");
         facet::GraphicsPipelineDesc desc;
         desc.shader = &shader;
         desc.vertexLayout.buffers = {{sizeof(Vertex), false}};
@@ -118,7 +119,8 @@ int runHeadless(const Options& o) {
 }
 
 int runWindowed(const Options& o) {
-    facet::samples::Window window(o.backend, int(o.width), int(o.height), "facet-triangle");
+    facet::Window window(
+        {.backend = o.backend, .width = o.width, .height = o.height, .title = "facet-triangle"});
     facet::DeviceDesc desc;
     desc.backend = o.backend;
     desc.window = window.handle();
@@ -134,7 +136,7 @@ int runWindowed(const Options& o) {
     while (!window.shouldClose() && (o.frames == 0 || presented < o.frames) &&
            (o.seconds == 0 || elapsed() < o.seconds)) {
         window.pollEvents();
-        if (presented == o.resizeAt) window.resize(int(o.width) + 160, int(o.height) + 120);
+        if (presented == o.resizeAt) window.resize(o.width + 160, o.height + 120);
         facet::Texture& target = device.acquireSwapchainTexture();
         commands.reset();
         renderer.record(commands, target);

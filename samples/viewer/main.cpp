@@ -13,6 +13,7 @@
 #include "facet/renderer/environment.hpp"
 #include "facet/renderer/gltf_loader.hpp"
 #include "facet/renderer/scene_renderer.hpp"
+#include "facet/window.hpp"
 #include "sample_support.hpp"
 
 #include <GLFW/glfw3.h>
@@ -152,7 +153,7 @@ Options parse(int argc, char** argv) {
         else
             o.file = arg;
     }
-    if (!o.headless && !facet::samples::displayAvailable()) o.headless = true;
+    if (!o.headless && !facet::Window::displayAvailable()) o.headless = true;
     // The flat ambient term stands in for an environment: with one, it is off unless asked for.
     o.settings.ambient = glm::vec3(ambient.value_or(o.environment == "none" ? 0.08f : 0.0f));
     return o;
@@ -278,7 +279,7 @@ int runHeadless(const Options& o) {
     const facet::renderer::Bounds framed = playback.bounds(scene, o.time.value_or(0.0));
     const double loadMs = msSince(start);
     const auto uploadStart = Clock::now();
-    facet::renderer::SceneRenderer renderer(device, facet::samples::shaderDir());
+    facet::renderer::SceneRenderer renderer(device);
     renderer.setScene(scene);
     const double uploadMs = msSince(uploadStart);
     // The whole of setEnvironment: the first call also makes the lighting's compute pipelines and BRDF table.
@@ -336,7 +337,8 @@ struct OrbitInput {
 };
 
 int runWindowed(const Options& o) {
-    facet::samples::Window window(o.backend, int(o.width), int(o.height), "facet-viewer");
+    facet::Window window(
+        {.backend = o.backend, .width = o.width, .height = o.height, .title = "facet-viewer"});
     facet::DeviceDesc desc;
     desc.backend = o.backend;
     desc.window = window.handle();
@@ -345,7 +347,7 @@ int runWindowed(const Options& o) {
     facet::renderer::Scene scene = loadScene(o);
     Playback playback(scene, o);
     const facet::renderer::Bounds framed = playback.bounds(scene, 0.0);
-    facet::renderer::SceneRenderer renderer(device, facet::samples::shaderDir());
+    facet::renderer::SceneRenderer renderer(device);
     renderer.setScene(scene);
     applyEnvironment(renderer, o);
     std::printf("facet-viewer: loaded %s in %.1f ms\n", o.file.empty() ? "the default scene" : o.file.c_str(),

@@ -1,6 +1,6 @@
 # The command-line tools, run the way a user runs them.
 set(shaderc $<TARGET_FILE:facet-shaderc>)
-set(tool_environment "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache")
+set(tool_environment "XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/test-runtime;FACET_SHADER_CACHE=${PROJECT_BINARY_DIR}/test-shader-cache")
 
 add_test(NAME tools.shaderc-compiles-every-shader
   COMMAND ${shaderc} --no-cache -I ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/shaders
@@ -10,7 +10,7 @@ add_test(NAME tools.shaderc-reports-the-original-file-and-line
           "-DEXPECT=data/syntax_error.glsl:9: error: 'undeclaredValue' : undeclared identifier"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 add_test(NAME tools.triangle-opengl-headless
-  COMMAND $<TARGET_FILE:facet-triangle> --backend opengl --headless --out ${CMAKE_BINARY_DIR}/test-output/triangle-opengl.png)
+  COMMAND $<TARGET_FILE:facet-triangle> --backend opengl --headless --out ${PROJECT_BINARY_DIR}/test-output/triangle-opengl.png)
 set_tests_properties(tools.triangle-opengl-headless PROPERTIES PASS_REGULAR_EXPRESSION "rendered 640x480 to .*triangle-opengl.png")
 add_test(NAME tools.triangle-rejects-unknown-backend
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-triangle>;--backend;metal;--headless"
@@ -35,17 +35,17 @@ endforeach()
 add_test(NAME tools.info-describes-every-backend COMMAND $<TARGET_FILE:facet-info>)
 set_tests_properties(tools.info-describes-every-backend PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "opengl\n  device: .*\nvulkan\n  device: "
-  ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime")
+  ENVIRONMENT "XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/test-runtime")
 add_test(NAME tools.info-rejects-an-unavailable-backend
   COMMAND ${CMAKE_COMMAND} -E env FACET_VK_DEVICE=no-such-gpu ${CMAKE_COMMAND}
           "-DCOMMAND=$<TARGET_FILE:facet-info>;--backend;vulkan"
           "-DEXPECT=vulkan: unavailable: Vulkan: FACET_VK_DEVICE='no-such-gpu' names no usable device"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 set_tests_properties(tools.info-rejects-an-unavailable-backend PROPERTIES LABELS tools
-  ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime")
+  ENVIRONMENT "XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/test-runtime")
 
 # facet-triangle renders the same picture on both backends.
-set(triangle_out ${CMAKE_BINARY_DIR}/test-output)
+set(triangle_out ${PROJECT_BINARY_DIR}/test-output)
 add_test(NAME tools.triangle-vulkan-headless
   COMMAND $<TARGET_FILE:facet-triangle> --backend vulkan --headless --out ${triangle_out}/triangle-vulkan.png)
 set_tests_properties(tools.triangle-vulkan-headless PROPERTIES LABELS tools
@@ -63,19 +63,19 @@ set_tests_properties(tools.triangle-images-match PROPERTIES LABELS tools FIXTURE
 foreach(backend opengl vulkan)
   add_test(NAME tools.viewer-default-scene-${backend}
     COMMAND $<TARGET_FILE:facet-viewer> --backend ${backend} --headless --size 320x180 --msaa 4
-            --out ${CMAKE_BINARY_DIR}/test-output/default_scene-${backend}.png)
+            --out ${PROJECT_BINARY_DIR}/test-output/default_scene-${backend}.png)
   set_tests_properties(tools.viewer-default-scene-${backend} PROPERTIES LABELS "tools;golden"
     FIXTURES_SETUP default-scene-${backend} PASS_REGULAR_EXPRESSION "wrote .*default_scene-${backend}.png"
     ENVIRONMENT "${tool_environment}")
   add_test(NAME tools.default-scene-matches-golden-${backend}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py ${PROJECT_SOURCE_DIR}/tests/golden/default_scene.png
-            ${CMAKE_BINARY_DIR}/test-output/default_scene-${backend}.png 2 0.001 45)
+            ${PROJECT_BINARY_DIR}/test-output/default_scene-${backend}.png 2 0.001 45)
   set_tests_properties(tools.default-scene-matches-golden-${backend} PROPERTIES LABELS "tools;golden"
     FIXTURES_REQUIRED default-scene-${backend})
 endforeach()
 
 add_test(NAME tools.viewer-rejects-an-unsupported-sample-count
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-viewer>;--headless;--msaa;3;--size;64x64;--out;${CMAKE_BINARY_DIR}/test-output/msaa3.png"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-viewer>;--headless;--msaa;3;--size;64x64;--out;${PROJECT_BINARY_DIR}/test-output/msaa3.png"
           "-DEXPECT=MSAA 3x is not supported by this device; supported: 1" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 set_tests_properties(tools.viewer-rejects-an-unsupported-sample-count PROPERTIES LABELS tools
   ENVIRONMENT "${tool_environment}")
@@ -87,12 +87,12 @@ add_test(NAME tools.viewer-rejects-a-malformed-number
 set_tests_properties(tools.viewer-rejects-a-malformed-number PROPERTIES LABELS tools)
 # An animation the scene does not have is an error naming it and what the scene has.
 add_test(NAME tools.viewer-rejects-an-animation-the-scene-lacks
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-viewer>;--headless;--animation;2;--size;64x64;--out;${CMAKE_BINARY_DIR}/test-output/animation2.png"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-viewer>;--headless;--animation;2;--size;64x64;--out;${PROJECT_BINARY_DIR}/test-output/animation2.png"
           "-DEXPECT=--animation 2: the default scene has 0 animation" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 set_tests_properties(tools.viewer-rejects-an-animation-the-scene-lacks PROPERTIES LABELS tools
   ENVIRONMENT "${tool_environment}")
 add_test(NAME tools.viewer-rejects-a-variant-the-scene-lacks
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-viewer>;--headless;--variant;blue;--size;64x64;--out;${CMAKE_BINARY_DIR}/test-output/variant.png"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-viewer>;--headless;--variant;blue;--size;64x64;--out;${PROJECT_BINARY_DIR}/test-output/variant.png"
           "-DEXPECT=--variant: the default scene: no material variant 'blue'; the scene has none" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 set_tests_properties(tools.viewer-rejects-a-variant-the-scene-lacks PROPERTIES LABELS tools
   ENVIRONMENT "${tool_environment}")
@@ -102,35 +102,35 @@ add_test(NAME tools.bench-rejects-a-malformed-number
 set_tests_properties(tools.bench-rejects-a-malformed-number PROPERTIES LABELS tools)
 
 add_test(NAME tools.reference-writes-pfm-and-png
-  COMMAND $<TARGET_FILE:facet-reference> --size 64x36 --spp 4 --out ${CMAKE_BINARY_DIR}/test-output/reference-tool)
+  COMMAND $<TARGET_FILE:facet-reference> --size 64x36 --spp 4 --out ${PROJECT_BINARY_DIR}/test-output/reference-tool)
 set_tests_properties(tools.reference-writes-pfm-and-png PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "wrote .*reference-tool/reference.pfm and .*reference-tool/reference.png")
 
 # facet-bench --quick keeps the benchmark working: it must write its table, its data, its chart and its images.
 add_test(NAME tools.bench-quick
-  COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
-          $<TARGET_FILE:facet-bench> --quick --out ${CMAKE_BINARY_DIR}/test-output/bench)
+  COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${PROJECT_BINARY_DIR}/test-shader-cache
+          $<TARGET_FILE:facet-bench> --quick --out ${PROJECT_BINARY_DIR}/test-output/bench)
 set_tests_properties(tools.bench-quick PROPERTIES LABELS "tools;bench" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "wrote .*bench/renderer.csv and renderer.json" FIXTURES_SETUP bench-output)
 # The raw Vulkan baseline is checked by the validation layer (synchronization included), forced on through the
 # loader because facet-bench times with validation off; the raw OpenGL one checks glGetError itself.
 add_test(NAME tools.bench-overhead-validated
-  COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
+  COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${PROJECT_BINARY_DIR}/test-shader-cache
           VK_LOADER_LAYERS_ENABLE=*validation VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT
-          $<TARGET_FILE:facet-bench> --quick --overhead --out ${CMAKE_BINARY_DIR}/test-output/bench-overhead)
+          $<TARGET_FILE:facet-bench> --quick --overhead --out ${PROJECT_BINARY_DIR}/test-output/bench-overhead)
 set_tests_properties(tools.bench-overhead-validated PROPERTIES LABELS "tools;bench;vulkan" TIMEOUT 120
   PASS_REGULAR_EXPRESSION "wrote .*bench-overhead/overhead.csv and overhead.json"
   FAIL_REGULAR_EXPRESSION "Validation Error|Validation Warning|drew different images")
 add_test(NAME tools.bench-skip-quick
-  COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
-          $<TARGET_FILE:facet-bench> --quick --skip --out ${CMAKE_BINARY_DIR}/test-output/bench-skip)
+  COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${PROJECT_BINARY_DIR}/test-shader-cache
+          $<TARGET_FILE:facet-bench> --quick --skip --out ${PROJECT_BINARY_DIR}/test-output/bench-skip)
 set_tests_properties(tools.bench-skip-quick PROPERTIES LABELS "tools;bench" TIMEOUT 120
   PASS_REGULAR_EXPRESSION "wrote .*bench-skip/skip.csv and skip.json" FIXTURES_SETUP bench-skip-output)
 add_test(NAME tools.bench-skip-quick-output
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.py --skip ${CMAKE_BINARY_DIR}/test-output/bench-skip)
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.py --skip ${PROJECT_BINARY_DIR}/test-output/bench-skip)
 set_tests_properties(tools.bench-skip-quick-output PROPERTIES LABELS "tools;bench" FIXTURES_REQUIRED bench-skip-output)
 add_test(NAME tools.bench-quick-output
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.py ${CMAKE_BINARY_DIR}/test-output/bench)
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.py ${PROJECT_BINARY_DIR}/test-output/bench)
 set_tests_properties(tools.bench-quick-output PROPERTIES LABELS "tools;bench" FIXTURES_REQUIRED bench-output)
 
 # A short soak: 600 windowed frames with two in flight, a resize every 50 and a scene reload every 150; fails
@@ -139,9 +139,9 @@ set_tests_properties(tools.bench-quick-output PROPERTIES LABELS "tools;bench" FI
 # sanitizers GLFW could not start a second time in one process.
 foreach(backend opengl vulkan)
   add_test(NAME tools.bench-soak-quick-${backend}
-    COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
+    COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${PROJECT_BINARY_DIR}/test-shader-cache
             ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_in_xvfb.py
-            $<TARGET_FILE:facet-bench> --quick --soak --backend ${backend} --out ${CMAKE_BINARY_DIR}/test-output/bench-soak-${backend})
+            $<TARGET_FILE:facet-bench> --quick --soak --backend ${backend} --out ${PROJECT_BINARY_DIR}/test-output/bench-soak-${backend})
   set_tests_properties(tools.bench-soak-quick-${backend} PROPERTIES LABELS "tools;bench;window" TIMEOUT 600
     PASS_REGULAR_EXPRESSION "soak flat" FAIL_REGULAR_EXPRESSION "grew")
 endforeach()
@@ -151,14 +151,14 @@ endforeach()
 foreach(backend opengl vulkan)
   add_test(NAME tools.particles-${backend}
     COMMAND $<TARGET_FILE:facet-particles> --backend ${backend} --count 20000 --frames 40 --size 320x180
-            --out ${CMAKE_BINARY_DIR}/test-output/particles-${backend}.png)
+            --out ${PROJECT_BINARY_DIR}/test-output/particles-${backend}.png)
   set_tests_properties(tools.particles-${backend} PROPERTIES LABELS tools FIXTURES_SETUP particle-images
     PASS_REGULAR_EXPRESSION "20000 particles, 40 frames, [1-9][0-9]* drawn in the last"
     ENVIRONMENT "${tool_environment}")
 endforeach()
 add_test(NAME tools.particles-images-match
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py ${CMAKE_BINARY_DIR}/test-output/particles-opengl.png
-          ${CMAKE_BINARY_DIR}/test-output/particles-vulkan.png 2 0.001 45)
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py ${PROJECT_BINARY_DIR}/test-output/particles-opengl.png
+          ${PROJECT_BINARY_DIR}/test-output/particles-vulkan.png 2 0.001 45)
 set_tests_properties(tools.particles-images-match PROPERTIES LABELS tools FIXTURES_REQUIRED particle-images)
 add_test(NAME tools.particles-rejects-zero-particles
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-particles>;--count;0;--headless"
@@ -168,9 +168,29 @@ set_tests_properties(tools.particles-rejects-zero-particles PROPERTIES LABELS to
 # facet-bench's compute section: the raw Vulkan baselines under the validation layer with synchronization
 # validation (their hand-placed barriers must be right), the chain images of both sides compared.
 add_test(NAME tools.bench-compute-validated
-  COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${CMAKE_BINARY_DIR}/test-shader-cache
+  COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${PROJECT_BINARY_DIR}/test-shader-cache
           VK_LOADER_LAYERS_ENABLE=*validation VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT
-          $<TARGET_FILE:facet-bench> --quick --compute --out ${CMAKE_BINARY_DIR}/test-output/bench-compute)
+          $<TARGET_FILE:facet-bench> --quick --compute --out ${PROJECT_BINARY_DIR}/test-output/bench-compute)
 set_tests_properties(tools.bench-compute-validated PROPERTIES LABELS "tools;bench;vulkan" TIMEOUT 120
   PASS_REGULAR_EXPRESSION "wrote .*bench-compute/compute.csv and compute.json"
   FAIL_REGULAR_EXPRESSION "Validation Error|Validation Warning|drew different")
+
+# The tutorial's program draws its cube on both backends, and docs/tutorial.md quotes it as it is.
+foreach(backend opengl vulkan)
+  add_test(NAME tools.tutorial-${backend}-headless
+    COMMAND $<TARGET_FILE:facet-tutorial> --backend ${backend} --out ${PROJECT_BINARY_DIR}/test-output/tutorial-${backend}.png)
+  set_tests_properties(tools.tutorial-${backend}-headless PROPERTIES LABELS tools FIXTURES_SETUP tutorial-images
+    PASS_REGULAR_EXPRESSION "${backend} drew the cube into .*tutorial-${backend}.png" ENVIRONMENT "${tool_environment}")
+  add_test(NAME tools.tutorial-window-${backend}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tutorial_window.py $<TARGET_FILE:facet-tutorial> ${backend})
+  set_tests_properties(tools.tutorial-window-${backend} PROPERTIES LABELS "tools;window" TIMEOUT 120
+    ENVIRONMENT "${tool_environment}")
+endforeach()
+add_test(NAME tools.tutorial-images-show-the-cube
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_tutorial_image.py
+          ${PROJECT_BINARY_DIR}/test-output/tutorial-opengl.png ${PROJECT_BINARY_DIR}/test-output/tutorial-vulkan.png)
+set_tests_properties(tools.tutorial-images-show-the-cube PROPERTIES LABELS tools FIXTURES_REQUIRED tutorial-images)
+add_test(NAME tools.tutorial-snippets-match-the-sources
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_tutorial_snippets.py
+          ${PROJECT_SOURCE_DIR}/docs/tutorial.md ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools.tutorial-snippets-match-the-sources PROPERTIES LABELS tools)

@@ -11,5 +11,6 @@
 #include "facet/frames_in_flight.hpp"
 #include "facet/image.hpp"
 #include "facet/log.hpp"
+#include "facet/program_paths.hpp"
 #include "facet/resources.hpp"
 #include "facet/shader_compiler.hpp"

@@ -290,8 +290,9 @@ private:
     DeviceStats stats_;
 };
 
-// Defined where the backends are built (backends/registry.cpp): the one place that knows them all.
-// `desc.validation` is always set: Device::create resolves the default first.
-std::unique_ptr<DeviceBackend> createBackend(const DeviceDesc& desc);
+// `desc` with its unset choices resolved (validation: $FACET_VALIDATION, else on in debug builds).
+// Device::create, defined where the backends are built (backends/registry.cpp), resolves them before making
+// the backend.
+DeviceDesc resolveDeviceDesc(const DeviceDesc& desc);
 
 } // namespace facet::detail

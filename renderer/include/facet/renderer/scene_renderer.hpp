@@ -9,6 +9,7 @@
 #include "facet/renderer/environment.hpp"
 #include "facet/renderer/material_variant.hpp"
 #include "facet/renderer/scene.hpp"
+#include "facet/renderer/shader_location.hpp"
 
 #include <filesystem>
 #include <glm/glm.hpp>
@@ -137,7 +138,12 @@ struct FrameStats {
 
 class SceneRenderer {
 public:
+    // `shaderDir` holds the renderer's shaders (Facet's shaders/ folder).
     SceneRenderer(Device& device, std::filesystem::path shaderDir);
+#ifdef FACET_RENDERER_SHADER_DIR
+    // Finds the shaders by defaultShaderDir() (shader_location.hpp).
+    explicit SceneRenderer(Device& device) : SceneRenderer(device, defaultShaderDir()) {}
+#endif
     ~SceneRenderer();
     SceneRenderer(const SceneRenderer&) = delete;
     SceneRenderer& operator=(const SceneRenderer&) = delete;
