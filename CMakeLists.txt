@@ -59,6 +59,9 @@ add_subdirectory(core)
 add_subdirectory(backends)
 add_subdirectory(renderer)
 add_subdirectory(window)
+add_subdirectory(ui)
+# The command lines of the samples and tools, facet-shaderc's included.
+add_subdirectory(samples/common)
 # facet-shaderc is always defined: facet_add_shaders runs it. Without FACET_BUILD_TOOLS it is built only when
 # a program's shaders need it.
 add_subdirectory(tools)

@@ -13,6 +13,8 @@ if(FACET_WITH_VULKAN)
 endif()
 find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+# The command lines of the samples and tools, facet-shaderc's included (Debian: libcli11-dev, header-only).
+find_package(CLI11 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(SPIRV_CROSS_C REQUIRED spirv-cross-c-shared)
@@ -37,4 +39,11 @@ find_package(meshoptimizer CONFIG QUIET)
 if(NOT meshoptimizer_FOUND)
   message(WARNING "meshoptimizer not found (Debian: libmeshoptimizer-dev, which scripts/install-deps installs): "
                   "EXT_meshopt_compression files cannot be decoded")
+endif()
+# Dear ImGui (Debian's libimgui-dev, with its GLFW backend) for Facet::ui, which draws it through the RHI, and
+# the viewer's panel; without it the viewer has no panel.
+pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+if(NOT IMGUI_FOUND)
+  message(WARNING "Dear ImGui not found (Debian: libimgui-dev, which scripts/install-deps installs): "
+                  "Facet::ui is not built and facet-viewer has no panel")
 endif()

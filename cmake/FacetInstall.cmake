@@ -1,14 +1,17 @@
 # What `cmake --install` puts under the prefix (docs/architecture.md, "The installed package"):
-#   include/facet/...                 the public headers (core, window, renderer)
+#   include/facet/...                 the public headers (core, window, renderer, ui)
 #   lib/libfacet*.a                   the libraries, static
 #   bin/facet-shaderc, facet-info, facet-reference, facet-viewer
-#   share/facet/shaders/              the renderer's shaders, found by facet::renderer::defaultShaderDir()
+#   share/facet/shaders/              Facet's shaders (renderer, UI), found by facet::defaultShaderDir()
 #   lib/cmake/Facet/                  FacetConfig.cmake, its version file, the targets, facet_add_shaders
 #   lib/pkgconfig/facet.pc
 include(CMakePackageConfigHelpers)
 
 set(FACET_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Facet)
 set(facet_libraries facet_core facet facet_window facet_renderer)
+if(TARGET facet_ui)
+  list(APPEND facet_libraries facet_ui)
+endif()
 if(FACET_WITH_OPENGL)
   # Built by Facet and linked privately by facet; a static link needs it too.
   list(APPEND facet_libraries facet_glad)
@@ -24,6 +27,9 @@ endif()
 install(TARGETS ${facet_programs} EXPORT FacetTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 install(DIRECTORY core/include/facet window/include/facet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(TARGET facet_ui)
+  install(DIRECTORY ui/include/facet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endif()
 # The CPU reference renderer's headers belong to facet_reference, which stays in Facet's build.
 install(DIRECTORY renderer/include/facet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         PATTERN "reference_*" EXCLUDE)

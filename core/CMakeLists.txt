@@ -29,6 +29,16 @@ target_include_directories(facet_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 target_compile_features(facet_core PUBLIC cxx_std_20)
 set_target_properties(facet_core PROPERTIES EXPORT_NAME core)
 add_library(Facet::core ALIAS facet_core)
+# Where a program that links Facet finds Facet's shaders (facet::defaultShaderDir, program_paths.hpp): the copy
+# in this build folder, or the installed one under the package's own prefix, wherever that was installed to.
+target_compile_definitions(facet_core INTERFACE
+  "$<BUILD_INTERFACE:FACET_SHADER_DIR_DEFAULT=\"${PROJECT_BINARY_DIR}/${FACET_SHADER_INSTALL_DIR}\">"
+  "$<INSTALL_INTERFACE:FACET_SHADER_DIR_DEFAULT=\"$<INSTALL_PREFIX>/${FACET_SHADER_INSTALL_DIR}\">")
+add_custom_target(facet_shaders ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/shaders
+          ${PROJECT_BINARY_DIR}/${FACET_SHADER_INSTALL_DIR}
+  COMMENT "Copying Facet's shaders to ${FACET_SHADER_INSTALL_DIR}")
+add_dependencies(facet_core facet_shaders)
 target_compile_definitions(facet_core PRIVATE FACET_SPIRV_CROSS_VERSION="${SPIRV_CROSS_C_VERSION}")
 target_link_libraries(facet_core
   PRIVATE PkgConfig::STB

@@ -20,7 +20,6 @@ add_library(facet_renderer STATIC
   src/scene_lights.cpp
   src/scene_pipelines.cpp
   src/scene_renderer.cpp
-  src/shader_location.cpp
   src/tinygltf_implementation.cpp
   src/shadow_maps.cpp
   src/sheen_albedo.cpp
@@ -30,16 +29,6 @@ target_include_directories(facet_renderer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRE
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(facet_renderer PROPERTIES EXPORT_NAME renderer)
 add_library(Facet::renderer ALIAS facet_renderer)
-# Where a program that links the renderer finds its shaders (shader_location.hpp): the copy in this build
-# folder, or the installed one under the package's own prefix, wherever that was installed to.
-target_compile_definitions(facet_renderer INTERFACE
-  "$<BUILD_INTERFACE:FACET_RENDERER_SHADER_DIR=\"${PROJECT_BINARY_DIR}/${FACET_SHADER_INSTALL_DIR}\">"
-  "$<INSTALL_INTERFACE:FACET_RENDERER_SHADER_DIR=\"$<INSTALL_PREFIX>/${FACET_SHADER_INSTALL_DIR}\">")
-add_custom_target(facet_renderer_shaders ALL
-  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/shaders
-          ${PROJECT_BINARY_DIR}/${FACET_SHADER_INSTALL_DIR}
-  COMMENT "Copying the renderer's shaders to ${FACET_SHADER_INSTALL_DIR}")
-add_dependencies(facet_renderer facet_renderer_shaders)
 
 # The CPU ground truth: the BRDF from its formulas, independent of the shaders. No RHI. For Facet's own tools,
 # benchmarks and tests only: not installed.

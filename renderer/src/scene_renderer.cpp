@@ -76,19 +76,58 @@ ToneMapper parseToneMapper(const std::string& name) {
     fail(ErrorCode::InvalidArgument, "unknown tone mapper '" + name + "': use none, neutral or aces");
 }
 
-View frameBounds(const Bounds& bounds, float aspect, float yaw, float pitch, float distanceScale) {
-    const Bounds b = bounds.empty() ? Bounds{glm::vec3(-1), glm::vec3(1)} : bounds;
+namespace {
+
+constexpr float kFramingFov = 0.8f; // vertical, radians
+
+// The direction from the framed centre to the camera, for (yaw, pitch).
+glm::vec3 framingDirection(float yaw, float pitch) {
+    return {std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch)};
+}
+
+View viewFrom(const Bounds& b, const glm::vec3& direction, float distance, float aspect) {
     const float radius = std::max(glm::length(b.extent()) * 0.5f, 1e-6f);
-    const float fov = 0.8f;
-    const float distance = radius / std::sin(fov * 0.5f * std::min(aspect, 1.0f)) * distanceScale;
-    const glm::vec3 dir{std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch)};
     View v;
-    v.position = b.center() + dir * distance;
+    v.position = b.center() + direction * distance;
     v.view = glm::lookAt(v.position, b.center(), glm::vec3(0, 1, 0));
     // Near and far from the bounds: near/far stays moderate whatever the model's scale.
     const float znear = std::max(distance - radius * 1.5f, distance * 0.01f);
-    v.projection = glm::perspectiveRH_ZO(fov, aspect, znear, distance + radius * 1.5f);
+    v.projection = glm::perspectiveRH_ZO(kFramingFov, aspect, znear, distance + radius * 1.5f);
     return v;
+}
+
+Bounds nonEmpty(const Bounds& bounds) {
+    return bounds.empty() ? Bounds{glm::vec3(-1), glm::vec3(1)} : bounds;
+}
+
+} // namespace
+
+View frameBounds(const Bounds& bounds, float aspect, float yaw, float pitch, float distanceScale) {
+    const Bounds b = nonEmpty(bounds);
+    const float radius = std::max(glm::length(b.extent()) * 0.5f, 1e-6f);
+    const float distance = radius / std::sin(kFramingFov * 0.5f * std::min(aspect, 1.0f)) * distanceScale;
+    return viewFrom(b, framingDirection(yaw, pitch), distance, aspect);
+}
+
+View fitBounds(const Bounds& bounds, float aspect, float yaw, float pitch, float distanceScale,
+               float margin) {
+    const Bounds b = nonEmpty(bounds);
+    const glm::vec3 direction = framingDirection(yaw, pitch);
+    // The camera's frame: it looks along -direction with +y up, as viewFrom's lookAt makes it.
+    const glm::mat4 look = glm::lookAt(glm::vec3(0), -direction, glm::vec3(0, 1, 0));
+    const float tanV = std::tan(kFramingFov * 0.5f) * (1.0f - margin), tanH = tanV * aspect;
+    // A corner at (x, y) beside the axis and z in front of the centre is in view from distance d when
+    // |x| <= (d + z) tanH and |y| <= (d + z) tanV: the nearest such d over the eight corners.
+    float distance = 0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p{corner & 1 ? b.max.x : b.min.x, corner & 2 ? b.max.y : b.min.y,
+                          corner & 4 ? b.max.z : b.min.z};
+        const glm::vec3 q = glm::vec3(look * glm::vec4(p - b.center(), 0.0f));
+        const float z = -q.z; // in front of the centre, away from the camera
+        distance = std::max({distance, std::abs(q.x) / tanH - z, std::abs(q.y) / tanV - z});
+    }
+    const float radius = std::max(glm::length(b.extent()) * 0.5f, 1e-6f);
+    return viewFrom(b, direction, std::max(distance, radius * 0.01f) * distanceScale, aspect);
 }
 
 View sceneCameraView(const Scene& scene, int index, float aspect) {

@@ -1,9 +1,8 @@
 // facet-particles: a compute shader moves N particles in a storage buffer and appends the living ones to a
 // draw list; one indirect instanced draw, whose instance count the same dispatch wrote, renders them.
-//   facet-particles [--backend opengl|vulkan] [--count N] [--headless] [--out FILE.png] [--frames N]
-//   [--seconds S] [--size WxH]
-// Without --headless it opens a window when there is a display, and renders to a PNG otherwise. It prints
-// the median GPU time of the compute and draw parts of a frame.
+// `facet-particles --help` lists the options. Without --headless it opens a window when there is a display,
+// and renders to a PNG otherwise. It prints the median GPU time of the compute and draw parts of a frame.
+#include "command_line.hpp"
 #include "facet/facet.hpp"
 #include "facet/window.hpp"
 #include "sample_support.hpp"
@@ -32,36 +31,21 @@ struct Options {
 
 Options parse(int argc, char** argv) {
     Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) facet::fail(facet::ErrorCode::InvalidArgument, arg + " needs a value");
-            return argv[++i];
-        };
-        if (arg == "--backend")
-            o.backend = facet::parseBackend(value());
-        else if (arg == "--count")
-            o.count = facet::samples::parseCount(arg, value());
-        else if (arg == "--headless")
-            o.headless = true;
-        else if (arg == "--out")
-            o.out = value(), o.headless = true;
-        else if (arg == "--frames")
-            o.frames = static_cast<int>(facet::samples::parseCount(arg, value()));
-        else if (arg == "--seconds")
-            o.seconds = facet::samples::parseReal(arg, value());
-        else if (arg == "--size") {
-            const facet::samples::Size size = facet::samples::parseSize(value());
-            o.width = size.width, o.height = size.height;
-        } else if (arg == "--help" || arg == "-h") {
-            std::printf(
-                "usage: facet-particles [--backend opengl|vulkan] [--count N] [--headless] [--out FILE.png] "
-                "[--frames N] [--seconds S] [--size WxH]\n");
-            std::exit(0);
-        } else
-            facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
-    }
+    facet::samples::CommandLine line(
+        "facet-particles", "a compute shader moves particles in a storage buffer and one indirect draw "
+                           "renders the living ones: a window when there is a display, else a PNG");
+    line.backend(o.backend);
+    line.count("--count", o.count, "particles");
+    line.flag("--headless", o.headless, "render into a PNG even when there is a display");
+    CLI::Option* out =
+        line.text("--out", o.out, "FILE.png", "the PNG a headless run writes (implies --headless)");
+    line.count("--frames", o.frames,
+               "windowed: stop after N frames (0: no limit); headless: simulate N (0: 120)");
+    line.real("--seconds", o.seconds, "windowed: stop after S seconds (0: no limit)");
+    line.size(o.width, o.height, "window or image size");
+    line.parse(argc, argv);
     if (o.count == 0) facet::fail(facet::ErrorCode::InvalidArgument, "--count must be at least 1");
+    if (out->count() > 0) o.headless = true;
     if (!o.headless && !facet::Window::displayAvailable()) o.headless = true;
     return o;
 }

@@ -1,15 +1,12 @@
-// facet-triangle: the smallest program against Facet's RHI.
-//   facet-triangle [--backend opengl|vulkan] [--headless] [--out FILE.png] [--frames N] [--seconds S]
-//   [--resize-at N]
+// facet-triangle: the smallest program against Facet's RHI. `facet-triangle --help` lists the options.
 // Without --headless it opens a window when there is a display, and renders to a PNG otherwise.
+#include "command_line.hpp"
 #include "facet/facet.hpp"
 #include "facet/window.hpp"
 #include "sample_support.hpp"
 
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 
 namespace {
@@ -26,31 +23,21 @@ struct Options {
 
 Options parse(int argc, char** argv) {
     Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) facet::fail(facet::ErrorCode::InvalidArgument, arg + " needs a value");
-            return argv[++i];
-        };
-        if (arg == "--backend")
-            o.backend = facet::parseBackend(value());
-        else if (arg == "--headless")
-            o.headless = true;
-        else if (arg == "--out")
-            o.out = value(), o.headless = true;
-        else if (arg == "--frames")
-            o.frames = static_cast<int>(facet::samples::parseCount(arg, value()));
-        else if (arg == "--seconds")
-            o.seconds = facet::samples::parseReal(arg, value());
-        else if (arg == "--resize-at")
-            o.resizeAt = static_cast<int>(facet::samples::parseCount(arg, value()));
-        else if (arg == "--help" || arg == "-h") {
-            std::printf("usage: facet-triangle [--backend opengl|vulkan] [--headless] [--out FILE.png] "
-                        "[--frames N] [--seconds S] [--resize-at N]\n");
-            std::exit(0);
-        } else
-            facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
-    }
+    facet::samples::CommandLine line("facet-triangle",
+                                     "the smallest program against Facet's RHI: a window when "
+                                     "there is a display, else a PNG");
+    line.backend(o.backend);
+    line.flag("--headless", o.headless, "render into a PNG even when there is a display");
+    CLI::Option* out =
+        line.text("--out", o.out, "FILE.png", "the PNG a headless run writes (implies --headless)");
+    line.count("--frames", o.frames, "windowed: stop after N frames (0: when the window closes)");
+    line.real("--seconds", o.seconds, "windowed: stop after S seconds (0: when the window closes)");
+    line.value<int>(
+        "--resize-at", o.resizeAt, "N", "windowed: grow the window at frame N",
+        [](const std::string& v) { return static_cast<int>(facet::samples::parseCount("--resize-at", v)); },
+        "never");
+    line.parse(argc, argv);
+    if (out->count() > 0) o.headless = true;
     if (!o.headless && !facet::Window::displayAvailable()) o.headless = true;
     return o;
 }

@@ -1,2 +1,10 @@
-add_executable(facet-viewer main.cpp)
+add_executable(facet-viewer main.cpp viewer_options.cpp)
 target_link_libraries(facet-viewer PRIVATE facet_sample_support facet_renderer facet_window glfw)
+# The panel needs Dear ImGui (Facet::ui); without it the viewer runs without one and says so for --ui.
+if(TARGET facet_ui)
+  target_sources(facet-viewer PRIVATE viewer_panel.cpp)
+  target_link_libraries(facet-viewer PRIVATE facet_ui)
+  target_compile_definitions(facet-viewer PRIVATE FACET_VIEWER_HAS_UI=1)
+else()
+  target_compile_definitions(facet-viewer PRIVATE FACET_VIEWER_HAS_UI=0)
+endif()

@@ -1,12 +1,5 @@
-// facet-viewer: glTF 2.0 models (or a built-in scene) through Facet's PBR forward renderer.
-//   facet-viewer [FILE.gltf|FILE.glb] [--backend NAME] [--msaa N] [--size WxH] [--tonemap none|neutral|aces]
-//                [--exposure E] [--camera INDEX] [--headless] [--frames N] [--seconds S] [--out FILE.png]
-//                [--environment FILE|default|none] [--env-intensity K] [--env-rotation DEGREES]
-//                [--background environment|blurred|color] [--clear-color R,G,B] [--ambient K]
-//                [--shadows on|off] [--shadow-size N] [--cascades N] [--shadow-filter R] [--show-cascades]
-//                [--ibl split-sum|brute-force] [--ibl-samples N] [--irradiance cube|sh9]
-//                [--animation N|none|all] [--time SECONDS] [--variant NAME]
-// Without a display (or with --headless or --out) it renders to a PNG and prints its path.
+// facet-viewer: glTF 2.0 models (or a built-in scene) through Facet's PBR forward renderer, in a window with
+// a panel (Dear ImGui drawn through Facet) or headless into a PNG. `facet-viewer --help` lists the options.
 #include "facet/facet.hpp"
 #include "facet/renderer/animator.hpp"
 #include "facet/renderer/default_scene.hpp"
@@ -15,6 +8,14 @@
 #include "facet/renderer/scene_renderer.hpp"
 #include "facet/window.hpp"
 #include "sample_support.hpp"
+#include "viewer_options.hpp"
+#if FACET_VIEWER_HAS_UI
+#include "facet/ui/imgui_renderer.hpp"
+#include "viewer_panel.hpp"
+
+#include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
+#endif
 
 #include <GLFW/glfw3.h>
 #include <algorithm>
@@ -23,181 +24,61 @@
 #include <cstdio>
 #include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace {
 
+using viewer::Options;
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-struct Options {
-    std::string file;
-    facet::Backend backend = facet::Backend::OpenGL;
-    facet::renderer::RenderSettings settings;
-    facet::renderer::IblSettings ibl;
-    uint32_t width = 1280, height = 720;
-    int camera = -1;
-    bool headless = false;
-    int frames = 0;
-    double seconds = 0;          // windowed: quit after this long (0: when the window closes)
-    uint32_t framesInFlight = 2; // windowed: command lists the GPU may still be running when the next records
-    std::string out = "facet-viewer.png";
-    std::string environment = "default"; // a panorama file, "default" (the built-in sky) or "none"
-    std::string animation = "0";         // an index, "none" or "all"; 0 plays nothing in a file without any
-    std::optional<double> time;          // headless: the animation's time in seconds (0 when not given)
-    std::string variant;                 // a KHR_materials_variants name; empty: the file's own materials
-};
-
-glm::vec3 parseColor(const std::string& flag, const std::string& value) {
-    glm::vec3 c;
-    char end = 0;
-    if (std::sscanf(value.c_str(), "%f,%f,%f%c", &c.r, &c.g, &c.b, &end) != 3 || c.r < 0 || c.g < 0 ||
-        c.b < 0)
-        facet::fail(facet::ErrorCode::InvalidArgument,
-                    flag + " takes three non-negative linear values R,G,B, not '" + value + "'");
-    return c;
+std::string sceneName(const std::string& file) {
+    return file.empty() ? "the default scene" : file;
 }
 
-bool parseOnOff(const std::string& flag, const std::string& value) {
-    if (value == "on") return true;
-    if (value == "off") return false;
-    facet::fail(facet::ErrorCode::InvalidArgument, flag + " takes on or off, not '" + value + "'");
-}
-
-Options parse(int argc, char** argv) {
-    Options o;
-    std::optional<float> ambient;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) facet::fail(facet::ErrorCode::InvalidArgument, arg + " needs a value");
-            return argv[++i];
-        };
-        if (arg == "--backend")
-            o.backend = facet::parseBackend(value());
-        else if (arg == "--msaa")
-            o.settings.msaa = facet::samples::parseCount(arg, value());
-        else if (arg == "--size") {
-            const facet::samples::Size size = facet::samples::parseSize(value());
-            o.width = size.width, o.height = size.height;
-        } else if (arg == "--tonemap")
-            o.settings.toneMapper = facet::renderer::parseToneMapper(value());
-        else if (arg == "--exposure")
-            o.settings.exposure = static_cast<float>(facet::samples::parseReal(arg, value()));
-        else if (arg == "--camera")
-            o.camera = static_cast<int>(facet::samples::parseCount(arg, value()));
-        else if (arg == "--headless")
-            o.headless = true;
-        else if (arg == "--frames")
-            o.frames = static_cast<int>(facet::samples::parseCount(arg, value()));
-        else if (arg == "--seconds")
-            o.seconds = facet::samples::parseReal(arg, value());
-        else if (arg == "--frames-in-flight")
-            o.framesInFlight = facet::samples::parseCount(arg, value());
-        else if (arg == "--out")
-            o.out = value(), o.headless = true;
-        else if (arg == "--environment")
-            o.environment = value();
-        else if (arg == "--env-intensity")
-            o.settings.environmentIntensity = static_cast<float>(facet::samples::parseReal(arg, value()));
-        else if (arg == "--env-rotation")
-            o.settings.environmentRotation = static_cast<float>(facet::samples::parseReal(arg, value()));
-        else if (arg == "--background")
-            o.settings.background = facet::renderer::parseBackground(value());
-        else if (arg == "--clear-color")
-            o.settings.clearColor = parseColor(arg, value());
-        else if (arg == "--ambient")
-            ambient = static_cast<float>(facet::samples::parseReal(arg, value()));
-        else if (arg == "--shadows")
-            o.settings.shadows = parseOnOff(arg, value());
-        else if (arg == "--shadow-size")
-            o.settings.shadow.mapSize = facet::samples::parseCount(arg, value());
-        else if (arg == "--cascades")
-            o.settings.shadow.cascades = facet::samples::parseCount(arg, value());
-        else if (arg == "--shadow-filter")
-            o.settings.shadow.filterRadius = facet::samples::parseCount(arg, value());
-        else if (arg == "--show-cascades")
-            o.settings.shadow.showCascades = true;
-        else if (arg == "--ibl")
-            o.settings.iblIntegration = facet::renderer::parseIblIntegration(value());
-        else if (arg == "--ibl-samples")
-            o.settings.bruteForceSamples = facet::samples::parseCount(arg, value());
-        else if (arg == "--irradiance")
-            o.ibl.diffuse = facet::renderer::parseDiffuseIrradiance(value());
-        else if (arg == "--animation")
-            o.animation = value();
-        else if (arg == "--time")
-            o.time = facet::samples::parseReal(arg, value());
-        else if (arg == "--variant")
-            o.variant = value();
-        else if (arg == "--help" || arg == "-h") {
-            std::printf(
-                "usage: facet-viewer [FILE.gltf|FILE.glb] [--backend opengl|vulkan] [--msaa N] [--size WxH]\n"
-                "                    [--tonemap none|neutral|aces] [--exposure E] [--camera INDEX] "
-                "[--headless]\n"
-                "                    [--frames N] [--seconds S] [--frames-in-flight 1-4] [--out FILE.png]\n"
-                "                    [--environment FILE.hdr|FILE.exr|default|none] [--env-intensity K]\n"
-                "                    [--env-rotation DEGREES] [--background environment|blurred|color]\n"
-                "                    [--clear-color R,G,B] [--ambient K] [--shadows on|off]\n"
-                "                    [--shadow-size N] [--cascades 1-4] [--shadow-filter 0-4] "
-                "[--show-cascades]\n"
-                "                    [--ibl split-sum|brute-force] [--ibl-samples N] [--irradiance "
-                "cube|sh9]\n"
-                "                    [--animation N|none|all] [--time SECONDS] [--variant NAME]\n");
-            std::exit(0);
-        } else if (!arg.empty() && arg[0] == '-')
-            facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
-        else
-            o.file = arg;
-    }
-    if (!o.headless && !facet::Window::displayAvailable()) o.headless = true;
-    // The flat ambient term stands in for an environment: with one, it is off unless asked for.
-    o.settings.ambient = glm::vec3(ambient.value_or(o.environment == "none" ? 0.08f : 0.0f));
-    return o;
-}
-
-facet::renderer::Scene loadScene(const Options& o) {
+facet::renderer::Scene loadScene(const std::string& file, const std::string& variant) {
     facet::renderer::Scene scene;
-    if (o.file.empty()) {
+    if (file.empty()) {
         scene = facet::renderer::makeDefaultScene();
     } else {
-        facet::renderer::GltfLoadResult loaded = facet::renderer::loadGltf(o.file);
+        facet::renderer::GltfLoadResult loaded = facet::renderer::loadGltf(file);
         for (const std::string& w : loaded.warnings) facet::log(facet::LogLevel::Warning, w);
         scene = std::move(loaded.scene);
     }
-    if (!o.variant.empty()) {
+    if (!variant.empty()) {
         try {
-            facet::renderer::selectMaterialVariant(scene, o.variant);
+            facet::renderer::selectMaterialVariant(scene, variant);
         } catch (const facet::Error& e) {
-            facet::fail(e.code(),
-                        "--variant: " + (o.file.empty() ? std::string("the default scene") : o.file) + ": " +
-                            e.what());
+            facet::fail(e.code(), "--variant: " + sceneName(file) + ": " + e.what());
         }
     }
     return scene;
 }
 
-// The animation the options choose, played at `seconds`: all of them, one, or none.
+// The animation chosen by name ("none", "all" or an index), played at a time in seconds.
 class Playback {
 public:
-    Playback(facet::renderer::Scene& scene, const Options& o) : animator_(scene) {
+    Playback(facet::renderer::Scene& scene, const std::string& animation, const std::string& file)
+        : animator_(scene) {
         const size_t count = scene.animations.size();
-        if (o.animation == "none" || (o.animation == "0" && count == 0)) return;
-        if (o.animation == "all") {
+        if (animation == "none" || (animation == "0" && count == 0)) return;
+        if (animation == "all") {
             all_ = count > 0;
             return;
         }
-        const uint32_t index = facet::samples::parseCount("--animation", o.animation);
+        const uint32_t index = facet::samples::parseCount("--animation", animation);
         if (index >= count)
-            facet::fail(facet::ErrorCode::InvalidArgument,
-                        "--animation " + o.animation + ": " +
-                            (o.file.empty() ? "the default scene" : o.file) + " has " +
-                            std::to_string(count) + " animation(s)");
+            facet::fail(facet::ErrorCode::InvalidArgument, "--animation " + animation + ": " +
+                                                               sceneName(file) + " has " +
+                                                               std::to_string(count) + " animation(s)");
         index_ = index;
     }
+
     bool playing() const { return all_ || index_.has_value(); }
 
     void apply(facet::renderer::Scene& scene, double seconds) {
@@ -231,26 +112,42 @@ private:
     bool all_ = false;
 };
 
-// Lights the renderer by the environment the options name.
-void applyEnvironment(facet::renderer::SceneRenderer& renderer, const Options& o) {
-    if (o.environment == "none") return;
+// Lights the renderer by the named environment ("default", "none" or a file).
+void applyEnvironment(facet::renderer::SceneRenderer& renderer, const std::string& environment,
+                      const facet::renderer::IblSettings& ibl) {
+    if (environment == "none") {
+        renderer.clearEnvironment();
+        return;
+    }
     facet::renderer::Panorama panorama;
-    if (o.environment == "default") {
+    if (environment == "default") {
         panorama = facet::renderer::defaultSky();
     } else {
-        facet::renderer::PanoramaLoad loaded = facet::renderer::loadPanorama(o.environment);
+        facet::renderer::PanoramaLoad loaded = facet::renderer::loadPanorama(environment);
         for (const std::string& w : loaded.warnings) facet::log(facet::LogLevel::Warning, w);
         panorama = std::move(loaded.panorama);
     }
-    renderer.setEnvironment(panorama, o.ibl);
+    renderer.setEnvironment(panorama, ibl);
     std::printf("facet-viewer: environment %s (%ux%u) prefiltered in %.1f ms\n", panorama.name.c_str(),
                 panorama.width, panorama.height, renderer.environmentPrefilterMs());
 }
 
+// The orbit camera's state: where it looks from, how far (1: the model fits), and where it was dragged.
+struct Orbit {
+    float yaw = 0.3f, pitch = 0.3f, zoom = 1.0f;
+    glm::vec2 pan{0.0f}; // in view space, as a fraction of the framing distance
+};
+
 facet::renderer::View viewFor(const facet::renderer::Scene& scene, const facet::renderer::Bounds& framed,
-                              const Options& o, float aspect, float yaw, float pitch, float zoom) {
-    if (o.camera >= 0) return facet::renderer::sceneCameraView(scene, o.camera, aspect);
-    return facet::renderer::frameBounds(framed, aspect, yaw, pitch, zoom);
+                              int camera, float aspect, const Orbit& orbit) {
+    if (camera >= 0) return facet::renderer::sceneCameraView(scene, camera, aspect);
+    facet::renderer::View view =
+        facet::renderer::fitBounds(framed, aspect, orbit.yaw, orbit.pitch, orbit.zoom);
+    // Panning slides the camera in its own plane, by a share of its distance to the framed centre.
+    const float distance = glm::length(framed.center() - view.position);
+    view.view = glm::translate(glm::mat4(1.0f), -glm::vec3(orbit.pan * distance, 0.0f)) * view.view;
+    view.position = glm::vec3(glm::inverse(view.view)[3]);
+    return view;
 }
 
 // What the renderer skipped, in the last frame.
@@ -267,41 +164,170 @@ void printCounters(const facet::renderer::FrameStats& s) {
             s.shadowLayers, s.shadowLayersKept, s.shadowCasters, s.shadowDraws);
 }
 
-int runHeadless(const Options& o) {
+// Everything the viewer shows and changes: the scene, how it is lit and seen, and the renderer drawing it.
+struct Session {
+    Options options;
+    facet::renderer::Scene scene;
+    std::unique_ptr<Playback> playback;
+    facet::renderer::Bounds framed;
+    Orbit orbit;
+    bool paused = false;
+    double animationSeconds = 0;
+
+    explicit Session(Options o) : options(std::move(o)) {
+        scene = loadScene(options.file, options.variant);
+        playback = std::make_unique<Playback>(scene, options.animation, options.file);
+        framed = playback->bounds(scene, options.time.value_or(0.0));
+    }
+
+    // Replaces the scene with `file`'s, framed anew; on an error the scene stays as it was and the error
+    // propagates.
+    void load(const std::string& file) {
+        facet::renderer::Scene loaded = loadScene(file, "");
+        auto loadedPlayback = std::make_unique<Playback>(loaded, "0", file);
+        const facet::renderer::Bounds loadedBounds = loadedPlayback->bounds(loaded, 0.0);
+        scene = std::move(loaded);
+        playback = std::make_unique<Playback>(scene, "0", file);
+        framed = loadedBounds;
+        options.file = file;
+        options.animation = "0";
+        options.variant.clear();
+        options.camera = -1;
+        orbit = {};
+        animationSeconds = 0;
+    }
+};
+
+#if FACET_VIEWER_HAS_UI
+// The ImGui context of one run, with GLFW's input when there is a window, and the renderer that draws it.
+class Ui {
+public:
+    Ui(facet::Device& device, GLFWwindow* window) {
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr; // nothing written beside the user's files
+        ImGui::StyleColorsDark();
+        // GLFW's callbacks installed before this one are chained: the viewer's own keep working.
+        if (window) ImGui_ImplGlfw_InitForOther(window, true);
+        window_ = window;
+        renderer_ = std::make_unique<facet::ui::ImGuiRenderer>(device);
+    }
+    ~Ui() {
+        renderer_.reset();
+        if (window_) ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+    Ui(const Ui&) = delete;
+    Ui& operator=(const Ui&) = delete;
+
+    // Starts a frame: from the window's size and input, or at `width` x `height` without one.
+    void newFrame(uint32_t width, uint32_t height) {
+        if (window_) {
+            ImGui_ImplGlfw_NewFrame();
+        } else {
+            ImGuiIO& io = ImGui::GetIO();
+            io.DisplaySize = ImVec2(float(width), float(height));
+            io.DeltaTime = 1.0f / 60.0f;
+        }
+        ImGui::NewFrame();
+    }
+    // Ends the frame and draws it over `target`.
+    void render(facet::CommandList& commands, facet::Texture& target) {
+        ImGui::Render();
+        draw(commands, target);
+    }
+    // Draws the last frame render() ended again, over another target.
+    void draw(facet::CommandList& commands, facet::Texture& target) {
+        renderer_->render(commands, target, *ImGui::GetDrawData());
+    }
+    bool wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
+    bool wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+
+private:
+    GLFWwindow* window_ = nullptr;
+    std::unique_ptr<facet::ui::ImGuiRenderer> renderer_;
+};
+
+std::vector<std::string> environmentChoices(const Options& o) {
+    std::vector<std::string> choices{"default", "none"};
+    if (o.environment != "default" && o.environment != "none") choices.push_back(o.environment);
+    return choices;
+}
+
+viewer::PanelState panelState(facet::Device& device, Session& session) {
+    viewer::PanelState state;
+    state.backend = facet::toString(session.options.backend);
+    state.device = device.capabilities().deviceName;
+    state.sceneName = sceneName(session.options.file);
+    state.msaaCounts = device.capabilities().sampleCounts(facet::Format::RGBA16_FLOAT);
+    state.framesInFlight = session.options.framesInFlight;
+    state.settings = &session.options.settings;
+    state.scene = &session.scene;
+    state.camera = &session.options.camera;
+    state.animation = &session.options.animation;
+    state.paused = &session.paused;
+    state.variant = &session.options.variant;
+    state.environment = &session.options.environment;
+    state.environments = environmentChoices(session.options);
+    return state;
+}
+
+// Carries out what the panel asked for, but screenshots, which the frame loop takes.
+void apply(const viewer::PanelActions& actions, Session& session, viewer::PanelState& state,
+           facet::renderer::SceneRenderer& renderer) {
+    try {
+        if (actions.frameModel) {
+            session.orbit = {};
+            session.options.camera = -1;
+            session.framed = session.playback->bounds(session.scene, session.animationSeconds);
+        }
+        if (actions.animationChanged) {
+            session.playback =
+                std::make_unique<Playback>(session.scene, session.options.animation, session.options.file);
+            session.framed = session.playback->bounds(session.scene, session.animationSeconds);
+        }
+        if (actions.variantChanged)
+            facet::renderer::selectMaterialVariant(session.scene, session.options.variant);
+        if (actions.environmentChanged)
+            applyEnvironment(renderer, session.options.environment, session.options.ibl);
+    } catch (const facet::Error& e) {
+        state.message = e.what();
+        state.messageIsError = true;
+    }
+}
+#endif
+
+int runHeadless(Options o) {
     const auto launched = Clock::now();
-    facet::DeviceDesc desc;
-    desc.backend = o.backend;
-    facet::Device device = facet::Device::create(desc);
+    facet::Device device = facet::Device::create({.backend = o.backend});
     const double deviceMs = msSince(launched);
     const auto start = Clock::now();
-    facet::renderer::Scene scene = loadScene(o);
-    Playback playback(scene, o);
-    const facet::renderer::Bounds framed = playback.bounds(scene, o.time.value_or(0.0));
+    Session session(std::move(o));
+    const Options& options = session.options;
     const double loadMs = msSince(start);
     const auto uploadStart = Clock::now();
     facet::renderer::SceneRenderer renderer(device);
-    renderer.setScene(scene);
+    renderer.setScene(session.scene);
     const double uploadMs = msSince(uploadStart);
     // The whole of setEnvironment: the first call also makes the lighting's compute pipelines and BRDF table.
     const auto environmentStart = Clock::now();
-    applyEnvironment(renderer, o);
+    applyEnvironment(renderer, options.environment, options.ibl);
     const double environmentMs = msSince(environmentStart);
     const facet::DeviceStats beforeFrame = device.stats();
     facet::Texture target =
         device.createTexture({.format = facet::Format::RGBA8_SRGB,
-                              .width = o.width,
-                              .height = o.height,
+                              .width = options.width,
+                              .height = options.height,
                               .usage = facet::TextureUsage::RenderTarget | facet::TextureUsage::TransferSrc,
                               .name = "viewer output"});
-    const facet::renderer::View view =
-        viewFor(scene, framed, o, float(o.width) / float(o.height), 0.3f, 0.3f, 0.75f);
+    const facet::renderer::View view = viewFor(session.scene, session.framed, options.camera,
+                                               float(options.width) / float(options.height), session.orbit);
     facet::CommandList commands = device.createCommandList("frame");
     facet::renderer::FrameStats stats;
     double frameMs = 0;
-    for (int frame = 0; frame < std::max(o.frames, 1); ++frame) {
+    for (int frame = 0; frame < std::max(options.frames, 1); ++frame) {
         const auto t = Clock::now();
         if (frame) commands.reset();
-        stats = renderer.render(commands, target, view, o.settings);
+        stats = renderer.render(commands, target, view, options.settings);
         device.submit(commands);
         device.waitIdle();
         frameMs = msSince(t);
@@ -319,83 +345,151 @@ int runHeadless(const Options& o) {
                 driver, pipelines, frameMs - compile - driver - pipelines);
         }
     }
-    facet::writePng(o.out, target.read());
+    if (options.ui) {
+#if FACET_VIEWER_HAS_UI
+        // The panel over the picture (--ui): a few frames settle ImGui's layout first.
+        Ui ui(device, nullptr);
+        viewer::PanelState state = panelState(device, session);
+        state.stats = stats;
+        state.history.add(float(frameMs), 0.0f);
+        viewer::ViewerPanel panel;
+        for (int frame = 0; frame < 3; ++frame) {
+            ui.newFrame(options.width, options.height);
+            panel.draw(state);
+            if (frame < 2) ImGui::EndFrame();
+        }
+        commands.reset();
+        ui.render(commands, target);
+        device.submit(commands);
+#else
+        facet::fail(facet::ErrorCode::Unsupported,
+                    "--ui: this facet-viewer was built without Dear ImGui (Debian: libimgui-dev)");
+#endif
+    }
+    facet::writePng(options.out, target.read());
     std::printf("facet-viewer: %s, %s, %ux%u, MSAA %ux: load %.1f ms, frame %.2f ms, %u lights\n",
-                o.file.empty() ? "default scene" : o.file.c_str(), facet::toString(o.backend), o.width,
-                o.height, o.settings.msaa, loadMs + uploadMs, frameMs, stats.lights);
+                sceneName(options.file).c_str(), facet::toString(options.backend), options.width,
+                options.height, options.settings.msaa, loadMs + uploadMs, frameMs, stats.lights);
     printCounters(stats);
-    std::printf("facet-viewer: wrote %s\n", std::filesystem::absolute(o.out).c_str());
+    std::printf("facet-viewer: wrote %s\n", std::filesystem::absolute(options.out).c_str());
     return 0;
 }
 
-struct OrbitInput {
-    float yaw = 0.3f, pitch = 0.3f, zoom = 0.75f;
-    glm::vec2 pan{0.0f}; // in view space, as a fraction of the framing distance
-    double lastX = 0, lastY = 0;
-    bool dragging = false;
-    bool redraw = true; // the view or the window changed since the last frame
+// Input the viewer's own GLFW callbacks gather between frames.
+struct WindowInput {
+    Orbit* orbit = nullptr;
+    bool redraw = true;               // something may have changed since the last frame
+    std::vector<std::string> dropped; // files dropped onto the window
+    bool frameModel = false, screenshot = false;
+    bool uiWantsInput = false; // the panel has the mouse or the keyboard: no orbiting, no shortcuts
 };
 
-int runWindowed(const Options& o) {
+WindowInput& inputOf(GLFWwindow* window) {
+    return *static_cast<WindowInput*>(glfwGetWindowUserPointer(window));
+}
+
+void installCallbacks(GLFWwindow* window, WindowInput& input) {
+    glfwSetWindowUserPointer(window, &input);
+    glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
+        WindowInput& in = inputOf(w);
+        if (!in.uiWantsInput)
+            in.orbit->zoom = std::clamp(in.orbit->zoom * float(std::pow(0.9, dy)), 0.05f, 20.0f);
+        in.redraw = true;
+    });
+    glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
+        WindowInput& in = inputOf(w);
+        in.redraw = true;
+        if (action != GLFW_PRESS || in.uiWantsInput) return;
+        if (key == GLFW_KEY_F) in.frameModel = true;
+        if (key == GLFW_KEY_F12) in.screenshot = true;
+    });
+    glfwSetDropCallback(window, [](GLFWwindow* w, int count, const char** paths) {
+        WindowInput& in = inputOf(w);
+        for (int i = 0; i < count; ++i) in.dropped.emplace_back(paths[i]);
+        in.redraw = true;
+    });
+    // Every other event may change what the panel shows: draw again.
+    glfwSetCursorPosCallback(window, [](GLFWwindow* w, double, double) { inputOf(w).redraw = true; });
+    glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int, int, int) { inputOf(w).redraw = true; });
+    glfwSetCharCallback(window, [](GLFWwindow* w, unsigned) { inputOf(w).redraw = true; });
+    glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) { inputOf(w).redraw = true; });
+    glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) { inputOf(w).redraw = true; });
+}
+
+bool isGltf(const std::string& path) {
+    const std::string extension = std::filesystem::path(path).extension().string();
+    return extension == ".gltf" || extension == ".glb" || extension == ".GLTF" || extension == ".GLB";
+}
+
+int runWindowed(Options o) {
     facet::Window window(
         {.backend = o.backend, .width = o.width, .height = o.height, .title = "facet-viewer"});
-    facet::DeviceDesc desc;
-    desc.backend = o.backend;
-    desc.window = window.handle();
-    facet::Device device = facet::Device::create(desc);
+    facet::Device device = facet::Device::create({.backend = o.backend, .window = window.handle()});
     const auto start = Clock::now();
-    facet::renderer::Scene scene = loadScene(o);
-    Playback playback(scene, o);
-    const facet::renderer::Bounds framed = playback.bounds(scene, 0.0);
+    Session session(std::move(o));
+    Options& options = session.options;
     facet::renderer::SceneRenderer renderer(device);
-    renderer.setScene(scene);
-    applyEnvironment(renderer, o);
-    std::printf("facet-viewer: loaded %s in %.1f ms\n", o.file.empty() ? "the default scene" : o.file.c_str(),
-                msSince(start));
+    renderer.setScene(session.scene);
+    applyEnvironment(renderer, options.environment, options.ibl);
+    std::printf("facet-viewer: loaded %s in %.1f ms\n", sceneName(options.file).c_str(), msSince(start));
 
-    OrbitInput input;
-    glfwSetWindowUserPointer(window.handle(), &input);
-    glfwSetScrollCallback(window.handle(), [](GLFWwindow* w, double, double dy) {
-        auto* in = static_cast<OrbitInput*>(glfwGetWindowUserPointer(w));
-        in->zoom = std::clamp(in->zoom * float(std::pow(0.9, dy)), 0.05f, 20.0f);
-        in->redraw = true;
-    });
-    glfwSetFramebufferSizeCallback(window.handle(), [](GLFWwindow* w, int, int) {
-        static_cast<OrbitInput*>(glfwGetWindowUserPointer(w))->redraw = true;
-    });
-    glfwSetWindowRefreshCallback(window.handle(), [](GLFWwindow* w) {
-        static_cast<OrbitInput*>(glfwGetWindowUserPointer(w))->redraw = true;
-    });
-    facet::FramesInFlight frameLists(device, o.framesInFlight);
-    int frames = 0;
+    WindowInput input;
+    input.orbit = &session.orbit;
+    installCallbacks(window.handle(), input);
+#if FACET_VIEWER_HAS_UI
+    std::optional<Ui> ui;
+    if (options.ui) ui.emplace(device, window.handle());
+    viewer::PanelState state = panelState(device, session);
+    viewer::ViewerPanel panel;
+    int uiSettleFrames = 0; // ImGui needs a frame or two after an input to show its result
+#endif
+    facet::FramesInFlight frameLists(device, options.framesInFlight);
+    std::vector<facet::GpuTimer> timers;
+    const bool timed = device.capabilities().timestamps;
+    for (uint32_t i = 0; timed && i < frameLists.count(); ++i)
+        timers.push_back(device.createGpuTimer("frame"));
+    std::vector<bool> timerUsed(frameLists.count(), false);
+    int frames = 0, screenshots = 0;
     auto reportAt = Clock::now(), lastDraw = Clock::now();
+    double lastCpuMs = 0, lastGpuMs = 0;
     // On demand: with nothing changed the loop sleeps in the event queue and draws nothing (a playing
     // animation changes every frame). --frames N draws N frames back to back instead, and --seconds S quits
     // after S seconds.
     const auto launched = Clock::now();
+    double x = 0, y = 0, lastX = 0, lastY = 0;
+    bool dragging = false;
     int idleReported = 0;
-    while (!window.shouldClose() && (o.frames == 0 || frames < o.frames)) {
-        if (o.seconds > 0 && msSince(launched) > o.seconds * 1000.0) break;
-        if (playback.playing()) input.redraw = true;
-        if (o.frames == 0 && !input.redraw)
+    while (!window.shouldClose() && (options.frames == 0 || frames < options.frames)) {
+        if (options.seconds > 0 && msSince(launched) > options.seconds * 1000.0) break;
+        const bool animating = session.playback->playing() && !session.paused;
+        if (animating) input.redraw = true;
+#if FACET_VIEWER_HAS_UI
+        if (uiSettleFrames > 0) input.redraw = true;
+#endif
+        if (frames >= 1 && !options.thenLoad.empty()) {
+            input.dropped.push_back(std::exchange(options.thenLoad, {}));
+            input.redraw = true;
+        }
+        if (options.frames == 0 && !input.redraw)
             window.waitEvents(0.25);
         else
             window.pollEvents();
-        double x, y;
+
         glfwGetCursorPos(window.handle(), &x, &y);
-        const bool orbit = glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-        const bool pan = glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
-                         glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
-        if (orbit && input.dragging) {
-            input.yaw -= float(x - input.lastX) * 0.01f;
-            input.pitch = std::clamp(input.pitch + float(y - input.lastY) * 0.01f, -1.5f, 1.5f);
+        const bool orbit =
+            !input.uiWantsInput && glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+        const bool pan = !input.uiWantsInput &&
+                         (glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
+                          glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS);
+        if (orbit && dragging) {
+            session.orbit.yaw -= float(x - lastX) * 0.01f;
+            session.orbit.pitch = std::clamp(session.orbit.pitch + float(y - lastY) * 0.01f, -1.5f, 1.5f);
         }
-        if (pan && input.dragging)
-            input.pan += glm::vec2(float(x - input.lastX), float(input.lastY - y)) * 0.002f * input.zoom;
-        if ((orbit || pan) && input.dragging && (x != input.lastX || y != input.lastY)) input.redraw = true;
-        input.dragging = orbit || pan;
-        input.lastX = x, input.lastY = y;
-        if (o.frames == 0 && !input.redraw) {
+        if (pan && dragging)
+            session.orbit.pan += glm::vec2(float(x - lastX), float(lastY - y)) * 0.002f * session.orbit.zoom;
+        dragging = orbit || pan;
+        lastX = x, lastY = y;
+        if (options.frames == 0 && !input.redraw) {
             if (frames != idleReported && msSince(lastDraw) > 1000) {
                 std::printf("facet-viewer: idle after %d frames: nothing changed, nothing drawn\n", frames);
                 std::fflush(stdout);
@@ -404,22 +498,96 @@ int runWindowed(const Options& o) {
             continue;
         }
         input.redraw = false;
+
+        // A dropped model replaces the scene; one that fails to load leaves it, and the panel says why.
+        for (const std::string& path : std::exchange(input.dropped, {})) {
+            std::string problem;
+            if (!isGltf(path)) {
+                problem = path + ": not a .gltf or .glb file";
+            } else {
+                try {
+                    session.load(path);
+                    renderer.setScene(session.scene);
+                    std::printf("facet-viewer: loaded %s\n", path.c_str());
+                } catch (const facet::Error& e) {
+                    problem = e.what();
+                }
+            }
+            if (!problem.empty()) std::fprintf(stderr, "facet-viewer: %s\n", problem.c_str());
+#if FACET_VIEWER_HAS_UI
+            state.message = problem.empty() ? "loaded " + path : problem;
+            state.messageIsError = !problem.empty();
+            state.sceneName = sceneName(options.file);
+#endif
+        }
+        if (std::exchange(input.frameModel, false)) {
+            session.orbit = {};
+            options.camera = -1;
+        }
+
         const auto t = Clock::now();
-        playback.apply(scene, msSince(launched) / 1000.0);
+        if (animating) session.animationSeconds = msSince(launched) / 1000.0;
+        session.playback->apply(session.scene, session.animationSeconds);
         facet::Texture& target = device.acquireSwapchainTexture();
         facet::CommandList& commands = frameLists.next();
-        facet::renderer::View view = viewFor(scene, framed, o, float(target.width()) / float(target.height()),
-                                             input.yaw, input.pitch, input.zoom);
-        // Panning slides the camera in its own plane, by a share of its distance to the framed centre.
-        const float distance = glm::length(framed.center() - view.position);
-        view.view = glm::translate(glm::mat4(1.0f), -glm::vec3(input.pan * distance, 0.0f)) * view.view;
-        view.position = glm::vec3(glm::inverse(view.view)[3]);
-        const facet::renderer::FrameStats stats = renderer.render(commands, target, view, o.settings);
+        // This list's last frame has finished: its timer can be read.
+        if (timed && timerUsed[frameLists.index()])
+            lastGpuMs = timers[frameLists.index()].elapsedMilliseconds();
+        const facet::renderer::View view =
+            viewFor(session.scene, session.framed, options.camera,
+                    float(target.width()) / float(target.height()), session.orbit);
+        if (timed) commands.beginTimer(timers[frameLists.index()]);
+        const facet::renderer::FrameStats stats = renderer.render(commands, target, view, options.settings);
+        bool screenshot = std::exchange(input.screenshot, false);
+#if FACET_VIEWER_HAS_UI
+        if (ui) {
+            ui->newFrame(target.width(), target.height());
+            state.stats = stats;
+            state.history.add(float(lastCpuMs), float(lastGpuMs));
+            const viewer::PanelActions actions = panel.draw(state);
+            apply(actions, session, state, renderer);
+            screenshot |= actions.screenshot;
+            ui->render(commands, target);
+            input.uiWantsInput = ui->wantsMouse() || ui->wantsKeyboard();
+            uiSettleFrames = (actions.frameModel || actions.animationChanged || actions.variantChanged ||
+                              actions.environmentChanged)
+                                 ? 2
+                                 : std::max(uiSettleFrames - 1, 0);
+        }
+#endif
+        if (timed) {
+            commands.endTimer(timers[frameLists.index()]);
+            timerUsed[frameLists.index()] = true;
+        }
         device.submit(commands);
+        if (screenshot) {
+            // The presented picture, drawn again into a texture that can be read back (with the panel).
+            facet::Texture shot = device.createTexture(
+                {.format = facet::Format::RGBA8_SRGB,
+                 .width = target.width(),
+                 .height = target.height(),
+                 .usage = facet::TextureUsage::RenderTarget | facet::TextureUsage::TransferSrc,
+                 .name = "screenshot"});
+            facet::CommandList shotCommands = device.createCommandList("screenshot");
+            renderer.render(shotCommands, shot, view, options.settings);
+#if FACET_VIEWER_HAS_UI
+            if (ui) ui->draw(shotCommands, shot);
+#endif
+            device.submit(shotCommands);
+            const std::string path = "facet-viewer-" + std::to_string(++screenshots) + ".png";
+            facet::writePng(path, shot.read());
+            const std::string written = "saved " + std::filesystem::absolute(path).string();
+            std::printf("facet-viewer: %s\n", written.c_str());
+#if FACET_VIEWER_HAS_UI
+            state.message = written;
+            state.messageIsError = false;
+#endif
+        }
         device.present();
         ++frames;
+        lastCpuMs = msSince(t);
         if (msSince(reportAt) > 2000 || frames == 1) {
-            std::printf("facet-viewer: frame %.2f ms\n", msSince(t));
+            std::printf("facet-viewer: frame %.2f ms\n", lastCpuMs);
             printCounters(stats);
             std::fflush(stdout);
             reportAt = Clock::now();
@@ -435,8 +603,8 @@ int runWindowed(const Options& o) {
 
 int main(int argc, char** argv) {
     try {
-        const Options options = parse(argc, argv);
-        return options.headless ? runHeadless(options) : runWindowed(options);
+        Options options = viewer::parseOptions(argc, argv);
+        return options.headless ? runHeadless(std::move(options)) : runWindowed(std::move(options));
     } catch (const facet::Error& e) {
         std::fprintf(stderr, "facet-viewer: %s\n", e.what());
         return 1;

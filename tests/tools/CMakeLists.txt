@@ -28,7 +28,10 @@ foreach(backend opengl vulkan)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/window_smoke.py $<TARGET_FILE:facet-triangle> ${backend})
   add_test(NAME tools.viewer-idle-${backend}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_idle.py $<TARGET_FILE:facet-viewer> ${backend})
-  set_tests_properties(tools.window-smoke-${backend} tools.viewer-idle-${backend}
+  add_test(NAME tools.viewer-panel-${backend}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_panel.py $<TARGET_FILE:facet-viewer> ${backend}
+            ${PROJECT_BINARY_DIR}/test-output/viewer-panel-${backend}.png)
+  set_tests_properties(tools.window-smoke-${backend} tools.viewer-idle-${backend} tools.viewer-panel-${backend}
     PROPERTIES LABELS "tools;window" TIMEOUT 120 ENVIRONMENT "${tool_environment}")
 endforeach()
 

@@ -2,9 +2,11 @@
 //   facet-info [--backend opengl|vulkan]
 // A requested backend that cannot start is an error (exit 1); without --backend every built-in backend is
 // listed and the exit status is 1 only when none starts.
+#include "command_line.hpp"
 #include "facet/facet.hpp"
 
 #include <cstdio>
+#include <optional>
 #include <string>
 
 namespace {
@@ -45,12 +47,12 @@ bool describe(facet::Backend backend) {
             l.maxComputeWorkGroupCount[0], l.maxComputeWorkGroupCount[1], l.maxComputeWorkGroupCount[2],
             l.maxComputeWorkGroupSize[0], l.maxComputeWorkGroupSize[1], l.maxComputeWorkGroupSize[2],
             l.maxComputeWorkGroupInvocations, l.maxComputeSharedMemoryBytes);
-        std::printf("  features: multi-draw indirect %s (up to %u draws), draw counts from buffers %s, indirect "
-                    "first instance %s, cube arrays %s, depth clamp %s, depth bias clamp %s\n",
-                    c.multiDrawIndirect ? "yes" : "no", l.maxDrawIndirectCount,
-                    c.drawIndirectCount ? "yes" : "no", c.indirectFirstInstance ? "yes" : "no",
-                    c.cubeArrays ? "yes" : "no",
-                    c.depthClamp ? "yes" : "no", c.depthBiasClamp ? "yes" : "no");
+        std::printf(
+            "  features: multi-draw indirect %s (up to %u draws), draw counts from buffers %s, indirect "
+            "first instance %s, cube arrays %s, depth clamp %s, depth bias clamp %s\n",
+            c.multiDrawIndirect ? "yes" : "no", l.maxDrawIndirectCount, c.drawIndirectCount ? "yes" : "no",
+            c.indirectFirstInstance ? "yes" : "no", c.cubeArrays ? "yes" : "no", c.depthClamp ? "yes" : "no",
+            c.depthBiasClamp ? "yes" : "no");
         return true;
     } catch (const facet::Error& e) {
         std::fprintf(stderr, "%s: unavailable: %s\n", facet::toString(backend), e.what());
@@ -62,12 +64,16 @@ bool describe(facet::Backend backend) {
 
 int main(int argc, char** argv) {
     try {
-        if (argc == 3 && std::string(argv[1]) == "--backend")
-            return describe(facet::parseBackend(argv[2])) ? 0 : 1;
-        if (argc != 1) {
-            std::fprintf(stderr, "usage: facet-info [--backend opengl|vulkan]\n");
-            return 2;
-        }
+        std::optional<facet::Backend> only;
+        facet::samples::CommandLine line("facet-info",
+                                         "what each backend of this Facet finds: device, API "
+                                         "version, driver, sample counts per format, key limits");
+        line.value<std::optional<facet::Backend>>(
+            "--backend", only, "opengl|vulkan", "describe this backend only; exit 1 when it cannot start",
+            [](const std::string& v) -> std::optional<facet::Backend> { return facet::parseBackend(v); },
+            "every backend built in");
+        line.parse(argc, argv);
+        if (only) return describe(*only) ? 0 : 1;
         bool any = false;
         for (facet::Backend b : facet::compiledBackends()) any = describe(b) || any;
         return any ? 0 : 1;

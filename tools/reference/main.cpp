@@ -1,15 +1,15 @@
 // facet-reference: the CPU ground truth of a scene, as the viewer frames it.
-//   facet-reference [FILE.gltf|FILE.glb] [--size WxH] [--spp N] [--tonemap none|neutral|aces] [--exposure E]
-//                   [--camera INDEX] [--environment FILE|default|none] [--ambient K] [--shadows on|off]
-//                   [--out DIR]
+// `facet-reference --help` lists the options.
 // Lit and backed as the viewer lights them by default: the built-in sky (its shadows included), no ambient,
 // shadow rays toward the punctual lights.
 // Writes DIR/reference.pfm (linear HDR) and DIR/reference.png (tone mapped), and prints the time it took.
+#include "command_line.hpp"
 #include "facet/facet.hpp"
 #include "facet/renderer/default_scene.hpp"
 #include "facet/renderer/environment.hpp"
 #include "facet/renderer/gltf_loader.hpp"
 #include "facet/renderer/reference_renderer.hpp"
+#include "sample_support.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -27,44 +27,39 @@ int main(int argc, char** argv) {
         int camera = -1;
         std::string environment = "default";
         std::optional<double> ambient;
-        for (int i = 1; i < argc; ++i) {
-            const std::string arg = argv[i];
-            auto value = [&]() -> std::string {
-                if (i + 1 >= argc) facet::fail(facet::ErrorCode::InvalidArgument, arg + " needs a value");
-                return argv[++i];
-            };
-            if (arg == "--size") {
-                const std::string v = value();
-                const auto x = v.find('x');
-                if (x == std::string::npos)
-                    facet::fail(facet::ErrorCode::InvalidArgument, "--size wants WIDTHxHEIGHT");
-                settings.width = static_cast<uint32_t>(std::stoul(v.substr(0, x)));
-                settings.height = static_cast<uint32_t>(std::stoul(v.substr(x + 1)));
-            } else if (arg == "--spp")
-                settings.samplesPerPixel = static_cast<uint32_t>(std::stoul(value()));
-            else if (arg == "--tonemap")
-                mapper = facet::renderer::parseToneMapper(value());
-            else if (arg == "--exposure")
-                exposure = std::stof(value());
-            else if (arg == "--camera")
-                camera = std::stoi(value());
-            else if (arg == "--environment")
-                environment = value();
-            else if (arg == "--ambient")
-                ambient = std::stod(value());
-            else if (arg == "--shadows") {
-                const std::string v = value();
+        facet::samples::CommandLine line(
+            "facet-reference", "the CPU ground truth: a glTF file or the built-in scene ray traced in double "
+                               "precision, lit as the viewer lights by default; writes PFM and PNG");
+        line.app()
+            .add_option("file", file, "a .gltf or .glb file (default: the built-in scene)")
+            ->type_name("FILE");
+        line.size(settings.width, settings.height, "image size");
+        line.count("--spp", settings.samplesPerPixel, "samples per pixel");
+        line.value<facet::renderer::ToneMapper>(
+            "--tonemap", mapper, "none|neutral|aces", "tone mapper of the PNG",
+            [](const std::string& v) { return facet::renderer::parseToneMapper(v); }, "neutral");
+        line.real("--exposure", exposure, "exposure of the PNG");
+        line.count("--camera", camera, "view through the file's camera INDEX (default: the viewer's framing)")
+            ->default_str("orbit");
+        line.text("--environment", environment, "FILE.hdr|FILE.exr|default|none",
+                  "the environment lighting the scene");
+        line.value<std::optional<double>>(
+            "--ambient", ambient, "K", "flat ambient light (default: 0.08 without an environment, else 0)",
+            [](const std::string& v) -> std::optional<double> {
+                return facet::samples::parseReal("--ambient", v);
+            },
+            "");
+        line.value<bool>(
+            "--shadows", settings.shadows, "on|off", "shadow rays toward the punctual lights",
+            [](const std::string& v) {
                 if (v != "on" && v != "off")
                     facet::fail(facet::ErrorCode::InvalidArgument,
                                 "--shadows takes on or off, not '" + v + "'");
-                settings.shadows = v == "on";
-            } else if (arg == "--out")
-                out = value();
-            else if (!arg.empty() && arg[0] == '-')
-                facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "'");
-            else
-                file = arg;
-        }
+                return v == "on";
+            },
+            settings.shadows ? "on" : "off");
+        line.text("--out", out, "DIR", "the folder reference.pfm and reference.png go to");
+        line.parse(argc, argv);
         const facet::renderer::Scene scene =
             file.empty() ? facet::renderer::makeDefaultScene() : facet::renderer::loadGltf(file).scene;
         facet::renderer::Panorama panorama;
@@ -83,7 +78,7 @@ int main(int argc, char** argv) {
         const float aspect = float(settings.width) / float(settings.height);
         const facet::renderer::View view =
             camera >= 0 ? facet::renderer::sceneCameraView(scene, camera, aspect)
-                        : facet::renderer::frameBounds(scene.worldBounds(), aspect, 0.3f, 0.3f, 0.75f);
+                        : facet::renderer::fitBounds(scene.worldBounds(), aspect, 0.3f, 0.3f);
         const auto start = std::chrono::steady_clock::now();
         const facet::ImageRGBA32F hdr = facet::renderer::renderReference(scene, view, settings);
         const double seconds =

@@ -1,5 +1,6 @@
 // facet-shaderc: compiles Facet shaders, one file or every shader of a folder with all its declared variants,
 // for both targets. Prints diagnostics as FILE:LINE: and exits non-zero on any failure.
+#include "command_line.hpp"
 #include "facet/error.hpp"
 #include "facet/shader_compiler.hpp"
 
@@ -22,65 +23,57 @@ struct Options {
     bool printReflection = false;
 };
 
-void usage() {
-    std::printf(
-        "usage: facet-shaderc [options] FILE.glsl|FOLDER...\n"
-        "  --target vulkan|opengl|all   code to produce (default: all)\n"
-        "  -I DIR                       extra include folder\n"
-        "  -D NAME[=VALUE]              compile only this variant (repeatable); default: every declared "
-        "variant\n"
-        "  --no-cache                   compile everything, neither reading nor writing the disk cache\n"
-        "  --cache DIR                  disk cache folder (default: %s)\n"
-        "  --print-glsl                 print the OpenGL GLSL of each stage\n"
-        "  --reflect                    print each shader's reflection\n",
-        facet::ShaderCompilerOptions::defaultShaderCacheDir().string().c_str());
-}
-
 Options parse(int argc, char** argv) {
     Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) facet::fail(facet::ErrorCode::InvalidArgument, arg + " needs a value");
-            return argv[++i];
-        };
-        if (arg == "--target") {
-            const std::string t = value();
-            if (t == "vulkan")
-                o.targets = {facet::ShaderTarget::Vulkan};
-            else if (t == "opengl")
-                o.targets = {facet::ShaderTarget::OpenGL};
-            else if (t != "all")
-                facet::fail(facet::ErrorCode::InvalidArgument,
-                            "unknown target '" + t + "' (vulkan, opengl, all)");
-        } else if (arg == "-I") {
-            o.compiler.includeDirs.push_back(value());
-        } else if (arg == "-D") {
-            const std::string d = value();
-            const auto eq = d.find('=');
-            o.defines.push_back(eq == std::string::npos
-                                    ? facet::ShaderDefine{d}
-                                    : facet::ShaderDefine{d.substr(0, eq), d.substr(eq + 1)});
-            o.explicitDefines = true;
-        } else if (arg == "--no-cache") {
-            o.compiler.cacheDir.clear();
-        } else if (arg == "--cache") {
-            o.compiler.cacheDir = value();
-        } else if (arg == "--print-glsl") {
-            o.printGlsl = true;
-        } else if (arg == "--reflect") {
-            o.printReflection = true;
-        } else if (arg == "--help" || arg == "-h") {
-            usage();
-            std::exit(0);
-        } else if (!arg.empty() && arg[0] == '-') {
-            facet::fail(facet::ErrorCode::InvalidArgument, "unknown option '" + arg + "' (see --help)");
-        } else {
-            o.inputs.emplace_back(arg);
-        }
-    }
-    if (o.inputs.empty())
-        facet::fail(facet::ErrorCode::InvalidArgument, "no shader file or folder given (see --help)");
+    facet::samples::CommandLine line(
+        "facet-shaderc", "compiles Facet shaders, one file or every shader of a folder with all its "
+                         "declared variants, for both targets; prints diagnostics as FILE:LINE:");
+    line.app()
+        .add_option("inputs", o.inputs, "shader files, or folders searched for them")
+        ->type_name("FILE.glsl|FOLDER")
+        ->required();
+    line.value<std::vector<facet::ShaderTarget>>(
+        "--target", o.targets, "vulkan|opengl|all", "code to produce",
+        [](const std::string& t) -> std::vector<facet::ShaderTarget> {
+            if (t == "vulkan") return {facet::ShaderTarget::Vulkan};
+            if (t == "opengl") return {facet::ShaderTarget::OpenGL};
+            if (t == "all") return {facet::ShaderTarget::Vulkan, facet::ShaderTarget::OpenGL};
+            facet::fail(facet::ErrorCode::InvalidArgument,
+                        "--target: unknown target '" + t + "' (vulkan, opengl, all)");
+        },
+        "all");
+    line.app()
+        .add_option_function<std::vector<std::string>>(
+            "-I",
+            [&o](const std::vector<std::string>& dirs) {
+                o.compiler.includeDirs.assign(dirs.begin(), dirs.end());
+            },
+            "extra include folder (repeatable)")
+        ->type_name("DIR")
+        ->allow_extra_args(false);
+    line.app()
+        .add_option_function<std::vector<std::string>>(
+            "-D",
+            [&o](const std::vector<std::string>& defines) {
+                for (const std::string& d : defines) {
+                    const auto eq = d.find('=');
+                    o.defines.push_back(eq == std::string::npos
+                                            ? facet::ShaderDefine{d}
+                                            : facet::ShaderDefine{d.substr(0, eq), d.substr(eq + 1)});
+                }
+                o.explicitDefines = true;
+            },
+            "compile only this variant (repeatable; default: every declared variant)")
+        ->type_name("NAME[=VALUE]")
+        ->allow_extra_args(false);
+    bool noCache = false;
+    line.flag("--no-cache", noCache, "compile everything, neither reading nor writing the disk cache");
+    std::string cache = o.compiler.cacheDir.string();
+    line.text("--cache", cache, "DIR", "disk cache folder");
+    line.flag("--print-glsl", o.printGlsl, "print the OpenGL GLSL of each stage");
+    line.flag("--reflect", o.printReflection, "print each shader's reflection");
+    line.parse(argc, argv);
+    o.compiler.cacheDir = noCache ? std::filesystem::path() : std::filesystem::path(cache);
     return o;
 }
 

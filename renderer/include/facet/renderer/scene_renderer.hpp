@@ -6,10 +6,10 @@
 #pragma once
 
 #include "facet/device.hpp"
+#include "facet/program_paths.hpp"
 #include "facet/renderer/environment.hpp"
 #include "facet/renderer/material_variant.hpp"
 #include "facet/renderer/scene.hpp"
-#include "facet/renderer/shader_location.hpp"
 
 #include <filesystem>
 #include <glm/glm.hpp>
@@ -111,9 +111,15 @@ struct View {
     glm::vec3 position{0.0f};
 };
 
-// A perspective view looking at the bounds' centre from (yaw, pitch), far enough to see all of them.
+// A perspective view looking at the bounds' centre from (yaw, pitch), at distanceScale times the distance at
+// which their bounding sphere fills the narrower field of view. The benchmarks' and tests' fixed views.
 View frameBounds(const Bounds& bounds, float aspect, float yaw = 0.6f, float pitch = 0.35f,
                  float distanceScale = 1.0f);
+// The nearest perspective view from (yaw, pitch) that shows all eight corners of the bounds, each at least
+// `margin` (a share of the half field of view) inside the frame, whatever the box's shape and the aspect;
+// distanceScale < 1 moves closer. How the viewer frames a model.
+View fitBounds(const Bounds& bounds, float aspect, float yaw = 0.6f, float pitch = 0.35f,
+               float distanceScale = 1.0f, float margin = 0.05f);
 // The view through camera `index` of the scene (its first node using that camera).
 View sceneCameraView(const Scene& scene, int index, float aspect);
 
@@ -140,8 +146,8 @@ class SceneRenderer {
 public:
     // `shaderDir` holds the renderer's shaders (Facet's shaders/ folder).
     SceneRenderer(Device& device, std::filesystem::path shaderDir);
-#ifdef FACET_RENDERER_SHADER_DIR
-    // Finds the shaders by defaultShaderDir() (shader_location.hpp).
+#ifdef FACET_SHADER_DIR_DEFAULT
+    // Finds the shaders by facet::defaultShaderDir() (program_paths.hpp).
     explicit SceneRenderer(Device& device) : SceneRenderer(device, defaultShaderDir()) {}
 #endif
     ~SceneRenderer();
