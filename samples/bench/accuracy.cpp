@@ -2,7 +2,6 @@
 // variant is timed and compared with the CPU reference; then each scene lit by each environment, with and
 // without shadows, and the default scene through the prefiltering and shadow configurations.
 #include "bench_options.hpp"
-#include "chart.hpp"
 #include "facet/renderer/default_scene.hpp"
 #include "facet/renderer/environment.hpp"
 #include "facet/renderer/gltf_loader.hpp"
@@ -317,7 +316,6 @@ void runAccuracy(const Options& o) {
     configs.push_back({msaa4, "fp16", {{"HALF_PRECISION"}}});
     std::filesystem::create_directories(o.out / "images");
     std::vector<Row> rows;
-    std::vector<ChartPoint> points;
     nlohmann::json devices = nlohmann::json::object();
 
     for (const auto& [name, scene] : scenes) {
@@ -377,9 +375,6 @@ void runAccuracy(const Options& o) {
                     "%6.2f dB  rmse %.5f\n",
                     name.c_str(), row.backend.c_str(), mode.name.c_str(), row.variant.c_str(), row.cpuMedian,
                     row.cpuP95, row.gpuMedian, row.mapped.psnr, row.mapped.rmse);
-                const std::string label =
-                    row.backend + " " + mode.name + (row.variant == "exact" ? "" : " " + row.variant);
-                points.push_back({name, label, row.gpuMedian, row.mapped.rmse});
                 rows.push_back(row);
             }
         }
@@ -469,14 +464,6 @@ void runAccuracy(const Options& o) {
                         "rmse %.5f\n",
                         name.c_str(), row.backend.c_str(), row.variant.c_str(), row.gpuMedian,
                         row.prefilterMs, row.mapped.psnr, row.mapped.rmse);
-                    // The prefiltering configurations change the one-time cost, not the frame's: their panel
-                    // plots that cost.
-                    if (config.prefiltering || config.variant == "default")
-                        points.push_back({name + " prefiltering", row.backend + " " + row.variant,
-                                          row.prefilterMs, row.mapped.rmse});
-                    if (!config.prefiltering)
-                        points.push_back(
-                            {name, row.backend + " " + row.variant, row.gpuMedian, row.mapped.rmse});
                     rows.push_back(row);
                 }
             }
@@ -507,10 +494,9 @@ void runAccuracy(const Options& o) {
         {"devices", devices},
         {"results", results}};
     std::ofstream(o.out / "results.json") << document.dump(2) << "\n";
-    writeChart(o.out / "chart.png", points);
-    std::printf(
-        "facet-bench: wrote %s/results.csv, results-linear.csv, results.json, chart.png and images/\n",
-        o.out.c_str());
+    std::printf("facet-bench: wrote %s/results.csv, results-linear.csv, results.json and images/ (the chart: "
+                "scripts/plot-bench %s/results.csv)\n",
+                o.out.c_str(), o.out.c_str());
 }
 
 } // namespace facet::bench

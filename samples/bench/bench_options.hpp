@@ -23,7 +23,8 @@ struct Options {
          skinning = false;
 };
 
-// Run time against error: DIR/results.csv, results-linear.csv, results.json, chart.png and images/.
+// Run time against error: DIR/results.csv, results-linear.csv, results.json and images/ (scripts/plot-bench
+// charts results.csv).
 void runAccuracy(const Options& options);
 // Facet against the raw APIs on the drawstress workload: DIR/overhead.csv and overhead.json.
 void runOverhead(const Options& options);

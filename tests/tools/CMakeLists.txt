@@ -109,7 +109,7 @@ add_test(NAME tools.reference-writes-pfm-and-png
 set_tests_properties(tools.reference-writes-pfm-and-png PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "wrote .*reference-tool/reference.pfm and .*reference-tool/reference.png")
 
-# facet-bench --quick keeps the benchmark working: it must write its table, its data, its chart and its images.
+# facet-bench --quick keeps the benchmark working: it must write its tables, its data and its images.
 add_test(NAME tools.bench-quick
   COMMAND ${CMAKE_COMMAND} -E env XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/test-runtime FACET_SHADER_CACHE=${PROJECT_BINARY_DIR}/test-shader-cache
           $<TARGET_FILE:facet-bench> --quick --out ${PROJECT_BINARY_DIR}/test-output/bench)
@@ -135,6 +135,23 @@ set_tests_properties(tools.bench-skip-quick-output PROPERTIES LABELS "tools;benc
 add_test(NAME tools.bench-quick-output
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.py ${PROJECT_BINARY_DIR}/test-output/bench)
 set_tests_properties(tools.bench-quick-output PROPERTIES LABELS "tools;bench" FIXTURES_REQUIRED bench-output)
+# scripts/plot-bench charts the quick run, where Debian's python3-matplotlib is there for its interpreter
+# (/usr/bin/python3).
+execute_process(COMMAND /usr/bin/python3 -c "import matplotlib" RESULT_VARIABLE matplotlib_missing
+                OUTPUT_QUIET ERROR_QUIET)
+if(matplotlib_missing EQUAL 0)
+  add_test(NAME tools.plot-bench-charts-the-quick-run
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/plot-bench ${PROJECT_BINARY_DIR}/test-output/bench/results.csv
+            --out ${PROJECT_BINARY_DIR}/test-output/bench/chart)
+  set_tests_properties(tools.plot-bench-charts-the-quick-run PROPERTIES LABELS "tools;bench"
+    FIXTURES_REQUIRED bench-output PASS_REGULAR_EXPRESSION "wrote .*bench/chart.svg and .*bench/chart.png \\([0-9]+ points")
+  add_test(NAME tools.plot-bench-rejects-a-file-that-is-not-results
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${PROJECT_SOURCE_DIR}/scripts/plot-bench;${PROJECT_SOURCE_DIR}/README.md"
+            "-DEXPECT=README.md: no column" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+  set_tests_properties(tools.plot-bench-rejects-a-file-that-is-not-results PROPERTIES LABELS "tools;bench")
+else()
+  message(WARNING "python3-matplotlib not found (scripts/install-deps installs it): scripts/plot-bench is not tested")
+endif()
 
 # A short soak: 600 windowed frames with two in flight, a resize every 50 and a scene reload every 150; fails
 # when live objects change. Shadows make its frames dear (90 s for Vulkan in the dev build): the limit leaves

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Checks what `facet-bench --quick --out DIR` wrote: exact CSV headers, rows for every backend, the JSON, the
-chart and the images; with --skip, what `facet-bench --quick --skip` wrote: skip.csv's header, every case on
+"""Checks what `facet-bench --quick --out DIR` wrote: exact CSV headers, rows for every backend, the JSON and the
+images; with --skip, what `facet-bench --quick --skip` wrote: skip.csv's header, every case on
 every backend, and the static scene uploading nothing; renderer.csv's header, both lattice cases on both backends and consistent
 per-object figures. Usage: check_bench_output.py [--skip] DIR"""
 import csv
@@ -82,13 +82,11 @@ def main():
             sys.exit("results.json: a row lacks its tone-mapped or linear errors")
         if "+" in r["scene"] and not r.get("prefilter_ms", 0) > 0:
             sys.exit(f"results.json: the lit row {r['scene']} {r['variant']} has no prefiltering time")
-    if not (out / "chart.png").read_bytes().startswith(b"\x89PNG"):
-        sys.exit("chart.png is not a PNG")
     if len(list((out / "images").glob("*.png"))) < len(mapped) + 1:
         sys.exit("images/ lacks an image per row plus the reference")
     renderer = check_renderer(out)
     print(f"facet-bench output: {len(mapped)} result rows, {len(overhead)} overhead rows, {renderer} renderer rows, "
-          "chart and images")
+          "and images")
 
 
 if __name__ == "__main__":
