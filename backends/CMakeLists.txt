@@ -23,6 +23,7 @@ if(FACET_WITH_OPENGL)
     opengl/gl_command_list.cpp
     opengl/gl_context_egl.cpp
     opengl/gl_context_glfw.cpp
+    opengl/gl_context_native.cpp
     opengl/gl_device.cpp
     opengl/gl_formats.cpp
     opengl/gl_objects.cpp

@@ -1,5 +1,8 @@
-// Where an OpenGL device's context comes from: EGL without a window, or a GLFW window's context.
+// Where an OpenGL device's context comes from: EGL without a window, a GLFW window's context, or the
+// application's own (a NativeSurface).
 #pragma once
+
+#include "facet/device.hpp"
 
 #include <memory>
 
@@ -20,5 +23,7 @@ public:
 std::unique_ptr<GLContext> createHeadlessContext(bool debug);
 // The context of a GLFW window that the application created with a 4.5 core profile.
 std::unique_ptr<GLContext> createWindowContext(GLFWwindow* window, bool vsync);
+// The application's context, current on this thread, through a NativeSurface's callbacks.
+std::unique_ptr<GLContext> createNativeContext(const NativeSurface& surface);
 
 } // namespace facet::gl

@@ -35,8 +35,9 @@ std::string glString(GLenum name) {
 } // namespace
 
 GLDevice::GLDevice(const DeviceDesc& desc) : validation_(desc.validation.value()) {
-    context_ =
-        desc.window ? createWindowContext(desc.window, desc.vsync) : createHeadlessContext(validation_);
+    context_ = desc.surface  ? createNativeContext(*desc.surface)
+               : desc.window ? createWindowContext(desc.window, desc.vsync)
+                             : createHeadlessContext(validation_);
     if (!GLAD_GL_VERSION_4_5)
         fail(ErrorCode::BackendUnavailable, "OpenGL: the driver offers no 4.5 core context");
     if (validation_) {

@@ -81,14 +81,18 @@ std::string pipelineCacheKey(const VkPhysicalDeviceProperties& p) {
 VKDevice::VKDevice(const DeviceDesc& desc) {
     try {
         createInstance(desc);
-        if (desc.window)
-            check(glfwCreateSurface(instance_, desc.window, &surface_), "glfwCreateWindowSurface");
-        choosePhysicalDevice(desc.window != nullptr);
-        createDevice(desc.window != nullptr);
+        const bool presents = desc.window || desc.surface;
+        PresentTarget target;
+        if (presents) {
+            target = createPresentTarget(instance_, desc);
+            surface_ = target.surface;
+        }
+        choosePhysicalDevice(presents);
+        createDevice(presents);
         queryCapabilities();
         memory_ = std::make_unique<MemoryAllocator>(physical_, device_);
         loadPipelineCache(desc.shaderCompiler.cacheDir);
-        if (desc.window) swapchain_ = std::make_unique<Swapchain>(*this, surface_, desc.window, desc.vsync);
+        if (presents) swapchain_ = std::make_unique<Swapchain>(*this, std::move(target), desc.vsync);
     } catch (...) {
         swapchain_.reset();
         memory_.reset();
@@ -135,12 +139,13 @@ void VKDevice::createInstance(const DeviceDesc& desc) {
     if (vkEnumerateInstanceVersion(&version) != VK_SUCCESS || version < VK_API_VERSION_1_3)
         fail(ErrorCode::BackendUnavailable,
              "Vulkan: the loader offers Vulkan " + versionString(version) + "; Facet needs 1.3");
+    const std::vector<std::string> presentExtensions = presentInstanceExtensions(desc);
     std::vector<const char*> extensions;
-    if (desc.window) {
-        uint32_t count = 0;
-        const char** required = glfwRequiredExtensions(&count);
-        if (!required) fail(ErrorCode::BackendUnavailable, "Vulkan: GLFW finds no way to present to windows");
-        extensions.assign(required, required + count);
+    for (const std::string& name : presentExtensions) {
+        if (!hasInstanceExtension(name.c_str()))
+            fail(ErrorCode::BackendUnavailable, "Vulkan: the loader has no instance extension " + name +
+                                                    ", which presenting to the window needs");
+        extensions.push_back(name.c_str());
     }
     debugUtils_ = hasInstanceExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     if (debugUtils_) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);

@@ -11,16 +11,39 @@
 
 namespace facet::vk {
 
-VkResult glfwCreateSurface(VkInstance instance, GLFWwindow* window, VkSurfaceKHR* surface) {
-    return glfwCreateWindowSurface(instance, window, nullptr, surface);
+std::vector<std::string> presentInstanceExtensions(const DeviceDesc& desc) {
+    if (desc.surface) return desc.surface->vulkanInstanceExtensions;
+    if (!desc.window) return {};
+    uint32_t count = 0;
+    const char** required = glfwGetRequiredInstanceExtensions(&count);
+    if (!required) fail(ErrorCode::BackendUnavailable, "Vulkan: GLFW finds no way to present to windows");
+    return {required, required + count};
 }
 
-const char** glfwRequiredExtensions(uint32_t* count) {
-    return glfwGetRequiredInstanceExtensions(count);
+PresentTarget createPresentTarget(VkInstance instance, const DeviceDesc& desc) {
+    PresentTarget target;
+    if (desc.surface) {
+        target.surface = reinterpret_cast<VkSurfaceKHR>(desc.surface->createVulkanSurface(instance));
+        if (!target.surface)
+            fail(ErrorCode::BackendUnavailable,
+                 "Vulkan: the native surface's createVulkanSurface made no surface");
+        target.framebufferSize = desc.surface->framebufferSize;
+        return target;
+    }
+    check(glfwCreateWindowSurface(instance, desc.window, nullptr, &target.surface),
+          "glfwCreateWindowSurface");
+    target.framebufferSize = [window = desc.window](uint32_t& width, uint32_t& height) {
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(window, &w, &h);
+        width = static_cast<uint32_t>(std::max(w, 0));
+        height = static_cast<uint32_t>(std::max(h, 0));
+    };
+    return target;
 }
 
-Swapchain::Swapchain(VKDevice& device, VkSurfaceKHR surface, GLFWwindow* window, bool vsync)
-    : device_(device), surface_(surface), window_(window), vsync_(vsync) {
+Swapchain::Swapchain(VKDevice& device, PresentTarget target, bool vsync)
+    : device_(device), surface_(target.surface), framebufferSize_(std::move(target.framebufferSize)),
+      vsync_(vsync) {
     VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     check(vkCreateFence(device.handle(), &fence, nullptr, &acquired_), "vkCreateFence");
     create();
@@ -43,15 +66,14 @@ void Swapchain::create() {
     VkSurfaceCapabilitiesKHR caps;
     check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(device_.physical(), surface_, &caps),
           "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
-    int width = 0, height = 0;
-    glfwGetFramebufferSize(window_, &width, &height);
+    uint32_t width = 0, height = 0;
+    framebufferSize_(width, height);
     if (caps.currentExtent.width != 0xFFFFFFFFu) {
         extent_ = caps.currentExtent;
     } else {
-        extent_.width =
-            std::clamp(uint32_t(std::max(width, 1)), caps.minImageExtent.width, caps.maxImageExtent.width);
+        extent_.width = std::clamp(std::max(width, 1u), caps.minImageExtent.width, caps.maxImageExtent.width);
         extent_.height =
-            std::clamp(uint32_t(std::max(height, 1)), caps.minImageExtent.height, caps.maxImageExtent.height);
+            std::clamp(std::max(height, 1u), caps.minImageExtent.height, caps.maxImageExtent.height);
     }
     if (extent_.width == 0 || extent_.height == 0) return; // minimised: keep what there is
 
@@ -126,10 +148,9 @@ void Swapchain::create() {
 }
 
 Texture& Swapchain::acquire() {
-    int width = 0, height = 0;
-    glfwGetFramebufferSize(window_, &width, &height);
-    if (outOfDate_ ||
-        (width > 0 && height > 0 && (uint32_t(width) != extent_.width || uint32_t(height) != extent_.height)))
+    uint32_t width = 0, height = 0;
+    framebufferSize_(width, height);
+    if (outOfDate_ || (width > 0 && height > 0 && (width != extent_.width || height != extent_.height)))
         create();
     for (int attempt = 0; attempt < 2; ++attempt) {
         const VkResult result = vkAcquireNextImageKHR(device_.handle(), swapchain_, UINT64_MAX,

@@ -1,24 +1,34 @@
-// A GLFW window's surface and swapchain: images acquired with a fence, presented after a layout change,
-// recreated when the window's size changes or the swapchain goes out of date.
+// A window's surface and swapchain: images acquired with a fence, presented after a layout change, recreated
+// when the window's size changes or the swapchain goes out of date. The window is a GLFW window's or a
+// NativeSurface the application gave.
 #pragma once
 
+#include "facet/device.hpp"
 #include "facet/resources.hpp"
 
+#include <functional>
+#include <string>
 #include <vector>
 #include <vulkan/vulkan.h>
-
-struct GLFWwindow;
 
 namespace facet::vk {
 
 class VKDevice;
 
-VkResult glfwCreateSurface(VkInstance instance, GLFWwindow* window, VkSurfaceKHR* surface);
-const char** glfwRequiredExtensions(uint32_t* count);
+// What a swapchain presents to: the surface, and the drawable's size in pixels.
+struct PresentTarget {
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+    std::function<void(uint32_t& width, uint32_t& height)> framebufferSize;
+};
+
+// The instance extensions presenting to `desc`'s window or native surface needs (none when headless).
+std::vector<std::string> presentInstanceExtensions(const DeviceDesc& desc);
+// Makes the surface of `desc`'s window or native surface on `instance`.
+PresentTarget createPresentTarget(VkInstance instance, const DeviceDesc& desc);
 
 class Swapchain {
 public:
-    Swapchain(VKDevice& device, VkSurfaceKHR surface, GLFWwindow* window, bool vsync);
+    Swapchain(VKDevice& device, PresentTarget target, bool vsync);
     ~Swapchain();
     Swapchain(const Swapchain&) = delete;
     Swapchain& operator=(const Swapchain&) = delete;
@@ -32,7 +42,7 @@ private:
 
     VKDevice& device_;
     VkSurfaceKHR surface_;
-    GLFWwindow* window_;
+    std::function<void(uint32_t& width, uint32_t& height)> framebufferSize_;
     bool vsync_;
     VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
     VkExtent2D extent_{};

@@ -243,7 +243,35 @@ bool defaultValidation() {
 
 } // namespace
 
+namespace {
+
+// What each backend needs of a NativeSurface, checked before any API object exists.
+void checkSurface(const DeviceDesc& desc) {
+    if (!desc.surface) return;
+    if (desc.window)
+        fail(ErrorCode::InvalidArgument, "DeviceDesc: give a window or a native surface, not both");
+    const NativeSurface& s = *desc.surface;
+    std::string missing;
+    auto need = [&](bool present, const char* what) {
+        if (!present) missing += (missing.empty() ? "" : ", ") + std::string(what);
+    };
+    need(bool(s.framebufferSize), "framebufferSize");
+    if (desc.backend == Backend::Vulkan) {
+        need(bool(s.createVulkanSurface), "createVulkanSurface");
+        need(!s.vulkanInstanceExtensions.empty(), "vulkanInstanceExtensions");
+    } else {
+        need(bool(s.glGetProcAddress), "glGetProcAddress");
+        need(bool(s.glSwapBuffers), "glSwapBuffers");
+    }
+    if (!missing.empty())
+        fail(ErrorCode::InvalidArgument,
+             std::string("DeviceDesc: a native surface for ") + toString(desc.backend) + " needs " + missing);
+}
+
+} // namespace
+
 DeviceDesc detail::resolveDeviceDesc(const DeviceDesc& desc) {
+    checkSurface(desc);
     DeviceDesc resolved = desc;
     resolved.validation = desc.validation.value_or(defaultValidation());
     return resolved;

@@ -31,7 +31,12 @@ foreach(backend opengl vulkan)
   add_test(NAME tools.viewer-panel-${backend}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_panel.py $<TARGET_FILE:facet-viewer> ${backend}
             ${PROJECT_BINARY_DIR}/test-output/viewer-panel-${backend}.png)
+  add_test(NAME tools.viewer-loads-a-dropped-model-${backend}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_panel.py $<TARGET_FILE:facet-viewer> ${backend}
+            ${PROJECT_BINARY_DIR}/test-output/viewer-dropped-${backend}.png
+            --load ${PROJECT_SOURCE_DIR}/fuzz/seeds/gltf_import/textured_triangle.gltf)
   set_tests_properties(tools.window-smoke-${backend} tools.viewer-idle-${backend} tools.viewer-panel-${backend}
+    tools.viewer-loads-a-dropped-model-${backend}
     PROPERTIES LABELS "tools;window" TIMEOUT 120 ENVIRONMENT "${tool_environment}")
 endforeach()
 

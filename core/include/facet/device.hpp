@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,12 +26,32 @@ namespace detail {
 class DeviceBackend;
 }
 
+// A window Facet did not make (SDL's, Qt's, a toolkit's own), to present into: what the application's
+// windowing library knows about it, as callbacks, so that Facet needs no header of that library. Handles
+// travel as their values: a VkInstance as a pointer, a VkSurfaceKHR as a 64-bit integer.
+struct NativeSurface {
+    // The drawable's size in pixels; asked before each frame, so a resize is seen. Both backends.
+    std::function<void(uint32_t& width, uint32_t& height)> framebufferSize;
+    // Vulkan: the instance extensions presenting to it needs (VK_KHR_surface and the platform's), and a
+    // function that makes its VkSurfaceKHR on Facet's VkInstance (SDL_Vulkan_CreateSurface,
+    // glfwCreateWindowSurface, vkCreateXlibSurfaceKHR, ...). Facet destroys the surface with the device.
+    std::vector<std::string> vulkanInstanceExtensions;
+    std::function<uint64_t(void* vkInstance)> createVulkanSurface;
+    // OpenGL: the application's 4.5 core context, current on the thread that creates and uses the device, and
+    // left to Facet (Facet tracks its state); where its functions are, and how to show a frame (swap
+    // buffers). Presenting blits the frame into the default framebuffer, then calls glSwapBuffers.
+    std::function<void*(const char* name)> glGetProcAddress;
+    std::function<void()> glSwapBuffers;
+};
+
 struct DeviceDesc {
     Backend backend = Backend::OpenGL;
     // Render into this window (its swapchain); null renders headless into textures only. For OpenGL the
     // window must have been created with GLFW_CLIENT_API = GLFW_OPENGL_API and a 4.5 core context; for Vulkan
-    // with GLFW_NO_API.
+    // with GLFW_NO_API (facet::Window makes it so).
     GLFWwindow* window = nullptr;
+    // Or present into a window of another library's; not with `window`.
+    std::optional<NativeSurface> surface;
     // Presenting waits for the display's refresh (FIFO): frame times of a windowed program are then those of
     // the display, not of the work. Off: mailbox or immediate presentation where the surface offers it.
     bool vsync = true;
