@@ -257,9 +257,11 @@ int main(int argc, char** argv) {
                        frames >= 0) {
                 ++i;
             } else {
-                std::fprintf(stderr, "usage: facet-tutorial [--backend opengl|vulkan] [--headless] "
-                                     "[--out FILE.png] [--frames N]\n");
-                return 2;
+                const bool help = arg == "--help" || arg == "-h";
+                std::fprintf(help ? stdout : stderr,
+                             "usage: facet-tutorial [--backend opengl|vulkan] [--headless] [--out FILE.png] "
+                             "[--frames N]\n");
+                return help ? 0 : 2;
             }
         }
         if (headless)

@@ -219,3 +219,22 @@ add_test(NAME tools.tutorial-snippets-match-the-sources
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_tutorial_snippets.py
           ${PROJECT_SOURCE_DIR}/docs/tutorial.md ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.tutorial-snippets-match-the-sources PROPERTIES LABELS tools)
+
+# Every program: an unknown option prints the error and the help and exits 2; --help lists the options with
+# their defaults and exits 0.
+foreach(program facet-viewer facet-triangle facet-particles facet-bench facet-shaderc facet-info facet-reference)
+  # facet-shaderc would first say that it was given no shader.
+  set(input "")
+  if(program STREQUAL "facet-shaderc")
+    set(input ";shader.glsl")
+  endif()
+  add_test(NAME tools.${program}-refuses-an-unknown-option
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:${program}>;--no-such-option${input}"
+            "-DEXPECT=${program}: The following argument was not expected: --no-such-option"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake)
+  add_test(NAME tools.${program}-help COMMAND $<TARGET_FILE:${program}> --help)
+  set_tests_properties(tools.${program}-refuses-an-unknown-option tools.${program}-help PROPERTIES LABELS tools
+    ENVIRONMENT "XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/test-runtime")
+  set_tests_properties(tools.${program}-help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: ${program} .*-h,--help")
+endforeach()
+set_tests_properties(tools.facet-viewer-help PROPERTIES PASS_REGULAR_EXPRESSION "--msaa N=4 .*--exposure X=1")
