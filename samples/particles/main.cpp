@@ -20,7 +20,7 @@
 namespace {
 
 struct Options {
-    facet::Backend backend = facet::Backend::OpenGL;
+    facet::Backend backend = facet::compiledBackends().front(); // OpenGL where it is built in
     uint32_t count = 100000;
     bool headless = false;
     std::string out = "facet-particles.png";

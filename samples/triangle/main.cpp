@@ -12,7 +12,7 @@
 namespace {
 
 struct Options {
-    facet::Backend backend = facet::Backend::OpenGL;
+    facet::Backend backend = facet::compiledBackends().front(); // OpenGL where it is built in
     bool headless = false;
     std::string out = "facet-triangle.png";
     int frames = 0;       // windowed: stop after this many frames (0: no limit)

@@ -238,7 +238,7 @@ void runWindow(facet::Backend backend, int frames) {
 } // namespace
 
 int main(int argc, char** argv) {
-    facet::Backend backend = facet::Backend::Vulkan;
+    facet::Backend backend = facet::compiledBackends().back(); // Vulkan where it is built in
     bool headless = !facet::Window::displayAvailable();
     std::string out = "facet-tutorial.png";
     int frames = 0;

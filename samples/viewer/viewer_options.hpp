@@ -11,7 +11,7 @@ namespace viewer {
 
 struct Options {
     std::string file;
-    facet::Backend backend = facet::Backend::OpenGL;
+    facet::Backend backend = facet::compiledBackends().front(); // OpenGL where it is built in
     facet::renderer::RenderSettings settings;
     facet::renderer::IblSettings ibl;
     uint32_t width = 1280, height = 720;
