@@ -39,7 +39,9 @@ add_custom_target(facet_shaders ALL
           ${PROJECT_BINARY_DIR}/${FACET_SHADER_INSTALL_DIR}
   COMMENT "Copying Facet's shaders to ${FACET_SHADER_INSTALL_DIR}")
 add_dependencies(facet_core facet_shaders)
-target_compile_definitions(facet_core PRIVATE FACET_SPIRV_CROSS_VERSION="${SPIRV_CROSS_C_VERSION}")
+target_compile_definitions(facet_core PRIVATE FACET_SPIRV_CROSS_VERSION="${SPIRV_CROSS_C_VERSION}"
+  # The shaders' folder under an installed prefix, which an installed program finds beside its bin/.
+  FACET_SHADER_INSTALL_DIR="${FACET_SHADER_INSTALL_DIR}")
 target_link_libraries(facet_core
   PRIVATE PkgConfig::STB
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits

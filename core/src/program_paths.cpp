@@ -33,7 +33,7 @@ std::filesystem::path findShaderDir(const std::filesystem::path& configuredDir) 
         return overridden;
     }
     const std::vector<std::filesystem::path> candidates{
-        executableDir().parent_path() / "share" / "facet" / "shaders", configuredDir};
+        executableDir().parent_path() / FACET_SHADER_INSTALL_DIR, configuredDir};
     std::string tried;
     for (const std::filesystem::path& dir : candidates) {
         if (holdsFacetShaders(dir)) return dir;

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 namespace facet::samples {
@@ -37,7 +38,12 @@ CLI::Option* CommandLine::count(const std::string& name, uint32_t& target, const
 CLI::Option* CommandLine::count(const std::string& name, int& target, const std::string& help) {
     return value<int>(
         name, target, "N", help,
-        [name](const std::string& text) { return static_cast<int>(parseCount(name, text)); },
+        [name](const std::string& text) {
+            const uint32_t count = parseCount(name, text);
+            if (count > uint32_t(std::numeric_limits<int>::max()))
+                fail(ErrorCode::InvalidArgument, name + " " + text + " is too large");
+            return static_cast<int>(count);
+        },
         std::to_string(target));
 }
 

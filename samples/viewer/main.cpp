@@ -174,6 +174,19 @@ struct Session {
     bool paused = false;
     double animationSeconds = 0;
 
+    // Back to the orbit camera, framing the model as it now stands (F, and the panel's button).
+    void frameModel() {
+        orbit = {};
+        options.camera = -1;
+        framed = playback->bounds(scene, animationSeconds);
+    }
+
+    // The flat ambient term stands in for an environment: unless --ambient set it, it follows the choice.
+    void ambientFollowsEnvironment() {
+        if (!options.ambientGiven)
+            options.settings.ambient = glm::vec3(options.environment == "none" ? 0.08f : 0.0f);
+    }
+
     explicit Session(Options o) : options(std::move(o)) {
         scene = loadScene(options.file, options.variant);
         playback = std::make_unique<Playback>(scene, options.animation, options.file);
@@ -181,11 +194,11 @@ struct Session {
     }
 
     // Replaces the scene with `file`'s, framed anew; on an error the scene stays as it was and the error
-    // propagates.
+    // propagates. A Playback animates the scene it was made with, so the loaded scene's, which checks its
+    // animation and gives its bounds, is made again once the scene has moved into place.
     void load(const std::string& file) {
         facet::renderer::Scene loaded = loadScene(file, "");
-        auto loadedPlayback = std::make_unique<Playback>(loaded, "0", file);
-        const facet::renderer::Bounds loadedBounds = loadedPlayback->bounds(loaded, 0.0);
+        const facet::renderer::Bounds loadedBounds = Playback(loaded, "0", file).bounds(loaded, 0.0);
         scene = std::move(loaded);
         playback = std::make_unique<Playback>(scene, "0", file);
         framed = loadedBounds;
@@ -199,29 +212,43 @@ struct Session {
 };
 
 #if FACET_VIEWER_HAS_UI
-// The ImGui context of one run, with GLFW's input when there is a window, and the renderer that draws it.
-class Ui {
+// The ImGui context of one run, alive from its construction to its destruction.
+class ImGuiContext {
 public:
-    Ui(facet::Device& device, GLFWwindow* window) {
+    ImGuiContext() {
         ImGui::CreateContext();
         ImGui::GetIO().IniFilename = nullptr; // nothing written beside the user's files
         ImGui::StyleColorsDark();
-        // GLFW's callbacks installed before this one are chained: the viewer's own keep working.
-        if (window) ImGui_ImplGlfw_InitForOther(window, true);
-        window_ = window;
-        renderer_ = std::make_unique<facet::ui::ImGuiRenderer>(device);
     }
-    ~Ui() {
-        renderer_.reset();
-        if (window_) ImGui_ImplGlfw_Shutdown();
-        ImGui::DestroyContext();
+    ~ImGuiContext() { ImGui::DestroyContext(); }
+    ImGuiContext(const ImGuiContext&) = delete;
+    ImGuiContext& operator=(const ImGuiContext&) = delete;
+};
+
+// ImGui's GLFW backend on a window, for its input. GLFW's callbacks installed before it are chained: the
+// viewer's own keep working.
+class ImGuiGlfwInput {
+public:
+    explicit ImGuiGlfwInput(GLFWwindow* window) {
+        if (!ImGui_ImplGlfw_InitForOther(window, true))
+            facet::fail(facet::ErrorCode::BackendUnavailable,
+                        "ImGui's GLFW backend cannot start on the window");
     }
-    Ui(const Ui&) = delete;
-    Ui& operator=(const Ui&) = delete;
+    ~ImGuiGlfwInput() { ImGui_ImplGlfw_Shutdown(); }
+    ImGuiGlfwInput(const ImGuiGlfwInput&) = delete;
+    ImGuiGlfwInput& operator=(const ImGuiGlfwInput&) = delete;
+};
+
+// The ImGui context of one run, with GLFW's input when there is a window, and the renderer that draws it.
+class Ui {
+public:
+    Ui(facet::Device& device, GLFWwindow* window) : renderer_(device) {
+        if (window) input_.emplace(window);
+    }
 
     // Starts a frame: from the window's size and input, or at `width` x `height` without one.
     void newFrame(uint32_t width, uint32_t height) {
-        if (window_) {
+        if (input_) {
             ImGui_ImplGlfw_NewFrame();
         } else {
             ImGuiIO& io = ImGui::GetIO();
@@ -230,21 +257,19 @@ public:
         }
         ImGui::NewFrame();
     }
-    // Ends the frame and draws it over `target`.
-    void render(facet::CommandList& commands, facet::Texture& target) {
-        ImGui::Render();
-        draw(commands, target);
-    }
-    // Draws the last frame render() ended again, over another target.
+    // Ends the frame: what it shows is fixed, ready to draw.
+    void endFrame() { ImGui::Render(); }
+    // Draws the last frame endFrame() ended over `target` (again over another, for a screenshot).
     void draw(facet::CommandList& commands, facet::Texture& target) {
-        renderer_->render(commands, target, *ImGui::GetDrawData());
+        renderer_.render(commands, target, *ImGui::GetDrawData());
     }
     bool wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
     bool wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
 
 private:
-    GLFWwindow* window_ = nullptr;
-    std::unique_ptr<facet::ui::ImGuiRenderer> renderer_;
+    ImGuiContext context_; // first made, last gone
+    facet::ui::ImGuiRenderer renderer_;
+    std::optional<ImGuiGlfwInput> input_;
 };
 
 std::vector<std::string> environmentChoices(const Options& o) {
@@ -275,11 +300,7 @@ viewer::PanelState panelState(facet::Device& device, Session& session) {
 void apply(const viewer::PanelActions& actions, Session& session, viewer::PanelState& state,
            facet::renderer::SceneRenderer& renderer) {
     try {
-        if (actions.frameModel) {
-            session.orbit = {};
-            session.options.camera = -1;
-            session.framed = session.playback->bounds(session.scene, session.animationSeconds);
-        }
+        if (actions.frameModel) session.frameModel();
         if (actions.animationChanged) {
             session.playback =
                 std::make_unique<Playback>(session.scene, session.options.animation, session.options.file);
@@ -287,8 +308,10 @@ void apply(const viewer::PanelActions& actions, Session& session, viewer::PanelS
         }
         if (actions.variantChanged)
             facet::renderer::selectMaterialVariant(session.scene, session.options.variant);
-        if (actions.environmentChanged)
+        if (actions.environmentChanged) {
             applyEnvironment(renderer, session.options.environment, session.options.ibl);
+            session.ambientFollowsEnvironment();
+        }
     } catch (const facet::Error& e) {
         state.message = e.what();
         state.messageIsError = true;
@@ -345,8 +368,8 @@ int runHeadless(Options o) {
                 driver, pipelines, frameMs - compile - driver - pipelines);
         }
     }
-    if (options.ui) {
 #if FACET_VIEWER_HAS_UI
+    if (options.ui) {
         // The panel over the picture (--ui): a few frames settle ImGui's layout first.
         Ui ui(device, nullptr);
         viewer::PanelState state = panelState(device, session);
@@ -359,13 +382,11 @@ int runHeadless(Options o) {
             if (frame < 2) ImGui::EndFrame();
         }
         commands.reset();
-        ui.render(commands, target);
+        ui.endFrame();
+        ui.draw(commands, target);
         device.submit(commands);
-#else
-        facet::fail(facet::ErrorCode::Unsupported,
-                    "--ui: this facet-viewer was built without Dear ImGui (Debian: libimgui-dev)");
-#endif
     }
+#endif
     facet::writePng(options.out, target.read());
     std::printf("facet-viewer: %s, %s, %ux%u, MSAA %ux: load %.1f ms, frame %.2f ms, %u lights\n",
                 sceneName(options.file).c_str(), facet::toString(options.backend), options.width,
@@ -451,7 +472,8 @@ int runWindowed(Options o) {
     std::vector<bool> timerUsed(frameLists.count(), false);
     int frames = 0, screenshots = 0;
     auto reportAt = Clock::now(), lastDraw = Clock::now();
-    double lastCpuMs = 0, lastGpuMs = 0;
+    double lastCpuMs = 0, lastGpuMs = 0, lastTick = 0;
+    facet::renderer::FrameStats lastStats;
     // On demand: with nothing changed the loop sleeps in the event queue and draws nothing (a playing
     // animation changes every frame). --frames N draws N frames back to back instead, and --seconds S quits
     // after S seconds.
@@ -520,34 +542,30 @@ int runWindowed(Options o) {
             state.sceneName = sceneName(options.file);
 #endif
         }
-        if (std::exchange(input.frameModel, false)) {
-            session.orbit = {};
-            options.camera = -1;
-        }
+        if (std::exchange(input.frameModel, false)) session.frameModel();
 
         const auto t = Clock::now();
-        if (animating) session.animationSeconds = msSince(launched) / 1000.0;
-        session.playback->apply(session.scene, session.animationSeconds);
+        // The animation's clock runs only while it plays: pausing holds it, and resuming goes on from there.
+        const double now = msSince(launched) / 1000.0;
+        if (animating) session.animationSeconds += now - lastTick;
+        lastTick = now;
         facet::Texture& target = device.acquireSwapchainTexture();
         facet::CommandList& commands = frameLists.next();
         // This list's last frame has finished: its timer can be read.
         if (timed && timerUsed[frameLists.index()])
             lastGpuMs = timers[frameLists.index()].elapsedMilliseconds();
-        const facet::renderer::View view =
-            viewFor(session.scene, session.framed, options.camera,
-                    float(target.width()) / float(target.height()), session.orbit);
-        if (timed) commands.beginTimer(timers[frameLists.index()]);
-        const facet::renderer::FrameStats stats = renderer.render(commands, target, view, options.settings);
         bool screenshot = std::exchange(input.screenshot, false);
 #if FACET_VIEWER_HAS_UI
+        // The panel first: what it changes (settings, environment, animation, materials) is in place before
+        // the frame records, so the frame shows it and no resource changes between recording and submitting.
         if (ui) {
             ui->newFrame(target.width(), target.height());
-            state.stats = stats;
+            state.stats = lastStats;
             state.history.add(float(lastCpuMs), float(lastGpuMs));
             const viewer::PanelActions actions = panel.draw(state);
             apply(actions, session, state, renderer);
+            ui->endFrame();
             screenshot |= actions.screenshot;
-            ui->render(commands, target);
             input.uiWantsInput = ui->wantsMouse() || ui->wantsKeyboard();
             uiSettleFrames = (actions.frameModel || actions.animationChanged || actions.variantChanged ||
                               actions.environmentChanged)
@@ -555,32 +573,50 @@ int runWindowed(Options o) {
                                  : std::max(uiSettleFrames - 1, 0);
         }
 #endif
+        session.playback->apply(session.scene, session.animationSeconds);
+        const facet::renderer::View view =
+            viewFor(session.scene, session.framed, options.camera,
+                    float(target.width()) / float(target.height()), session.orbit);
+        if (timed) commands.beginTimer(timers[frameLists.index()]);
+        const facet::renderer::FrameStats stats = renderer.render(commands, target, view, options.settings);
+        lastStats = stats;
+#if FACET_VIEWER_HAS_UI
+        if (ui) ui->draw(commands, target);
+#endif
         if (timed) {
             commands.endTimer(timers[frameLists.index()]);
             timerUsed[frameLists.index()] = true;
         }
         device.submit(commands);
         if (screenshot) {
-            // The presented picture, drawn again into a texture that can be read back (with the panel).
-            facet::Texture shot = device.createTexture(
-                {.format = facet::Format::RGBA8_SRGB,
-                 .width = target.width(),
-                 .height = target.height(),
-                 .usage = facet::TextureUsage::RenderTarget | facet::TextureUsage::TransferSrc,
-                 .name = "screenshot"});
-            facet::CommandList shotCommands = device.createCommandList("screenshot");
-            renderer.render(shotCommands, shot, view, options.settings);
+            // The presented picture, drawn again into a texture that can be read back (with the panel). A
+            // failure (a folder that cannot be written) is reported, and the viewer goes on.
+            std::string result;
+            bool failed = false;
+            try {
+                facet::Texture shot = device.createTexture(
+                    {.format = facet::Format::RGBA8_SRGB,
+                     .width = target.width(),
+                     .height = target.height(),
+                     .usage = facet::TextureUsage::RenderTarget | facet::TextureUsage::TransferSrc,
+                     .name = "screenshot"});
+                facet::CommandList shotCommands = device.createCommandList("screenshot");
+                renderer.render(shotCommands, shot, view, options.settings);
 #if FACET_VIEWER_HAS_UI
-            if (ui) ui->draw(shotCommands, shot);
+                if (ui) ui->draw(shotCommands, shot);
 #endif
-            device.submit(shotCommands);
-            const std::string path = "facet-viewer-" + std::to_string(++screenshots) + ".png";
-            facet::writePng(path, shot.read());
-            const std::string written = "saved " + std::filesystem::absolute(path).string();
-            std::printf("facet-viewer: %s\n", written.c_str());
+                device.submit(shotCommands);
+                const std::string path = "facet-viewer-" + std::to_string(++screenshots) + ".png";
+                facet::writePng(path, shot.read());
+                result = "saved " + std::filesystem::absolute(path).string();
+            } catch (const facet::Error& e) {
+                result = std::string("screenshot: ") + e.what();
+                failed = true;
+            }
+            std::fprintf(failed ? stderr : stdout, "facet-viewer: %s\n", result.c_str());
 #if FACET_VIEWER_HAS_UI
-            state.message = written;
-            state.messageIsError = false;
+            state.message = result;
+            state.messageIsError = failed;
 #endif
         }
         device.present();

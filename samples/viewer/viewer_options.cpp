@@ -105,8 +105,9 @@ Options parseOptions(int argc, char** argv) {
         "0");
     line.text("--variant", o.variant, "NAME", "a KHR_materials_variants variant")
         ->default_str("the file's own");
-    line.text("--then-load", o.thenLoad, "FILE",
-              "windowed: after the first frame, load FILE as if it were dropped onto the window (for scripts)");
+    line.text(
+        "--then-load", o.thenLoad, "FILE",
+        "windowed: after the first frame, load FILE as if it were dropped onto the window (for scripts)");
     line.parse(argc, argv);
 
     if (out->count() > 0) o.headless = true;
@@ -114,7 +115,14 @@ Options parseOptions(int argc, char** argv) {
     // In a PNG the panel appears only when asked for.
     if (o.headless && ui->count() == 0) o.ui = false;
     // The flat ambient term stands in for an environment: with one, it is off unless asked for.
+    o.ambientGiven = ambient.has_value();
     o.settings.ambient = glm::vec3(ambient.value_or(o.environment == "none" ? 0.08f : 0.0f));
+#if !FACET_VIEWER_HAS_UI
+    if (ui->count() > 0 && o.ui)
+        facet::fail(facet::ErrorCode::Unsupported,
+                    "--ui: this facet-viewer was built without Dear ImGui (Debian: libimgui-dev)");
+    o.ui = false;
+#endif
     return o;
 }
 

@@ -27,6 +27,7 @@ struct Options {
     std::optional<double> time;          // headless: the animation's time in seconds (0 when not given)
     std::string variant;                 // a KHR_materials_variants name; empty: the file's own materials
     std::string thenLoad;                // windowed: loaded after the first frame as a dropped file is
+    bool ambientGiven = false;           // --ambient set settings.ambient; else it follows the environment
 };
 
 // --help prints every option and exits 0; a bad command line prints why and the help and exits 2.

@@ -73,8 +73,8 @@ PanelActions ViewerPanel::draw(PanelState& state) {
     ImGui::Text("%s on %s", state.backend.c_str(), state.device.c_str());
     ImGui::TextWrapped("%s", state.sceneName.c_str());
     if (!state.message.empty()) {
-        ImGui::PushStyleColor(ImGuiCol_Text,
-                              state.messageIsError ? ImVec4(1.0f, 0.45f, 0.4f, 1) : ImVec4(0.6f, 0.9f, 0.6f, 1));
+        ImGui::PushStyleColor(ImGuiCol_Text, state.messageIsError ? ImVec4(1.0f, 0.45f, 0.4f, 1)
+                                                                  : ImVec4(0.6f, 0.9f, 0.6f, 1));
         ImGui::TextWrapped("%s", state.message.c_str());
         ImGui::PopStyleColor();
     }

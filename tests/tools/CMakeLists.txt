@@ -238,3 +238,9 @@ foreach(program facet-viewer facet-triangle facet-particles facet-bench facet-sh
   set_tests_properties(tools.${program}-help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: ${program} .*-h,--help")
 endforeach()
 set_tests_properties(tools.facet-viewer-help PROPERTIES PASS_REGULAR_EXPRESSION "--msaa N=4 .*--exposure X=1")
+add_test(NAME tools.facet-tutorial-help COMMAND $<TARGET_FILE:facet-tutorial> --help)
+set_tests_properties(tools.facet-tutorial-help PROPERTIES LABELS tools PASS_REGULAR_EXPRESSION "usage: facet-tutorial")
+add_test(NAME tools.facet-tutorial-refuses-an-unknown-option
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facet-tutorial>;--no-such-option" "-DEXPECT=usage: facet-tutorial"
+          -DSTATUS=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+set_tests_properties(tools.facet-tutorial-refuses-an-unknown-option PROPERTIES LABELS tools)

@@ -39,6 +39,9 @@ std::vector<uint8_t> userTexels() {
 // scissor alone.
 const ImVec2 kClipMin{200, 150}, kClipMax{240, 170};
 
+// Where the last frame put the user image: its white quadrant is left out of the count of text pixels.
+ImVec2 userImageMin, userImageMax;
+
 // Builds the same frame every time: a window with text, a button, a slider, a checkbox, a user image and a
 // scrolled child, plus a clipped rectangle on the foreground list.
 void buildFrame(void* userTexture) {
@@ -56,6 +59,8 @@ void buildFrame(void* userTexture) {
     static bool shadows = true;
     ImGui::Checkbox("shadows", &shadows);
     ImGui::Image(userTexture, ImVec2(32, 32));
+    userImageMin = ImGui::GetItemRectMin();
+    userImageMax = ImGui::GetItemRectMax();
     ImGui::BeginChild("list", ImVec2(0, 40), true);
     for (int i = 0; i < 12; ++i) ImGui::Text("material %d", i);
     ImGui::EndChild();
@@ -244,7 +249,7 @@ const uint8_t* pixel(const TextureData& image, uint32_t x, uint32_t y) {
 struct Agreement {
     size_t differing = 0; // pixels with a channel more than 8/255 away
     double psnr = 0;
-    size_t whitePixels = 0;
+    size_t whitePixels = 0; // outside the user image: the text's
 };
 
 Agreement agreement(const TextureData& image, const std::vector<float>& reference) {
@@ -261,7 +266,9 @@ Agreement agreement(const TextureData& image, const std::vector<float>& referenc
                 squared += double(p[c] - expected) * double(p[c] - expected);
             }
             a.differing += worst > 8;
-            a.whitePixels += p[0] > 200 && p[1] > 200 && p[2] > 200;
+            const bool inImage = float(x) >= userImageMin.x && float(x) < userImageMax.x &&
+                                 float(y) >= userImageMin.y && float(y) < userImageMax.y;
+            a.whitePixels += !inImage && p[0] > 200 && p[1] > 200 && p[2] > 200;
         }
     a.psnr = 10 * std::log10(255.0 * 255.0 / (squared / (3.0 * kWidth * kHeight)));
     return a;

@@ -90,6 +90,13 @@ void ImGuiRenderer::render(CommandList& commands, Texture& target, const ImDrawD
     const float fbWidth = data.DisplaySize.x * data.FramebufferScale.x;
     const float fbHeight = data.DisplaySize.y * data.FramebufferScale.y;
     if (fbWidth <= 0 || fbHeight <= 0) return;
+    if (std::lround(fbWidth) != long(target.width()) || std::lround(fbHeight) != long(target.height()))
+        fail(ErrorCode::InvalidArgument,
+             "ImGuiRenderer: target '" + target.desc().name + "' is " + std::to_string(target.width()) + "x" +
+                 std::to_string(target.height()) + ", ImGui's display " +
+                 std::to_string(std::lround(fbWidth)) + "x" + std::to_string(std::lround(fbHeight)));
+    // Made (and its shader compiled) before the pass begins, so that a failure leaves no pass open.
+    const GraphicsPipeline& pipeline = pipelineFor(target.format());
 
     // Every list's vertices and indices, one after another, in one buffer each.
     const auto vertexCount = static_cast<uint64_t>(data.TotalVtxCount);
@@ -114,7 +121,6 @@ void ImGuiRenderer::render(CommandList& commands, Texture& target, const ImDrawD
     pass.label = "imgui";
     commands.beginRenderPass(pass);
     const uint32_t width = target.width(), height = target.height();
-    const GraphicsPipeline& pipeline = pipelineFor(target.format());
     auto resetState = [&] {
         commands.bindPipeline(pipeline);
         commands.setViewport({0, 0, float(width), float(height)});

@@ -11,8 +11,9 @@ namespace facet {
 std::filesystem::path executableDir();
 
 // Facet's own shaders (the renderer's and the UI's, installed to share/facet/shaders): the first of
-// $FACET_SHADER_DIR; share/facet/shaders beside the executable's folder (an installed program's layout,
-// wherever the prefix moved); `configuredDir`. Error(Io) naming each folder tried when none holds them.
+// $FACET_SHADER_DIR; share/facet/shaders (CMake's data folder) beside the executable's folder (an installed
+// program's layout, wherever the prefix moved); `configuredDir`. Error(Io) naming each folder tried when none
+// holds them.
 std::filesystem::path findShaderDir(const std::filesystem::path& configuredDir);
 
 // Linking Facet (in Facet's build, through add_subdirectory or from an installed package) defines

@@ -13,7 +13,7 @@ struct GLFWwindow;
 namespace facet {
 
 struct WindowDesc {
-    Backend backend = Backend::Vulkan;
+    Backend backend = Backend::OpenGL;   // as DeviceDesc's
     uint32_t width = 1280, height = 720; // in screen coordinates
     std::string title = "Facet";
     bool resizable = true;

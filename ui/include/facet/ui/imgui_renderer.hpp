@@ -29,12 +29,16 @@ public:
     ImGuiRenderer(const ImGuiRenderer&) = delete;
     ImGuiRenderer& operator=(const ImGuiRenderer&) = delete;
 
-    // Records ImGui's frame as a render pass over `target` (loaded, not cleared), whose size is the display's
-    // size times its framebuffer scale; a pipeline is made the first time a target format is seen. The
-    // textures the draw data names must outlive the submission.
+    // Records ImGui's frame as a render pass over `target` (loaded, not cleared), whose size must be the
+    // display's size times its framebuffer scale; a pipeline is made the first time a target format is seen.
+    // The vertices and indices are uploaded into one pair of buffers: record one render() per submitted
+    // command list (a second into the same list would overwrite the first's). The textures the draw data
+    // names must outlive the submission.
     void render(CommandList& commands, Texture& target, const ImDrawData& data);
 
-    // What ImGui::Image takes to show `texture` (sampled with linear filtering, clamped).
+    // What ImGui::Image takes to show `texture` (sampled with linear filtering, clamped): the handle's
+    // address, so the handle must stay where it is (not moved, not in a vector that grows) while ImGui draws
+    // it.
     static void* textureId(const Texture& texture);
 
     // What the last render() drew: for tests and statistics.
