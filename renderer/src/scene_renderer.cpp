@@ -76,6 +76,38 @@ ToneMapper parseToneMapper(const std::string& name) {
     fail(ErrorCode::InvalidArgument, "unknown tone mapper '" + name + "': use none, neutral or aces");
 }
 
+const char* toString(ToneMapper toneMapper) {
+    switch (toneMapper) {
+    case ToneMapper::None:
+        return "none";
+    case ToneMapper::KhronosNeutral:
+        return "neutral";
+    case ToneMapper::Aces:
+        return "aces";
+    }
+    return "unknown";
+}
+
+const char* toString(Background background) {
+    switch (background) {
+    case Background::Environment:
+        return "environment";
+    case Background::Blurred:
+        return "blurred";
+    case Background::Color:
+        return "color";
+    }
+    return "unknown";
+}
+
+const char* toString(IblIntegration integration) {
+    return integration == IblIntegration::SplitSum ? "split-sum" : "brute-force";
+}
+
+const char* toString(DiffuseIrradiance irradiance) {
+    return irradiance == DiffuseIrradiance::LambertCube ? "cube" : "sh9";
+}
+
 namespace {
 
 constexpr float kFramingFov = 0.8f; // vertical, radians

@@ -29,6 +29,17 @@ CLI::Option* CommandLine::flag(const std::string& name, bool& target, const std:
     return app_.add_flag(name, target, help);
 }
 
+CLI::Option* CommandLine::onOff(const std::string& name, bool& target, const std::string& help) {
+    return value<bool>(
+        name, target, "on|off", help,
+        [name](const std::string& text) {
+            if (text != "on" && text != "off")
+                fail(ErrorCode::InvalidArgument, name + " takes on or off, not '" + text + "'");
+            return text == "on";
+        },
+        target ? "on" : "off");
+}
+
 CLI::Option* CommandLine::count(const std::string& name, uint32_t& target, const std::string& help) {
     return value<uint32_t>(
         name, target, "N", help, [name](const std::string& text) { return parseCount(name, text); },

@@ -31,6 +31,8 @@ public:
         return option;
     }
     CLI::Option* flag(const std::string& name, bool& target, const std::string& help);
+    // on|off.
+    CLI::Option* onOff(const std::string& name, bool& target, const std::string& help);
     // A whole number (0 and up).
     CLI::Option* count(const std::string& name, uint32_t& target, const std::string& help);
     CLI::Option* count(const std::string& name, int& target, const std::string& help);

@@ -20,22 +20,10 @@ glm::vec3 parseColor(const std::string& flag, const std::string& value) {
     return c;
 }
 
-bool parseOnOff(const std::string& flag, const std::string& value) {
-    if (value == "on") return true;
-    if (value == "off") return false;
-    facet::fail(facet::ErrorCode::InvalidArgument, flag + " takes on or off, not '" + value + "'");
-}
-
-const char* toneMapperName(facet::renderer::ToneMapper t) {
-    switch (t) {
-    case facet::renderer::ToneMapper::None:
-        return "none";
-    case facet::renderer::ToneMapper::KhronosNeutral:
-        return "neutral";
-    case facet::renderer::ToneMapper::Aces:
-        return "aces";
-    }
-    return "?";
+std::string colorText(const glm::vec3& c) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%g,%g,%g", c.r, c.g, c.b);
+    return text;
 }
 
 } // namespace
@@ -54,7 +42,7 @@ Options parseOptions(int argc, char** argv) {
     line.size(o.width, o.height, "window or image size");
     line.value<r::ToneMapper>(
         "--tonemap", o.settings.toneMapper, "none|neutral|aces", "tone mapper",
-        [](const std::string& v) { return r::parseToneMapper(v); }, toneMapperName(o.settings.toneMapper));
+        [](const std::string& v) { return r::parseToneMapper(v); }, r::toString(o.settings.toneMapper));
     line.real("--exposure", o.settings.exposure, "exposure, a factor on the HDR image");
     line.count("--camera", o.camera, "view through the file's camera INDEX (default: an orbit camera)")
         ->default_str("orbit");
@@ -72,10 +60,11 @@ Options parseOptions(int argc, char** argv) {
     line.real("--env-rotation", o.settings.environmentRotation, "environment rotation about +Y, in degrees");
     line.value<r::Background>(
         "--background", o.settings.background, "environment|blurred|color", "what is behind the scene",
-        [](const std::string& v) { return r::parseBackground(v); }, "environment");
+        [](const std::string& v) { return r::parseBackground(v); }, r::toString(o.settings.background));
     line.value<glm::vec3>(
         "--clear-color", o.settings.clearColor, "R,G,B", "the background colour (linear)",
-        [](const std::string& v) { return parseColor("--clear-color", v); }, "0.02,0.02,0.025");
+        [](const std::string& v) { return parseColor("--clear-color", v); },
+        colorText(o.settings.clearColor));
     std::optional<float> ambient;
     line.value<std::optional<float>>(
         "--ambient", ambient, "K", "flat ambient light (default: 0.08 without an environment, else 0)",
@@ -83,9 +72,7 @@ Options parseOptions(int argc, char** argv) {
             return static_cast<float>(facet::samples::parseReal("--ambient", v));
         },
         "");
-    line.value<bool>(
-        "--shadows", o.settings.shadows, "on|off", "shadows from the punctual lights",
-        [](const std::string& v) { return parseOnOff("--shadows", v); }, "on");
+    line.onOff("--shadows", o.settings.shadows, "shadows from the punctual lights");
     line.count("--shadow-size", o.settings.shadow.mapSize, "texels on a side of each shadow map");
     line.count("--cascades", o.settings.shadow.cascades, "the sun's shadow cascades, 1-4");
     line.count("--shadow-filter", o.settings.shadow.filterRadius, "PCF radius, 0-4");
@@ -93,11 +80,12 @@ Options parseOptions(int argc, char** argv) {
     line.value<r::IblIntegration>(
         "--ibl", o.settings.iblIntegration, "split-sum|brute-force",
         "how the environment's light is integrated",
-        [](const std::string& v) { return r::parseIblIntegration(v); }, "split-sum");
+        [](const std::string& v) { return r::parseIblIntegration(v); },
+        r::toString(o.settings.iblIntegration));
     line.count("--ibl-samples", o.settings.bruteForceSamples, "brute-force: direction triples per pixel");
     line.value<r::DiffuseIrradiance>(
         "--irradiance", o.ibl.diffuse, "sh9|cube", "how the diffuse light is made",
-        [](const std::string& v) { return r::parseDiffuseIrradiance(v); }, "sh9");
+        [](const std::string& v) { return r::parseDiffuseIrradiance(v); }, r::toString(o.ibl.diffuse));
     line.text("--animation", o.animation, "N|none|all", "the animation that plays");
     line.value<std::optional<double>>(
         "--time", o.time, "SECONDS", "headless: pose the animation at this time",

@@ -2,6 +2,7 @@
 #include "facet/error.hpp"
 #include "facet/renderer/default_scene.hpp"
 #include "facet/renderer/material_variant.hpp"
+#include "facet/renderer/scene_renderer.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -21,7 +22,8 @@ bool has(const MaterialVariant& v, const std::string& name) {
 TEST_CASE("a material's variant carries only the features it uses", "[materials]") {
     Material plain;
     const MaterialVariant none = selectVariant(plain, {true, false, false});
-    // A lit type's only define without features is its light count, here none: the light loop is compiled out.
+    // A lit type's only define without features is its light count, here none: the light loop is compiled
+    // out.
     REQUIRE(none.defines.size() == 1);
     CHECK(none.defines[0].name == "LIGHT_COUNT");
     CHECK(none.defines[0].value == "0");
@@ -119,4 +121,15 @@ TEST_CASE("world transforms are recomputed only after a change", "[scene]") {
     s.touch();
     s.world(0);
     CHECK(s.transformUpdates() == after + 1);
+}
+
+TEST_CASE("the render settings' names are the ones their parsers take", "[renderer]") {
+    for (ToneMapper t : {ToneMapper::None, ToneMapper::KhronosNeutral, ToneMapper::Aces})
+        CHECK(parseToneMapper(toString(t)) == t);
+    for (Background b : {Background::Environment, Background::Blurred, Background::Color})
+        CHECK(parseBackground(toString(b)) == b);
+    for (IblIntegration i : {IblIntegration::SplitSum, IblIntegration::BruteForce})
+        CHECK(parseIblIntegration(toString(i)) == i);
+    for (DiffuseIrradiance d : {DiffuseIrradiance::LambertCube, DiffuseIrradiance::SphericalHarmonics})
+        CHECK(parseDiffuseIrradiance(toString(d)) == d);
 }

@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
         line.count("--spp", settings.samplesPerPixel, "samples per pixel");
         line.value<facet::renderer::ToneMapper>(
             "--tonemap", mapper, "none|neutral|aces", "tone mapper of the PNG",
-            [](const std::string& v) { return facet::renderer::parseToneMapper(v); }, "neutral");
+            [](const std::string& v) { return facet::renderer::parseToneMapper(v); },
+            facet::renderer::toString(mapper));
         line.real("--exposure", exposure, "exposure of the PNG");
         line.count("--camera", camera, "view through the file's camera INDEX (default: the viewer's framing)")
             ->default_str("orbit");
@@ -49,15 +50,7 @@ int main(int argc, char** argv) {
                 return facet::samples::parseReal("--ambient", v);
             },
             "");
-        line.value<bool>(
-            "--shadows", settings.shadows, "on|off", "shadow rays toward the punctual lights",
-            [](const std::string& v) {
-                if (v != "on" && v != "off")
-                    facet::fail(facet::ErrorCode::InvalidArgument,
-                                "--shadows takes on or off, not '" + v + "'");
-                return v == "on";
-            },
-            settings.shadows ? "on" : "off");
+        line.onOff("--shadows", settings.shadows, "shadow rays toward the punctual lights");
         line.text("--out", out, "DIR", "the folder reference.pfm and reference.png go to");
         line.parse(argc, argv);
         const facet::renderer::Scene scene =

@@ -22,22 +22,26 @@ namespace facet::renderer {
 
 enum class ToneMapper : uint8_t { None, KhronosNeutral, Aces };
 ToneMapper parseToneMapper(const std::string& name); // "none", "neutral", "aces"
+const char* toString(ToneMapper toneMapper);         // the name parseToneMapper takes
 
 // What lies behind the scene: the environment itself, a blurred level of it, or the clear colour.
 enum class Background : uint8_t { Environment, Blurred, Color };
 Background parseBackground(const std::string& name); // "environment", "blurred", "color"
+const char* toString(Background background);         // the name parseBackground takes
 
 // How the environment's light is integrated per pixel: from the prefiltered cubes and the BRDF table (the
 // split-sum approximation, the default), or by sampling the environment per pixel (many times slower; for
 // measuring what the split sum costs in accuracy).
 enum class IblIntegration : uint8_t { SplitSum, BruteForce };
 IblIntegration parseIblIntegration(const std::string& name); // "split-sum", "brute-force"
+const char* toString(IblIntegration integration);            // the name parseIblIntegration takes
 
 // How the diffuse cube is made: from the environment's projection onto nine spherical harmonics (the default:
 // as close to the CPU reference as the Lambert cube, within 0.2 dB on every shared environment, and cheaper
 // to make), or by cosine-weighted sampling of the environment (a prefiltered Lambert cube).
 enum class DiffuseIrradiance : uint8_t { LambertCube, SphericalHarmonics };
 DiffuseIrradiance parseDiffuseIrradiance(const std::string& name); // "cube", "sh9"
+const char* toString(DiffuseIrradiance irradiance);                // the name parseDiffuseIrradiance takes
 
 // How an environment is turned into light (docs/pbr.md; facet-bench measures what each costs and gains).
 struct IblSettings {
