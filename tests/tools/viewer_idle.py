@@ -6,11 +6,10 @@ usage: viewer_idle.py FACET_VIEWER BACKEND
 """
 import os
 import re
-import subprocess
 import sys
 import time
 
-from xvfb import virtual_display
+from xvfb import start_until_idle, virtual_display
 
 IDLE_SECONDS = 5.0
 
@@ -27,15 +26,8 @@ def main():
     with virtual_display() as display:
         env = dict(os.environ, DISPLAY=display)
         # Startup (device, shaders, the first frame) is not idle time: measure from the idle report on.
-        app = subprocess.Popen([viewer, "--backend", backend, "--size", "320x180", "--seconds", "60"], env=env,
-                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        output = []
-        for line in app.stdout:
-            output.append(line)
-            if "idle after" in line:
-                break
-        else:
-            sys.exit("viewer_idle: the viewer never went idle:\n" + "".join(output))
+        app, output = start_until_idle([viewer, "--backend", backend, "--size", "320x180", "--seconds", "60"], env,
+                                       "viewer_idle")
         before = cpu_seconds(app.pid)
         time.sleep(IDLE_SECONDS)
         cpu = cpu_seconds(app.pid) - before

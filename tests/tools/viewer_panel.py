@@ -7,13 +7,12 @@ which takes the drop's path) leaves the scene as it was and shows the loader's m
 usage: viewer_panel.py FACET_VIEWER BACKEND OUT.png [--load MODEL]
 """
 import os
-import subprocess
 import sys
 import tempfile
 
 from png_writer import write_png
 from window_smoke import screenshot
-from xvfb import virtual_display
+from xvfb import start_until_idle, virtual_display
 
 WIDTH, HEIGHT = 960, 540
 TITLE_ACTIVE = (41, 74, 122)  # ImGui's dark style: TitleBgActive (0.16, 0.29, 0.48), written unencoded
@@ -34,16 +33,8 @@ def main():
             f.write(b"glTF\x02\x00\x00\x00" + b"\xff" * 40)
         dropped = model or corrupt
         env = dict(os.environ, DISPLAY=display)
-        app = subprocess.Popen([viewer, "--backend", backend, "--size", f"{WIDTH}x{HEIGHT}", "--seconds", "60",
-                                "--then-load", dropped], env=env, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, text=True)
-        output = []
-        for line in app.stdout:
-            output.append(line)
-            if "idle after" in line:
-                break
-        else:
-            sys.exit("viewer_panel: the viewer never went idle:\n" + "".join(output))
+        app, output = start_until_idle([viewer, "--backend", backend, "--size", f"{WIDTH}x{HEIGHT}", "--seconds",
+                                        "60", "--then-load", dropped], env, "viewer_panel")
         width, height, pixel = screenshot(display)
         app.terminate()
         rest, _ = app.communicate(timeout=30)

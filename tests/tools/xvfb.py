@@ -1,4 +1,4 @@
-"""A virtual X display for the windowed tests."""
+"""A virtual X display for the windowed tests, and the viewer started on it."""
 import contextlib
 import subprocess
 import sys
@@ -18,3 +18,15 @@ def virtual_display():
     finally:
         server.terminate()
         server.wait()
+
+
+def start_until_idle(command, env, who):
+    """Starts `command` (facet-viewer) and reads its output until it reports that it went idle. Returns the process,
+    still running, and the lines read; exits naming `who` when the viewer ends without going idle."""
+    app = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    output = []
+    for line in app.stdout:
+        output.append(line)
+        if "idle after" in line:
+            return app, output
+    sys.exit(f"{who}: the viewer never went idle:\n" + "".join(output))
