@@ -58,7 +58,7 @@ GLDevice::GLDevice(const DeviceDesc& desc) : validation_(desc.validation.value()
     queryCapabilities();
     programCache_ = GLProgramCache(desc.shaderCompiler.cacheDir);
 
-    ring_.alignment = capabilities_.limits.uniformBufferOffsetAlignment;
+    ring_.alignment = capabilities_.limits.storageBufferOffsetAlignment;
     glCreateBuffers(1, &ring_.buffer);
     const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
     glNamedBufferStorage(ring_.buffer, PushRing::kChunkSize * PushRing::kChunks, nullptr, flags);
@@ -364,8 +364,8 @@ void GLDevice::bindPushConstants(GLuint binding, const void* data, uint32_t size
     }
     std::memcpy(ring_.mapped + offset, data, size);
     countUpload(size);
-    bindings_.uniformBuffer(binding, ring_.buffer, offset, GLsizeiptr(size)); // a new range: always issued
-    glBindBufferRange(GL_UNIFORM_BUFFER, binding, ring_.buffer, offset, size);
+    bindings_.storageBuffer(binding, ring_.buffer, offset, GLsizeiptr(size)); // a new range: always issued
+    glBindBufferRange(GL_SHADER_STORAGE_BUFFER, binding, ring_.buffer, offset, size);
     ring_.offset = offset + size;
 }
 

@@ -199,8 +199,9 @@ GLShader::GLShader(GLDevice& device, const CompiledShader& compiled) : ShaderObj
     }
     baseInstanceLocation_ = glGetUniformLocation(program_, "SPIRV_Cross_BaseInstance");
     if (const auto& push = reflection().pushConstants; push && push->glUniforms())
-        for (const BlockMember& m : push->members) {
-            const std::string name = std::string(kGlPushConstantName) + "." + m.name;
+        for (size_t index = 0; index < push->members.size(); ++index) {
+            const BlockMember& m = push->members[index];
+            const std::string name = glPushConstantUniform(index);
             // A member the stages do not read has no location; an array is found by its first element.
             GLint location = glGetUniformLocation(program_, name.c_str());
             if (location < 0 && m.type.arraySize > 1)
@@ -247,42 +248,45 @@ void GLShader::linkFromSource(const CompiledShader& compiled) {
 }
 
 void GLShader::setPushConstants(const std::byte* data) const {
+    // glProgramUniform names the program, so the values cannot land in whichever program happens to be
+    // current.
+    const GLuint p = program_;
     for (const PushMember& m : pushMembers_) {
         if (std::memcmp(pushed_.data() + m.offset, data + m.offset, m.size) == 0) continue;
         std::memcpy(pushed_.data() + m.offset, data + m.offset, m.size);
-        const void* p = data + m.offset;
+        const void* values = data + m.offset;
         const auto count = static_cast<GLsizei>(m.type.arraySize);
-        const auto* f = static_cast<const GLfloat*>(p);
-        const auto* i = static_cast<const GLint*>(p);
-        const auto* u = static_cast<const GLuint*>(p);
+        const auto* f = static_cast<const GLfloat*>(values);
+        const auto* i = static_cast<const GLint*>(values);
+        const auto* u = static_cast<const GLuint*>(values);
         if (m.type.columns > 1) {
             const uint32_t shape = m.type.columns * 10 + m.type.vecSize;
-            if (shape == 44) glUniformMatrix4fv(m.location, count, GL_FALSE, f);
-            if (shape == 34) glUniformMatrix3x4fv(m.location, count, GL_FALSE, f);
-            if (shape == 24) glUniformMatrix2x4fv(m.location, count, GL_FALSE, f);
-            if (shape == 22) glUniformMatrix2fv(m.location, count, GL_FALSE, f);
-            if (shape == 32) glUniformMatrix3x2fv(m.location, count, GL_FALSE, f);
-            if (shape == 42) glUniformMatrix4x2fv(m.location, count, GL_FALSE, f);
+            if (shape == 44) glProgramUniformMatrix4fv(p, m.location, count, GL_FALSE, f);
+            if (shape == 34) glProgramUniformMatrix3x4fv(p, m.location, count, GL_FALSE, f);
+            if (shape == 24) glProgramUniformMatrix2x4fv(p, m.location, count, GL_FALSE, f);
+            if (shape == 22) glProgramUniformMatrix2fv(p, m.location, count, GL_FALSE, f);
+            if (shape == 32) glProgramUniformMatrix3x2fv(p, m.location, count, GL_FALSE, f);
+            if (shape == 42) glProgramUniformMatrix4x2fv(p, m.location, count, GL_FALSE, f);
             continue;
         }
         switch (m.type.base) {
         case ShaderBaseType::Float:
-            (m.type.vecSize == 1   ? glUniform1fv
-             : m.type.vecSize == 2 ? glUniform2fv
-             : m.type.vecSize == 3 ? glUniform3fv
-                                   : glUniform4fv)(m.location, count, f);
+            (m.type.vecSize == 1   ? glProgramUniform1fv
+             : m.type.vecSize == 2 ? glProgramUniform2fv
+             : m.type.vecSize == 3 ? glProgramUniform3fv
+                                   : glProgramUniform4fv)(p, m.location, count, f);
             break;
         case ShaderBaseType::Int:
-            (m.type.vecSize == 1   ? glUniform1iv
-             : m.type.vecSize == 2 ? glUniform2iv
-             : m.type.vecSize == 3 ? glUniform3iv
-                                   : glUniform4iv)(m.location, count, i);
+            (m.type.vecSize == 1   ? glProgramUniform1iv
+             : m.type.vecSize == 2 ? glProgramUniform2iv
+             : m.type.vecSize == 3 ? glProgramUniform3iv
+                                   : glProgramUniform4iv)(p, m.location, count, i);
             break;
         default:
-            (m.type.vecSize == 1   ? glUniform1uiv
-             : m.type.vecSize == 2 ? glUniform2uiv
-             : m.type.vecSize == 3 ? glUniform3uiv
-                                   : glUniform4uiv)(m.location, count, u);
+            (m.type.vecSize == 1   ? glProgramUniform1uiv
+             : m.type.vecSize == 2 ? glProgramUniform2uiv
+             : m.type.vecSize == 3 ? glProgramUniform3uiv
+                                   : glProgramUniform4uiv)(p, m.location, count, u);
             break;
         }
     }

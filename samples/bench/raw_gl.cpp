@@ -26,9 +26,7 @@ DrawstressResult runDrawstressRawGl(const DrawstressWorkload& w, uint32_t warmup
     const bool uniform = variant == RawGlPerDraw::Uniform;
     const GLuint perDrawBinding = uniform ? 0 : shader.reflection.uniformBlocks.at(1).glBinding;
     const GLint perDrawLocation =
-        uniform
-            ? glGetUniformLocation(program, (std::string(kGlPushConstantName) + ".offsetBrightness").c_str())
-            : -1;
+        uniform ? glGetUniformLocation(program, glPushConstantUniform(0).c_str()) : -1;
     if (uniform && perDrawLocation < 0) fail(ErrorCode::DeviceFailure, "raw OpenGL: no per-draw uniform");
     const GLuint textureUnit = shader.reflection.sampledImages.at(0).glBinding;
 

@@ -31,8 +31,7 @@ ComputeResult runComputeRawGl(const ComputeWorkload& w, uint32_t warmup, uint32_
     const ShaderReflection& r = shaders[0].reflection;
     const GLuint quadBinding = r.storageBlocks.at(0).glBinding;
     // The cell number is a push constant, which reaches OpenGL as a plain uniform.
-    const GLint cellLocation = glGetUniformLocation(
-        compute, (std::string(kGlPushConstantName) + "." + r.pushConstants->members.at(0).name).c_str());
+    const GLint cellLocation = glGetUniformLocation(compute, glPushConstantUniform(0).c_str());
     if (cellLocation < 0) fail(ErrorCode::DeviceFailure, "raw OpenGL: the chain shader has no cell uniform");
     const GLuint draw = linkProgram(shaders.at(1));
     // One quad buffer per chain link.

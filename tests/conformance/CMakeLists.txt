@@ -15,7 +15,8 @@ add_executable(facet-conformance
   test_compute.cpp
   test_compute_misuse.cpp
   test_texture_types.cpp
-  test_pipeline_state.cpp)
+  test_pipeline_state.cpp
+  test_block_members.cpp)
 target_link_libraries(facet-conformance PRIVATE facet_test_support)
 
 foreach(backend opengl vulkan)

@@ -612,7 +612,7 @@ CONFORMANCE_CASE("drawIndexedIndirectCount draws the records and the count a dis
 CONFORMANCE_CASE("push constants of every shape reach the shader, as plain uniforms or through a buffer",
                  "[compute][push-constants]") {
     for (const bool padded : {false, true}) {
-        INFO((padded ? "a 3-row matrix (uniform-buffer emulation on OpenGL)" : "4-row matrix and vectors"));
+        INFO((padded ? "a 3-row matrix (storage-buffer emulation on OpenGL)" : "4-row matrix and vectors"));
         const Shader shader = ctx.shader("push_shapes.glsl", padded ? std::vector<ShaderDefine>{{"PADDED"}}
                                                                     : std::vector<ShaderDefine>{});
         REQUIRE(shader.reflection().pushConstants->glUniforms() == !padded);

@@ -82,14 +82,16 @@ TEST_CASE("reflection lists inputs, textures, push constants and outputs", "[com
     // Scalars, vectors and 4-row matrices reach OpenGL as plain uniforms, set member by member.
     CHECK(r.pushConstants->glUniforms());
     CHECK(shader.stages[1].glsl.find("uniform Sampling facet_push;") != std::string::npos);
-    // What glUniform* cannot take packed (a 3-row matrix's padded columns) comes through a uniform block at the
-    // binding after every other block.
-    const CompiledShader padded = compiler.compileSource(
-        "#shader vert\nlayout(push_constant) uniform Padded { mat3 basis; } padded;\n"
-        "void main() { gl_Position = vec4(padded.basis[0], 1.0); }\n",
-        "padded.glsl", {}, ShaderTarget::OpenGL);
+    // What glUniform* cannot take packed (a 3-row matrix's padded columns) comes through a read-only std430
+    // storage block at the storage binding after every other storage block.
+    const CompiledShader padded =
+        compiler.compileSource("#shader vert\nlayout(push_constant) uniform Padded { mat3 basis; } padded;\n"
+                               "void main() { gl_Position = vec4(padded.basis[0], 1.0); }\n",
+                               "padded.glsl", {}, ShaderTarget::OpenGL);
     CHECK_FALSE(padded.reflection.pushConstants->glUniforms());
-    CHECK(padded.stages[0].glsl.find("layout(binding = 0, std140) uniform Padded") != std::string::npos);
+    CHECK(padded.reflection.pushConstants->glBinding == 0);
+    CHECK(padded.stages[0].glsl.find("layout(binding = 0, std430) readonly buffer Padded") !=
+          std::string::npos);
     const CompiledShader plain = compiler.compile(kShaderDir + "/textured.glsl", {}, ShaderTarget::OpenGL);
     CHECK(plain.reflection.sampledImages[0].dimension == ImageDimension::Texture2D);
     CHECK(plain.name == kShaderDir + "/textured.glsl");

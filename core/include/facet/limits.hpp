@@ -12,7 +12,8 @@ inline constexpr uint32_t kMaxBindingSets = 4;
 inline constexpr uint32_t kMaxBindingsPerSet = 64;
 // Vertex buffer slots a pipeline's vertex layout may name.
 inline constexpr uint32_t kMaxVertexBufferSlots = 16;
-// Push-constant bytes: the 128 every Vulkan device guarantees, emulated with a uniform buffer on OpenGL.
+// Push-constant bytes: the 128 every Vulkan device guarantees (on OpenGL plain uniforms, or a storage
+// buffer).
 inline constexpr uint32_t kMaxPushConstantBytes = 128;
 // Colour attachments of one render pass or graphics pipeline.
 inline constexpr uint32_t kMaxColorAttachments = 8;

@@ -119,15 +119,20 @@ struct PushConstantBlock {
     std::vector<BlockMember> members;
     ShaderStageBits stages = ShaderStageBits::None;
     // OpenGL sets push constants as plain uniforms, member by member, when glUniforms() holds (the fastest
-    // way OpenGL has to feed small per-draw data); otherwise it emulates them with a uniform buffer at
-    // glBinding.
+    // way OpenGL has to feed small per-draw data); otherwise it emulates them with a read-only storage
+    // buffer at glBinding (a storage-block binding point; std430, the push constants' own layout).
     uint32_t glBinding = 0;
     bool glUniforms() const; // every member a float, int or uint scalar, vector, or matrix of 4-row columns
     bool operator==(const PushConstantBlock&) const = default;
 };
-// The name OpenGL's GLSL gives the push constants' uniform when glUniforms() holds: members are found as
-// "facet_push.<member>".
+// The name OpenGL's GLSL gives the push constants' uniform when glUniforms() holds.
 inline constexpr const char* kGlPushConstantName = "facet_push";
+// Member `index` of that uniform is named "m<index>" in OpenGL's GLSL, so it is found as
+// "facet_push.m<index>". Members go by index, not by the shader's names, because SPIRV-Cross renames members
+// that GLSL reserves (a member called `step` or `mix` would become `_RESERVED_IDENTIFIER_FIXUP_step` and
+// never be found).
+std::string glPushConstantMember(size_t index);  // "m<index>"
+std::string glPushConstantUniform(size_t index); // "facet_push.m<index>"
 
 struct ShaderReflection {
     std::vector<VertexInput> vertexInputs;   // sorted by location

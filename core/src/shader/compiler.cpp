@@ -37,7 +37,7 @@ std::filesystem::path ShaderCompilerOptions::defaultShaderCacheDir() {
 }
 
 std::string shaderCompilerVersion() {
-    return "facet-shaders-3 glslang-" + std::to_string(GLSLANG_VERSION_MAJOR) + "." +
+    return "facet-shaders-4 glslang-" + std::to_string(GLSLANG_VERSION_MAJOR) + "." +
            std::to_string(GLSLANG_VERSION_MINOR) + "." + std::to_string(GLSLANG_VERSION_PATCH) +
            " spirv-cross-" FACET_SPIRV_CROSS_VERSION;
 }

@@ -343,11 +343,12 @@ ShaderReflection reflect(const std::vector<PreprocessedStage>& stages,
     // OpenGL has one flat namespace per resource kind: number them in (set, binding) order.
     uint32_t next = 0;
     for (UniformBlock& b : reflection.uniformBlocks) b.glBinding = next++;
-    if (reflection.pushConstants) reflection.pushConstants->glBinding = next++;
     next = 0;
     for (SampledImage& i : reflection.sampledImages) i.glBinding = next++;
     next = 0;
     for (StorageBlock& b : reflection.storageBlocks) b.glBinding = next++;
+    if (reflection.pushConstants && !reflection.pushConstants->glUniforms())
+        reflection.pushConstants->glBinding = next++;
     next = 0;
     for (StorageImage& i : reflection.storageImages) i.glBinding = next++;
     return reflection;

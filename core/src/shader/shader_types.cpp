@@ -14,6 +14,14 @@ const char* toString(ShaderStage stage) {
     return "?";
 }
 
+std::string glPushConstantMember(size_t index) {
+    return "m" + std::to_string(index);
+}
+
+std::string glPushConstantUniform(size_t index) {
+    return std::string(kGlPushConstantName) + "." + glPushConstantMember(index);
+}
+
 bool PushConstantBlock::glUniforms() const {
     // glUniform* reads tightly packed values; std430 packs these so, and vec3 arrays and 3-row matrix
     // columns it pads.

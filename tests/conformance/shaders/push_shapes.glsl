@@ -1,6 +1,6 @@
 // Copies every push-constant member into a storage buffer, so that a test sees what each shape delivered.
 // PADDED has a 3-row matrix in place of the 4x4, whose padded columns OpenGL cannot take as plain uniforms: the
-// whole block then travels through the uniform-buffer emulation instead.
+// whole block then travels through the storage-buffer emulation instead.
 #feature PADDED
 #shader comp
 layout(local_size_x = 1) in;
