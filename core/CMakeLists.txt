@@ -3,6 +3,7 @@
 add_library(facet_core STATIC
   src/backend.cpp
   src/backend_objects.cpp
+  src/bound_resources.cpp
   src/cache_file.cpp
   src/capabilities.cpp
   src/command_list.cpp

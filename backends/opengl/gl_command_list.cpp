@@ -105,8 +105,13 @@ void GLCommandList::openRenderPass(const RenderPassDesc& pass) {
         const ColorAttachment& c = pass.colors[i];
         const auto index = static_cast<GLint>(i);
         glColorMaski(static_cast<GLuint>(i), GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        if (c.load == LoadOp::Clear)
+        if (c.load == LoadOp::Clear && formatInfo(c.texture->format()).isInteger) {
+            // Whole numbers in [0, 2^24]: CommandList::beginRenderPass checked them.
+            const std::array<GLuint, 4> integers = detail::integerClear(c.clearColor);
+            glClearNamedFramebufferuiv(framebuffer_, GL_COLOR, index, integers.data());
+        } else if (c.load == LoadOp::Clear) {
             glClearNamedFramebufferfv(framebuffer_, GL_COLOR, index, c.clearColor.data());
+        }
         if (c.load == LoadOp::DontCare) {
             const GLenum attachment = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
             glInvalidateNamedFramebufferData(framebuffer_, 1, &attachment);
@@ -186,8 +191,8 @@ void GLCommandList::clearTexture(detail::TextureObject& texture, const std::arra
     } else if (info.isDepth) {
         clear(GL_DEPTH_COMPONENT, GL_FLOAT, value.data());
     } else if (info.isInteger) {
-        const uint32_t integer = static_cast<uint32_t>(value[0]);
-        clear(GL_RED_INTEGER, GL_UNSIGNED_INT, &integer);
+        const std::array<GLuint, 4> integers = detail::integerClear(value);
+        clear(glFormat(d.format).format, GL_UNSIGNED_INT, integers.data());
     } else {
         // Texel data is stored as given: encode linear values for sRGB formats, as Vulkan's clear does.
         std::array<float, 4> texel = value;

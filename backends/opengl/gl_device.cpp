@@ -120,13 +120,17 @@ void GLDevice::queryCapabilities() {
     c.limits.maxComputeSharedMemoryBytes = integer(GL_MAX_COMPUTE_SHARED_MEMORY_SIZE);
     // Core since 4.3; the draw count is a GLsizei.
     c.multiDrawIndirect = true;
+    c.vertexStepRate = true; // glVertexArrayBindingDivisor, core since 4.3
+    c.maxVertexStepRate = std::numeric_limits<GLuint>::max();
     c.limits.maxDrawIndirectCount = uint32_t(std::numeric_limits<GLsizei>::max());
     c.drawIndirectCount = GLAD_GL_ARB_indirect_parameters != 0;
     c.indirectFirstInstance = GLAD_GL_ARB_shader_draw_parameters != 0;
-    // OpenGL 4.5 requires image load/store for these formats.
-    for (Format f : {Format::RGBA8_UNORM, Format::RGBA16_FLOAT, Format::RGBA32_FLOAT, Format::R32_FLOAT,
-                     Format::R32_UINT})
-        c.storageFormatMask |= 1u << static_cast<uint32_t>(f);
+    // OpenGL 4.5 requires image load/store for these formats (atomics: of the integer ones, only R32_UINT).
+    for (Format f :
+         {Format::RGBA8_UNORM, Format::RGBA16_FLOAT, Format::RGBA32_FLOAT, Format::R32_FLOAT,
+          Format::R32_UINT, Format::R8_UNORM, Format::RG8_UNORM, Format::R16_FLOAT, Format::RG16_FLOAT,
+          Format::RGBA16_UNORM, Format::RGB10A2_UNORM, Format::R11G11B10_FLOAT})
+        c.formats[static_cast<size_t>(f)].storage = true;
     if (GLAD_GL_ARB_texture_filter_anisotropic || GLAD_GL_EXT_texture_filter_anisotropic) {
         GLfloat a = 1.0f;
         glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &a);
@@ -145,8 +149,21 @@ void GLDevice::queryCapabilities() {
     }
 
     for (Format format : kAllFormats) {
-        uint32_t mask = 1; // every format renders single-sampled
         const GLenum internal = glFormat(format).internalFormat;
+        // GL_FULL_SUPPORT or GL_CAVEAT_SUPPORT: supported; GL_NONE: not.
+        auto supports = [&](GLenum what) {
+            GLint support = GL_NONE;
+            glGetInternalformativ(GL_TEXTURE_2D, internal, what, 1, &support);
+            return support != GL_NONE;
+        };
+        FormatCapabilities& f = c.formats[static_cast<size_t>(format)];
+        f.sampled = supports(GL_FRAGMENT_TEXTURE);
+        f.linearFilter = f.sampled && supports(GL_FILTER);
+        f.renderTarget = supports(GL_FRAMEBUFFER_RENDERABLE);
+        // OpenGL skips blending for integer attachments (4.5 section 17.3.6) whatever the query says.
+        f.blend = f.renderTarget && !isDepthFormat(format) && !formatInfo(format).isInteger &&
+                  supports(GL_FRAMEBUFFER_BLEND);
+        uint32_t mask = f.renderTarget ? 1 : 0;
         GLint count = 0;
         glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal, GL_NUM_SAMPLE_COUNTS, 1, &count);
         std::vector<GLint> samples(static_cast<size_t>(std::max(count, 0)));
@@ -154,7 +171,7 @@ void GLDevice::queryCapabilities() {
             glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal, GL_SAMPLES, count, samples.data());
         for (GLint s : samples)
             if (s > 1 && (s & (s - 1)) == 0) mask |= static_cast<uint32_t>(s);
-        c.sampleCountMask[static_cast<size_t>(format)] = mask;
+        f.sampleCountMask = f.renderTarget ? mask : 0;
     }
 }
 

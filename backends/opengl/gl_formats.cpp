@@ -5,7 +5,7 @@
 namespace facet::gl {
 
 const GLFormat& glFormat(Format format) {
-    static const std::array<GLFormat, 12> table = {{
+    static const std::array<GLFormat, kFormatCount> table = {{
         {GL_NONE, GL_NONE, GL_NONE},
         {GL_R8, GL_RED, GL_UNSIGNED_BYTE},
         {GL_RG8, GL_RG, GL_UNSIGNED_BYTE},
@@ -18,6 +18,12 @@ const GLFormat& glFormat(Format format) {
         {GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT},
         {GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8},
         {GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT},
+        {GL_R16F, GL_RED, GL_HALF_FLOAT},
+        {GL_RG16F, GL_RG, GL_HALF_FLOAT},
+        {GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT},
+        {GL_RGB10_A2, GL_RGBA, GL_UNSIGNED_INT_2_10_10_10_REV},
+        {GL_R11F_G11F_B10F, GL_RGB, GL_UNSIGNED_INT_10F_11F_11F_REV},
+        {GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT},
     }};
     return table[static_cast<size_t>(format)];
 }

@@ -313,8 +313,9 @@ GLPipeline::GLPipeline(GLDevice& device, const GraphicsPipelineDesc& desc)
         glVertexArrayAttribBinding(vertexArray_, a.location, a.bufferSlot);
     }
     for (size_t slot = 0; slot < desc.vertexLayout.buffers.size(); ++slot)
-        glVertexArrayBindingDivisor(vertexArray_, static_cast<GLuint>(slot),
-                                    desc.vertexLayout.buffers[slot].perInstance ? 1 : 0);
+        glVertexArrayBindingDivisor(
+            vertexArray_, static_cast<GLuint>(slot),
+            desc.vertexLayout.buffers[slot].perInstance ? desc.vertexLayout.buffers[slot].stepRate : 0);
     device.label(GL_VERTEX_ARRAY, vertexArray_, this->name());
 }
 

@@ -84,10 +84,9 @@ VKCommandList::VKCommandList(VKDevice& device, const std::string& name)
 }
 
 void VKCommandList::releaseApiObject() noexcept {
-    if (recording_) {
-        vkEndCommandBuffer(commands_);
-        device_.commandListClosed();
-    }
+    // A recording command buffer is freed or reset as it is: ending it could be invalid, as inside a render
+    // pass that an error left open (VUID-vkEndCommandBuffer-commandBuffer-00060).
+    if (recording_) device_.commandListClosed();
     VKDevice& device = device_;
     device_.destroyLater([&device, commands = commands_, pools = pools_] {
         device.freeCommandBuffer(commands);
@@ -131,7 +130,6 @@ void VKCommandList::submit() {
 
 void VKCommandList::reset() {
     if (recording_) {
-        vkEndCommandBuffer(commands_);
         recording_ = false;
         device_.commandListClosed();
     }
@@ -192,7 +190,11 @@ void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
         a.imageLayout = attach(*c.texture, c.mip, c.layer, ImageUse::ColorAttachment);
         a.loadOp = loadOp(c.load);
         a.storeOp = storeOp(c.store);
-        std::memcpy(a.clearValue.color.float32, c.clearColor.data(), sizeof(float) * 4);
+        if (formatInfo(c.texture->format()).isInteger)
+            for (size_t i = 0; i < 4; ++i)
+                a.clearValue.color.uint32[i] = detail::integerClear(c.clearColor)[i];
+        else
+            std::memcpy(a.clearValue.color.float32, c.clearColor.data(), sizeof(float) * 4);
         if (c.resolveTarget) {
             a.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
             a.resolveImageView = vkTexture(c.resolveTarget->object()).attachmentView(0, 0);
@@ -206,8 +208,8 @@ void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
     if (hasDepth) {
         depth.imageView =
             vkTexture(pass.depth.texture->object()).attachmentView(pass.depth.mip, pass.depth.layer);
-        depth.imageLayout =
-            attach(*pass.depth.texture, pass.depth.mip, pass.depth.layer, ImageUse::DepthAttachment);
+        depth.imageLayout = attach(*pass.depth.texture, pass.depth.mip, pass.depth.layer,
+                                   pass.depth.readOnly ? ImageUse::DepthReadOnly : ImageUse::DepthAttachment);
         depth.loadOp = loadOp(pass.depth.load);
         depth.storeOp = storeOp(pass.depth.store);
         depth.clearValue.depthStencil = {pass.depth.clearDepth, pass.depth.clearStencil};
@@ -273,7 +275,7 @@ void VKCommandList::clearTexture(detail::TextureObject& texture, const std::arra
     } else {
         VkClearColorValue clear{};
         if (formatInfo(d.format).isInteger)
-            for (size_t c = 0; c < 4; ++c) clear.uint32[c] = uint32_t(value[c]);
+            for (size_t c = 0; c < 4; ++c) clear.uint32[c] = detail::integerClear(value)[c];
         else
             std::memcpy(clear.float32, value.data(), sizeof clear.float32);
         vkCmdClearColorImage(commands_, image, layout, &clear, 1, &range);

@@ -86,6 +86,18 @@ VkFormat vkFormat(Format format) {
         return VK_FORMAT_D24_UNORM_S8_UINT;
     case Format::R32_UINT:
         return VK_FORMAT_R32_UINT;
+    case Format::R16_FLOAT:
+        return VK_FORMAT_R16_SFLOAT;
+    case Format::RG16_FLOAT:
+        return VK_FORMAT_R16G16_SFLOAT;
+    case Format::RGBA16_UNORM:
+        return VK_FORMAT_R16G16B16A16_UNORM;
+    case Format::RGB10A2_UNORM:
+        return VK_FORMAT_A2B10G10R10_UNORM_PACK32; // red in the low bits, as Facet's layout has it
+    case Format::R11G11B10_FLOAT:
+        return VK_FORMAT_B10G11R11_UFLOAT_PACK32; // likewise
+    case Format::RG32_UINT:
+        return VK_FORMAT_R32G32_UINT;
     }
     return VK_FORMAT_UNDEFINED;
 }

@@ -265,9 +265,22 @@ void VKDevice::choosePhysicalDevice(bool needsPresent) {
 }
 
 void VKDevice::createDevice(bool needsSwapchain) {
+    uint32_t extensionCount = 0;
+    vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extensionCount, nullptr);
+    std::vector<VkExtensionProperties> available(extensionCount);
+    vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extensionCount, available.data());
+    auto hasExtension = [&](const char* name) {
+        return std::any_of(available.begin(), available.end(), [&](const VkExtensionProperties& e) {
+            return std::strcmp(e.extensionName, name) == 0;
+        });
+    };
+    VkPhysicalDeviceVertexAttributeDivisorFeaturesEXT hasDivisor{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_ATTRIBUTE_DIVISOR_FEATURES_EXT};
     VkPhysicalDeviceVulkan13Features has13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceVulkan12Features has12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     has12.pNext = &has13;
+    const bool divisorExtension = hasExtension(VK_EXT_VERTEX_ATTRIBUTE_DIVISOR_EXTENSION_NAME);
+    if (divisorExtension) has13.pNext = &hasDivisor;
     VkPhysicalDeviceFeatures2 has{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     has.pNext = &has12;
     vkGetPhysicalDeviceFeatures2(physical_, &has);
@@ -302,13 +315,23 @@ void VKDevice::createDevice(bool needsSwapchain) {
     queue.queueFamilyIndex = queueFamily_;
     queue.queueCount = 1;
     queue.pQueuePriorities = &priority;
-    const char* swapchainExtension = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+    std::vector<const char*> extensions;
+    if (needsSwapchain) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    // A per-instance step rate above 1 (VertexBufferLayout::stepRate).
+    VkPhysicalDeviceVertexAttributeDivisorFeaturesEXT wantDivisor{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_ATTRIBUTE_DIVISOR_FEATURES_EXT};
+    vertexStepRate_ = divisorExtension && hasDivisor.vertexAttributeInstanceRateDivisor;
+    if (vertexStepRate_) {
+        extensions.push_back(VK_EXT_VERTEX_ATTRIBUTE_DIVISOR_EXTENSION_NAME);
+        wantDivisor.vertexAttributeInstanceRateDivisor = VK_TRUE;
+        want13.pNext = &wantDivisor;
+    }
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.pNext = &want;
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queue;
-    info.enabledExtensionCount = needsSwapchain ? 1 : 0;
-    info.ppEnabledExtensionNames = &swapchainExtension;
+    info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
     const VkResult result = vkCreateDevice(physical_, &info, nullptr, &device_);
     if (result != VK_SUCCESS)
         fail(ErrorCode::BackendUnavailable,
@@ -327,11 +350,16 @@ void VKDevice::queryCapabilities() {
         VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
     VkPhysicalDeviceMaintenance4Properties maintenance4{
         VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES};
+    VkPhysicalDeviceVertexAttributeDivisorPropertiesEXT divisor{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_ATTRIBUTE_DIVISOR_PROPERTIES_EXT};
     VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
     props2.pNext = &driver;
     driver.pNext = &maintenance3;
     maintenance3.pNext = &maintenance4;
+    if (vertexStepRate_) maintenance4.pNext = &divisor;
     vkGetPhysicalDeviceProperties2(physical_, &props2);
+    capabilities_.vertexStepRate = vertexStepRate_;
+    capabilities_.maxVertexStepRate = vertexStepRate_ ? std::max(divisor.maxVertexAttribDivisor, 1u) : 1;
     const VkPhysicalDeviceProperties& p = props2.properties;
     const VkPhysicalDeviceLimits& l = p.limits;
     Capabilities& c = capabilities_;
@@ -387,11 +415,19 @@ void VKDevice::queryCapabilities() {
     for (Format format : kAllFormats) {
         VkFormatProperties features;
         vkGetPhysicalDeviceFormatProperties(physical_, vkFormat(format), &features);
+        const VkFormatFeatureFlags has = features.optimalTilingFeatures;
+        const bool depth = isDepthFormat(format);
+        FormatCapabilities& f = c.formats[static_cast<size_t>(format)];
         VkFormatFeatureFlags storage = VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT;
         if (formatInfo(format).isInteger) storage |= VK_FORMAT_FEATURE_STORAGE_IMAGE_ATOMIC_BIT;
-        if (!isDepthFormat(format) && (features.optimalTilingFeatures & storage) == storage)
-            c.storageFormatMask |= 1u << static_cast<uint32_t>(format);
-        const bool depth = isDepthFormat(format);
+        // GLSL has no layout qualifier for BGRA8: no shader could declare it.
+        f.storage = !depth && format != Format::BGRA8_UNORM && (has & storage) == storage;
+        f.sampled = (has & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT) != 0;
+        f.linearFilter = f.sampled && (has & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT) != 0;
+        f.renderTarget = (has & (depth ? VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT
+                                       : VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT)) != 0;
+        f.blend = !depth && (has & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT) != 0;
+        if (!f.renderTarget) continue;
         VkImageFormatProperties image{};
         const VkImageUsageFlags usage =
             depth ? VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT : VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
@@ -400,7 +436,7 @@ void VKDevice::queryCapabilities() {
             continue;
         const VkSampleCountFlags framebuffer =
             depth ? l.framebufferDepthSampleCounts : l.framebufferColorSampleCounts;
-        c.sampleCountMask[static_cast<size_t>(format)] = image.sampleCounts & framebuffer;
+        f.sampleCountMask = image.sampleCounts & framebuffer;
     }
 }
 

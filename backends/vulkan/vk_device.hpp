@@ -102,6 +102,7 @@ private:
     PFN_vkCmdInsertDebugUtilsLabelEXT cmdInsertLabel_ = nullptr;
     bool anisotropy_ = false;
     bool multiDrawIndirect_ = false;
+    bool vertexStepRate_ = false;
     bool cubeArrays_ = false;
     bool depthClamp_ = false;
     bool depthBiasClamp_ = false;

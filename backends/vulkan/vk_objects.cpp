@@ -418,13 +418,19 @@ VKPipeline::VKPipeline(VKDevice& device, const GraphicsPipelineDesc& desc)
         stages.push_back(s);
     }
     std::vector<VkVertexInputBindingDescription> buffers;
+    std::vector<VkVertexInputBindingDivisorDescriptionEXT> divisors;
     // Only slots an attribute reads exist for Vulkan, as for Facet: the others need no buffer bound.
     for (uint32_t slot = 0; slot < desc.vertexLayout.buffers.size(); ++slot) {
         if (!(requiredVertexSlots() & (1u << slot))) continue;
         const VertexBufferLayout& b = desc.vertexLayout.buffers[slot];
         buffers.push_back(
             {slot, b.stride, b.perInstance ? VK_VERTEX_INPUT_RATE_INSTANCE : VK_VERTEX_INPUT_RATE_VERTEX});
+        if (b.perInstance && b.stepRate != 1) divisors.push_back({slot, b.stepRate});
     }
+    VkPipelineVertexInputDivisorStateCreateInfoEXT divisorState{
+        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_DIVISOR_STATE_CREATE_INFO_EXT};
+    divisorState.vertexBindingDivisorCount = static_cast<uint32_t>(divisors.size());
+    divisorState.pVertexBindingDivisors = divisors.data();
     std::vector<VkVertexInputAttributeDescription> attributes;
     for (const VertexAttribute& a : desc.vertexLayout.attributes)
         attributes.push_back({a.location, a.bufferSlot, vkVertexFormat(a.format), a.offset});
@@ -434,6 +440,7 @@ VKPipeline::VKPipeline(VKDevice& device, const GraphicsPipelineDesc& desc)
     vertexInput.pVertexBindingDescriptions = buffers.data();
     vertexInput.vertexAttributeDescriptionCount = static_cast<uint32_t>(attributes.size());
     vertexInput.pVertexAttributeDescriptions = attributes.data();
+    if (!divisors.empty()) vertexInput.pNext = &divisorState;
     VkPipelineInputAssemblyStateCreateInfo assembly{
         VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = vkTopology(desc.topology);

@@ -22,11 +22,20 @@ constexpr VkAccessFlags2 kBufferReads = VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | 
                                         VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_UNIFORM_READ_BIT |
                                         VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
 
+// Sampled by shaders and read by depth tests, written by neither.
+constexpr ImageState depthReadOnly{
+    VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, kShaderStages | kDepthStages,
+    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT};
+
 ImageState restingState(const TextureDesc& desc) {
     if (hasAny(desc.usage, TextureUsage::Storage))
         return {VK_IMAGE_LAYOUT_GENERAL, kShaderStages,
                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+    // The read-only depth layout needs the attachment usage (VUID-VkImageMemoryBarrier2-oldLayout-01210).
+    if (hasAny(desc.usage, TextureUsage::Sampled) && hasAny(desc.usage, TextureUsage::RenderTarget) &&
+        isDepthFormat(desc.format))
+        return depthReadOnly;
     if (hasAny(desc.usage, TextureUsage::Sampled))
         return {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaderStages, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
     if (hasAny(desc.usage, TextureUsage::RenderTarget))
@@ -58,6 +67,9 @@ ImageState imageState(const TextureDesc& desc, ImageUse use) {
         state = {VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, kDepthStages,
                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
+        break;
+    case ImageUse::DepthReadOnly:
+        state = depthReadOnly;
         break;
     case ImageUse::TransferSrc:
         state = {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,

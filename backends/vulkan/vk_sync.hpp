@@ -13,7 +13,15 @@
 namespace facet::vk {
 
 // What a command does with (part of) an image; Resting is where it is between commands.
-enum class ImageUse : uint8_t { Resting, ColorAttachment, DepthAttachment, TransferSrc, TransferDst };
+// DepthReadOnly: the depth attachment of a pass that declares it read-only, which its shaders may sample.
+enum class ImageUse : uint8_t {
+    Resting,
+    ColorAttachment,
+    DepthAttachment,
+    DepthReadOnly,
+    TransferSrc,
+    TransferDst
+};
 
 // A layout with the stages and accesses that may touch the image while it is in it.
 struct ImageState {
@@ -23,9 +31,10 @@ struct ImageState {
     bool operator==(const ImageState&) const = default;
 };
 
-// Sampled images rest shader-readable; storage images in the general layout (shaders write them in place);
-// images only rendered to rest in their attachment layout. Every other use has its optimal layout, storage
-// images' copies included.
+// Sampled images rest shader-readable (sampled depth attachments in the read-only depth layout, which a
+// read-only depth attachment shares, so such a pass samples its own depth with no transition); storage images
+// in the general layout (shaders write them in place); images only rendered to rest in their attachment
+// layout. Every other use has its optimal layout, storage images' copies included.
 ImageState imageState(const TextureDesc& desc, ImageUse use);
 
 // Collects the barriers one command needs and records them as one vkCmdPipelineBarrier2.

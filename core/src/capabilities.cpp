@@ -4,15 +4,18 @@
 
 namespace facet {
 
-bool Capabilities::supportsSampleCount(Format format, uint32_t samples) const {
-    if (!std::has_single_bit(samples)) return false;
+const FormatCapabilities& Capabilities::format(Format format) const {
+    static const FormatCapabilities none;
     const auto index = static_cast<size_t>(format);
-    return index < sampleCountMask.size() && (sampleCountMask[index] & samples) != 0;
+    return index < formats.size() ? formats[index] : none;
+}
+
+bool Capabilities::supportsSampleCount(Format format, uint32_t samples) const {
+    return std::has_single_bit(samples) && (this->format(format).sampleCountMask & samples) != 0;
 }
 
 bool Capabilities::supportsStorage(Format format) const {
-    const auto index = static_cast<uint32_t>(format);
-    return index < 32 && (storageFormatMask >> index & 1) != 0;
+    return this->format(format).storage;
 }
 
 std::vector<uint32_t> Capabilities::sampleCounts(Format format) const {

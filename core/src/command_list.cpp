@@ -1,10 +1,12 @@
 #include "facet/command_list.hpp"
 
+#include "bound_resources.hpp"
 #include "facet/detail/backend_interface.hpp"
 #include "facet/error.hpp"
 #include "hazard_tracker.hpp"
 
 #include <bit>
+#include <cmath>
 #include <string>
 
 namespace facet {
@@ -12,6 +14,17 @@ namespace {
 
 std::string inQuotes(std::string_view name) {
     return "'" + std::string(name) + "'";
+}
+
+// An integer format is cleared to whole numbers a float holds exactly; anything else would clear to a value
+// nobody asked for.
+void requireIntegerClear(const std::array<float, 4>& value, Format format, const std::string& what) {
+    for (uint32_t c = 0; c < formatInfo(format).channels; ++c)
+        if (!(value[c] >= 0.0f && value[c] <= float(kMaxIntegerClear) && value[c] == std::floor(value[c])))
+            fail(ErrorCode::InvalidArgument, what + ": the " + std::string(toString(format)) +
+                                                 " clear value " + std::to_string(value[c]) +
+                                                 " is not a whole number from 0 to " +
+                                                 std::to_string(kMaxIntegerClear));
 }
 
 void checkAttachment(const Texture* texture, uint32_t mip, uint32_t layer, const char* role) {
@@ -31,7 +44,8 @@ void checkAttachment(const Texture* texture, uint32_t mip, uint32_t layer, const
 
 CommandList::CommandList() noexcept = default;
 CommandList::CommandList(std::unique_ptr<detail::CommandListObject> object)
-    : object_(std::move(object)), hazards_(std::make_unique<detail::HazardTracker>()) {}
+    : object_(std::move(object)), hazards_(std::make_unique<detail::HazardTracker>()),
+      bound_(std::make_unique<detail::BoundResources>()) {}
 CommandList::~CommandList() = default;
 CommandList::CommandList(CommandList&&) noexcept = default;
 CommandList& CommandList::operator=(CommandList&&) noexcept = default;
@@ -114,6 +128,7 @@ void CommandList::requireDrawable(const char* what) const {
                                           ": vertex buffer slot " +
                                           std::to_string(std::countr_zero(missingSlots)) + " is not bound");
     requireBindings(what, *pipeline_, pipeline_->bindings(), pipeline_->reflection());
+    bound_->check(what, pipeline_->name(), pipeline_->reflection(), true);
 }
 
 void CommandList::requireDispatchable(const char* what) const {
@@ -122,6 +137,7 @@ void CommandList::requireDispatchable(const char* what) const {
         fail(ErrorCode::InvalidUsage, std::string(what) + " without a bound compute pipeline");
     requireBoundAlive(what);
     requireBindings(what, *computePipeline_, computePipeline_->bindings(), computePipeline_->reflection());
+    bound_->check(what, computePipeline_->name(), computePipeline_->reflection(), false);
 }
 
 namespace {
@@ -169,7 +185,8 @@ void CommandList::requireBindings(const char* what, const detail::Object& pipeli
 }
 
 void CommandList::markBound(uint32_t set, uint32_t binding, detail::BindingKind kind,
-                            const detail::Object& resource, const detail::Object* sampler) {
+                            const detail::Object& resource, uint64_t rangeOrMip,
+                            const detail::Object* sampler) {
     if (set >= kMaxBindingSets || binding >= kMaxBindingsPerSet)
         fail(ErrorCode::InvalidArgument, "binding (set " + std::to_string(set) + ", binding " +
                                              std::to_string(binding) + ") is beyond Facet's " +
@@ -180,6 +197,7 @@ void CommandList::markBound(uint32_t set, uint32_t binding, detail::BindingKind 
     boundByKind_[static_cast<size_t>(kind)][set] |= 1ull << binding;
     resourceSerials_[set][binding] = resource.serial();
     samplerSerials_[set][binding] = sampler ? sampler->serial() : 0;
+    bound_->bind(set, binding, resource, rangeOrMip);
 }
 
 CommandStats CommandList::stats() const {
@@ -203,6 +221,7 @@ void CommandList::reset() {
     boundResources_ = {};
     boundByKind_ = {};
     hazards_->reset();
+    bound_->reset();
 }
 
 void CommandList::beginRenderPass(const RenderPassDesc& pass) {
@@ -234,6 +253,10 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
                                                  inQuotes(c.texture->desc().name) + " has the depth format " +
                                                  std::string(toString(c.texture->format())));
         checkExtent(*c.texture, c.mip);
+        if (c.load == LoadOp::Clear && formatInfo(c.texture->format()).isInteger)
+            requireIntegerClear(c.clearColor, c.texture->format(),
+                                "render pass '" + pass.label + "': colour attachment " +
+                                    inQuotes(c.texture->desc().name));
         if (c.resolveTarget) {
             checkAttachment(c.resolveTarget, 0, 0, "resolve target");
             const TextureDesc& r = c.resolveTarget->desc();
@@ -261,6 +284,15 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
                                                  std::string(toString(pass.depth.texture->format())));
         checkExtent(*pass.depth.texture, pass.depth.mip);
         passDepthFormat_ = pass.depth.texture->format();
+        if (pass.depth.readOnly && pass.depth.load != LoadOp::Load)
+            fail(ErrorCode::InvalidArgument,
+                 "render pass '" + pass.label + "': its read-only depth attachment " +
+                     inQuotes(pass.depth.texture->desc().name) +
+                     " must be loaded (LoadOp::Load): nothing in the pass writes it");
+    } else if (pass.depth.readOnly) {
+        fail(ErrorCode::InvalidArgument, "render pass '" + pass.label +
+                                             "' declares a read-only depth attachment "
+                                             "but has none");
     }
     passSamples_ = samples;
     if (hazards_->active())
@@ -269,6 +301,7 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
             object_->barrier(*barrier);
         }
     object_->beginRenderPass(pass);
+    bound_->beginPass(pass);
     inPass_ = true;
     pipeline_ = nullptr;
 }
@@ -276,6 +309,7 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
 void CommandList::endRenderPass() {
     requireInPass("endRenderPass");
     object_->endRenderPass();
+    bound_->endPass();
     inPass_ = false;
     pipeline_ = nullptr;
 }
@@ -300,6 +334,20 @@ void CommandList::setStencilReference(uint32_t reference) {
     object_->setStencilReference(reference);
 }
 
+namespace {
+
+bool writesStencil(const StencilFace& f) {
+    return f.fail != StencilOp::Keep || f.depthFail != StencilOp::Keep || f.pass != StencilOp::Keep;
+}
+
+bool writesDepthOrStencil(const GraphicsPipelineDesc& d) {
+    const StencilState& s = d.stencil;
+    return d.depth.writeEnable ||
+           (s.enable && s.writeMask != 0 && (writesStencil(s.front) || writesStencil(s.back)));
+}
+
+} // namespace
+
 void CommandList::bindPipeline(const GraphicsPipeline& pipeline) {
     requireInPass("bindPipeline");
     const detail::PipelineObject& p = pipeline.object();
@@ -318,8 +366,13 @@ void CommandList::bindPipeline(const GraphicsPipeline& pipeline) {
                                           pass + "depth " + std::string(toString(passDepthFormat_)) + ", " +
                                           std::to_string(passSamples_) + " sample(s))");
     }
+    if (bound_->depthReadOnly() && writesDepthOrStencil(d))
+        fail(ErrorCode::InvalidUsage, "pipeline " + inQuotes(p.name()) +
+                                          " writes depth or stencil, but the open render pass declares its "
+                                          "depth attachment read-only");
     pipeline_ = &p;
     pipelineSerial_ = p.serial();
+    bound_->pipelineChanged(true);
     ++requested_.pipelines;
     object_->bindPipeline(p);
 }
@@ -392,52 +445,27 @@ const Found& requireNamed(const Found* found, const ShaderReflection& r, std::st
 
 } // namespace
 
+// What a bind by name found in the pipeline's reflection, so that its range is checked against the block.
+// Names only: binds come once per draw, and the message is built only when the range falls short.
+struct CommandList::DeclaredBlock {
+    std::string_view name;
+    uint32_t size = 0;
+    bool runtimeArray = false; // size is the part before a storage block's runtime-sized array
+    std::string_view pipeline;
+};
+
 void CommandList::bindUniformBuffer(std::string_view name, const Buffer& buffer, uint64_t offset,
                                     uint64_t size) {
     std::string_view pipeline;
     const ShaderReflection& r = boundReflection("bindUniformBuffer", pipeline);
     const UniformBlock& block = requireNamed(r.findUniformBlock(name), r, name, pipeline, "uniform block");
-    bindUniformBuffer(block.set, block.binding, buffer, offset, size);
+    const DeclaredBlock declared{block.name, block.size, false, pipeline};
+    bindBuffer(detail::BindingKind::UniformBuffer, block.set, block.binding, buffer, offset, size, &declared);
 }
-
-namespace {
-
-// The range a buffer bind covers, checked against the buffer and the device's alignment and range limits.
-uint64_t checkedRange(const detail::BufferObject& b, uint64_t offset, uint64_t size, uint32_t alignment,
-                      uint64_t maxRange, const char* kind) {
-    if (offset % alignment)
-        fail(ErrorCode::InvalidArgument, std::string(kind) + " buffer " + inQuotes(b.name()) + ": offset " +
-                                             std::to_string(offset) + " is not a multiple of " +
-                                             std::to_string(alignment));
-    if (offset >= b.desc().size)
-        fail(ErrorCode::InvalidArgument,
-             std::string(kind) + " buffer offset is beyond buffer " + inQuotes(b.name()));
-    if (size == 0) size = b.desc().size - offset;
-    if (size > b.desc().size - offset)
-        fail(ErrorCode::InvalidArgument,
-             std::string(kind) + " buffer range overruns buffer " + inQuotes(b.name()));
-    if (size > maxRange)
-        fail(ErrorCode::Unsupported, std::string(kind) + " buffer " + inQuotes(b.name()) + ": a range of " +
-                                         std::to_string(size) + " bytes is more than the device binds (" +
-                                         std::to_string(maxRange) + ")");
-    return size;
-}
-
-} // namespace
 
 void CommandList::bindUniformBuffer(uint32_t set, uint32_t binding, const Buffer& buffer, uint64_t offset,
                                     uint64_t size) {
-    requireRecording("bindUniformBuffer");
-    const detail::BufferObject& b = buffer.object();
-    requireSameDevice(b);
-    if (!hasAny(b.desc().usage, BufferUsage::Uniform))
-        fail(ErrorCode::InvalidUsage,
-             "buffer " + inQuotes(b.name()) + " bound as a uniform buffer lacks BufferUsage::Uniform");
-    const Limits& limits = b.device().capabilities().limits;
-    size = checkedRange(b, offset, size, limits.uniformBufferOffsetAlignment, ~0ull, "uniform");
-    markBound(set, binding, detail::BindingKind::UniformBuffer, b);
-    ++requested_.uniformBuffers;
-    object_->bindUniformBuffer(set, binding, b, offset, size);
+    bindBuffer(detail::BindingKind::UniformBuffer, set, binding, buffer, offset, size, nullptr);
 }
 
 void CommandList::bindStorageBuffer(std::string_view name, const Buffer& buffer, uint64_t offset,
@@ -445,23 +473,60 @@ void CommandList::bindStorageBuffer(std::string_view name, const Buffer& buffer,
     std::string_view pipeline;
     const ShaderReflection& r = boundReflection("bindStorageBuffer", pipeline);
     const StorageBlock& block = requireNamed(r.findStorageBlock(name), r, name, pipeline, "storage block");
-    bindStorageBuffer(block.set, block.binding, buffer, offset, size);
+    const DeclaredBlock declared{block.name, block.size, block.runtimeArrayStride != 0, pipeline};
+    bindBuffer(detail::BindingKind::StorageBuffer, block.set, block.binding, buffer, offset, size, &declared);
 }
 
 void CommandList::bindStorageBuffer(uint32_t set, uint32_t binding, const Buffer& buffer, uint64_t offset,
                                     uint64_t size) {
-    requireRecording("bindStorageBuffer");
+    bindBuffer(detail::BindingKind::StorageBuffer, set, binding, buffer, offset, size, nullptr);
+}
+
+void CommandList::bindBuffer(detail::BindingKind kind, uint32_t set, uint32_t binding, const Buffer& buffer,
+                             uint64_t offset, uint64_t size, const DeclaredBlock* declared) {
+    const bool uniform = kind == detail::BindingKind::UniformBuffer;
+    const char* what = uniform ? "bindUniformBuffer" : "bindStorageBuffer";
+    const char* adjective = uniform ? "uniform" : "storage";
+    requireRecording(what);
     const detail::BufferObject& b = buffer.object();
     requireSameDevice(b);
-    if (!hasAny(b.desc().usage, BufferUsage::Storage))
-        fail(ErrorCode::InvalidUsage,
-             "buffer " + inQuotes(b.name()) + " bound as a storage buffer lacks BufferUsage::Storage");
+    if (!hasAny(b.desc().usage, uniform ? BufferUsage::Uniform : BufferUsage::Storage))
+        fail(ErrorCode::InvalidUsage, "buffer " + inQuotes(b.name()) + " bound as a " + adjective +
+                                          " buffer lacks BufferUsage::" + (uniform ? "Uniform" : "Storage"));
     const Limits& limits = b.device().capabilities().limits;
-    size = checkedRange(b, offset, size, limits.storageBufferOffsetAlignment, limits.maxStorageBufferRange,
-                        "storage");
-    markBound(set, binding, detail::BindingKind::StorageBuffer, b);
-    ++requested_.storageBuffers;
-    object_->bindStorageBuffer(set, binding, b, offset, size);
+    if (offset % (uniform ? limits.uniformBufferOffsetAlignment : limits.storageBufferOffsetAlignment))
+        fail(ErrorCode::InvalidArgument, std::string(adjective) + " buffer " + inQuotes(b.name()) +
+                                             ": offset " + std::to_string(offset) + " is not a multiple of " +
+                                             std::to_string(uniform ? limits.uniformBufferOffsetAlignment
+                                                                    : limits.storageBufferOffsetAlignment));
+    if (offset >= b.desc().size)
+        fail(ErrorCode::InvalidArgument,
+             std::string(adjective) + " buffer offset is beyond buffer " + inQuotes(b.name()));
+    if (size == 0) size = b.desc().size - offset;
+    if (size > b.desc().size - offset)
+        fail(ErrorCode::InvalidArgument,
+             std::string(adjective) + " buffer range overruns buffer " + inQuotes(b.name()));
+    const uint64_t maxRange = uniform ? limits.maxUniformBufferRange : limits.maxStorageBufferRange;
+    if (size > maxRange)
+        fail(ErrorCode::Unsupported, std::string(adjective) + " buffer " + inQuotes(b.name()) +
+                                         ": a range of " + std::to_string(size) +
+                                         " bytes is more than the device binds (" + std::to_string(maxRange) +
+                                         ")");
+    if (declared && size < declared->size)
+        fail(ErrorCode::InvalidArgument,
+             std::string(what) + ": " + (declared->runtimeArray ? "the fixed part of " : "") + adjective +
+                 " block " + inQuotes(declared->name) + " of pipeline " + inQuotes(declared->pipeline) +
+                 " is " + std::to_string(declared->size) + " bytes, but buffer " + inQuotes(b.name()) +
+                 " is bound with a range of " + std::to_string(size) + " bytes at offset " +
+                 std::to_string(offset));
+    markBound(set, binding, kind, b, size);
+    if (uniform) {
+        ++requested_.uniformBuffers;
+        object_->bindUniformBuffer(set, binding, b, offset, size);
+    } else {
+        ++requested_.storageBuffers;
+        object_->bindStorageBuffer(set, binding, b, offset, size);
+    }
 }
 
 namespace {
@@ -523,7 +588,18 @@ void CommandList::bindTexture(uint32_t set, uint32_t binding, const Texture& tex
                                              inQuotes(t.name()) + " of the colour format " +
                                              std::string(toString(t.desc().format)) +
                                              "; comparisons need a depth format");
-    markBound(set, binding, detail::BindingKind::Texture, t, &s);
+    const SamplerDesc& filter = s.desc();
+    const bool linear = filter.minFilter == Filter::Linear || filter.magFilter == Filter::Linear ||
+                        filter.mipFilter == MipFilter::Linear;
+    if (linear && !filter.compare && !t.device().capabilities().format(t.desc().format).linearFilter)
+        fail(ErrorCode::Unsupported, "texture " + inQuotes(t.name()) + " (" +
+                                         std::string(toString(t.desc().format)) +
+                                         ") cannot be filtered linearly on this device "
+                                         "(FormatCapabilities::linearFilter), but sampler " +
+                                         inQuotes(s.name()) +
+                                         " filters linearly; give it Filter::Nearest and MipFilter::Nearest "
+                                         "or None");
+    markBound(set, binding, detail::BindingKind::Texture, t, 0, &s);
     ++requested_.textures;
     object_->bindTexture(set, binding, t, s);
 }
@@ -551,7 +627,7 @@ void CommandList::bindStorageTexture(uint32_t set, uint32_t binding, const Textu
     if (mip >= t.desc().mipLevels)
         fail(ErrorCode::InvalidArgument,
              "bindStorageTexture: texture " + inQuotes(t.name()) + " has no mip " + std::to_string(mip));
-    markBound(set, binding, detail::BindingKind::StorageTexture, t);
+    markBound(set, binding, detail::BindingKind::StorageTexture, t, mip);
     ++requested_.storageTextures;
     object_->bindStorageTexture(set, binding, t, mip);
 }
@@ -715,6 +791,7 @@ void CommandList::bindComputePipeline(const ComputePipeline& pipeline) {
     requireSameDevice(p);
     computePipeline_ = &p;
     computePipelineSerial_ = p.serial();
+    bound_->pipelineChanged(false);
     ++requested_.pipelines;
     object_->bindComputePipeline(p);
 }
@@ -885,6 +962,8 @@ void CommandList::clearTexture(Texture& texture, const std::array<float, 4>& val
     if (t.desc().samples > 1)
         fail(ErrorCode::Unsupported, "clearTexture of " + inQuotes(t.name()) +
                                          ": multisampled textures are cleared by render passes");
+    if (formatInfo(t.desc().format).isInteger)
+        requireIntegerClear(value, t.desc().format, "clearTexture of " + inQuotes(t.name()));
     orderTransfer(t, t);
     object_->clearTexture(t, value, mip, layer);
 }

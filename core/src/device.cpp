@@ -68,9 +68,15 @@ void validateTexture(const TextureDesc& desc, const Capabilities& caps) {
     if (hasAny(desc.usage, TextureUsage::Storage) && !caps.supportsStorage(desc.format))
         fail(ErrorCode::Unsupported, name + ": " + std::string(toString(desc.format)) +
                                          " textures cannot be storage textures on this device");
-    if (formatInfo(desc.format).isInteger && hasAny(desc.usage, TextureUsage::RenderTarget))
-        fail(ErrorCode::Unsupported, name + ": integer formats (" + std::string(toString(desc.format)) +
-                                         ") cannot be render targets in Facet");
+    const FormatCapabilities& format = caps.format(desc.format);
+    if (hasAny(desc.usage, TextureUsage::RenderTarget) && !format.renderTarget)
+        fail(ErrorCode::Unsupported, name + ": " + std::string(toString(desc.format)) +
+                                         " textures cannot be render targets on this device "
+                                         "(FormatCapabilities::renderTarget)");
+    if (hasAny(desc.usage, TextureUsage::Sampled) && !format.sampled)
+        fail(ErrorCode::Unsupported,
+             name + ": " + std::string(toString(desc.format)) +
+                 " textures cannot be sampled on this device (FormatCapabilities::sampled)");
     if (desc.samples != 1) {
         if (hasAny(desc.usage, TextureUsage::Storage))
             fail(ErrorCode::InvalidArgument, name + ": multisampled textures cannot be storage textures");
@@ -102,6 +108,11 @@ void validatePipeline(const GraphicsPipelineDesc& desc, const Capabilities& caps
         fail(ErrorCode::InvalidArgument, name + " has more blend states than colour attachments");
     for (Format f : desc.colorFormats)
         if (!isColorFormat(f)) fail(ErrorCode::InvalidArgument, name + " lists a non-colour colour format");
+    for (size_t i = 0; i < desc.blend.size(); ++i)
+        if (desc.blend[i].enable && !caps.format(desc.colorFormats[i]).blend)
+            fail(ErrorCode::Unsupported, name + ": colour attachment " + std::to_string(i) + " (" +
+                                             std::string(toString(desc.colorFormats[i])) +
+                                             ") cannot blend on this device (FormatCapabilities::blend)");
     if (desc.depthFormat != Format::Undefined && !isDepthFormat(desc.depthFormat))
         fail(ErrorCode::InvalidArgument, name + " has a depth format that is not a depth format");
     if (desc.stencil.enable && !formatInfo(desc.depthFormat).hasStencil)
@@ -154,6 +165,24 @@ void validatePipeline(const GraphicsPipelineDesc& desc, const Capabilities& caps
         if (a.location >= caps.limits.maxVertexAttributes)
             fail(ErrorCode::Unsupported,
                  name + ": attribute location " + std::to_string(a.location) + " is too high");
+    }
+    for (size_t slot = 0; slot < desc.vertexLayout.buffers.size(); ++slot) {
+        const VertexBufferLayout& b = desc.vertexLayout.buffers[slot];
+        const std::string buffer = name + ": vertex buffer slot " + std::to_string(slot);
+        if (b.stepRate == 0)
+            fail(ErrorCode::InvalidArgument,
+                 buffer + " has a step rate of 0; instances advance it at least once");
+        if (b.stepRate != 1 && !b.perInstance)
+            fail(ErrorCode::InvalidArgument, buffer + " has a step rate of " + std::to_string(b.stepRate) +
+                                                 " but is per-vertex; step rates count instances");
+        if (b.stepRate > 1 && !caps.vertexStepRate)
+            fail(ErrorCode::Unsupported, buffer + " steps every " + std::to_string(b.stepRate) +
+                                             " instances; this device advances per-instance buffers every "
+                                             "instance (Capabilities::vertexStepRate)");
+        if (b.stepRate > caps.maxVertexStepRate)
+            fail(ErrorCode::Unsupported, buffer + " steps every " + std::to_string(b.stepRate) +
+                                             " instances; the device allows " +
+                                             std::to_string(caps.maxVertexStepRate));
     }
     if (reflection.colorOutputs > desc.colorFormats.size())
         fail(ErrorCode::InvalidArgument,

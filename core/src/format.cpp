@@ -8,7 +8,7 @@ namespace facet {
 
 const FormatInfo& formatInfo(Format format) {
     //                                   name            bytes ch depth stencil srgb  float  integer
-    static const std::array<FormatInfo, 12> table = {{
+    static const std::array<FormatInfo, kFormatCount> table = {{
         {"undefined", 0, 0, false, false, false, false, false},
         {"R8_UNORM", 1, 1, false, false, false, false, false},
         {"RG8_UNORM", 2, 2, false, false, false, false, false},
@@ -21,6 +21,12 @@ const FormatInfo& formatInfo(Format format) {
         {"D32_FLOAT", 4, 1, true, false, false, true, false},
         {"D24_UNORM_S8_UINT", 4, 2, true, true, false, false, false},
         {"R32_UINT", 4, 1, false, false, false, false, true},
+        {"R16_FLOAT", 2, 1, false, false, false, true, false},
+        {"RG16_FLOAT", 4, 2, false, false, false, true, false},
+        {"RGBA16_UNORM", 8, 4, false, false, false, false, false},
+        {"RGB10A2_UNORM", 4, 4, false, false, false, false, false},
+        {"R11G11B10_FLOAT", 4, 3, false, false, false, true, false},
+        {"RG32_UINT", 8, 2, false, false, false, false, true},
     }};
     const auto index = static_cast<size_t>(format);
     if (index >= table.size())

@@ -10,16 +10,18 @@
 namespace facet {
 namespace {
 
+// A float of a 5-bit exponent (bias 15) over `mantissaBits`: half floats' magnitude (10), and the unsigned
+// 11- and 10-bit floats of R11G11B10_FLOAT (6 and 5).
+float unsignedSmallFloat(uint32_t bits, int mantissaBits) {
+    const uint32_t exponent = bits >> mantissaBits & 0x1f, mantissa = bits & ((1u << mantissaBits) - 1);
+    if (exponent == 0) return std::ldexp(float(mantissa), -14 - mantissaBits);
+    if (exponent == 31) return mantissa ? NAN : INFINITY;
+    return std::ldexp(float(mantissa | 1u << mantissaBits), int(exponent) - 15 - mantissaBits);
+}
+
 float halfToFloat(uint16_t h) {
-    const uint32_t sign = (h >> 15) & 1, exponent = (h >> 10) & 0x1f, mantissa = h & 0x3ff;
-    float magnitude;
-    if (exponent == 0)
-        magnitude = std::ldexp(float(mantissa), -24);
-    else if (exponent == 31)
-        magnitude = mantissa ? NAN : INFINITY;
-    else
-        magnitude = std::ldexp(float(mantissa | 0x400), int(exponent) - 25);
-    return sign ? -magnitude : magnitude;
+    const float magnitude = unsignedSmallFloat(h & 0x7fffu, 10);
+    return h >> 15 ? -magnitude : magnitude;
 }
 
 template <class T>
@@ -75,6 +77,31 @@ ImageRGBA32F toRGBA32F(const TextureData& data) {
         case Format::R32_UINT:
             out[0] = float(load<uint32_t>(p));
             break;
+        case Format::RG32_UINT:
+            out[0] = float(load<uint32_t>(p)), out[1] = float(load<uint32_t>(p + 4));
+            break;
+        case Format::R16_FLOAT:
+            out[0] = halfToFloat(load<uint16_t>(p));
+            break;
+        case Format::RG16_FLOAT:
+            out[0] = halfToFloat(load<uint16_t>(p)), out[1] = halfToFloat(load<uint16_t>(p + 2));
+            break;
+        case Format::RGBA16_UNORM:
+            for (size_t c = 0; c < 4; ++c) out[c] = float(load<uint16_t>(p + 2 * c)) / 65535.0f;
+            break;
+        case Format::RGB10A2_UNORM: {
+            const auto v = load<uint32_t>(p);
+            for (uint32_t c = 0; c < 3; ++c) out[c] = float(v >> (10 * c) & 0x3ff) / 1023.0f;
+            out[3] = float(v >> 30) / 3.0f;
+            break;
+        }
+        case Format::R11G11B10_FLOAT: {
+            const auto v = load<uint32_t>(p);
+            out[0] = unsignedSmallFloat(v & 0x7ff, 6);
+            out[1] = unsignedSmallFloat(v >> 11 & 0x7ff, 6);
+            out[2] = unsignedSmallFloat(v >> 22 & 0x3ff, 5);
+            break;
+        }
         case Format::Undefined:
             break;
         }

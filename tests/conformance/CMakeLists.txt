@@ -16,7 +16,9 @@ add_executable(facet-conformance
   test_compute_misuse.cpp
   test_texture_types.cpp
   test_pipeline_state.cpp
-  test_block_members.cpp)
+  test_block_members.cpp
+  test_attachments_and_ranges.cpp
+  test_format_capabilities.cpp)
 target_link_libraries(facet-conformance PRIVATE facet_test_support)
 
 foreach(backend opengl vulkan)

@@ -89,9 +89,11 @@ CONFORMANCE_CASE("every colour format clears and reads back", "[readback]") {
 }
 
 CONFORMANCE_CASE("upload and read back round-trip every format", "[readback][upload]") {
-    constexpr Format formats[] = {Format::R8_UNORM,     Format::RG8_UNORM,    Format::RGBA8_UNORM,
-                                  Format::RGBA8_SRGB,   Format::BGRA8_UNORM,  Format::R32_FLOAT,
-                                  Format::RGBA16_FLOAT, Format::RGBA32_FLOAT, Format::D32_FLOAT};
+    constexpr Format formats[] = {
+        Format::R8_UNORM,     Format::RG8_UNORM,     Format::RGBA8_UNORM,     Format::RGBA8_SRGB,
+        Format::BGRA8_UNORM,  Format::R32_FLOAT,     Format::RGBA16_FLOAT,    Format::RGBA32_FLOAT,
+        Format::D32_FLOAT,    Format::R32_UINT,      Format::R16_FLOAT,       Format::RG16_FLOAT,
+        Format::RGBA16_UNORM, Format::RGB10A2_UNORM, Format::R11G11B10_FLOAT, Format::RG32_UINT};
     for (Format format : formats) {
         INFO("format " << toString(format));
         const uint32_t bpp = formatInfo(format).bytesPerTexel;
@@ -101,7 +103,7 @@ CONFORMANCE_CASE("upload and read back round-trip every format", "[readback][upl
                 const float v = float(i) / float(bytes.size() / 4); // in [0,1): valid depth too
                 std::memcpy(&bytes[i * 4], &v, 4);
             }
-        } else if (format == Format::RGBA16_FLOAT) {
+        } else if (formatInfo(format).isFloat && bpp / formatInfo(format).channels == 2) {
             for (size_t i = 0; i < bytes.size() / 2; ++i) {
                 const uint16_t half = uint16_t(0x3000 + i * 17); // finite halves between 0.125 and 1
                 std::memcpy(&bytes[i * 2], &half, 2);

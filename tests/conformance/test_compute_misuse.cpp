@@ -104,12 +104,6 @@ CONFORMANCE_CASE("storage texture misuse is reported clearly", "[compute][storag
                                                   .usage = TextureUsage::Storage | TextureUsage::RenderTarget,
                                                   .name = "msaa storage"}),
                         ErrorCode::InvalidArgument, "multisampled textures cannot be storage textures");
-    REQUIRE_FACET_ERROR(ctx.device.createTexture({.format = Format::R32_UINT,
-                                                  .width = 4,
-                                                  .height = 4,
-                                                  .usage = TextureUsage::RenderTarget,
-                                                  .name = "integer target"}),
-                        ErrorCode::Unsupported, "integer formats (R32_UINT) cannot be render targets");
     const Shader shader = ctx.shader("compute_image.glsl");
     const ComputePipeline pipeline = ctx.device.createComputePipeline({&shader, "gradient"});
     Texture sampledOnly = ctx.device.createTexture(

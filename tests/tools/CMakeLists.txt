@@ -42,7 +42,7 @@ endforeach()
 
 add_test(NAME tools.info-describes-every-backend COMMAND $<TARGET_FILE:facet-info>)
 set_tests_properties(tools.info-describes-every-backend PROPERTIES LABELS tools
-  PASS_REGULAR_EXPRESSION "opengl\n  device: .*\nvulkan\n  device: "
+  PASS_REGULAR_EXPRESSION "opengl\n  device: .*  formats: +sampled linear render blend storage +samples\n    R8_UNORM +yes.*RG32_UINT.*vertex step rate: .*\nvulkan\n  device: .*  formats: "
   ENVIRONMENT "XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/test-runtime")
 add_test(NAME tools.info-rejects-an-unavailable-backend
   COMMAND ${CMAKE_COMMAND} -E env FACET_VK_DEVICE=no-such-gpu ${CMAKE_COMMAND}

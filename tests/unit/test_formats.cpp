@@ -2,6 +2,7 @@
 #include "facet/facet.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstring>
 
 using namespace facet;
@@ -41,6 +42,18 @@ TEST_CASE("read-back data converts to float RGBA", "[formats][image]") {
     CHECK(p[3] == Approx(5.9604645e-8f));
     TextureData r8{Format::R8_UNORM, 2, 1, {std::byte{0}, std::byte{255}}};
     CHECK(toRGBA32F(r8).at(1, 0) == std::array<float, 4>{1.0f, 0.0f, 0.0f, 1.0f});
+    // Packed formats, red in the low bits: 10-bit 1023, 0, 512 and alpha 1 of 3; unsigned small floats 1.0
+    // (exponent 15), 0.5 and 2^-14 * 1/32 (a denormal 10-bit float).
+    auto packed = [](uint32_t v) {
+        std::vector<std::byte> b(4);
+        std::memcpy(b.data(), &v, 4);
+        return b;
+    };
+    const TextureData rgb10a2{Format::RGB10A2_UNORM, 1, 1, packed(1023u | 512u << 20 | 1u << 30)};
+    CHECK(toRGBA32F(rgb10a2).at(0, 0) == std::array<float, 4>{1.0f, 0.0f, 512.0f / 1023.0f, 1.0f / 3.0f});
+    const TextureData r11g11b10{Format::R11G11B10_FLOAT, 1, 1,
+                                packed(15u << 6 | (14u << 6) << 11 | 1u << 22)};
+    CHECK(toRGBA32F(r11g11b10).at(0, 0) == std::array<float, 4>{1.0f, 0.5f, std::ldexp(1.0f, -19), 1.0f});
     TextureData wrongSize{Format::RGBA8_UNORM, 2, 2, std::vector<std::byte>(3)};
     CHECK_THROWS_AS(toRGBA32F(wrongSize), Error);
 }
@@ -49,7 +62,7 @@ TEST_CASE("vertex formats and sample-count masks", "[formats]") {
     CHECK(vertexFormatInfo(VertexFormat::Half4).bytes == 8);
     CHECK(vertexFormatInfo(VertexFormat::UInt2).shaderKind == VertexFormatInfo::Kind::UInt);
     Capabilities caps;
-    caps.sampleCountMask[static_cast<size_t>(Format::RGBA8_UNORM)] = 1 | 4;
+    caps.formats[static_cast<size_t>(Format::RGBA8_UNORM)].sampleCountMask = 1 | 4;
     CHECK(caps.sampleCounts(Format::RGBA8_UNORM) == std::vector<uint32_t>{1, 4});
     CHECK_FALSE(caps.supportsSampleCount(Format::RGBA8_UNORM, 2));
     CHECK_FALSE(caps.supportsSampleCount(Format::RGBA8_UNORM, 3));

@@ -23,13 +23,18 @@ bool describe(facet::Backend backend) {
                     "  fp16 shaders: %s\n",
                     facet::toString(backend), c.deviceName.c_str(), c.apiName.c_str(), c.apiVersion.c_str(),
                     c.driver.c_str(), c.timestamps ? "yes" : "no", c.shaderFloat16 ? "yes" : "no");
-        std::printf("  sample counts:\n");
+        std::printf("  formats:            sampled linear render blend storage  samples\n");
         for (facet::Format f : facet::kAllFormats) {
+            const facet::FormatCapabilities& caps = c.format(f);
             std::string counts;
             for (uint32_t s : c.sampleCounts(f)) counts += (counts.empty() ? "" : ", ") + std::to_string(s);
-            std::printf("    %-18s %s%s\n", std::string(facet::toString(f)).c_str(), counts.c_str(),
-                        c.supportsStorage(f) ? "  (storage)" : "");
+            auto yes = [](bool b) { return b ? "yes" : "-"; };
+            std::printf("    %-18s %-7s %-6s %-6s %-5s %-7s  %s\n", std::string(facet::toString(f)).c_str(),
+                        yes(caps.sampled), yes(caps.linearFilter), yes(caps.renderTarget), yes(caps.blend),
+                        yes(caps.storage), counts.empty() ? "-" : counts.c_str());
         }
+        std::printf("  vertex step rate:   %s (up to %u)\n", c.vertexStepRate ? "yes" : "no",
+                    c.maxVertexStepRate);
         const facet::Limits& l = c.limits;
         std::printf(
             "  limits:\n    max texture size %u, array layers %u, colour attachments %u, vertex attributes "

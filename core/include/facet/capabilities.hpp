@@ -36,6 +36,19 @@ struct Limits {
     uint32_t maxDrawIndirectCount = 0;
 };
 
+// What the device can do with one texture format, as its driver reports it.
+struct FormatCapabilities {
+    bool sampled = false; // read by shaders through a sampler (TextureUsage::Sampled)
+    // Sampled through a sampler whose min, mag or mip filter is linear (comparison samplers aside: depth
+    // formats compare and filter wherever they are sampled).
+    bool linearFilter = false;
+    bool renderTarget = false; // a colour or depth attachment (TextureUsage::RenderTarget)
+    bool blend = false;        // a colour attachment that blends (BlendState::enable)
+    bool storage = false;      // a storage texture (TextureUsage::Storage), with atomics for integer formats
+    // Bit n set: 2^n samples supported as a render target (bit 0: one sample).
+    uint32_t sampleCountMask = 0;
+};
+
 struct Capabilities {
     std::string apiName;    // "OpenGL", "Vulkan"
     std::string apiVersion; // as the driver reports it
@@ -56,11 +69,15 @@ struct Capabilities {
     // Indirect draws may start at a non-zero first instance, and gl_InstanceIndex counts from it (Vulkan:
     // drawIndirectFirstInstance; OpenGL: GL_ARB_shader_draw_parameters).
     bool indirectFirstInstance = false;
-    // Bit n set: 2^n samples supported as a render target of that format (bit 0: one sample).
-    std::array<uint32_t, 16> sampleCountMask{};
-    // Bit per Format value: usable as a storage texture (TextureUsage::Storage).
-    uint32_t storageFormatMask = 0;
+    // A per-instance vertex buffer may advance once every VertexBufferLayout::stepRate instances (a divisor
+    // above 1: Vulkan's VK_EXT_vertex_attribute_divisor, OpenGL's glVertexArrayBindingDivisor), up to
+    // maxVertexStepRate.
+    bool vertexStepRate = false;
+    uint32_t maxVertexStepRate = 1;
+    // Indexed by Format; Undefined can do nothing.
+    std::array<FormatCapabilities, kFormatCount> formats{};
 
+    const FormatCapabilities& format(Format format) const;
     bool supportsSampleCount(Format format, uint32_t samples) const;
     bool supportsStorage(Format format) const;
     std::vector<uint32_t> sampleCounts(Format format) const;

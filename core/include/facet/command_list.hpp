@@ -13,6 +13,7 @@
 namespace facet {
 
 namespace detail {
+class BoundResources;
 class CommandListObject;
 class ComputePipelineObject;
 class HazardTracker;
@@ -81,17 +82,26 @@ public:
     // Resources bind by the name the shader declares (block or instance name: inside a render pass the bound
     // graphics pipeline's, outside one the bound compute pipeline's) or by (set, binding), anywhere; they
     // stay bound across pipeline changes and render passes until replaced, for draws and dispatches alike.
-    // size 0 binds the rest of the buffer.
+    // size 0 binds the rest of the buffer. The range must cover the block the shader declares (reflection's
+    // size; for a storage block with a runtime-sized array, the part before it): by name, the bind refuses a
+    // shorter one; by (set, binding), the draw or dispatch does.
+    // A `uniform` block (BufferUsage::Uniform); the offset is a multiple of
+    // Limits::uniformBufferOffsetAlignment, the range at most Limits::maxUniformBufferRange.
     void bindUniformBuffer(std::string_view name, const Buffer& buffer, uint64_t offset = 0,
                            uint64_t size = 0);
     void bindUniformBuffer(uint32_t set, uint32_t binding, const Buffer& buffer, uint64_t offset = 0,
                            uint64_t size = 0);
     // A `buffer` block (BufferUsage::Storage); the offset is a multiple of
-    // Limits::storageBufferOffsetAlignment.
+    // Limits::storageBufferOffsetAlignment, the range at most Limits::maxStorageBufferRange.
     void bindStorageBuffer(std::string_view name, const Buffer& buffer, uint64_t offset = 0,
                            uint64_t size = 0);
     void bindStorageBuffer(uint32_t set, uint32_t binding, const Buffer& buffer, uint64_t offset = 0,
                            uint64_t size = 0);
+    // A sampler that filters linearly (min, mag or mip filter; comparison samplers aside) needs a format that
+    // filters (FormatCapabilities::linearFilter): integer formats never do, depth formats on some devices.
+    // A texture that is an attachment of the open pass is refused at the draw (a feedback loop), sampled or
+    // as a storage texture of the attached mip; only a read-only depth attachment (DepthAttachment::readOnly)
+    // may be sampled by its pass.
     void bindTexture(std::string_view name, const Texture& texture, const Sampler& sampler);
     void bindTexture(uint32_t set, uint32_t binding, const Texture& texture, const Sampler& sampler);
     // One mip level of a TextureUsage::Storage texture, as an `image2D` (etc.) of the same format.
@@ -104,6 +114,8 @@ public:
         pushConstants(&value, static_cast<uint32_t>(sizeof(T)));
     }
 
+    // A pipeline whose vertex layout is empty needs no vertex buffer: its vertex shader makes positions from
+    // gl_VertexIndex (a full-screen triangle: draw(3)).
     void draw(uint32_t vertexCount, uint32_t instanceCount = 1, uint32_t firstVertex = 0,
               uint32_t firstInstance = 0);
     void drawIndexed(uint32_t indexCount, uint32_t instanceCount = 1, uint32_t firstIndex = 0,
@@ -141,7 +153,8 @@ public:
     // the repeated 32-bit `value`.
     void fillBuffer(Buffer& buffer, uint64_t offset, uint64_t size, uint32_t value);
     // Sets one level of one layer (or face) to a value: RGBA for colour formats (linear: sRGB formats are
-    // encoded), value[0] as an integer for R32_UINT, depth value[0] and stencil value[1] for depth formats.
+    // encoded), whole numbers from 0 to kMaxIntegerClear for integer formats (value[0] for R32_UINT, [0] and
+    // [1] for RG32_UINT), depth value[0] and stencil value[1] for depth formats.
     // A 3D texture's level is cleared whole (layer 0).
     void clearTexture(Texture& texture, const std::array<float, 4>& value, uint32_t mip = 0,
                       uint32_t layer = 0);
@@ -181,8 +194,13 @@ private:
     void requireIndirectBuffer(const Buffer& buffer, uint64_t offset, uint64_t bytes, const char* what) const;
     void indirectDraw(const char* what, const Buffer& arguments, uint64_t offset, const Buffer* count,
                       uint64_t countOffset, uint32_t drawCount, uint32_t stride, bool indexed);
+    struct DeclaredBlock;
+    // Both buffer binds; `declared`: the block a bind by name found, which the range must cover.
+    void bindBuffer(detail::BindingKind kind, uint32_t set, uint32_t binding, const Buffer& buffer,
+                    uint64_t offset, uint64_t size, const DeclaredBlock* declared);
+    // rangeOrMip: a buffer's bound range, a storage texture's mip.
     void markBound(uint32_t set, uint32_t binding, detail::BindingKind kind, const detail::Object& resource,
-                   const detail::Object* sampler = nullptr);
+                   uint64_t rangeOrMip, const detail::Object* sampler = nullptr);
     // Hazards between this command and earlier ones: the barrier that orders them goes before it.
     void orderAccesses(const detail::ResourceUse* uses, size_t count, bool trackReads);
     void orderDrawAccesses(const Buffer* indirect, const Buffer* count);
@@ -191,6 +209,7 @@ private:
 
     std::unique_ptr<detail::CommandListObject> object_;
     std::unique_ptr<detail::HazardTracker> hazards_;
+    std::unique_ptr<detail::BoundResources> bound_;
     State state_ = State::Recording;
     bool inPass_ = false;
     uint32_t debugDepth_ = 0;

@@ -18,7 +18,7 @@ enum class BufferUsage : uint32_t {
     Index = 1u << 1,
     Uniform = 1u << 2,
     Storage = 1u << 3,
-    TransferSrc = 1u << 4,
+    TransferSrc = 1u << 4, // the transfer usages state intent: every buffer can be uploaded, read and copied
     TransferDst = 1u << 5,
     Indirect = 1u << 6, // arguments of drawIndirect / dispatchIndirect, and their counts
 };
@@ -45,7 +45,7 @@ enum class TextureUsage : uint32_t {
     None = 0,
     Sampled = 1u << 0,
     RenderTarget = 1u << 1, // colour or depth attachment, by format
-    TransferSrc = 1u << 2,
+    TransferSrc = 1u << 2,  // as for buffers: every texture can be uploaded, read and copied
     TransferDst = 1u << 3,
     Storage = 1u << 4, // read and written by shaders as an image (bindStorageTexture)
 };
@@ -143,6 +143,9 @@ struct VertexAttribute {
 struct VertexBufferLayout {
     uint32_t stride = 0;
     bool perInstance = false;
+    // perInstance: the buffer advances once every stepRate instances. Above 1 needs
+    // Capabilities::vertexStepRate, up to Capabilities::maxVertexStepRate.
+    uint32_t stepRate = 1;
 };
 
 struct VertexLayout {
@@ -284,6 +287,9 @@ struct ColorAttachment {
     uint32_t layer = 0; // array layer, cube face (6 * cube + face) or 3D slice
     LoadOp load = LoadOp::Clear;
     StoreOp store = StoreOp::Store;
+    // Linear RGBA: an sRGB target is cleared to the sRGB encoding of these values, as a shader's output is
+    // encoded. An integer target (R32_UINT, RG32_UINT) is cleared to the integers given, which must be whole
+    // numbers from 0 to kMaxIntegerClear.
     std::array<float, 4> clearColor{0, 0, 0, 0};
     Texture* resolveTarget = nullptr; // single-sampled texture that receives the resolved image
 };
@@ -296,6 +302,11 @@ struct DepthAttachment {
     StoreOp store = StoreOp::Store;
     float clearDepth = 1.0f;
     uint8_t clearStencil = 0;
+    // Nothing in the pass writes depth or stencil (its pipelines may not, and `load` must be Load), so its
+    // shaders may sample this texture: soft particles, depth-fade reads. Vulkan keeps it in
+    // DEPTH_STENCIL_READ_ONLY_OPTIMAL. Sampling the depth attachment of any other pass is a feedback loop,
+    // refused at the draw.
+    bool readOnly = false;
 };
 
 struct RenderPassDesc {

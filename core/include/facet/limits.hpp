@@ -19,5 +19,7 @@ inline constexpr uint32_t kMaxPushConstantBytes = 128;
 inline constexpr uint32_t kMaxColorAttachments = 8;
 // How deep CommandList::pushDebugGroup may nest: both APIs guarantee at least 64 levels.
 inline constexpr uint32_t kMaxDebugGroupDepth = 64;
+// The largest value an integer colour format is cleared to: clear values are floats, exact up to 2^24.
+inline constexpr uint32_t kMaxIntegerClear = 1u << 24;
 
 } // namespace facet

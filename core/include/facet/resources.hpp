@@ -43,6 +43,9 @@ public:
     uint64_t size() const { return desc().size; }
 
     // Host writes and reads are synchronous: they are ordered after every command list submitted before them.
+    // They, copies of the handle and copy commands need no usage flag: every buffer and texture can be
+    // written, read back and copied (BufferUsage::TransferSrc/Dst and TextureUsage::TransferSrc/Dst state the
+    // intent and change nothing).
     void upload(const void* data, uint64_t size, uint64_t offset = 0);
     template <class T>
     void upload(std::span<const T> data, uint64_t offset = 0) {

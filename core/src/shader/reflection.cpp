@@ -131,6 +131,22 @@ std::optional<Format> storageFormatOf(spv::ImageFormat format) {
         return Format::R32_FLOAT;
     case spv::ImageFormatR32ui:
         return Format::R32_UINT;
+    case spv::ImageFormatR8:
+        return Format::R8_UNORM;
+    case spv::ImageFormatRg8:
+        return Format::RG8_UNORM;
+    case spv::ImageFormatR16f:
+        return Format::R16_FLOAT;
+    case spv::ImageFormatRg16f:
+        return Format::RG16_FLOAT;
+    case spv::ImageFormatRgba16:
+        return Format::RGBA16_UNORM;
+    case spv::ImageFormatRgb10A2:
+        return Format::RGB10A2_UNORM;
+    case spv::ImageFormatR11fG11fB10f:
+        return Format::R11G11B10_FLOAT;
+    case spv::ImageFormatRg32ui:
+        return Format::RG32_UINT;
     default:
         return std::nullopt;
     }
@@ -260,9 +276,10 @@ ShaderReflection reflect(const std::vector<PreprocessedStage>& stages,
                                                        "') are not supported; use a storage block");
             const std::optional<Format> format = storageFormatOf(type.image.format);
             if (!format)
-                fail(ErrorCode::ShaderCompilation,
-                     name + ":1: error: storage image '" + image.name +
-                         "' needs one of the layout formats rgba8, rgba16f, rgba32f, r32f or r32ui");
+                fail(ErrorCode::ShaderCompilation, name + ":1: error: storage image '" + image.name +
+                                                       "' needs one of the layout formats rgba8, rgba16f, "
+                                                       "rgba32f, r32f, r32ui, r8, rg8, r16f, "
+                                                       "rg16f, rgba16, rgb10_a2, r11f_g11f_b10f or rg32ui");
             StorageImage storage;
             storage.name = image.name;
             storage.set = compiler.get_decoration(image.id, spv::DecorationDescriptorSet);

@@ -99,7 +99,7 @@ public:
     }
     Format format() {
         const uint8_t f = u8();
-        if (f > static_cast<uint8_t>(Format::R32_UINT)) ok_ = false;
+        if (f >= kFormatCount) ok_ = false;
         return static_cast<Format>(f);
     }
     // An element count, bounded by the bytes left so that a corrupt count cannot allocate without limit.

@@ -87,6 +87,13 @@ private:
     ShaderReflection reflection_;
 };
 
+// An integer colour format's clear value (ColorAttachment::clearColor, clearTexture) as the integers the
+// backends clear to; CommandList has checked that each is a whole number in [0, kMaxIntegerClear].
+inline std::array<uint32_t, 4> integerClear(const std::array<float, 4>& value) {
+    return {static_cast<uint32_t>(value[0]), static_cast<uint32_t>(value[1]), static_cast<uint32_t>(value[2]),
+            static_cast<uint32_t>(value[3])};
+}
+
 // The kinds of resource a (set, binding) can hold.
 enum class BindingKind : uint8_t { UniformBuffer, Texture, StorageBuffer, StorageTexture, Count };
 inline constexpr size_t kBindingKinds = static_cast<size_t>(BindingKind::Count);
