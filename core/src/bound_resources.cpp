@@ -6,8 +6,11 @@
 namespace facet::detail {
 namespace {
 
+// Appended rather than `"'" + std::string(name)`: GCC 12 warns falsely (-Wrestrict) on that form in release.
 std::string inQuotes(std::string_view name) {
-    return "'" + std::string(name) + "'";
+    std::string quoted(1, '\'');
+    quoted.append(name).push_back('\'');
+    return quoted;
 }
 
 std::string where(uint32_t set, uint32_t binding) {

@@ -12,8 +12,11 @@
 namespace facet {
 namespace {
 
+// Appended rather than `"'" + std::string(name)`: GCC 12 warns falsely (-Wrestrict) on that form in release.
 std::string inQuotes(std::string_view name) {
-    return "'" + std::string(name) + "'";
+    std::string quoted(1, '\'');
+    quoted.append(name).push_back('\'');
+    return quoted;
 }
 
 // An integer format is cleared to whole numbers a float holds exactly; anything else would clear to a value

@@ -34,7 +34,7 @@ void validateTexture(const TextureDesc& desc, const Capabilities& caps) {
     if (desc.width > maxSize || desc.height > maxSize || desc.depth > maxSize)
         fail(ErrorCode::Unsupported,
              name + " is " + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
-                 (volume ? "x" + std::to_string(desc.depth) : std::string()) +
+                 (volume ? std::string("x").append(std::to_string(desc.depth)) : std::string()) +
                  "; the device allows at most " + std::to_string(maxSize) + " for a " + toString(desc.type));
     if (desc.type == TextureType::Texture2D && desc.layers != 1)
         fail(ErrorCode::InvalidArgument, name + " is a Texture2D with " + std::to_string(desc.layers) +

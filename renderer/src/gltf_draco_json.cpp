@@ -48,8 +48,8 @@ std::vector<uint8_t> withGlbJson(std::span<const uint8_t> glb, std::string_view 
     const size_t oldJson = word(12), rest = kHeader + kChunkHeader + oldJson;
     std::string padded(json);
     padded.append((4 - padded.size() % 4) % 4, ' ');
-    std::vector<uint8_t> out;
-    out.insert(out.end(), glb.begin(), glb.begin() + 8); // magic, version
+    // Made from the range rather than inserted into an empty vector, which GCC 12 takes for an overflow.
+    std::vector<uint8_t> out(glb.begin(), glb.begin() + 8); // magic, version
     put(out, uint32_t(kHeader + kChunkHeader + padded.size() + (glb.size() - rest)));
     put(out, uint32_t(padded.size()));
     put(out, word(16)); // the JSON chunk's type

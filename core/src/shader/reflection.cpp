@@ -69,12 +69,13 @@ void mergeInto(std::vector<Resource>& all, Resource r, const std::string& name, 
 
 std::string glslTypeName(const ShaderType& t) {
     const char* prefix = t.base == ShaderBaseType::Int ? "i" : t.base == ShaderBaseType::UInt ? "u" : "";
-    std::string name = t.columns > 1   ? "mat" + std::to_string(t.columns)
-                       : t.vecSize > 1 ? std::string(prefix) + "vec" + std::to_string(t.vecSize)
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on `"mat" + std::to_string(...)` in release.
+    std::string name = t.columns > 1   ? std::string("mat").append(std::to_string(t.columns))
+                       : t.vecSize > 1 ? std::string(prefix).append("vec").append(std::to_string(t.vecSize))
                        : t.base == ShaderBaseType::Int  ? "int"
                        : t.base == ShaderBaseType::UInt ? "uint"
                                                         : "float";
-    if (t.arraySize > 1) name += "[" + std::to_string(t.arraySize) + "]";
+    if (t.arraySize > 1) name.append("[").append(std::to_string(t.arraySize)).append("]");
     return name;
 }
 

@@ -15,7 +15,7 @@ const char* toString(ShaderStage stage) {
 }
 
 std::string glPushConstantMember(size_t index) {
-    return "m" + std::to_string(index);
+    return std::string("m").append(std::to_string(index)); // `"m" + ...` draws a false -Wrestrict from GCC 12
 }
 
 std::string glPushConstantUniform(size_t index) {
