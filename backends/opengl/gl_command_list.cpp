@@ -107,7 +107,7 @@ void GLCommandList::openRenderPass(const RenderPassDesc& pass) {
         glColorMaski(static_cast<GLuint>(i), GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         if (c.load == LoadOp::Clear && formatInfo(c.texture->format()).isInteger) {
             // Whole numbers in [0, 2^24]: CommandList::beginRenderPass checked them.
-            const std::array<GLuint, 4> integers = detail::integerClear(c.clearColor);
+            const std::array<GLuint, 4> integers = detail::integerClear(c.clearColor, c.texture->format());
             glClearNamedFramebufferuiv(framebuffer_, GL_COLOR, index, integers.data());
         } else if (c.load == LoadOp::Clear) {
             glClearNamedFramebufferfv(framebuffer_, GL_COLOR, index, c.clearColor.data());
@@ -138,7 +138,7 @@ void GLCommandList::openRenderPass(const RenderPassDesc& pass) {
                 glClearNamedFramebufferfv(framebuffer_, GL_DEPTH, 0, &pass.depth.clearDepth);
             }
         }
-        if (pass.depth.store == StoreOp::DontCare)
+        if (pass.depth.store == StoreOp::DontCare && !pass.depth.readOnly)
             discards_[static_cast<size_t>(discardCount_++)] = depthPoint;
     }
     pipeline_ = nullptr;
@@ -191,7 +191,7 @@ void GLCommandList::clearTexture(detail::TextureObject& texture, const std::arra
     } else if (info.isDepth) {
         clear(GL_DEPTH_COMPONENT, GL_FLOAT, value.data());
     } else if (info.isInteger) {
-        const std::array<GLuint, 4> integers = detail::integerClear(value);
+        const std::array<GLuint, 4> integers = detail::integerClear(value, d.format);
         clear(glFormat(d.format).format, GL_UNSIGNED_INT, integers.data());
     } else {
         // Texel data is stored as given: encode linear values for sRGB formats, as Vulkan's clear does.

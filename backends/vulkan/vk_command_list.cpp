@@ -191,8 +191,9 @@ void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
         a.loadOp = loadOp(c.load);
         a.storeOp = storeOp(c.store);
         if (formatInfo(c.texture->format()).isInteger)
-            for (size_t i = 0; i < 4; ++i)
-                a.clearValue.color.uint32[i] = detail::integerClear(c.clearColor)[i];
+            std::memcpy(a.clearValue.color.uint32,
+                        detail::integerClear(c.clearColor, c.texture->format()).data(),
+                        sizeof a.clearValue.color.uint32);
         else
             std::memcpy(a.clearValue.color.float32, c.clearColor.data(), sizeof(float) * 4);
         if (c.resolveTarget) {
@@ -211,7 +212,8 @@ void VKCommandList::beginRenderPass(const RenderPassDesc& pass) {
         depth.imageLayout = attach(*pass.depth.texture, pass.depth.mip, pass.depth.layer,
                                    pass.depth.readOnly ? ImageUse::DepthReadOnly : ImageUse::DepthAttachment);
         depth.loadOp = loadOp(pass.depth.load);
-        depth.storeOp = storeOp(pass.depth.store);
+        // A read-only attachment is not stored: STORE would count as a write, which nothing orders.
+        depth.storeOp = pass.depth.readOnly ? VK_ATTACHMENT_STORE_OP_NONE : storeOp(pass.depth.store);
         depth.clearValue.depthStencil = {pass.depth.clearDepth, pass.depth.clearStencil};
     }
     const Texture& first = pass.colors.empty() ? *pass.depth.texture : *pass.colors[0].texture;
@@ -275,7 +277,7 @@ void VKCommandList::clearTexture(detail::TextureObject& texture, const std::arra
     } else {
         VkClearColorValue clear{};
         if (formatInfo(d.format).isInteger)
-            for (size_t c = 0; c < 4; ++c) clear.uint32[c] = detail::integerClear(value)[c];
+            std::memcpy(clear.uint32, detail::integerClear(value, d.format).data(), sizeof clear.uint32);
         else
             std::memcpy(clear.float32, value.data(), sizeof clear.float32);
         vkCmdClearColorImage(commands_, image, layout, &clear, 1, &range);

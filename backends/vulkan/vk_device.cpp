@@ -298,7 +298,8 @@ void VKDevice::createDevice(bool needsSwapchain) {
     want.pNext = &want12;
     anisotropy_ = has.features.samplerAnisotropy;
     want.features.samplerAnisotropy = has.features.samplerAnisotropy;
-    // Optional features Capabilities reports: indirect draws, and storage writes outside compute shaders.
+    // Optional features: indirect draws (which Capabilities reports), and storage writes outside compute
+    // shaders (enabled where the device has them; Capabilities does not report them yet).
     want.features.multiDrawIndirect = multiDrawIndirect_ = has.features.multiDrawIndirect;
     want.features.drawIndirectFirstInstance = indirectFirstInstance_ = has.features.drawIndirectFirstInstance;
     want.features.fragmentStoresAndAtomics = has.features.fragmentStoresAndAtomics;

@@ -2,7 +2,8 @@
 // or the storage mip, and the open render pass's attachments. Checks a pipeline's reflection against them
 // before a draw or dispatch: a buffer range shorter than the block the shader declares, and a texture sampled
 // or stored while it is an attachment of the open pass (a feedback loop). Each check runs once after what it
-// depends on changed, so that a stream of draws with nothing rebound pays two flag tests.
+// depends on changed, so that a stream of draws with nothing rebound pays two flag tests. One per
+// CommandList, used by the thread recording it.
 #pragma once
 
 #include "facet/descriptions.hpp"

@@ -5,6 +5,7 @@
 #include "facet/error.hpp"
 #include "hazard_tracker.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <string>
@@ -20,14 +21,20 @@ std::string inQuotes(std::string_view name) {
 }
 
 // An integer format is cleared to whole numbers a float holds exactly; anything else would clear to a value
-// nobody asked for.
-void requireIntegerClear(const std::array<float, 4>& value, Format format, const std::string& what) {
-    for (uint32_t c = 0; c < formatInfo(format).channels; ++c)
-        if (!(value[c] >= 0.0f && value[c] <= float(kMaxIntegerClear) && value[c] == std::floor(value[c])))
-            fail(ErrorCode::InvalidArgument, what + ": the " + std::string(toString(format)) +
-                                                 " clear value " + std::to_string(value[c]) +
-                                                 " is not a whole number from 0 to " +
-                                                 std::to_string(kMaxIntegerClear));
+// nobody asked for. The names go into the message only on failure, so that a frame's clears allocate
+// nothing; `pass` is null for clearTexture.
+void requireIntegerClear(const std::array<float, 4>& value, const Texture& texture, const std::string* pass) {
+    const Format format = texture.format();
+    for (uint32_t c = 0; c < formatInfo(format).channels; ++c) {
+        if (value[c] >= 0.0f && value[c] <= float(kMaxIntegerClear) && value[c] == std::floor(value[c]))
+            continue;
+        const std::string what = pass ? "render pass " + inQuotes(*pass) + ": colour attachment "
+                                      : std::string("clearTexture of ");
+        fail(ErrorCode::InvalidArgument, what + inQuotes(texture.desc().name) + ": the " +
+                                             std::string(toString(format)) + " clear value " +
+                                             std::to_string(value[c]) + " is not a whole number from 0 to " +
+                                             std::to_string(kMaxIntegerClear));
+    }
 }
 
 void checkAttachment(const Texture* texture, uint32_t mip, uint32_t layer, const char* role) {
@@ -257,9 +264,7 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
                                                  std::string(toString(c.texture->format())));
         checkExtent(*c.texture, c.mip);
         if (c.load == LoadOp::Clear && formatInfo(c.texture->format()).isInteger)
-            requireIntegerClear(c.clearColor, c.texture->format(),
-                                "render pass '" + pass.label + "': colour attachment " +
-                                    inQuotes(c.texture->desc().name));
+            requireIntegerClear(c.clearColor, *c.texture, &pass.label);
         if (c.resolveTarget) {
             checkAttachment(c.resolveTarget, 0, 0, "resolve target");
             const TextureDesc& r = c.resolveTarget->desc();
@@ -269,6 +274,12 @@ void CommandList::beginRenderPass(const RenderPassDesc& pass) {
                          "': a resolve target needs a multisampled attachment and "
                          "a single-sampled target (" +
                          inQuotes(r.name) + ")");
+            if (formatInfo(r.format).isInteger)
+                fail(ErrorCode::Unsupported, "render pass '" + pass.label + "': colour attachment " +
+                                                 inQuotes(c.texture->desc().name) +
+                                                 " is of the integer format " +
+                                                 std::string(toString(r.format)) +
+                                                 ", whose samples cannot be averaged into a resolve target");
             if (r.format != c.texture->format() || r.width != c.texture->width(c.mip) ||
                 r.height != c.texture->height(c.mip))
                 fail(ErrorCode::InvalidArgument, "render pass '" + pass.label + "': resolve target " +
@@ -505,11 +516,11 @@ void CommandList::bindBuffer(detail::BindingKind kind, uint32_t set, uint32_t bi
     if (offset >= b.desc().size)
         fail(ErrorCode::InvalidArgument,
              std::string(adjective) + " buffer offset is beyond buffer " + inQuotes(b.name()));
-    if (size == 0) size = b.desc().size - offset;
+    const uint64_t maxRange = uniform ? limits.maxUniformBufferRange : limits.maxStorageBufferRange;
+    if (size == 0) size = std::min(b.desc().size - offset, maxRange);
     if (size > b.desc().size - offset)
         fail(ErrorCode::InvalidArgument,
              std::string(adjective) + " buffer range overruns buffer " + inQuotes(b.name()));
-    const uint64_t maxRange = uniform ? limits.maxUniformBufferRange : limits.maxStorageBufferRange;
     if (size > maxRange)
         fail(ErrorCode::Unsupported, std::string(adjective) + " buffer " + inQuotes(b.name()) +
                                          ": a range of " + std::to_string(size) +
@@ -965,8 +976,7 @@ void CommandList::clearTexture(Texture& texture, const std::array<float, 4>& val
     if (t.desc().samples > 1)
         fail(ErrorCode::Unsupported, "clearTexture of " + inQuotes(t.name()) +
                                          ": multisampled textures are cleared by render passes");
-    if (formatInfo(t.desc().format).isInteger)
-        requireIntegerClear(value, t.desc().format, "clearTexture of " + inQuotes(t.name()));
+    if (formatInfo(t.desc().format).isInteger) requireIntegerClear(value, texture, nullptr);
     orderTransfer(t, t);
     object_->clearTexture(t, value, mip, layer);
 }

@@ -102,6 +102,22 @@ CONFORMANCE_CASE("every colour format clears, draws, blends and filters as its c
         });
         requireImage(
             target.read(), [&](uint32_t x, uint32_t) { return stored(format, x == 0 ? clear : drawn); }, tol);
+        if (integer && all.supportsSampleCount(format, 4)) {
+            // Integer samples cannot be averaged: a resolve of one is refused (Vulkan forbids AVERAGE for
+            // them).
+            TextureDesc msaa{.format = format,
+                             .width = 2,
+                             .height = 1,
+                             .samples = 4,
+                             .usage = TextureUsage::RenderTarget,
+                             .name = "multisampled IDs"};
+            Texture samples = ctx.device.createTexture(msaa);
+            RenderPassDesc resolve = colorPass(samples);
+            resolve.colors[0].resolveTarget = &target;
+            REQUIRE_FACET_ERROR(ctx.run([&](CommandList& cmd) { cmd.beginRenderPass(resolve); }),
+                                ErrorCode::Unsupported,
+                                "whose samples cannot be averaged into a resolve target");
+        }
         if (integer) {
             REQUIRE_FACET_ERROR(
                 ctx.run([&](CommandList& cmd) { cmd.beginRenderPass(colorPass(target, {1.5f})); }),

@@ -184,6 +184,19 @@ std::vector<Misuse> misuses() {
                         CommandList cmd = ctx.device.createCommandList("misuse");
                         cmd.beginRenderPass(colorPass(ids, {0.5f, 0, 0, 0}));
                     }});
+    list.push_back({"an integer target resolved", [](Context& ctx) {
+                        Texture samples = ctx.device.createTexture({.format = Format::R32_UINT,
+                                                                    .width = 4,
+                                                                    .height = 4,
+                                                                    .samples = 4,
+                                                                    .usage = TextureUsage::RenderTarget,
+                                                                    .name = "samples"});
+                        Texture ids = texture(ctx, Format::R32_UINT, TextureUsage::RenderTarget, "ids");
+                        RenderPassDesc pass = colorPass(samples);
+                        pass.colors[0].resolveTarget = &ids;
+                        CommandList cmd = ctx.device.createCommandList("misuse");
+                        cmd.beginRenderPass(pass);
+                    }});
     list.push_back(
         {"a per-instance step rate of zero", [](Context& ctx) {
              const Shader s = ctx.shader("instanced.glsl");

@@ -82,11 +82,11 @@ public:
     // Resources bind by the name the shader declares (block or instance name: inside a render pass the bound
     // graphics pipeline's, outside one the bound compute pipeline's) or by (set, binding), anywhere; they
     // stay bound across pipeline changes and render passes until replaced, for draws and dispatches alike.
-    // size 0 binds the rest of the buffer. The range must cover the block the shader declares (reflection's
-    // size; for a storage block with a runtime-sized array, the part before it): by name, the bind refuses a
-    // shorter one; by (set, binding), the draw or dispatch does.
-    // A `uniform` block (BufferUsage::Uniform); the offset is a multiple of
-    // Limits::uniformBufferOffsetAlignment, the range at most Limits::maxUniformBufferRange.
+    // size 0 binds the rest of the buffer, at most the device's largest range. The range must cover the block
+    // the shader declares (reflection's size; for a storage block with a runtime-sized array, the part before
+    // it): by name, the bind refuses a shorter one; by (set, binding), the draw or dispatch does. A `uniform`
+    // block (BufferUsage::Uniform); the offset is a multiple of Limits::uniformBufferOffsetAlignment, the
+    // range at most Limits::maxUniformBufferRange.
     void bindUniformBuffer(std::string_view name, const Buffer& buffer, uint64_t offset = 0,
                            uint64_t size = 0);
     void bindUniformBuffer(uint32_t set, uint32_t binding, const Buffer& buffer, uint64_t offset = 0,

@@ -302,10 +302,10 @@ struct DepthAttachment {
     StoreOp store = StoreOp::Store;
     float clearDepth = 1.0f;
     uint8_t clearStencil = 0;
-    // Nothing in the pass writes depth or stencil (its pipelines may not, and `load` must be Load), so its
-    // shaders may sample this texture: soft particles, depth-fade reads. Vulkan keeps it in
-    // DEPTH_STENCIL_READ_ONLY_OPTIMAL. Sampling the depth attachment of any other pass is a feedback loop,
-    // refused at the draw.
+    // Nothing in the pass writes depth or stencil (its pipelines may not, `load` must be Load, and `store` is
+    // ignored: the contents stay as they were), so its shaders may sample this texture: soft particles,
+    // depth-fade reads. Vulkan keeps it in DEPTH_STENCIL_READ_ONLY_OPTIMAL with VK_ATTACHMENT_STORE_OP_NONE.
+    // Sampling the depth attachment of any other pass is a feedback loop, refused at the draw.
     bool readOnly = false;
 };
 

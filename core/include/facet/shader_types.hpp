@@ -122,7 +122,8 @@ struct PushConstantBlock {
     // way OpenGL has to feed small per-draw data); otherwise it emulates them with a read-only storage
     // buffer at glBinding (a storage-block binding point; std430, the push constants' own layout).
     uint32_t glBinding = 0;
-    bool glUniforms() const; // every member a float, int or uint scalar, vector, or matrix of 4-row columns
+    bool glUniforms() const; // every member a float, int or uint scalar, vector, array of those (not of
+                             // 3-vectors), or one matrix of 2- or 4-row columns
     bool operator==(const PushConstantBlock&) const = default;
 };
 // The name OpenGL's GLSL gives the push constants' uniform when glUniforms() holds.

@@ -17,7 +17,7 @@ struct Inner {
 };
 
 // Groups 1-4 and 7 reach OpenGL's push constants as plain uniforms; 5 and 6 (3-row matrices, arrays of 3-vectors,
-// bools, a struct) through the storage-buffer emulation.
+// a struct; bools are uints in a block, which plain uniforms take) through the storage-buffer emulation.
 #if GROUP == 1
 // The pattern a compute blur used, whose `step` (a GLSL built-in's name) OpenGL once lost, then integer vectors.
 #define MEMBERS ivec2 step; ivec2 size; int i1; ivec3 i3; ivec4 i4; uint u1; uvec2 u2; uvec3 u3; uint u1b; uvec4 u4;

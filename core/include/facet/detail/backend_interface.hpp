@@ -88,10 +88,12 @@ private:
 };
 
 // An integer colour format's clear value (ColorAttachment::clearColor, clearTexture) as the integers the
-// backends clear to; CommandList has checked that each is a whole number in [0, kMaxIntegerClear].
-inline std::array<uint32_t, 4> integerClear(const std::array<float, 4>& value) {
-    return {static_cast<uint32_t>(value[0]), static_cast<uint32_t>(value[1]), static_cast<uint32_t>(value[2]),
-            static_cast<uint32_t>(value[3])};
+// backends clear to: the format's channels, which CommandList has checked are whole numbers in
+// [0, kMaxIntegerClear]; the others, unchecked, are 0.
+inline std::array<uint32_t, 4> integerClear(const std::array<float, 4>& value, Format format) {
+    std::array<uint32_t, 4> integers{};
+    for (uint32_t c = 0; c < formatInfo(format).channels; ++c) integers[c] = static_cast<uint32_t>(value[c]);
+    return integers;
 }
 
 // The kinds of resource a (set, binding) can hold.
