@@ -7,6 +7,8 @@ add_library(facet_core STATIC
   src/cache_file.cpp
   src/capabilities.cpp
   src/command_list.cpp
+  src/command_list_bindings.cpp
+  src/command_list_transfers.cpp
   src/descriptions.cpp
   src/device.cpp
   src/error.cpp

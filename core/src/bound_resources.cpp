@@ -1,17 +1,11 @@
 #include "bound_resources.hpp"
 
+#include "command_list_messages.hpp"
 #include "facet/error.hpp"
 #include "facet/resources.hpp"
 
 namespace facet::detail {
 namespace {
-
-// Appended rather than `"'" + std::string(name)`: GCC 12 warns falsely (-Wrestrict) on that form in release.
-std::string inQuotes(std::string_view name) {
-    std::string quoted(1, '\'');
-    quoted.append(name).push_back('\'');
-    return quoted;
-}
 
 std::string where(uint32_t set, uint32_t binding) {
     return "(set " + std::to_string(set) + ", binding " + std::to_string(binding) + ")";
