@@ -413,7 +413,8 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, int indexAccessor
     const std::vector<float> pos = readFloats(position, 3, where + " POSITION");
     const size_t count = pos.size() / 3;
     out.positions.resize(count);
-    std::memcpy(out.positions.data(), pos.data(), pos.size() * 4);
+    // memcpy of zero bytes from an empty vector's null data is still undefined: copy only what is there.
+    if (count) std::memcpy(out.positions.data(), pos.data(), pos.size() * 4);
     auto stream = [&](const char* name, int components, auto& target) {
         const int index = attribute(name);
         if (index < 0) return;
@@ -421,7 +422,7 @@ Primitive Loader::buildPrimitive(const tinygltf::Primitive& p, int indexAccessor
         if (v.size() / size_t(components) != count)
             error(where + " " + name + " has a different count than POSITION");
         target.resize(count);
-        std::memcpy(target.data(), v.data(), v.size() * 4);
+        if (count) std::memcpy(target.data(), v.data(), v.size() * 4);
     };
     stream("NORMAL", 3, out.normals);
     stream("TANGENT", 4, out.tangents);
@@ -1036,7 +1037,7 @@ void Loader::readMorphTargets(const tinygltf::Primitive& p, const std::string& w
                 error(name + " " + attribute + " has " + std::to_string(v.size() / 3) +
                       " displacements for " + std::to_string(count) + " vertices");
             into->resize(count);
-            std::memcpy(into->data(), v.data(), v.size() * sizeof(float));
+            if (count) std::memcpy(into->data(), v.data(), v.size() * sizeof(float));
         }
         for (const glm::vec3& d : target.positions) target.positionBounds.add(d);
         out.targets.push_back(std::move(target));
