@@ -58,6 +58,26 @@ struct PassFixture {
     }
 };
 
+// uniforms.glsl's pipeline (blocks Material and Frame) in an open pass with its quad bound: where the
+// uniform-range misuses start.
+struct UniformsPass {
+    Shader shader;
+    Texture target;
+    GraphicsPipeline pipeline;
+    Buffer quad;
+    CommandList cmd;
+    explicit UniformsPass(Context& ctx)
+        : shader(ctx.shader("uniforms.glsl")),
+          target(texture(ctx, Format::RGBA8_UNORM, TextureUsage::RenderTarget, "target")),
+          pipeline(ctx.device.createGraphicsPipeline(
+              pipelineDesc(shader, {Format::RGBA8_UNORM}, positions2D(), "misused"))),
+          quad(ctx.vertexBuffer(kFullscreenQuad)), cmd(ctx.device.createCommandList("misuse")) {
+        cmd.beginRenderPass(colorPass(target));
+        cmd.bindPipeline(pipeline);
+        cmd.bindVertexBuffer(0, quad);
+    }
+};
+
 GraphicsPipeline pipeline(Context& ctx, const Shader& shader, Format color, Format depth = Format::Undefined,
                           DepthState state = {}) {
     GraphicsPipelineDesc desc = pipelineDesc(shader, {color}, positions3D(), "misused");
@@ -108,32 +128,17 @@ std::vector<Misuse> misuses() {
                     }});
     list.push_back(
         {"a uniform range shorter than its block, bound by (set, binding)", [](Context& ctx) {
-             const Shader s = ctx.shader("uniforms.glsl");
-             Texture target = texture(ctx, Format::RGBA8_UNORM, TextureUsage::RenderTarget, "target");
-             const GraphicsPipeline p = ctx.device.createGraphicsPipeline(
-                 pipelineDesc(s, {Format::RGBA8_UNORM}, positions2D(), "misused"));
+             UniformsPass f(ctx);
              const std::vector<std::byte> zeros(256);
              Buffer lights = ctx.device.createBuffer({256, BufferUsage::Uniform, "lights"}, zeros.data());
-             Buffer quad = ctx.vertexBuffer(kFullscreenQuad);
-             CommandList cmd = ctx.device.createCommandList("misuse");
-             cmd.beginRenderPass(colorPass(target));
-             cmd.bindPipeline(p);
-             cmd.bindVertexBuffer(0, quad);
-             cmd.bindUniformBuffer(0, 0, lights, 0, 32);
-             cmd.bindUniformBuffer("Frame", lights);
-             cmd.draw(6);
+             f.cmd.bindUniformBuffer(0, 0, lights, 0, 32);
+             f.cmd.bindUniformBuffer("Frame", lights);
+             f.cmd.draw(6);
          }});
     list.push_back({"a uniform range shorter than its block, bound by name", [](Context& ctx) {
-                        const Shader s = ctx.shader("uniforms.glsl");
-                        Texture target =
-                            texture(ctx, Format::RGBA8_UNORM, TextureUsage::RenderTarget, "target");
-                        const GraphicsPipeline p = ctx.device.createGraphicsPipeline(
-                            pipelineDesc(s, {Format::RGBA8_UNORM}, positions2D(), "misused"));
+                        UniformsPass f(ctx);
                         Buffer lights = ctx.device.createBuffer({64, BufferUsage::Uniform, "lights"});
-                        CommandList cmd = ctx.device.createCommandList("misuse");
-                        cmd.beginRenderPass(colorPass(target));
-                        cmd.bindPipeline(p);
-                        cmd.bindUniformBuffer("Material", lights);
+                        f.cmd.bindUniformBuffer("Material", lights);
                     }});
     list.push_back({"a storage range shorter than its block", [](Context& ctx) {
                         const Shader s = ctx.shader("block_members_compute.glsl", {{"GROUP", "7"}});
@@ -213,17 +218,8 @@ std::vector<Misuse> misuses() {
                         cmd.draw(3);
                     }});
     list.push_back({"a draw with a uniform block left unbound", [](Context& ctx) {
-                        const Shader s = ctx.shader("uniforms.glsl");
-                        Texture target =
-                            texture(ctx, Format::RGBA8_UNORM, TextureUsage::RenderTarget, "target");
-                        const GraphicsPipeline p = ctx.device.createGraphicsPipeline(
-                            pipelineDesc(s, {Format::RGBA8_UNORM}, positions2D(), "misused"));
-                        Buffer quad = ctx.vertexBuffer(kFullscreenQuad);
-                        CommandList cmd = ctx.device.createCommandList("misuse");
-                        cmd.beginRenderPass(colorPass(target));
-                        cmd.bindPipeline(p);
-                        cmd.bindVertexBuffer(0, quad);
-                        cmd.draw(6);
+                        UniformsPass f(ctx);
+                        f.cmd.draw(6);
                     }});
     list.push_back({"a push-constant range beyond the block", [](Context& ctx) {
                         const Shader s = ctx.shader("block_members_compute.glsl", {{"GROUP", "2"}, {"PUSH"}});
